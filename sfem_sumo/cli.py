@@ -1,0 +1,65 @@
+"""The ``sfem-sumo`` command line: parse arguments, call library code, map errors to exit codes.
+
+Each subcommand lives in its own module under ``sfem_sumo/commands/`` with a function
+``add_parser(subparsers)`` that registers it and sets ``func`` (called with the parsed args,
+returns an exit code). User mistakes raise :class:`~sfem_sumo.errors.UserError` and end as one
+line on stderr with exit code 2; Ctrl-C ends with 130.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+from sfem_sumo import __version__
+from sfem_sumo.errors import UserError
+
+#: Subcommand modules, in the order ``--help`` lists them.
+COMMAND_MODULES = (
+    "sfem_sumo.commands.run",
+    "sfem_sumo.commands.generate",
+    "sfem_sumo.commands.train",
+    "sfem_sumo.commands.evaluate",
+    "sfem_sumo.commands.sdd",
+)
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str):  # one line, exit 2, as argparse does, but without usage spam
+        self.exit(2, f"sfem-sumo: error: {message} (see '{self.prog} --help')\n")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="sfem-sumo", description=__doc__.splitlines()[0])
+    parser.add_argument("--version", action="version", version=f"sfem-sumo {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    for name in COMMAND_MODULES:
+        try:
+            module = importlib.import_module(name)
+        except ModuleNotFoundError as exc:
+            if exc.name == name:  # a command not built yet
+                continue
+            raise
+        module.add_parser(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 2
+    try:
+        return int(args.func(args) or 0)
+    except UserError as exc:
+        print(f"sfem-sumo: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("sfem-sumo: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,1 @@
+"""Subcommands of the ``sfem-sumo`` CLI, one module each."""

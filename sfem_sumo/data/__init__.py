@@ -1,0 +1,1 @@
+"""Trajectories on disk -> windows -> batched tensors."""

@@ -1,0 +1,9 @@
+"""User-facing errors: the CLI prints these as one line and exits non-zero, without a traceback."""
+
+
+class UserError(Exception):
+    """A mistake in the user's input (file, option, scenario). The message says what and where."""
+
+
+class DataFormatError(UserError):
+    """A data file that does not follow the processed format; the message names file and line."""
