@@ -1,0 +1,423 @@
+"""The simulator handle: one SUMO run through libsumo (in-process) or TraCI (socket).
+
+This is the only module of the project that imports ``libsumo`` or ``traci``, and it does so
+lazily in :meth:`Simulator.start`. Everything it hands out is plain Python/numpy
+(:class:`~sfem_sumo.sim.snapshot.Snapshot`).
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import sys
+import tempfile
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from sfem_sumo.classes import PEDESTRIAN, sumo_class_id
+from sfem_sumo.errors import UserError
+from sfem_sumo.sim.config import (
+    TICK_SECONDS,
+    SimConfig,
+    SumoCfgInfo,
+    read_sumocfg,
+    resolve_step_length,
+)
+from sfem_sumo.sim.environment import sumo_binary
+from sfem_sumo.sim.snapshot import Snapshot
+
+logger = logging.getLogger(__name__)
+
+#: Positions below this are SUMO's INVALID_DOUBLE_VALUE (an agent off the network).
+_INVALID_COORD = -1e9
+
+
+@contextmanager
+def _stderr_to(path: str):
+    """Redirect file descriptor 2 (SUMO's C++ messages) into ``path`` for the duration."""
+    sys.stderr.flush()
+    saved = os.dup(2)
+    with open(path, "ab") as sink:
+        os.dup2(sink.fileno(), 2)
+    try:
+        yield
+    finally:
+        sys.stderr.flush()
+        os.dup2(saved, 2)
+        os.close(saved)
+
+
+def _sumo_errors(*texts: str) -> list[str]:
+    """The ``Error: ...`` messages in SUMO output, without the prefix, non-empty, in order."""
+    found = []
+    for text in texts:
+        for line in text.splitlines():
+            line = line.strip()
+            if line.startswith("Error:"):
+                msg = line[len("Error:") :].strip()
+                if msg and msg not in found:
+                    found.append(msg)
+    return found
+
+
+def _read(path: str | None) -> str:
+    if not path:
+        return ""
+    try:
+        return Path(path).read_text(encoding="utf-8", errors="replace")
+    except OSError:
+        return ""
+
+
+class Simulator:
+    """One SUMO simulation that advances in ticks of 0.4 s of simulated time.
+
+    Use as a context manager (or call :meth:`start` / :meth:`close`)::
+
+        with Simulator(SimConfig("sumo_scenarios/crossroads/crossroads.sumocfg", seed=1)) as sim:
+            while not sim.is_over:
+                snap = sim.step()    # Snapshot: snap.xy (N, 2), snap.class_id (N,), ...
+
+    libsumo allows one simulation per process at a time (it can be restarted after
+    :meth:`close`); use the TraCI backend for ``sumo-gui`` or several simulations at once.
+    SUMO errors (bad input at start, failures during a step) raise :class:`UserError` with a
+    one-line message naming the problem.
+    """
+
+    def __init__(self, config: SimConfig):
+        self.config = config
+        self.info: SumoCfgInfo = read_sumocfg(config.sumocfg)
+        #: SUMO's step length in seconds (divides 0.4 s).
+        self.step_length, self.step_overridden = resolve_step_length(config, self.info)
+        self.substeps = max(1, round(TICK_SECONDS / self.step_length))
+        self._module: Any = None
+        self._exceptions: tuple[type[BaseException], ...] = ()
+        self._tc: Any = None
+        self._error_log: str | None = None
+        self._tick = -1
+        self._vclass: dict[str, int] = {}  # subscribed vehicle id -> class id
+        self._skipped_ids: set[str] = set()
+        self._skipped: dict[str, int] = {}  # vClass -> distinct agents skipped
+        self._tracks: dict[tuple[bool, str], tuple[int, float, float]] = {}
+        self._next_track = 0
+        self.teleport_count = 0
+
+    # ----------------------------------------------------------------- lifecycle
+
+    @property
+    def net_file(self) -> Path:
+        """The network file named by the config (absolute path)."""
+        return self.info.net_file
+
+    @property
+    def module(self) -> Any:
+        """The underlying ``libsumo`` module or TraCI connection (for advanced use)."""
+        return self._require()
+
+    @property
+    def running(self) -> bool:
+        """True between :meth:`start` and :meth:`close`."""
+        return self._module is not None
+
+    def command(self) -> list[str]:
+        """The SUMO command line this simulator starts (without the error log)."""
+        binary = sumo_binary("sumo-gui" if self.config.gui else "sumo")
+        cmd = [binary, "-c", str(self.info.path), "--step-length", repr(self.step_length)]
+        cmd += ["--no-step-log", "true"]
+        if self.config.seed is not None:
+            cmd += ["--seed", str(int(self.config.seed))]
+        if self.config.gui:
+            cmd += ["--start", "true", "--quit-on-end", "true"]
+        return cmd + list(self.config.extra_args)
+
+    def start(self) -> Simulator:
+        """Start SUMO; raises :class:`UserError` when SUMO rejects the input."""
+        if self._module is not None:
+            raise UserError("simulation already started")
+        if self.step_overridden and self.config.step_length is None:
+            logger.warning(
+                "%s: step length %g s does not divide %g s; running with --step-length %g",
+                self.info.path,
+                self.info.step_length,
+                TICK_SECONDS,
+                self.step_length,
+            )
+        fd, self._error_log = tempfile.mkstemp(prefix="sfem_sumo_", suffix=".log")
+        os.close(fd)
+        cmd = self.command() + ["--error-log", self._error_log]
+        if self.config.backend == "libsumo":
+            import libsumo as module  # noqa: PLC0415 - lazy on purpose
+            import traci.constants as tc  # noqa: PLC0415 - plain constants, no connection
+
+            self._exceptions = (module.TraCIException, module.FatalTraCIError)
+            captured = self._error_log + ".stderr"
+            try:
+                with _stderr_to(captured):
+                    module.start(cmd)
+            except self._exceptions as exc:
+                try:
+                    module.close()
+                except self._exceptions:
+                    pass
+                raise self._error("SUMO could not start", exc, _read(captured)) from None
+            finally:
+                text = _read(captured)
+                Path(captured).unlink(missing_ok=True)
+            for line in text.splitlines():  # pass SUMO's load-time warnings on
+                if line.strip() and not line.startswith("Error"):
+                    print(line, file=sys.stderr)
+            self._module = module
+        else:
+            import traci  # noqa: PLC0415 - lazy on purpose
+            import traci.constants as tc  # noqa: PLC0415
+
+            self._exceptions = (traci.TraCIException, traci.FatalTraCIError)
+            label = f"sfem_sumo_{id(self)}"
+            try:
+                traci.start(cmd, numRetries=1, label=label)
+            except self._exceptions as exc:
+                raise self._error("SUMO could not start", exc) from None
+            self._module = traci.getConnection(label)
+        self._tc = tc
+        self._tick = -1
+        try:
+            self._module.simulation.subscribe(
+                [
+                    tc.VAR_DEPARTED_VEHICLES_IDS,
+                    tc.VAR_ARRIVED_VEHICLES_IDS,
+                    tc.VAR_DEPARTED_PERSONS_IDS,
+                    tc.VAR_TELEPORT_STARTING_VEHICLES_IDS,
+                    tc.VAR_TELEPORT_ENDING_VEHICLES_IDS,
+                ]
+            )
+            for vid in self._module.vehicle.getIDList():
+                self._subscribe_vehicle(vid)
+            for pid in self._module.person.getIDList():
+                self._subscribe_person(pid)
+        except self._exceptions as exc:
+            self.close()
+            raise self._error("SUMO failed after start", exc) from None
+        return self
+
+    def close(self) -> None:
+        """End the simulation (safe to call twice)."""
+        module, self._module = self._module, None
+        if module is not None:
+            try:
+                module.close()
+            except self._exceptions:
+                pass
+        if self._error_log:
+            Path(self._error_log).unlink(missing_ok=True)
+            self._error_log = None
+        self._vclass.clear()
+        self._tracks.clear()
+
+    def __enter__(self) -> Simulator:
+        return self.start()
+
+    def __exit__(self, *exc_info) -> None:
+        self.close()
+
+    # ----------------------------------------------------------------- state
+
+    @property
+    def time(self) -> float:
+        """Current simulation time in seconds."""
+        return float(self._call(lambda m: m.simulation.getTime()))
+
+    @property
+    def tick(self) -> int:
+        """Index of the last tick taken (-1 before the first :meth:`step`)."""
+        return self._tick
+
+    @property
+    def min_expected_number(self) -> int:
+        """Agents running or still to come (SUMO's ``getMinExpectedNumber``)."""
+        return int(self._call(lambda m: m.simulation.getMinExpectedNumber()))
+
+    @property
+    def is_over(self) -> bool:
+        """True when no agent is left or expected, or the config's end time is reached."""
+        if self.info.end is not None and self.time >= self.info.end - 1e-9:
+            return True
+        return self.min_expected_number <= 0
+
+    @property
+    def skipped_by_vclass(self) -> dict[str, int]:
+        """Distinct agents skipped so far because their vClass has no class id."""
+        return dict(self._skipped)
+
+    # ----------------------------------------------------------------- stepping
+
+    def step(self) -> Snapshot:
+        """Advance one tick (0.4 s) and return the agents present after it."""
+        module = self._require()
+        tc = self._tc
+        teleported: set[str] = set()
+        try:
+            for _ in range(self.substeps):
+                module.simulationStep()
+                events = module.simulation.getSubscriptionResults()
+                for vid in events.get(tc.VAR_DEPARTED_VEHICLES_IDS, ()):
+                    self._subscribe_vehicle(vid)
+                for pid in events.get(tc.VAR_DEPARTED_PERSONS_IDS, ()):
+                    self._subscribe_person(pid)
+                for vid in events.get(tc.VAR_ARRIVED_VEHICLES_IDS, ()):
+                    self._vclass.pop(vid, None)
+                teleported.update(events.get(tc.VAR_TELEPORT_STARTING_VEHICLES_IDS, ()))
+                teleported.update(events.get(tc.VAR_TELEPORT_ENDING_VEHICLES_IDS, ()))
+            vehicles = module.vehicle.getAllSubscriptionResults()
+            persons = module.person.getAllSubscriptionResults()
+            now = float(module.simulation.getTime())
+        except self._exceptions as exc:
+            raise self._error("SUMO failed during the simulation", exc) from None
+        self._tick += 1
+        self.teleport_count += len(teleported)
+        return self._snapshot(now, vehicles, persons, teleported)
+
+    def _snapshot(self, now: float, vehicles: dict, persons: dict, teleported: set[str]) -> Snapshot:
+        tc = self._tc
+        ids: list[str] = []
+        person_flags: list[bool] = []
+        rows: list[tuple[float, float, float, float, int]] = []  # x, y, speed, angle, class
+        for vid, r in vehicles.items():
+            cid = self._vclass.get(vid)
+            if cid is None:
+                continue
+            x, y = r[tc.VAR_POSITION][:2]
+            if x < _INVALID_COORD:  # teleporting / off the network
+                continue
+            ids.append(vid)
+            person_flags.append(False)
+            rows.append((x, y, r[tc.VAR_SPEED], r[tc.VAR_ANGLE], cid))
+        for pid, r in persons.items():
+            if r.get(tc.VAR_VEHICLE):  # riding: the vehicle is the agent
+                continue
+            x, y = r[tc.VAR_POSITION][:2]
+            if x < _INVALID_COORD:
+                continue
+            ids.append(pid)
+            person_flags.append(True)
+            rows.append((x, y, r[tc.VAR_SPEED], r[tc.VAR_ANGLE], PEDESTRIAN))
+        table = np.array(rows, dtype=np.float64).reshape(-1, 5)  # (N, 5)
+        jump2 = self.config.jump_limit_m**2
+        tracks: dict[tuple[bool, str], tuple[int, float, float]] = {}
+        track_ids = np.empty(len(ids), dtype=np.int64)
+        for i, (aid, is_person) in enumerate(zip(ids, person_flags, strict=True)):
+            key = (is_person, aid)
+            x, y = table[i, 0], table[i, 1]
+            prev = self._tracks.get(key)
+            if (
+                prev is not None
+                and not (not is_person and aid in teleported)
+                and (x - prev[1]) ** 2 + (y - prev[2]) ** 2 <= jump2
+            ):
+                tid = prev[0]
+            else:
+                tid = self._next_track
+                self._next_track += 1
+            tracks[key] = (tid, x, y)
+            track_ids[i] = tid
+        self._tracks = tracks
+        order = np.argsort(track_ids, kind="stable")
+        return Snapshot(
+            time=now,
+            tick=self._tick,
+            agent_ids=np.asarray(ids, dtype=object)[order],
+            is_person=np.asarray(person_flags, dtype=bool)[order],
+            track_ids=track_ids[order],
+            xy=table[order, 0:2].copy(),
+            speed=table[order, 2].copy(),
+            heading=table[order, 3].copy(),
+            class_id=table[order, 4].astype(np.int64),
+            teleported=tuple(sorted(teleported)),
+            skipped_by_vclass=dict(self._skipped),
+        )
+
+    def _subscribe_vehicle(self, vid: str) -> None:
+        vclass = self._module.vehicle.getVehicleClass(vid)  # once per departure
+        cid = sumo_class_id(vclass)
+        if cid is None:
+            if vid not in self._skipped_ids:
+                self._skipped_ids.add(vid)
+                self._skipped[vclass] = self._skipped.get(vclass, 0) + 1
+            return
+        tc = self._tc
+        try:
+            self._module.vehicle.subscribe(vid, [tc.VAR_POSITION, tc.VAR_SPEED, tc.VAR_ANGLE])
+        except self._exceptions:  # left again within the same step
+            return
+        self._vclass[vid] = cid
+
+    def _subscribe_person(self, pid: str) -> None:
+        tc = self._tc
+        try:
+            self._module.person.subscribe(
+                pid, [tc.VAR_POSITION, tc.VAR_SPEED, tc.VAR_ANGLE, tc.VAR_VEHICLE]
+            )
+        except self._exceptions:
+            pass
+
+    # ----------------------------------------------------------------- drawing (GUI)
+
+    def draw_polyline(
+        self,
+        polyline_id: str,
+        xy: np.ndarray,
+        color: tuple[int, int, int, int] | tuple[int, int, int] = (255, 0, 0, 255),
+        line_width: float = 0.3,
+        layer: int = 100,
+    ) -> None:
+        """Draw (or replace) an open polyline through (K, 2) points in metres."""
+        shape = [(float(x), float(y)) for x, y in np.asarray(xy, dtype=np.float64).reshape(-1, 2)]
+        color = tuple(int(c) for c in color) + ((255,) if len(color) == 3 else ())
+
+        def draw(module):
+            if polyline_id in module.polygon.getIDList():
+                module.polygon.setShape(polyline_id, shape)
+                module.polygon.setColor(polyline_id, color)
+            else:
+                module.polygon.add(
+                    polyline_id, shape, color, fill=False, layer=layer, lineWidth=line_width
+                )
+
+        self._call(draw)
+
+    def remove_polyline(self, polyline_id: str) -> None:
+        """Remove a polyline drawn by :meth:`draw_polyline` (no error when absent)."""
+
+        def remove(module):
+            if polyline_id in module.polygon.getIDList():
+                module.polygon.remove(polyline_id)
+
+        self._call(remove)
+
+    # ----------------------------------------------------------------- helpers
+
+    def _require(self) -> Any:
+        if self._module is None:
+            raise UserError("simulation not started (call start() or use 'with Simulator(...)')")
+        return self._module
+
+    def _call(self, fn):
+        module = self._require()
+        try:
+            return fn(module)
+        except self._exceptions as exc:
+            raise self._error("SUMO call failed", exc) from None
+
+    def _error(self, what: str, exc: BaseException, extra: str = "") -> UserError:
+        messages = _sumo_errors(_read(self._error_log), extra)
+        text = "; ".join(messages) if messages else " ".join(str(exc).split())
+        if not text:
+            text = type(exc).__name__
+        text = " ".join(text.split())  # one line
+        if what != "SUMO could not start":
+            self.close()
+        return UserError(f"{self.info.path.name}: {what}: {text}")
+
+
