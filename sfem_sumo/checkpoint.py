@@ -1,0 +1,100 @@
+"""Self-describing checkpoints: format version, model config, class map, units, weights.
+
+A checkpoint is a plain dict of primitives and tensors, saved with ``torch.save`` and loaded with
+``weights_only=True`` (so it cannot run code). Keys:
+
+- ``format``: "sfem-sumo-checkpoint", ``format_version``: int;
+- ``model``: "SFEMGCN" (or a baseline name), ``model_config``: dict;
+- ``class_names``: list of class names in id order;
+- ``units``: "px" or "m"; ``time_step``: seconds per step of the training data;
+  ``meters_per_unit``: float or None (e.g. SDD's estimated scale, when known);
+- ``state_dict``; ``info``: free-form dict (training data, epoch, val metrics, ...).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import torch
+
+from sfem_sumo.classes import CLASS_NAMES
+from sfem_sumo.errors import UserError
+
+FORMAT = "sfem-sumo-checkpoint"
+FORMAT_VERSION = 1
+
+
+@dataclass(frozen=True)
+class DataSpec:
+    """What the model's coordinates mean: units and the time step of one frame."""
+
+    units: str = "px"
+    time_step: float = 1.0 / 3.0
+    meters_per_unit: float | None = None
+
+
+@dataclass
+class LoadedCheckpoint:
+    model: torch.nn.Module
+    data: DataSpec
+    info: dict = field(default_factory=dict)
+    model_name: str = "SFEMGCN"
+
+
+def build_model(name: str, config: dict) -> torch.nn.Module:
+    """Instantiate a model by name from a plain config dict."""
+    from sfem_sumo.nets.registry import build
+
+    return build(name, config)
+
+
+def save_checkpoint(path: str | Path, model: torch.nn.Module, data: DataSpec, info: dict | None = None) -> None:
+    """Write a checkpoint atomically."""
+    path = Path(path)
+    payload = {
+        "format": FORMAT,
+        "format_version": FORMAT_VERSION,
+        "model": type(model).__name__,
+        "model_config": model.cfg.to_dict(),
+        "class_names": list(CLASS_NAMES),
+        "units": data.units,
+        "time_step": float(data.time_step),
+        "meters_per_unit": data.meters_per_unit,
+        "state_dict": {k: v.detach().cpu() for k, v in model.state_dict().items()},
+        "info": info or {},
+    }
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".part")
+    torch.save(payload, tmp)
+    tmp.replace(path)
+
+
+def load_checkpoint(path: str | Path, device: str | torch.device = "cpu") -> LoadedCheckpoint:
+    """Load a checkpoint (``weights_only=True``); a file that is not one raises :class:`UserError`."""
+    path = Path(path)
+    if not path.is_file():
+        raise UserError(f"{path}: checkpoint not found")
+    try:
+        payload = torch.load(path, map_location=device, weights_only=True)
+    except Exception as exc:  # pickle errors, truncated files, foreign formats
+        raise UserError(f"{path}: not a readable sfem-sumo checkpoint ({type(exc).__name__})") from None
+    if not isinstance(payload, dict) or payload.get("format") != FORMAT:
+        raise UserError(f"{path}: not an sfem-sumo checkpoint (missing format marker)")
+    if payload.get("format_version") != FORMAT_VERSION:
+        raise UserError(
+            f"{path}: checkpoint format version {payload.get('format_version')} is not supported "
+            f"(this sfem-sumo reads version {FORMAT_VERSION})"
+        )
+    if list(payload["class_names"]) != list(CLASS_NAMES):
+        raise UserError(f"{path}: checkpoint class map {payload['class_names']} differs from {list(CLASS_NAMES)}")
+    try:
+        model = build_model(payload["model"], payload["model_config"])
+        model.load_state_dict(payload["state_dict"])
+    except (KeyError, TypeError, ValueError, RuntimeError) as exc:
+        raise UserError(f"{path}: checkpoint does not match its model ({exc})") from None
+    model.to(device).eval()
+    data = DataSpec(
+        units=payload["units"], time_step=float(payload["time_step"]), meters_per_unit=payload.get("meters_per_unit")
+    )
+    return LoadedCheckpoint(model=model, data=data, info=dict(payload.get("info", {})), model_name=payload["model"])

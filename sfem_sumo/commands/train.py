@@ -1,0 +1,117 @@
+"""``sfem-sumo train --data DIR --val DIR --out CKPT``: train SFEM-GCN (or a baseline)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from dataclasses import fields
+from pathlib import Path
+
+import torch
+
+from sfem_sumo.data.units import data_spec_for
+from sfem_sumo.data.windows import load_windows
+from sfem_sumo.errors import UserError
+from sfem_sumo.nets.registry import MODELS
+from sfem_sumo.nets.sfem_gcn import count_parameters
+from sfem_sumo.train import TrainConfig, train
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser("train", help="train a model on trajectory files (SDD or generated SUMO data)")
+    p.add_argument("--data", required=True, type=Path, help="folder of training trajectory files")
+    p.add_argument("--val", required=True, type=Path, help="folder of validation trajectory files")
+    p.add_argument("--out", required=True, type=Path, help="best-on-val checkpoint to write (e.g. model.pt)")
+    d = TrainConfig()
+    p.add_argument("--epochs", type=int, default=d.epochs)
+    p.add_argument("--lr", type=float, default=d.lr)
+    p.add_argument("--lr-decay-epoch", type=int, default=d.lr_decay_epoch)
+    p.add_argument("--lr-after", type=float, default=d.lr_after)
+    p.add_argument("--batch-size", type=int, default=d.batch_size)
+    p.add_argument("--momentum", type=float, default=d.momentum)
+    p.add_argument("--clip-grad", type=float, default=d.clip_grad, help="gradient norm clip (0 = off)")
+    p.add_argument("--seed", type=int, default=d.seed)
+    p.add_argument("--select-on", choices=("NLL", "mADE"), default=d.select_on)
+    p.add_argument("--device", default=d.device, help="cpu (default) or cuda")
+    p.add_argument("--model", default="SFEMGCN", choices=sorted(MODELS), help="model to train")
+    p.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="model config override, e.g. --set n_stgcn=2 --set use_semantic_graph=false (repeatable)",
+    )
+    p.add_argument("--cache-dir", type=Path, default=None, help="window cache (default ~/.cache/sfem-sumo)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=run)
+
+
+def parse_overrides(cfg_cls, items: list[str], base: dict | None = None) -> dict:
+    """``["k=v", ...]`` -> dict typed by the dataclass ``cfg_cls``'s fields."""
+    types = {f.name: f.type for f in fields(cfg_cls)}
+    out = dict(base or {})
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or key not in types:
+            raise UserError(f"--set {item!r}: expected KEY=VALUE with KEY one of {', '.join(types)}")
+        t = str(types[key])
+        try:
+            if "bool" in t:
+                if value.lower() not in ("true", "false", "1", "0"):
+                    raise ValueError
+                out[key] = value.lower() in ("true", "1")
+            elif "int" in t:
+                out[key] = int(value)
+            elif "float" in t:
+                out[key] = float(value)
+            else:
+                out[key] = json.loads(value) if value[:1] in "[{" else value
+        except ValueError:
+            raise UserError(f"--set {item!r}: {value!r} is not a valid {t}") from None
+    return out
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.device.startswith("cuda") and not torch.cuda.is_available():
+        raise UserError("--device cuda: no CUDA device is available on this machine")
+    cfg = TrainConfig(
+        epochs=args.epochs,
+        lr=args.lr,
+        lr_decay_epoch=args.lr_decay_epoch,
+        lr_after=args.lr_after,
+        batch_size=args.batch_size,
+        momentum=args.momentum,
+        clip_grad=args.clip_grad,
+        seed=args.seed,
+        select_on=args.select_on,
+        device=args.device,
+    )
+    train_ws = load_windows(args.data, cache_dir=args.cache_dir)
+    val_ws = load_windows(args.val, cache_dir=args.cache_dir)
+    if train_ws.n_windows == 0 or val_ws.n_windows == 0:
+        raise UserError("no 20-frame windows with at least 2 agents in the training or validation data")
+    data = data_spec_for(args.data, train_ws.files)
+    model_cls, cfg_cls = MODELS[args.model]
+    base = {"coord_scale": 10.0 if data.units == "px" else 1.0}
+    try:
+        model_cfg = cfg_cls(**parse_overrides(cfg_cls, args.set, base))
+    except ValueError as exc:
+        raise UserError(f"invalid model configuration: {exc}") from None
+    torch.manual_seed(cfg.seed)
+    model = model_cls(model_cfg).to(cfg.device)
+    print(
+        f"{args.model}: {count_parameters(model):,} parameters; train {train_ws.n_windows:,} windows "
+        f"({train_ws.n_agents:,} agents), val {val_ws.n_windows:,}; units {data.units}, "
+        f"step {data.time_step:.3f} s; out {args.out}"
+    )
+    data_info = {
+        "train_dir": str(args.data),
+        "val_dir": str(args.val),
+        "train_files": list(train_ws.files),
+        "val_files": list(val_ws.files),
+        "train_windows": train_ws.n_windows,
+        "val_windows": val_ws.n_windows,
+    }
+    train(model, train_ws, val_ws, cfg, args.out, data, data_info, progress=not args.quiet)
+    print(f"best checkpoint: {args.out}")
+    return 0

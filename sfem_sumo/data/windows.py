@@ -1,0 +1,229 @@
+"""Windowing by the evaluation protocol, vectorised, with an on-disk cache.
+
+Protocol (``../shared/docs/model.md``; the published Multiclass-SGCN loader):
+
+- slide a window of ``T_obs + T_pred`` (8 + 12 = 20) frames by one over each file's *distinct*
+  frame indices (sorted);
+- an agent qualifies for a window when it has a row at every one of the window's 20 frames
+  (no gap);
+- keep the window when at least ``min_agents`` (2) agents qualify.
+
+Agents inside a window are ordered by agent id (as the published loader's ``np.unique``).
+The result for a set of files is cached on disk as ``.npz``, keyed by the SHA-256 of the files'
+contents and the protocol parameters, so a second run starts at once.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+
+from sfem_sumo.data.trajectories import Trajectories, list_trajectory_files, read_trajectory_file
+
+CACHE_FORMAT = 1
+
+
+@dataclass(frozen=True)
+class WindowConfig:
+    """Window protocol. ``obs_len`` observed + ``pred_len`` future frames, ``min_agents`` per window."""
+
+    obs_len: int = 8
+    pred_len: int = 12
+    min_agents: int = 2
+
+    @property
+    def seq_len(self) -> int:
+        return self.obs_len + self.pred_len
+
+    def __post_init__(self) -> None:
+        if self.obs_len < 2 or self.pred_len < 1 or self.min_agents < 1:
+            raise ValueError(f"invalid window config {self}")
+
+
+@dataclass(frozen=True)
+class WindowSet:
+    """All windows of a data set, agents flattened (W windows, A agent-windows in total).
+
+    Attributes:
+        traj: (A, T, 2) float32 positions in data units, T = obs_len + pred_len.
+        class_id: (A,) int64 class of each agent-window.
+        agent_id: (A,) int64 agent id within its file.
+        window_ptr: (W + 1,) int64; window w holds agents ``window_ptr[w]:window_ptr[w+1]``.
+        window_file: (W,) int64 index into ``files``.
+        window_start: (W,) int64 first frame index of each window.
+        files: names of the source files.
+        config: the window protocol used.
+    """
+
+    traj: np.ndarray
+    class_id: np.ndarray
+    agent_id: np.ndarray
+    window_ptr: np.ndarray
+    window_file: np.ndarray
+    window_start: np.ndarray
+    files: tuple[str, ...]
+    config: WindowConfig
+
+    @property
+    def n_windows(self) -> int:
+        return int(self.window_ptr.shape[0] - 1)
+
+    @property
+    def n_agents(self) -> int:
+        return int(self.traj.shape[0])
+
+    @property
+    def window_sizes(self) -> np.ndarray:
+        """(W,) number of agents in each window."""
+        return np.diff(self.window_ptr)
+
+    @property
+    def agent_window(self) -> np.ndarray:
+        """(A,) window index of each agent-window."""
+        return np.repeat(np.arange(self.n_windows), self.window_sizes)
+
+    def subset(self, windows: np.ndarray) -> WindowSet:
+        """The windows with the given indices, in that order."""
+        windows = np.asarray(windows, dtype=np.int64)
+        sizes = self.window_sizes[windows]
+        starts = self.window_ptr[windows]
+        idx = np.repeat(starts - np.concatenate([[0], np.cumsum(sizes)[:-1]]), sizes) + np.arange(
+            sizes.sum()
+        )
+        return WindowSet(
+            traj=self.traj[idx],
+            class_id=self.class_id[idx],
+            agent_id=self.agent_id[idx],
+            window_ptr=np.concatenate([[0], np.cumsum(sizes)]).astype(np.int64),
+            window_file=self.window_file[windows],
+            window_start=self.window_start[windows],
+            files=self.files,
+            config=self.config,
+        )
+
+
+def windows_of_trajectories(tr: Trajectories, config: WindowConfig) -> dict[str, np.ndarray]:
+    """Windows of one file, vectorised. Returns the per-file arrays of :class:`WindowSet`."""
+    L = config.seq_len
+    frames, rank = np.unique(tr.frame, return_inverse=True)  # rank: (R,) index into distinct frames
+    order = np.lexsort((rank, tr.agent_id))  # rows sorted by agent, then frame
+    agent = tr.agent_id[order]
+    r = rank[order]
+    n = len(order)
+    # A row starts a complete run of L frames when the row L-1 further on is the same agent and
+    # exactly L-1 distinct frames later (rows of one agent have distinct frames, checked below).
+    if n >= L:
+        same = agent[L - 1 :] == agent[: n - L + 1]
+        span = r[L - 1 :] - r[: n - L + 1] == L - 1
+        starts = np.flatnonzero(same & span)  # (S,) row positions (in sorted order)
+    else:
+        starts = np.zeros(0, dtype=np.int64)
+    dup = (agent[1:] == agent[:-1]) & (r[1:] == r[:-1])
+    if dup.any():
+        from sfem_sumo.errors import DataFormatError
+
+        k = int(np.flatnonzero(dup)[0])
+        raise DataFormatError(
+            f"{tr.source}: agent {int(agent[k])} has two rows at frame {int(frames[r[k]])}"
+        )
+    start_rank = r[starts]  # (S,) window start (distinct-frame index) of each candidate
+    counts = np.bincount(start_rank, minlength=len(frames))
+    good = counts >= config.min_agents
+    keep = good[start_rank]
+    starts, start_rank = starts[keep], start_rank[keep]
+    # Sort candidates by window, then agent id (agents already sorted within equal windows).
+    by_window = np.argsort(start_rank, kind="stable")
+    starts, start_rank = starts[by_window], start_rank[by_window]
+    rows = order[starts[:, None] + np.arange(L)[None, :]]  # (A, L) original row indices
+    window_ranks, sizes = np.unique(start_rank, return_counts=True)
+    return {
+        "traj": tr.xy[rows].astype(np.float32),  # (A, L, 2)
+        "class_id": tr.class_id[rows[:, 0]],
+        "agent_id": tr.agent_id[rows[:, 0]],
+        "sizes": sizes.astype(np.int64),
+        "window_start": frames[window_ranks].astype(np.int64),
+    }
+
+
+def _cache_key(files: list[Path], config: WindowConfig) -> str:
+    h = hashlib.sha256()
+    h.update(json.dumps({"format": CACHE_FORMAT, **asdict(config)}, sort_keys=True).encode())
+    for f in files:
+        h.update(f.name.encode())
+        h.update(hashlib.sha256(f.read_bytes()).digest())
+    return h.hexdigest()[:32]
+
+
+def default_cache_dir() -> Path:
+    """``$SFEM_SUMO_CACHE`` or ``~/.cache/sfem-sumo``."""
+    env = os.environ.get("SFEM_SUMO_CACHE")
+    return Path(env) if env else Path.home() / ".cache" / "sfem-sumo"
+
+
+def build_windows(files: list[Path], config: WindowConfig) -> WindowSet:
+    """Read, validate and window the given trajectory files (no cache)."""
+    parts = [windows_of_trajectories(read_trajectory_file(f), config) for f in files]
+    sizes = np.concatenate([p["sizes"] for p in parts]) if parts else np.zeros(0, np.int64)
+    return WindowSet(
+        traj=np.concatenate([p["traj"] for p in parts]),
+        class_id=np.concatenate([p["class_id"] for p in parts]),
+        agent_id=np.concatenate([p["agent_id"] for p in parts]),
+        window_ptr=np.concatenate([[0], np.cumsum(sizes)]).astype(np.int64),
+        window_file=np.concatenate(
+            [np.full(len(p["sizes"]), i, dtype=np.int64) for i, p in enumerate(parts)]
+        ),
+        window_start=np.concatenate([p["window_start"] for p in parts]),
+        files=tuple(f.name for f in files),
+        config=config,
+    )
+
+
+def load_windows(
+    data_dir: str | Path, config: WindowConfig = WindowConfig(), cache_dir: Path | None = None
+) -> WindowSet:
+    """Windows of every ``*.txt`` file in ``data_dir``, from the cache when the files are unchanged.
+
+    ``cache_dir=None`` uses :func:`default_cache_dir`; pass ``Path("")``-like falsy to disable? No:
+    to disable caching call :func:`build_windows` directly.
+    """
+    files = list_trajectory_files(data_dir)
+    cache_dir = default_cache_dir() if cache_dir is None else Path(cache_dir)
+    path = cache_dir / "windows" / f"{_cache_key(files, config)}.npz"
+    if path.is_file():
+        try:
+            with np.load(path, allow_pickle=False) as z:
+                return WindowSet(
+                    traj=z["traj"],
+                    class_id=z["class_id"],
+                    agent_id=z["agent_id"],
+                    window_ptr=z["window_ptr"],
+                    window_file=z["window_file"],
+                    window_start=z["window_start"],
+                    files=tuple(str(s) for s in z["files"]),
+                    config=config,
+                )
+        except (OSError, KeyError, ValueError):
+            pass  # a broken cache entry is rebuilt below
+    ws = build_windows(files, config)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_name(path.stem + f".{os.getpid()}.part.npz")
+        np.savez(
+            tmp,
+            traj=ws.traj,
+            class_id=ws.class_id,
+            agent_id=ws.agent_id,
+            window_ptr=ws.window_ptr,
+            window_file=ws.window_file,
+            window_start=ws.window_start,
+            files=np.asarray(ws.files),
+        )
+        tmp.replace(path)
+    except OSError:
+        pass  # caching is an optimisation; a read-only home must not stop the run
+    return ws

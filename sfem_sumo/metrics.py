@@ -1,0 +1,119 @@
+"""Batched, masked displacement metrics: ADE/FDE, best-of-K per agent and per scene, per class.
+
+Definitions (all in data units; pixels for SDD):
+
+- ``ADE_k(a)`` = mean over future steps of the Euclidean error of sample k for agent a;
+  ``FDE_k(a)`` = error at the last step.
+- ``mADE``/``mFDE`` (the paper's protocol): per agent, the best of K samples, chosen separately
+  for ADE and FDE; averaged over agents.
+- ``aADE``/``aFDE``: per agent, the mean over the K samples; averaged over agents.
+- ``joint_mADE``/``joint_mFDE``: one sample index per *scene* (window): the k minimising the
+  scene's mean ADE (resp. FDE); then averaged over agents.
+- ``ADE``/``FDE``: error of the predicted mean trajectory.
+
+Everything is computed on whole arrays: no Python loop over agents or windows.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from sfem_sumo.classes import CLASS_NAMES
+
+METRIC_KEYS = ("mADE", "mFDE", "aADE", "aFDE", "joint_mADE", "joint_mFDE", "ADE", "FDE", "NLL")
+
+
+def sample_errors(samples: np.ndarray, truth: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per-sample ADE and FDE. samples (K, A, T, 2), truth (A, T, 2) -> (K, A), (K, A)."""
+    err = np.sqrt(((samples - truth[None]) ** 2).sum(-1))  # (K, A, T)
+    return err.mean(-1), err[..., -1]
+
+
+def joint_best(errors: np.ndarray, window_of_agent: np.ndarray, n_windows: int) -> np.ndarray:
+    """Per agent, the error of the sample that is best for its whole window.
+
+    errors (K, A), window_of_agent (A,) in [0, n_windows) -> (A,).
+    """
+    K = errors.shape[0]
+    scene_sum = np.zeros((K, n_windows))
+    np.add.at(scene_sum, (slice(None), window_of_agent), errors)  # (K, W) sum over agents
+    best_k = scene_sum.argmin(0)  # (W,) — the mean's argmin equals the sum's
+    return errors[best_k[window_of_agent], np.arange(errors.shape[1])]
+
+
+def agent_metrics(
+    samples: np.ndarray,
+    mean_pred: np.ndarray,
+    truth: np.ndarray,
+    window_of_agent: np.ndarray,
+    nll: np.ndarray | None = None,
+) -> dict[str, np.ndarray]:
+    """Per-agent values of every metric key.
+
+    Args:
+        samples: (K, A, T, 2) sampled future positions.
+        mean_pred: (A, T, 2) mean prediction.
+        truth: (A, T, 2) true future.
+        window_of_agent: (A,) window index (scene) of each agent.
+        nll: (A,) mean NLL per agent (model units), or ``None`` (then NaN).
+
+    Returns:
+        dict key -> (A,) array.
+    """
+    window_of_agent = np.asarray(window_of_agent)
+    _, dense_w = np.unique(window_of_agent, return_inverse=True)
+    n_w = int(dense_w.max()) + 1 if len(dense_w) else 0
+    ade_k, fde_k = sample_errors(samples, truth)
+    mean_err = np.sqrt(((mean_pred - truth) ** 2).sum(-1))  # (A, T)
+    return {
+        "mADE": ade_k.min(0),
+        "mFDE": fde_k.min(0),
+        "aADE": ade_k.mean(0),
+        "aFDE": fde_k.mean(0),
+        "joint_mADE": joint_best(ade_k, dense_w, n_w),
+        "joint_mFDE": joint_best(fde_k, dense_w, n_w),
+        "ADE": mean_err.mean(-1),
+        "FDE": mean_err[:, -1],
+        "NLL": np.full(truth.shape[0], np.nan) if nll is None else np.asarray(nll, dtype=np.float64),
+    }
+
+
+def summarise(per_agent: dict[str, np.ndarray], class_id: np.ndarray) -> dict:
+    """Means over agents, overall and per class: ``{"overall": {...}, "per_class": {name: {...}}}``.
+
+    Classes without agents are left out of ``per_class``; ``n_agents`` is given for each block.
+    """
+    class_id = np.asarray(class_id)
+    out = {"overall": {k: float(np.mean(v)) for k, v in per_agent.items()}, "per_class": {}}
+    out["overall"]["n_agents"] = int(len(class_id))
+    for cid, name in enumerate(CLASS_NAMES):
+        sel = class_id == cid
+        if sel.any():
+            block = {k: float(np.mean(v[sel])) for k, v in per_agent.items()}
+            block["n_agents"] = int(sel.sum())
+            out["per_class"][name] = block
+    return out
+
+
+def mean_and_spread(runs: list[dict]) -> dict:
+    """Combine summaries of several evaluation seeds: each metric -> ``{"mean", "std", "values"}``."""
+
+    def combine(blocks: list[dict]) -> dict:
+        res = {}
+        for key in blocks[0]:
+            vals = [b[key] for b in blocks]
+            if key == "n_agents":
+                res[key] = vals[0]
+                continue
+            arr = np.asarray(vals, dtype=np.float64)
+            res[key] = {
+                "mean": float(arr.mean()),
+                "std": float(arr.std(ddof=1)) if len(arr) > 1 else 0.0,
+                "values": [float(v) for v in arr],
+            }
+        return res
+
+    out = {"overall": combine([r["overall"] for r in runs]), "per_class": {}}
+    for name in runs[0]["per_class"]:
+        out["per_class"][name] = combine([r["per_class"][name] for r in runs])
+    return out

@@ -1,0 +1,1 @@
+"""Layers, SFEM-GCN and the baselines that share its blocks, and the Gaussian NLL."""

@@ -1,0 +1,174 @@
+"""SFEM-GCN (the paper ``../shared/paper/sfem-gcn.tex``), with the ablation switches.
+
+Per scene (T_obs observed steps, N agents):
+
+1. node features: per-step displacements ``v_t = p_t - p_{t-1}`` (first step 0), in model units
+   (data units divided by ``coord_scale``; 10 for SDD pixels as in the lineage's code);
+2. position graph ``A^p_t`` and velocity graph ``A^v_t`` (bounded ``1/d`` kernels,
+   :mod:`sfem_sumo.nets.graphs`), each passed through a small linear layer over time + PReLU
+   (Semantics-STGCNN's "norm" layers);
+3. semantic graph ``A^s``: one-hot classes tiled to (N, N, 2L), a linear 2L -> 1 + PReLU, the same
+   for every step;
+4. fusion: the graphs stacked along a feature axis (per pair: the 3·T_obs values) and a fully
+   connected layer 3T -> T, then ``softplus`` so the fused adjacency ``A^f`` is non-negative
+   (the paper's linear fusion may go negative, which leaves ``Λ^{-1/2}`` undefined);
+5. ``Â_t = Λ_t^{-1/2}(A^f_t + I)Λ_t^{-1/2}``;
+6. ``n_stgcn`` ST-GCNN layers (2 -> 5 channels, then 5 -> 5), residual;
+7. TXP-CNN with ``n_txpcnn`` layers (T_obs -> T_pred), residual, PReLU, and an output conv;
+8. output ``(B, T_pred, N, 5)``: bivariate Gaussian parameters of each future displacement.
+
+The default (4 ST-GCNN, 2 TXP-CNN, all three graphs) has 4,392 trainable parameters
+(paper: 4,420). ``tests/test_model.py`` pins the count.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+from sfem_sumo.nets.graphs import inverse_distance_kernel, normalized_adjacency
+from sfem_sumo.nets.layers import TXPCNN, STGCNBlock
+
+OUTPUT_CHANNELS = 5
+
+
+@dataclass(frozen=True)
+class SFEMGCNConfig:
+    """Architecture of SFEM-GCN. Defaults are the paper's model.
+
+    Attributes:
+        obs_len, pred_len: observed / predicted steps.
+        num_classes: L, length of the one-hot class vector.
+        n_stgcn, n_txpcnn: layer counts.
+        use_position_graph, use_velocity_graph, use_semantic_graph: ablation switches
+            (``False`` = the paper's "without PG / VG / SG"). At least one must be on.
+        kernel_eps: lower bound on distances inside the ``1/d`` kernels, model units.
+        txp_agent_kernel: TXP-CNN kernel width along the agent axis (3 = lineage; 1 = agent
+            order independent).
+        temporal_kernel: ST-GCNN temporal kernel.
+        coord_scale: data units per model unit (10 for SDD pixels).
+    """
+
+    obs_len: int = 8
+    pred_len: int = 12
+    num_classes: int = 6
+    n_stgcn: int = 4
+    n_txpcnn: int = 2
+    use_position_graph: bool = True
+    use_velocity_graph: bool = True
+    use_semantic_graph: bool = True
+    kernel_eps: float = 0.1
+    txp_agent_kernel: int = 3
+    temporal_kernel: int = 3
+    coord_scale: float = 10.0
+
+    def __post_init__(self) -> None:
+        if not (self.use_position_graph or self.use_velocity_graph or self.use_semantic_graph):
+            raise ValueError("SFEM-GCN needs at least one of the position, velocity, semantic graphs")
+        if self.n_stgcn < 1 or self.n_txpcnn < 1:
+            raise ValueError("n_stgcn and n_txpcnn must be >= 1")
+        if self.kernel_eps <= 0 or self.coord_scale <= 0:
+            raise ValueError("kernel_eps and coord_scale must be positive")
+        if self.txp_agent_kernel % 2 != 1:
+            raise ValueError("txp_agent_kernel must be odd")
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+class FusedGraph(nn.Module):
+    """Position, velocity and semantic graphs fused into one non-negative adjacency per step."""
+
+    def __init__(self, cfg: SFEMGCNConfig) -> None:
+        super().__init__()
+        self.cfg = cfg
+        T = cfg.obs_len
+        n_graphs = 0
+        if cfg.use_position_graph:
+            self.pos_norm = nn.Linear(T, T)
+            self.pos_act = nn.PReLU()
+            n_graphs += 1
+        if cfg.use_velocity_graph:
+            self.vel_norm = nn.Linear(T, T)
+            self.vel_act = nn.PReLU()
+            n_graphs += 1
+        if cfg.use_semantic_graph:
+            self.semantic = nn.Linear(2 * cfg.num_classes, 1)
+            self.sem_act = nn.PReLU()
+            n_graphs += 1
+        self.fusion = nn.Linear(n_graphs * T, T)
+
+    def semantic_graph(self, class_id: torch.Tensor) -> torch.Tensor:
+        """(B, N) class ids -> (B, N, N) ``A^s``: linear over [onehot_i, onehot_j], PReLU."""
+        onehot = F.one_hot(class_id, self.cfg.num_classes).to(self.semantic.weight.dtype)  # (B, N, L)
+        w = self.semantic.weight[0]  # (2L,)
+        L = self.cfg.num_classes
+        # Linear([e_i, e_j]) = e_i·w[:L] + e_j·w[L:] + b, computed without the (N, N, 2L) tensor.
+        row = onehot @ w[:L]  # (B, N)
+        col = onehot @ w[L:]  # (B, N)
+        return self.sem_act(row[:, :, None] + col[:, None, :] + self.semantic.bias)
+
+    def forward(
+        self, pos: torch.Tensor, vel: torch.Tensor, class_id: torch.Tensor, mask: torch.Tensor
+    ) -> torch.Tensor:
+        """pos, vel: (B, T, N, 2) model units; class_id, mask: (B, N). Returns ``Â``: (B, T, N, N)."""
+        B, T, N, _ = pos.shape
+        pair = (mask[:, :, None] & mask[:, None, :])[:, None]  # (B, 1, N, N)
+        feats = []  # each (B, N, N, T)
+        if self.cfg.use_position_graph:
+            a_p = inverse_distance_kernel(pos, pair, self.cfg.kernel_eps).permute(0, 2, 3, 1)
+            feats.append(self.pos_act(self.pos_norm(a_p)))
+        if self.cfg.use_velocity_graph:
+            a_v = inverse_distance_kernel(vel, pair, self.cfg.kernel_eps).permute(0, 2, 3, 1)
+            feats.append(self.vel_act(self.vel_norm(a_v)))
+        if self.cfg.use_semantic_graph:
+            a_s = self.semantic_graph(class_id)  # (B, N, N)
+            feats.append(a_s[..., None].expand(B, N, N, T))
+        fused = F.softplus(self.fusion(torch.cat(feats, dim=-1)))  # (B, N, N, T), >= 0
+        fused = fused.permute(0, 3, 1, 2) * pair  # (B, T, N, N)
+        return normalized_adjacency(fused, mask)
+
+
+class SFEMGCN(nn.Module):
+    """SFEM-GCN. ``forward`` maps observed positions to Gaussian parameters; it does not train."""
+
+    def __init__(self, cfg: SFEMGCNConfig = SFEMGCNConfig()) -> None:
+        super().__init__()
+        self.cfg = cfg
+        self.graph = FusedGraph(cfg)
+        blocks = [STGCNBlock(2, OUTPUT_CHANNELS, cfg.temporal_kernel)]
+        blocks += [
+            STGCNBlock(OUTPUT_CHANNELS, OUTPUT_CHANNELS, cfg.temporal_kernel) for _ in range(cfg.n_stgcn - 1)
+        ]
+        self.stgcn = nn.ModuleList(blocks)
+        self.txp = TXPCNN(cfg.obs_len, cfg.pred_len, cfg.n_txpcnn, cfg.txp_agent_kernel)
+
+    def forward(self, obs: torch.Tensor, class_id: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+        """Gaussian parameters of future displacements.
+
+        Args:
+            obs: (B, T_obs, N, 2) observed positions in data units.
+            class_id: (B, N) int64 class ids.
+            mask: (B, N) bool real agents.
+
+        Returns:
+            (B, T_pred, N, 5) raw parameters in model units (see :mod:`sfem_sumo.nets.gaussian`).
+        """
+        pos = obs / self.cfg.coord_scale  # (B, T, N, 2)
+        vel = torch.cat([torch.zeros_like(pos[:, :1]), pos[:, 1:] - pos[:, :-1]], dim=1)  # (B, T, N, 2)
+        m = mask[:, None, None, :].to(pos.dtype)  # (B, 1, 1, N)
+        vel = vel * m.permute(0, 2, 3, 1)
+        adj = self.graph(pos, vel, class_id, mask)  # (B, T, N, N)
+        x = vel.permute(0, 3, 1, 2)  # (B, 2, T, N)
+        for block in self.stgcn:
+            x = block(x, adj, m)  # (B, 5, T, N)
+        v = self.txp(x.permute(0, 2, 1, 3), m)  # (B, T_pred, 5, N)
+        return v.permute(0, 1, 3, 2)  # (B, T_pred, N, 5)
+
+
+def count_parameters(model: nn.Module) -> int:
+    """Number of trainable parameters."""
+    return sum(p.numel() for p in model.parameters() if p.requires_grad)

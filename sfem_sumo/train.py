@@ -1,0 +1,203 @@
+"""The training loop: seeded, resumable, best-on-val checkpoints, CSV/JSON logs.
+
+No argparse here; ``sfem-sumo train`` builds a :class:`TrainConfig` and calls :func:`train`.
+
+Files, for ``out = model.pt``:
+
+- ``model.pt``: the best-on-val checkpoint (see :mod:`sfem_sumo.checkpoint`);
+- ``model.state.pt``: the state after the last completed epoch (weights, optimizer, scheduler,
+  history); a rerun of the same command continues from it, so Ctrl-C or a kill loses at most
+  the epoch in progress;
+- ``model.log.csv`` and ``model.log.json``: one row per epoch.
+
+Reproducibility: epoch ``e``'s batch order and every random draw derive from ``(seed, e)``, so a
+resumed run follows the same path as an uninterrupted one.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+from tqdm import tqdm
+
+from sfem_sumo.checkpoint import DataSpec, save_checkpoint
+from sfem_sumo.data.batching import bucketed_batches, collate_windows
+from sfem_sumo.data.windows import WindowSet
+from sfem_sumo.errors import UserError
+from sfem_sumo.evaluate import evaluate_predictions, predict_windows
+from sfem_sumo.predict import batch_nll
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """Optimisation settings. Defaults are the paper's schedule.
+
+    SGD (no momentum, as the lineage), ``lr`` until ``lr_decay_epoch`` then ``lr_after``,
+    ``epochs`` in all, ``batch_size`` scenes per step, gradient norm clipped at ``clip_grad``.
+    Selection: the epoch with the lowest val ``select_on`` ("NLL" or "mADE") is kept.
+    """
+
+    epochs: int = 250
+    lr: float = 0.01
+    lr_decay_epoch: int = 150
+    lr_after: float = 0.002
+    batch_size: int = 128
+    momentum: float = 0.0
+    clip_grad: float = 10.0
+    seed: int = 0
+    select_on: str = "NLL"
+    val_samples: int = 20
+    device: str = "cpu"
+
+    def __post_init__(self) -> None:
+        if self.epochs < 1 or self.batch_size < 1 or self.lr <= 0 or self.lr_after <= 0:
+            raise UserError("epochs, batch size and learning rates must be positive")
+        if self.select_on not in ("NLL", "mADE"):
+            raise UserError(f"select_on must be NLL or mADE, not {self.select_on!r}")
+
+
+def _lr_at(cfg: TrainConfig, epoch: int) -> float:
+    return cfg.lr if epoch < cfg.lr_decay_epoch else cfg.lr_after
+
+
+def state_path(out: Path) -> Path:
+    return out.with_name(out.stem + ".state.pt")
+
+
+def _write_logs(out: Path, history: list[dict]) -> None:
+    if not history:
+        return
+    csv_path = out.with_name(out.stem + ".log.csv")
+    with open(csv_path, "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(history[0]))
+        writer.writeheader()
+        writer.writerows(history)
+    out.with_name(out.stem + ".log.json").write_text(json.dumps(history, indent=1))
+
+
+def train_one_epoch(
+    model: torch.nn.Module,
+    optimizer: torch.optim.Optimizer,
+    ws: WindowSet,
+    cfg: TrainConfig,
+    epoch: int,
+    progress: bool = True,
+) -> float:
+    """One pass over the training windows. Returns the mean training NLL (per agent-step)."""
+    model.train()
+    rng = np.random.default_rng([cfg.seed, epoch])
+    torch.manual_seed(cfg.seed * 100003 + epoch)
+    batches = list(bucketed_batches(ws.window_sizes, cfg.batch_size, rng))
+    scale = model.cfg.coord_scale
+    total, count = 0.0, 0
+    bar = tqdm(batches, desc=f"epoch {epoch + 1}/{cfg.epochs}", leave=False, disable=not progress, unit="batch")
+    for idx in bar:
+        batch = collate_windows(ws, idx).to(cfg.device)
+        raw = model(batch.obs, batch.class_id, batch.mask)  # (B, T, N, 5)
+        per_agent = batch_nll(raw, batch, scale)  # (B, N)
+        n = batch.mask.sum()
+        loss = per_agent.sum() / n
+        optimizer.zero_grad(set_to_none=True)
+        loss.backward()
+        if cfg.clip_grad > 0:
+            torch.nn.utils.clip_grad_norm_(model.parameters(), cfg.clip_grad)
+        optimizer.step()
+        total += loss.item() * int(n)
+        count += int(n)
+        bar.set_postfix(nll=f"{total / count:.3f}")
+    return total / max(count, 1)
+
+
+def validate(model: torch.nn.Module, ws: WindowSet, cfg: TrainConfig) -> dict:
+    """Val metrics with a fixed sampling seed: NLL, ADE/FDE of the mean, mADE/mFDE at K samples."""
+    pred = predict_windows(model, ws, cfg.val_samples, seed=12345, device=cfg.device)
+    return evaluate_predictions(ws, pred)["overall"]
+
+
+def train(
+    model: torch.nn.Module,
+    train_ws: WindowSet,
+    val_ws: WindowSet,
+    cfg: TrainConfig,
+    out: str | Path,
+    data: DataSpec,
+    data_info: dict | None = None,
+    progress: bool = True,
+    log=print,
+) -> list[dict]:
+    """Train ``model`` and write the best-on-val checkpoint to ``out``. Returns the epoch history.
+
+    If ``out``'s state file exists from the same configuration, training continues after its
+    last completed epoch.
+    """
+    out = Path(out)
+    torch.manual_seed(cfg.seed)
+    optimizer = torch.optim.SGD(model.parameters(), lr=cfg.lr, momentum=cfg.momentum)
+    history: list[dict] = []
+    best = float("inf")
+    start_epoch = 0
+    sp = state_path(out)
+    run_id = {"train": asdict(cfg) | {"device": None}, "model": model.cfg.to_dict(), "model_name": type(model).__name__}
+    if sp.is_file():
+        state = torch.load(sp, map_location=cfg.device, weights_only=True)
+        if state.get("run_id") != json.loads(json.dumps(run_id)):
+            raise UserError(
+                f"{sp} holds a run with other settings; delete it (and {out.name}) to start over, "
+                "or choose another --out"
+            )
+        model.load_state_dict(state["model"])
+        optimizer.load_state_dict(state["optimizer"])
+        history, best, start_epoch = state["history"], state["best"], state["epoch"]
+        log(f"resuming from {sp} after epoch {start_epoch}")
+    info_base = {"train_config": asdict(cfg), "data": data_info or {}}
+    for epoch in range(start_epoch, cfg.epochs):
+        for group in optimizer.param_groups:
+            group["lr"] = _lr_at(cfg, epoch)
+        t0 = time.perf_counter()
+        train_nll = train_one_epoch(model, optimizer, train_ws, cfg, epoch, progress)
+        t_train = time.perf_counter() - t0
+        val = validate(model, val_ws, cfg)
+        row = {
+            "epoch": epoch + 1,
+            "lr": _lr_at(cfg, epoch),
+            "train_nll": train_nll,
+            "val_nll": val["NLL"],
+            "val_ADE": val["ADE"],
+            "val_FDE": val["FDE"],
+            "val_mADE": val["mADE"],
+            "val_mFDE": val["mFDE"],
+            "train_seconds": t_train,
+            "epoch_seconds": time.perf_counter() - t0,
+        }
+        history.append(row)
+        score = val["NLL"] if cfg.select_on == "NLL" else val["mADE"]
+        improved = bool(np.isfinite(score) and score < best)
+        if improved:
+            best = float(score)
+            save_checkpoint(
+                out, model, data, info_base | {"epoch": epoch + 1, "val": val, "selected_on": cfg.select_on}
+            )
+        log(
+            f"epoch {epoch + 1:4d}  lr {row['lr']:.4f}  train NLL {train_nll:7.3f}  val NLL {val['NLL']:7.3f}  "
+            f"val ADE {val['ADE']:7.2f}  val mADE {val['mADE']:7.2f}  {row['epoch_seconds']:5.1f}s"
+            + ("  *best" if improved else "")
+        )
+        state = {
+            "run_id": run_id,
+            "model": model.state_dict(),
+            "optimizer": optimizer.state_dict(),
+            "history": history,
+            "best": best,
+            "epoch": epoch + 1,
+        }
+        tmp = sp.with_name(sp.name + ".part")
+        torch.save(state, tmp)
+        tmp.replace(sp)
+        _write_logs(out, history)
+    return history
