@@ -63,6 +63,16 @@ def _sumo_errors(*texts: str) -> list[str]:
     return found
 
 
+def _import_libsumo():
+    """Import libsumo (lazily), hiding its pyarrow version notice (we write no parquet)."""
+    import contextlib
+    import io
+
+    with contextlib.redirect_stdout(io.StringIO()):
+        import libsumo
+    return libsumo
+
+
 def _read(path: str | None) -> str:
     if not path:
         return ""
@@ -98,6 +108,7 @@ class Simulator:
         self._tc: Any = None
         self._error_log: str | None = None
         self._tick = -1
+        self._t0 = 0.0
         self._vclass: dict[str, int] = {}  # subscribed vehicle id -> class id
         self._skipped_ids: set[str] = set()
         self._skipped: dict[str, int] = {}  # vClass -> distinct agents skipped
@@ -149,8 +160,8 @@ class Simulator:
         os.close(fd)
         cmd = self.command() + ["--error-log", self._error_log]
         if self.config.backend == "libsumo":
-            import libsumo as module  # noqa: PLC0415 - lazy on purpose
-            import traci.constants as tc  # noqa: PLC0415 - plain constants, no connection
+            module = _import_libsumo()
+            import traci.constants as tc  # plain constants, no connection
 
             self._exceptions = (module.TraCIException, module.FatalTraCIError)
             captured = self._error_log + ".stderr"
@@ -171,8 +182,8 @@ class Simulator:
                     print(line, file=sys.stderr)
             self._module = module
         else:
-            import traci  # noqa: PLC0415 - lazy on purpose
-            import traci.constants as tc  # noqa: PLC0415
+            import traci  # lazy on purpose
+            import traci.constants as tc
 
             self._exceptions = (traci.TraCIException, traci.FatalTraCIError)
             label = f"sfem_sumo_{id(self)}"
@@ -183,6 +194,7 @@ class Simulator:
             self._module = traci.getConnection(label)
         self._tc = tc
         self._tick = -1
+        self._t0 = float(self._module.simulation.getTime())
         try:
             self._module.simulation.subscribe(
                 [
@@ -259,17 +271,19 @@ class Simulator:
         tc = self._tc
         teleported: set[str] = set()
         try:
-            for _ in range(self.substeps):
-                module.simulationStep()
-                events = module.simulation.getSubscriptionResults()
-                for vid in events.get(tc.VAR_DEPARTED_VEHICLES_IDS, ()):
-                    self._subscribe_vehicle(vid)
-                for pid in events.get(tc.VAR_DEPARTED_PERSONS_IDS, ()):
-                    self._subscribe_person(pid)
-                for vid in events.get(tc.VAR_ARRIVED_VEHICLES_IDS, ()):
-                    self._vclass.pop(vid, None)
-                teleported.update(events.get(tc.VAR_TELEPORT_STARTING_VEHICLES_IDS, ()))
-                teleported.update(events.get(tc.VAR_TELEPORT_ENDING_VEHICLES_IDS, ()))
+            # One call runs all SUMO steps of the tick; SUMO collects the departed/arrived/
+            # teleport lists over the whole call and updates subscriptions once at its end.
+            target = self._t0 + (self._tick + 2) * TICK_SECONDS
+            module.simulationStep(round(target, 6) if self.substeps > 1 else 0.0)
+            events = module.simulation.getSubscriptionResults()
+            for vid in events.get(tc.VAR_DEPARTED_VEHICLES_IDS, ()):
+                self._subscribe_vehicle(vid)
+            for pid in events.get(tc.VAR_DEPARTED_PERSONS_IDS, ()):
+                self._subscribe_person(pid)
+            for vid in events.get(tc.VAR_ARRIVED_VEHICLES_IDS, ()):
+                self._vclass.pop(vid, None)
+            teleported.update(events.get(tc.VAR_TELEPORT_STARTING_VEHICLES_IDS, ()))
+            teleported.update(events.get(tc.VAR_TELEPORT_ENDING_VEHICLES_IDS, ()))
             vehicles = module.vehicle.getAllSubscriptionResults()
             persons = module.person.getAllSubscriptionResults()
             now = float(module.simulation.getTime())
