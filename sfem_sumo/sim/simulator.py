@@ -298,7 +298,9 @@ class Simulator:
         ids: list[str] = []
         person_flags: list[bool] = []
         rows: list[tuple[float, float, float, float, int]] = []  # x, y, speed, angle, class
-        for vid, r in vehicles.items():
+        # sorted ids: track ids do not depend on the backend's result order
+        for vid in sorted(vehicles):
+            r = vehicles[vid]
             cid = self._vclass.get(vid)
             if cid is None:
                 continue
@@ -308,7 +310,8 @@ class Simulator:
             ids.append(vid)
             person_flags.append(False)
             rows.append((x, y, r[tc.VAR_SPEED], r[tc.VAR_ANGLE], cid))
-        for pid, r in persons.items():
+        for pid in sorted(persons):
+            r = persons[pid]
             if r.get(tc.VAR_VEHICLE):  # riding: the vehicle is the agent
                 continue
             x, y = r[tc.VAR_POSITION][:2]
