@@ -10,9 +10,9 @@ from sfem_sumo.errors import UserError
 from sfem_sumo.sim import SimConfig, Simulator
 
 try:
-    from conftest_sumo import ROUTES, build_net, write_cfg
+    from conftest_sumo import build_net, write_cfg
 except ImportError:  # tests/ as a package
-    from tests.conftest_sumo import ROUTES, build_net, write_cfg
+    from tests.conftest_sumo import build_net, write_cfg
 
 pytestmark = pytest.mark.sumo
 
