@@ -103,9 +103,9 @@ def crossroads() -> Scenario:
     s.bike_flows = [(f"{a}_C", f"C_{b}", 0.012) for a, b in pairs]
     s.walks = [(f"{a}_C", f"C_{b}", 0.02) for a, b in pairs]
     s.rides = [
-        ("S_C", "bs_W", "L1", "bs_E", "E_C", 0.01),
-        ("N_C", "bs_W", "L2", "bs_N", "N_C", 0.008),
-        ("W_C", "bs_W", "L1 L2", "bs_E", "C_E", 0.008),
+        ("S_C", "bs_W", "L1", "bs_E", "E_C", 0.020),
+        ("N_C", "bs_W", "L2", "bs_N", "N_C", 0.016),
+        ("W_C", "bs_W", "L1 L2", "bs_E", "C_E", 0.016),
     ]
     return s
 
@@ -128,14 +128,14 @@ def roundabout() -> Scenario:
         s.nodes.append((arm, x, y, "priority"))
         s.two_way(arm, "r" + arm, "road")
     s.bus_stops = [("bs_S", "S_rS", 50, 70), ("bs_E", "rE_E", 60, 80)]
-    s.bus_lines = [("L1", ["S_rS", "rS_rE", "rE_E"], ["bs_S", "bs_E"], 75)]
+    s.bus_lines = [("L1", ["S_rS", "rS_rE", "rE_E"], ["bs_S", "bs_E"], 60)]
     pairs = [(a, b) for a in arms for b in arms if a != b]
     s.car_flows = [(f"{a}_r{a}", f"r{b}_{b}", 0.02) for a, b in pairs]
     s.bike_flows = [(f"{a}_r{a}", f"r{b}_{b}", 0.015) for a, b in pairs]
     s.walks = [(f"{a}_r{a}", f"r{b}_{b}", 0.022) for a, b in pairs]
     s.rides = [
-        ("W_rW", "bs_S", "L1", "bs_E", "rE_E", 0.01),
-        ("S_rS", "bs_S", "L1", "bs_E", "E_rE", 0.01),
+        ("W_rW", "bs_S", "L1", "bs_E", "rE_E", 0.030),
+        ("S_rS", "bs_S", "L1", "bs_E", "E_rE", 0.035),
     ]
     return s
 
@@ -176,8 +176,8 @@ def campus() -> Scenario:
     s.cart_flows = [(a, b, 0.002) for a, b in combos[::3]]
     s.walks = [(a, b, 0.01) for a, b in combos]
     s.rides = [
-        ("Q1_P1", "bs_R", "C1", "bs_RE", "R2_RE", 0.012),
-        ("PW_P1", "bs_R", "C1", "bs_RE", "RE_R2", 0.008),
+        ("Q1_P1", "bs_R", "C1", "bs_RE", "R2_RE", 0.024),
+        ("PW_P1", "bs_R", "C1", "bs_RE", "RE_R2", 0.016),
     ]
     return s
 
@@ -216,9 +216,9 @@ def bus_corridor() -> Scenario:
     s.bike_flows = [(a, b, 0.003) for a, b in combos]
     s.walks = [(a, b, 0.004) for a, b in combos[::2]]
     s.rides = [
-        ("A1n_A1", "bs_2", "B1", "bs_4", "A3_A3s", 0.012),
-        ("A3s_A3", "bs_3", "B1", "bs_4", "A3_A4", 0.008),
-        ("A2s_A2", "bs_4r", "B2", "bs_2r", "A1_A1n", 0.006),
+        ("A1n_A1", "bs_2", "B1", "bs_4", "A3_A3s", 0.024),
+        ("A3s_A3", "bs_3", "B1", "bs_4", "A3_A4", 0.016),
+        ("A2s_A2", "bs_4r", "B2", "bs_2r", "A1_A1n", 0.012),
     ]
     # bs_4r is on A4_A3: riders walk there first
     return s

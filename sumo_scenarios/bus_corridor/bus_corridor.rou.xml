@@ -158,7 +158,7 @@
     <personFlow id="walk_25" type="ped" begin="0" end="600" probability="0.0040"><walk from="A3s_A3" to="A3_A4"/></personFlow>
     <personFlow id="walk_26" type="ped" begin="0" end="600" probability="0.0040"><walk from="A3s_A3" to="A1_A1s"/></personFlow>
     <personFlow id="walk_27" type="ped" begin="0" end="600" probability="0.0040"><walk from="A3s_A3" to="A2_A2s"/></personFlow>
-    <personFlow id="ride_0" type="ped" begin="0" end="600" probability="0.0120"><walk from="A1n_A1" busStop="bs_2"/><ride busStop="bs_4" lines="B1"/><walk to="A3_A3s"/></personFlow>
-    <personFlow id="ride_1" type="ped" begin="0" end="600" probability="0.0080"><walk from="A3s_A3" busStop="bs_3"/><ride busStop="bs_4" lines="B1"/><walk to="A3_A4"/></personFlow>
-    <personFlow id="ride_2" type="ped" begin="0" end="600" probability="0.0060"><walk from="A2s_A2" busStop="bs_4r"/><ride busStop="bs_2r" lines="B2"/><walk to="A1_A1n"/></personFlow>
+    <personFlow id="ride_0" type="ped" begin="0" end="600" probability="0.0240"><walk from="A1n_A1" busStop="bs_2"/><ride busStop="bs_4" lines="B1"/><walk to="A3_A3s"/></personFlow>
+    <personFlow id="ride_1" type="ped" begin="0" end="600" probability="0.0160"><walk from="A3s_A3" busStop="bs_3"/><ride busStop="bs_4" lines="B1"/><walk to="A3_A4"/></personFlow>
+    <personFlow id="ride_2" type="ped" begin="0" end="600" probability="0.0120"><walk from="A2s_A2" busStop="bs_4r"/><ride busStop="bs_2r" lines="B2"/><walk to="A1_A1n"/></personFlow>
 </routes>

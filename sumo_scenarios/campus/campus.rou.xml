@@ -98,6 +98,6 @@
     <personFlow id="walk_27" type="ped" begin="0" end="600" probability="0.0100"><walk from="R2_P2" to="Q1_Q2"/></personFlow>
     <personFlow id="walk_28" type="ped" begin="0" end="600" probability="0.0100"><walk from="R2_P2" to="Q2_Q1"/></personFlow>
     <personFlow id="walk_29" type="ped" begin="0" end="600" probability="0.0100"><walk from="R2_P2" to="P1_R1"/></personFlow>
-    <personFlow id="ride_0" type="ped" begin="0" end="600" probability="0.0120"><walk from="Q1_P1" busStop="bs_R"/><ride busStop="bs_RE" lines="C1"/><walk to="R2_RE"/></personFlow>
-    <personFlow id="ride_1" type="ped" begin="0" end="600" probability="0.0080"><walk from="PW_P1" busStop="bs_R"/><ride busStop="bs_RE" lines="C1"/><walk to="RE_R2"/></personFlow>
+    <personFlow id="ride_0" type="ped" begin="0" end="600" probability="0.0240"><walk from="Q1_P1" busStop="bs_R"/><ride busStop="bs_RE" lines="C1"/><walk to="R2_RE"/></personFlow>
+    <personFlow id="ride_1" type="ped" begin="0" end="600" probability="0.0160"><walk from="PW_P1" busStop="bs_R"/><ride busStop="bs_RE" lines="C1"/><walk to="RE_R2"/></personFlow>
 </routes>

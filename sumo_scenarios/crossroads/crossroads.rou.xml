@@ -52,7 +52,7 @@
     <personFlow id="walk_9" type="ped" begin="0" end="600" probability="0.0200"><walk from="W_C" to="C_N"/></personFlow>
     <personFlow id="walk_10" type="ped" begin="0" end="600" probability="0.0200"><walk from="W_C" to="C_S"/></personFlow>
     <personFlow id="walk_11" type="ped" begin="0" end="600" probability="0.0200"><walk from="W_C" to="C_E"/></personFlow>
-    <personFlow id="ride_0" type="ped" begin="0" end="600" probability="0.0100"><walk from="S_C" busStop="bs_W"/><ride busStop="bs_E" lines="L1"/><walk to="E_C"/></personFlow>
-    <personFlow id="ride_1" type="ped" begin="0" end="600" probability="0.0080"><walk from="N_C" busStop="bs_W"/><ride busStop="bs_N" lines="L2"/><walk to="N_C"/></personFlow>
-    <personFlow id="ride_2" type="ped" begin="0" end="600" probability="0.0080"><walk from="W_C" busStop="bs_W"/><ride busStop="bs_E" lines="L1 L2"/><walk to="C_E"/></personFlow>
+    <personFlow id="ride_0" type="ped" begin="0" end="600" probability="0.0200"><walk from="S_C" busStop="bs_W"/><ride busStop="bs_E" lines="L1"/><walk to="E_C"/></personFlow>
+    <personFlow id="ride_1" type="ped" begin="0" end="600" probability="0.0160"><walk from="N_C" busStop="bs_W"/><ride busStop="bs_N" lines="L2"/><walk to="N_C"/></personFlow>
+    <personFlow id="ride_2" type="ped" begin="0" end="600" probability="0.0160"><walk from="W_C" busStop="bs_W"/><ride busStop="bs_E" lines="L1 L2"/><walk to="C_E"/></personFlow>
 </routes>

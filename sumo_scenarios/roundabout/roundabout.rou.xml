@@ -6,7 +6,7 @@
     <vType id="scooter" vClass="scooter" maxSpeed="5.5"/>
     <vType id="cart" vClass="delivery" maxSpeed="4.5" length="3.0" width="1.4"/>
     <vType id="ped" vClass="pedestrian"/>
-    <flow id="bus_L1" type="bus" line="L1" begin="0" end="600" period="75.00" departLane="best">
+    <flow id="bus_L1" type="bus" line="L1" begin="0" end="600" period="60.00" departLane="best">
         <route edges="S_rS rS_rE rE_E"/>
         <stop busStop="bs_S" duration="12"/>
         <stop busStop="bs_E" duration="12"/>
@@ -47,6 +47,6 @@
     <personFlow id="walk_9" type="ped" begin="0" end="600" probability="0.0220"><walk from="E_rE" to="rN_N"/></personFlow>
     <personFlow id="walk_10" type="ped" begin="0" end="600" probability="0.0220"><walk from="E_rE" to="rW_W"/></personFlow>
     <personFlow id="walk_11" type="ped" begin="0" end="600" probability="0.0220"><walk from="E_rE" to="rS_S"/></personFlow>
-    <personFlow id="ride_0" type="ped" begin="0" end="600" probability="0.0100"><walk from="W_rW" busStop="bs_S"/><ride busStop="bs_E" lines="L1"/><walk to="rE_E"/></personFlow>
-    <personFlow id="ride_1" type="ped" begin="0" end="600" probability="0.0100"><walk from="S_rS" busStop="bs_S"/><ride busStop="bs_E" lines="L1"/><walk to="E_rE"/></personFlow>
+    <personFlow id="ride_0" type="ped" begin="0" end="600" probability="0.0300"><walk from="W_rW" busStop="bs_S"/><ride busStop="bs_E" lines="L1"/><walk to="rE_E"/></personFlow>
+    <personFlow id="ride_1" type="ped" begin="0" end="600" probability="0.0350"><walk from="S_rS" busStop="bs_S"/><ride busStop="bs_E" lines="L1"/><walk to="E_rE"/></personFlow>
 </routes>
