@@ -189,6 +189,9 @@ def simulate_seed(job: SeedJob) -> dict:
     stats = {
         "seed": job.seed,
         "file": out_file.name,
+        "sumocfg": job.sumocfg,
+        "duration_s": job.duration,
+        "step_length": job.step_length,
         "rows": _count_by_class(cls),
         "tracks": _count_by_class(_track_classes(track, cls)),
         "ticks": int(frame.max()) + 1,
@@ -200,6 +203,38 @@ def simulate_seed(job: SeedJob) -> dict:
     _write_json(Path(job.stats_file), stats)  # first the stats: a file without stats is rerun
     write_trajectory_file(out_file, frame, track, xy, cls)
     return stats
+
+
+def _copies(out: Path, seed: int) -> list[Path]:
+    """Existing files of ``seed`` in ``out`` and its split folders."""
+    name = seed_file_name(seed)
+    return [p for p in [out / name] + [out / s / name for s in SPLIT_NAMES] if p.is_file()]
+
+
+def _finished(job: SeedJob, out: Path) -> bool:
+    """True when ``job``'s file and statistics exist and were made with the same settings.
+
+    Raises :class:`UserError` when the seed exists with other settings or in another split.
+    """
+    copies = _copies(out, job.seed)
+    stats_file = Path(job.stats_file)
+    if not copies or not stats_file.is_file():
+        return False
+    if copies != [Path(job.out_file)]:
+        raise UserError(
+            f"{out}: seed {job.seed} was written as {copies[0].relative_to(out)}, but this run puts it "
+            f"in {Path(job.out_file).relative_to(out)} (another --split or seed range); use --force "
+            "to rewrite it or choose another --out"
+        )
+    stats = json.loads(stats_file.read_text(encoding="utf-8"))
+    made = (stats.get("sumocfg"), stats.get("duration_s"), stats.get("step_length"))
+    wanted = (job.sumocfg, job.duration, job.step_length)
+    if made != wanted:
+        raise UserError(
+            f"{out}: seed {job.seed} was made with other settings (scenario, duration, step length "
+            f"= {made}, now {wanted}); use --force to rewrite it or choose another --out"
+        )
+    return True
 
 
 def _track_classes(track: np.ndarray, cls: np.ndarray) -> np.ndarray:
@@ -278,12 +313,12 @@ def generate(config: GenerateConfig) -> dict:
                 step_length=step_length,
             )
         )
-    todo = [
-        j
-        for j in jobs
-        if config.force or not (Path(j.out_file).is_file() and Path(j.stats_file).is_file())
-    ]
+    todo = [j for j in jobs if config.force or not _finished(j, out)]
     out.mkdir(parents=True, exist_ok=True)
+    for j in todo:  # a forced rerun, or a seed now in another split: drop stale copies
+        for stale in _copies(out, j.seed):
+            if stale != Path(j.out_file):
+                stale.unlink()
     _run_jobs(todo, config.jobs, config.progress)
 
     per_file = {}

@@ -110,6 +110,22 @@ def test_split_writes_train_val_test(user_cfg, tmp_path):
     assert set(meta["files"]) == {"train/seed_0000.txt", "val/seed_0001.txt", "test/seed_0002.txt"}
 
 
+def test_rerun_with_other_settings_is_refused_then_forced(user_cfg, tmp_path, capsys):
+    out = tmp_path / "o"
+    assert gen(user_cfg, "--seeds", "0:2", "--out", out, "--duration", "4") == 0
+    assert gen(user_cfg, "--seeds", "0:2", "--out", out, "--duration", "8") == 2
+    assert "other settings" in capsys.readouterr().err
+    assert gen(user_cfg, "--seeds", "0:2", "--out", out, "--split", "0.5,0.5,0", "--duration", "4") == 2
+    assert "another --split" in capsys.readouterr().err
+    args = ("--seeds", "0:2", "--out", out, "--split", "0.5,0.5,0", "--duration", "8", "--force")
+    assert gen(user_cfg, *args) == 0
+    assert sorted(str(p.relative_to(out)) for p in out.rglob("*.txt")) == [
+        "train/seed_0000.txt",
+        "val/seed_0001.txt",
+    ]
+    assert read_trajectory_file(out / "val" / "seed_0001.txt").frame.max() == 19  # 8 s
+
+
 BAD_EDGE = '<routes><vehicle id="v" depart="0"><route edges="ab zz"/></vehicle></routes>'
 
 
