@@ -4,11 +4,19 @@ from __future__ import annotations
 
 import torch
 
+from sfem_sumo.nets.baselines import (
+    SemanticsSTGCNN,
+    SemanticsSTGCNNConfig,
+    SocialSTGCNN,
+    SocialSTGCNNConfig,
+)
 from sfem_sumo.nets.sfem_gcn import SFEMGCN, SFEMGCNConfig
 
 #: name -> (model class, config class). Baselines register here too.
 MODELS: dict[str, tuple[type[torch.nn.Module], type]] = {
     "SFEMGCN": (SFEMGCN, SFEMGCNConfig),
+    "SocialSTGCNN": (SocialSTGCNN, SocialSTGCNNConfig),
+    "SemanticsSTGCNN": (SemanticsSTGCNN, SemanticsSTGCNNConfig),
 }
 
 
