@@ -86,7 +86,7 @@ def parse_trajectory_text(text: str, path: Path) -> Trajectories:
     labels = table[:, 4]
     uniq, inverse = np.unique(labels.astype(str), return_inverse=True)
     lookup = np.empty(len(uniq), dtype=np.int64)
-    for j, label in enumerate(uniq):
+    for j, label in enumerate(uniq.tolist()):
         if label not in SDD_LABEL_TO_ID:
             k = int(np.flatnonzero(inverse == j)[0])
             raise _fail(

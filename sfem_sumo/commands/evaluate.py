@@ -1,0 +1,93 @@
+"""``sfem-sumo evaluate --checkpoint CKPT --data DIR``: metric tables of a trained model."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+
+from sfem_sumo.checkpoint import load_checkpoint
+from sfem_sumo.classes import CLASS_NAMES
+from sfem_sumo.data.windows import load_windows
+from sfem_sumo.errors import UserError
+from sfem_sumo.evaluate import evaluate_model
+from sfem_sumo.metrics import METRIC_KEYS
+from sfem_sumo.nets.sfem_gcn import count_parameters
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser("evaluate", help="evaluate a checkpoint on a folder of trajectory files")
+    p.add_argument("--checkpoint", required=True, type=Path)
+    p.add_argument("--data", required=True, type=Path, help="folder of trajectory files (e.g. the test split)")
+    p.add_argument("--samples", type=int, default=20, help="K samples per agent (default 20)")
+    p.add_argument("--seeds", type=int, default=5, help="evaluation seeds 0..N-1 (default 5)")
+    p.add_argument("--json", type=Path, default=None, help="write the metrics as JSON here")
+    p.add_argument("--save-samples", type=Path, default=None, metavar="OUT.npz", help="write arrays to recompute every metric")
+    p.add_argument("--batch-size", type=int, default=256)
+    p.add_argument("--device", default="cpu")
+    p.add_argument("--cache-dir", type=Path, default=None)
+    p.set_defaults(func=run)
+
+
+def format_table(result: dict) -> str:
+    """A plain-text table: rows overall + classes, columns the metric keys (mean ± std)."""
+    head = f"{'':12s}{'agents':>8s}" + "".join(f"{k:>16s}" for k in METRIC_KEYS)
+    lines = [head]
+    blocks = [("overall", result["overall"])] + [(n, result["per_class"][n]) for n in CLASS_NAMES if n in result["per_class"]]
+    for name, block in blocks:
+        cells = "".join(f"{block[k]['mean']:9.2f} ±{block[k]['std']:5.2f}" for k in METRIC_KEYS)
+        lines.append(f"{name:12s}{block['n_agents']:8d}{cells}")
+    return "\n".join(lines)
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.samples < 1 or args.seeds < 1:
+        raise UserError("--samples and --seeds must be at least 1")
+    ckpt = load_checkpoint(args.checkpoint, args.device)
+    model = ckpt.model
+    ws = load_windows(args.data, cache_dir=args.cache_dir)
+    if ws.n_windows == 0:
+        raise UserError(f"{args.data}: no 20-frame windows with at least 2 agents")
+    t0 = time.perf_counter()
+    summary, first = evaluate_model(model, ws, args.samples, args.seeds, args.batch_size, args.device)
+    seconds = time.perf_counter() - t0
+    result = {
+        **summary,
+        "n_windows": ws.n_windows,
+        "n_agents": ws.n_agents,
+        "params": count_parameters(model),
+        "samples": args.samples,
+        "seeds": args.seeds,
+        "units": ckpt.data.units,
+        "checkpoint": str(args.checkpoint),
+        "data": str(args.data),
+        "seconds": seconds,
+        "note": "mean and std over evaluation seeds; NLL is per future step in model units",
+    }
+    print(
+        f"{args.checkpoint}: {result['params']:,} parameters, {ws.n_windows:,} windows, {ws.n_agents:,} agents, "
+        f"K={args.samples}, {args.seeds} seeds, units {ckpt.data.units}, {seconds:.1f} s"
+    )
+    print(format_table(result))
+    if args.json:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps(result, indent=1))
+    if args.save_samples:
+        args.save_samples.parent.mkdir(parents=True, exist_ok=True)
+        obs_len = ws.config.obs_len
+        np.savez_compressed(
+            args.save_samples,
+            samples=first.samples,  # (K, A, T_pred, 2), seed 0
+            mean=first.mean,  # (A, T_pred, 2)
+            truth=ws.traj[:, obs_len:],  # (A, T_pred, 2)
+            observed=ws.traj[:, :obs_len],  # (A, T_obs, 2)
+            class_id=ws.class_id,
+            window_id=ws.agent_window,
+            nll=first.nll,
+            class_names=np.asarray(CLASS_NAMES),
+            units=np.asarray(ckpt.data.units),
+        )
+    return 0

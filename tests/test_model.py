@@ -1,0 +1,133 @@
+"""SFEM-GCN graphs, layers, model, checkpoints."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+import torch
+
+from sfem_sumo.checkpoint import DataSpec, load_checkpoint, save_checkpoint
+from sfem_sumo.errors import UserError
+from sfem_sumo.nets.gaussian import gaussian_nll, sample_displacements
+from sfem_sumo.nets.graphs import inverse_distance_kernel, normalized_adjacency
+from sfem_sumo.nets.sfem_gcn import SFEMGCN, SFEMGCNConfig, count_parameters
+
+
+def test_three_agent_kernel_by_hand():
+    # Agents at (0,0), (3,4), (0,1): distances 5, 1, sqrt(18)
+    pos = torch.tensor([[[[0.0, 0.0], [3.0, 4.0], [0.0, 1.0]]]])  # (1, 1, 3, 2)
+    pair = torch.ones(1, 1, 3, 3, dtype=torch.bool)
+    a = inverse_distance_kernel(pos, pair, eps=0.1)[0, 0]
+    r18 = 1 / math.sqrt(18)
+    expected = torch.tensor([[0, 0.2, 1.0], [0.2, 0, r18], [1.0, r18, 0]])
+    assert torch.allclose(a, expected)
+    # normalised: D^-1/2 (A + I) D^-1/2 with row sums 2.2, 1.2 + r18, 2 + r18
+    n = normalized_adjacency(a[None, None], torch.ones(1, 3, dtype=torch.bool))[0, 0]
+    d = torch.tensor([2.2, 1.2 + r18, 2.0 + r18])
+    assert torch.allclose(n, (expected + torch.eye(3)) / torch.sqrt(d[:, None] * d[None, :]))
+
+
+def test_kernel_against_loop_oracle():
+    torch.manual_seed(0)
+    x = torch.randn(2, 3, 5, 2) * 4
+    x[0, 0, 1] = x[0, 0, 2]  # coincident pair -> 0
+    x[1, 2, 3] = x[1, 2, 4] + 1e-4  # nearly coincident -> capped at 1/eps
+    mask = torch.tensor([[True] * 5, [True] * 4 + [False]])
+    pair = (mask[:, :, None] & mask[:, None, :])[:, None]
+    a = inverse_distance_kernel(x, pair, eps=0.1)
+    for b in range(2):
+        for t in range(3):
+            for i in range(5):
+                for j in range(5):
+                    d = math.dist(x[b, t, i].tolist(), x[b, t, j].tolist())
+                    want = 0.0 if d == 0 or not (mask[b, i] and mask[b, j]) else 1 / max(d, 0.1)
+                    assert a[b, t, i, j].item() == pytest.approx(want, rel=1e-5)
+
+
+def test_no_nan_with_coincident_agents_and_equal_velocities():
+    model = SFEMGCN().eval()
+    obs = torch.zeros(1, 8, 3, 2)
+    obs[0, :, 0] = torch.arange(8.0)[:, None]  # two agents in exactly the same place, moving equally
+    obs[0, :, 1] = obs[0, :, 0]
+    obs[0, :, 2] = obs[0, :, 0] + 1e-6  # and a third almost on top of them
+    out = model(obs, torch.tensor([[0, 2, 3]]), torch.ones(1, 3, dtype=torch.bool))
+    assert torch.isfinite(out).all()
+    model.train()
+    out = model(obs, torch.tensor([[0, 2, 3]]), torch.ones(1, 3, dtype=torch.bool))
+    out.sum().backward()
+    assert all(torch.isfinite(p.grad).all() for p in model.parameters() if p.grad is not None)
+
+
+def test_fused_adjacency_is_non_negative_even_with_negative_weights():
+    model = SFEMGCN()
+    with torch.no_grad():
+        model.graph.fusion.weight.fill_(-5.0)
+        model.graph.fusion.bias.fill_(-5.0)
+    obs = torch.randn(2, 8, 4, 2) * 10
+    mask = torch.ones(2, 4, dtype=torch.bool)
+    pos, vel = obs / 10, torch.zeros_like(obs)
+    adj = model.graph(pos, vel, torch.zeros(2, 4, dtype=torch.long), mask)
+    assert (adj >= 0).all() and torch.isfinite(adj).all()
+
+
+def test_parameter_count_and_switches():
+    assert count_parameters(SFEMGCN()) == 4392  # paper: 4,420; must stay at or below
+    assert count_parameters(SFEMGCN(SFEMGCNConfig(use_semantic_graph=False))) == 4392 - 14 - 64
+    assert count_parameters(SFEMGCN(SFEMGCNConfig(n_stgcn=1))) == 4392 - 3 * 132
+    with pytest.raises(ValueError):
+        SFEMGCNConfig(use_position_graph=False, use_velocity_graph=False, use_semantic_graph=False)
+
+
+@pytest.mark.parametrize("agent_kernel", [3, 1])
+def test_padded_scene_equals_scene_alone(agent_kernel):
+    torch.manual_seed(1)
+    model = SFEMGCN(SFEMGCNConfig(txp_agent_kernel=agent_kernel)).eval()
+    for p in model.modules():  # non-trivial running statistics
+        if hasattr(p, "running_mean"):
+            p.running_mean.uniform_(-0.5, 0.5)
+            p.running_var.uniform_(0.5, 2.0)
+    obs = torch.randn(1, 8, 3, 2).cumsum(1) * 20
+    cls = torch.tensor([[0, 1, 2]])
+    alone = model(obs, cls, torch.ones(1, 3, dtype=torch.bool))
+    padded_obs = torch.cat([obs, torch.randn(1, 8, 2, 2) * 99], dim=2)
+    mask = torch.tensor([[True, True, True, False, False]])
+    padded = model(padded_obs, torch.cat([cls, torch.tensor([[4, 5]])], 1), mask)
+    assert torch.allclose(padded[:, :, :3], alone, atol=1e-5)
+
+
+def test_gaussian_nll_matches_torch_distribution():
+    torch.manual_seed(0)
+    raw = torch.randn(4, 5)
+    target = torch.randn(4, 2)
+    sx, sy, rho = raw[:, 2].exp(), raw[:, 3].exp(), torch.tanh(raw[:, 4]) * 0.999
+    cov = torch.stack([torch.stack([sx * sx, rho * sx * sy], -1), torch.stack([rho * sx * sy, sy * sy], -1)], -2)
+    ref = -torch.distributions.MultivariateNormal(raw[:, :2], cov).log_prob(target)
+    assert torch.allclose(gaussian_nll(raw, target), ref, atol=1e-5)
+    samples = sample_displacements(raw[None, None, None].expand(1, 1, 1, 4, 5).clone()[0], 20000, torch.Generator().manual_seed(0))
+    emp_cov = torch.cov(samples[:, 0, 0, 1].T)
+    assert torch.allclose(emp_cov, cov[1], rtol=0.1, atol=0.02)
+
+
+def test_checkpoint_round_trip(tmp_path):
+    model = SFEMGCN(SFEMGCNConfig(n_stgcn=2, use_velocity_graph=False)).eval()
+    path = tmp_path / "m.pt"
+    save_checkpoint(path, model, DataSpec("px", 1 / 3, 0.04), {"epoch": 3})
+    loaded = load_checkpoint(path)
+    assert loaded.model.cfg == model.cfg and loaded.data == DataSpec("px", 1 / 3, 0.04)
+    assert loaded.info["epoch"] == 3
+    obs = torch.randn(1, 8, 2, 2)
+    args = (obs, torch.tensor([[0, 1]]), torch.ones(1, 2, dtype=torch.bool))
+    assert torch.equal(loaded.model(*args), model(*args))
+
+
+def test_bad_checkpoints_are_user_errors(tmp_path):
+    bad = tmp_path / "bad.pt"
+    bad.write_text("not a checkpoint")
+    with pytest.raises(UserError, match="not a readable"):
+        load_checkpoint(bad)
+    torch.save({"hello": 1}, tmp_path / "foreign.pt")
+    with pytest.raises(UserError, match="not an sfem-sumo checkpoint"):
+        load_checkpoint(tmp_path / "foreign.pt")
+    with pytest.raises(UserError, match="not found"):
+        load_checkpoint(tmp_path / "missing.pt")

@@ -1,0 +1,90 @@
+"""End to end on a slice of SDD: train, resume, evaluate (JSON keys, samples file)."""
+
+from __future__ import annotations
+
+import json
+import shutil
+
+import numpy as np
+import pytest
+
+from sfem_sumo.cli import main
+from sfem_sumo.metrics import METRIC_KEYS, agent_metrics
+
+pytestmark = pytest.mark.slow
+
+
+@pytest.fixture()
+def sdd_slice(tmp_path, sdd_dir):
+    """Two small SDD videos: one for training, one for val/test."""
+    tr, va = tmp_path / "train", tmp_path / "val"
+    tr.mkdir()
+    va.mkdir()
+    shutil.copy(sdd_dir / "test" / "stan_quad_3.txt", tr)  # copies into tmp only, never the repo
+    lines = (sdd_dir / "test" / "stan_coupa_0.txt").read_text().splitlines()[:3000]
+    (va / "stan_coupa_0.txt").write_text("\n".join(lines) + "\n")
+    return tr, va
+
+
+def test_train_resume_evaluate(tmp_path, sdd_slice, capsys):
+    tr, va = sdd_slice
+
+    def cmd(name):
+        out = tmp_path / f"{name}.pt"
+        return out, ["train", "--data", str(tr), "--val", str(va), "--out", str(out), "--quiet",
+                     "--cache-dir", str(tmp_path / "c"), "--epochs", "2"]
+
+    out, straight_cmd = cmd("straight")
+    assert main(straight_cmd) == 0
+    straight = json.loads(out.with_name("straight.log.json").read_text())
+    assert [r["epoch"] for r in straight] == [1, 2]
+
+    # A run killed (Ctrl-C) during epoch 2 and rerun continues after epoch 1 and ends where the
+    # uninterrupted run ended.
+    killed, killed_cmd = cmd("killed")
+    import sfem_sumo.train as train_mod
+
+    calls = {"n": 0}
+    real = train_mod.train_one_epoch
+
+    def dying(*a, **k):
+        calls["n"] += 1
+        if calls["n"] == 2:
+            raise KeyboardInterrupt
+        return real(*a, **k)
+
+    train_mod.train_one_epoch = dying
+    try:
+        assert main(killed_cmd) == 130
+    finally:
+        train_mod.train_one_epoch = real
+    assert json.loads(killed.with_name("killed.log.json").read_text())[-1]["epoch"] == 1
+    assert main(killed_cmd) == 0
+    resumed = json.loads(killed.with_name("killed.log.json").read_text())
+    assert [r["epoch"] for r in resumed] == [1, 2]
+    assert resumed[-1]["val_nll"] == pytest.approx(straight[-1]["val_nll"], rel=1e-5)
+    assert "resuming" in capsys.readouterr().out
+
+    js, npz = tmp_path / "metrics.json", tmp_path / "samples.npz"
+    assert main(["evaluate", "--checkpoint", str(out), "--data", str(va), "--samples", "4", "--seeds", "2",
+                 "--json", str(js), "--save-samples", str(npz), "--cache-dir", str(tmp_path / "c")]) == 0
+    result = json.loads(js.read_text())
+    for key in ("n_windows", "n_agents", "params", "samples", "seeds", "units"):
+        assert key in result
+    assert set(METRIC_KEYS) <= set(result["overall"]) and result["units"] == "px"
+    assert result["samples"] == 4 and result["seeds"] == 2
+    for block in result["per_class"].values():
+        assert set(METRIC_KEYS) <= set(block)
+    # The saved arrays recompute the seed-0 metrics independently.
+    z = np.load(npz)
+    assert z["samples"].shape == (4, result["n_agents"], 12, 2) and z["observed"].shape[1:] == (8, 2)
+    m = agent_metrics(z["samples"], z["mean"], z["truth"], z["window_id"], z["nll"])
+    assert m["mADE"].mean() == pytest.approx(result["overall"]["mADE"]["values"][0], rel=1e-5)
+    assert m["joint_mFDE"].mean() == pytest.approx(result["overall"]["joint_mFDE"]["values"][0], rel=1e-5)
+
+
+def test_evaluate_rejects_a_file_that_is_not_a_checkpoint(tmp_path, sdd_slice, capsys):
+    bad = tmp_path / "x.pt"
+    bad.write_bytes(b"\x00garbage")
+    assert main(["evaluate", "--checkpoint", str(bad), "--data", str(sdd_slice[1])]) == 2
+    assert "not a readable sfem-sumo checkpoint" in capsys.readouterr().err
