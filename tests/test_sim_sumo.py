@@ -204,3 +204,20 @@ def test_simulation_over(net_dir):
             n += 1
             assert n < 500
         assert sim.min_expected_number == 0 and sim.time > 10
+
+
+def test_error_during_a_step_is_a_user_error(net_dir):
+    # SUMO reads routes ahead in steps: the bad route of 240 s is read, and fails, at ~220 s
+    routes = """<routes>
+    <vehicle id="ok" depart="0"><route edges="ab bc"/></vehicle>
+    <vehicle id="ok2" depart="220"><route edges="ab bc"/></vehicle>
+    <vehicle id="late" depart="240"><route edges="ab zz"/></vehicle>
+</routes>"""
+    cfg = write_cfg(net_dir, routes=routes, step_length=0.4, name="late", additional=None)
+    sim = Simulator(SimConfig(cfg))
+    sim.start()
+    with pytest.raises(UserError, match="failed during the simulation: .*'zz'") as info:
+        for _ in range(800):
+            sim.step()
+    assert "\n" not in str(info.value)
+    assert 150 <= sim.tick * 0.4 <= 240 and not sim.running  # closed after the failure

@@ -11,6 +11,7 @@ import logging
 import os
 import sys
 import tempfile
+import time
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
@@ -429,6 +430,12 @@ class Simulator:
 
     def _error(self, what: str, exc: BaseException, extra: str = "") -> UserError:
         messages = _sumo_errors(_read(self._error_log), extra)
+        if not messages and self.config.backend == "traci":
+            # the SUMO process may still be writing its error log while it quits
+            deadline = time.monotonic() + 3.0
+            while not messages and time.monotonic() < deadline:
+                time.sleep(0.05)
+                messages = _sumo_errors(_read(self._error_log))
         text = "; ".join(messages) if messages else " ".join(str(exc).split())
         if not text:
             text = type(exc).__name__
