@@ -150,3 +150,33 @@ def test_assign_splits_is_deterministic_and_fills_every_split():
     assert [got[s] for s in range(10)] == ["train"] * 8 + ["val", "test"]
     got = assign_splits(range(5), (0.6, 0.4, 0.0))
     assert [got[s] for s in range(5)] == ["train"] * 3 + ["val"] * 2
+
+
+def test_command_line_for_gui_and_options(tmp_path):
+    from sfem_sumo.sim import Simulator
+
+    p = _cfg(tmp_path, step=0.1)
+    sim = Simulator(SimConfig(p, backend="traci", gui=True, seed=7, extra_args=("--no-warnings", 1)))
+    cmd = sim.command()
+    assert cmd[0].endswith("sumo-gui")
+    assert cmd[cmd.index("-c") + 1] == str(p.resolve())
+    assert cmd[cmd.index("--step-length") + 1] == "0.1"
+    assert cmd[cmd.index("--seed") + 1] == "7"
+    assert cmd[-2:] == ["--no-warnings", "1"] and "--start" in cmd
+    assert not sim.running
+    assert Simulator(SimConfig(_cfg(tmp_path))).command()[0].endswith("sumo")
+
+
+def test_importing_the_package_does_not_load_a_simulator():
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    repo = Path(__file__).resolve().parents[1]
+    code = (
+        "import sys, sfem_sumo.sim, sfem_sumo.generate, sfem_sumo.commands.generate;"
+        "bad = [m for m in ('libsumo', 'traci') if m in sys.modules];"
+        "sys.exit(1 if bad else 0)"
+    )
+    proc = subprocess.run([sys.executable, "-c", code], cwd=repo, timeout=60)
+    assert proc.returncode == 0
