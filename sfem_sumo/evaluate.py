@@ -35,7 +35,7 @@ def predict_windows(
     ws: WindowSet,
     n_samples: int,
     seed: int,
-    batch_size: int = 256,
+    batch_size: int = 1024,
     device: str | torch.device = "cpu",
 ) -> WindowPredictions:
     """Predict every window of ``ws``; seeded so the same call gives the same samples."""
@@ -72,7 +72,7 @@ def evaluate_model(
     ws: WindowSet,
     n_samples: int = 20,
     seeds: int = 5,
-    batch_size: int = 256,
+    batch_size: int = 1024,
     device: str | torch.device = "cpu",
 ) -> tuple[dict, WindowPredictions]:
     """Metrics over ``seeds`` evaluation seeds (0..seeds-1) as mean and spread.

@@ -26,7 +26,7 @@ def add_parser(sub) -> None:
     p.add_argument("--seeds", type=int, default=5, help="evaluation seeds 0..N-1 (default 5)")
     p.add_argument("--json", type=Path, default=None, help="write the metrics as JSON here")
     p.add_argument("--save-samples", type=Path, default=None, metavar="OUT.npz", help="write arrays to recompute every metric")
-    p.add_argument("--batch-size", type=int, default=256)
+    p.add_argument("--batch-size", type=int, default=1024, help="windows per forward pass")
     p.add_argument("--device", default="cpu")
     p.add_argument("--cache-dir", type=Path, default=None)
     p.set_defaults(func=run)
