@@ -11,7 +11,7 @@ import numpy as np
 
 from sfem_sumo.checkpoint import load_checkpoint
 from sfem_sumo.classes import CLASS_NAMES
-from sfem_sumo.data.windows import load_windows
+from sfem_sumo.data.windows import load_window_dirs
 from sfem_sumo.errors import UserError
 from sfem_sumo.evaluate import evaluate_model
 from sfem_sumo.metrics import METRIC_KEYS
@@ -21,7 +21,7 @@ from sfem_sumo.nets.sfem_gcn import count_parameters
 def add_parser(sub) -> None:
     p = sub.add_parser("evaluate", help="evaluate a checkpoint on a folder of trajectory files")
     p.add_argument("--checkpoint", required=True, type=Path)
-    p.add_argument("--data", required=True, type=Path, help="folder of trajectory files (e.g. the test split)")
+    p.add_argument("--data", required=True, type=Path, nargs="+", metavar="DIR", help="folder(s) of trajectory files (e.g. the test split)")
     p.add_argument("--samples", type=int, default=20, help="K samples per agent (default 20)")
     p.add_argument("--seeds", type=int, default=5, help="evaluation seeds 0..N-1 (default 5)")
     p.add_argument("--json", type=Path, default=None, help="write the metrics as JSON here")
@@ -48,7 +48,7 @@ def run(args: argparse.Namespace) -> int:
         raise UserError("--samples and --seeds must be at least 1")
     ckpt = load_checkpoint(args.checkpoint, args.device)
     model = ckpt.model
-    ws = load_windows(args.data, cache_dir=args.cache_dir)
+    ws = load_window_dirs(args.data, cache_dir=args.cache_dir)
     if ws.n_windows == 0:
         raise UserError(f"{args.data}: no 20-frame windows with at least 2 agents")
     t0 = time.perf_counter()
@@ -63,7 +63,7 @@ def run(args: argparse.Namespace) -> int:
         "seeds": args.seeds,
         "units": ckpt.data.units,
         "checkpoint": str(args.checkpoint),
-        "data": str(args.data),
+        "data": [str(d) for d in args.data],
         "seconds": seconds,
         "note": "mean and std over evaluation seeds; NLL is per future step in model units",
     }

@@ -10,7 +10,7 @@ from pathlib import Path
 import torch
 
 from sfem_sumo.data.units import data_spec_for
-from sfem_sumo.data.windows import load_windows
+from sfem_sumo.data.windows import load_window_dirs
 from sfem_sumo.errors import UserError
 from sfem_sumo.nets.registry import MODELS
 from sfem_sumo.nets.sfem_gcn import count_parameters
@@ -19,8 +19,8 @@ from sfem_sumo.train import TrainConfig, train
 
 def add_parser(sub) -> None:
     p = sub.add_parser("train", help="train a model on trajectory files (SDD or generated SUMO data)")
-    p.add_argument("--data", required=True, type=Path, help="folder of training trajectory files")
-    p.add_argument("--val", required=True, type=Path, help="folder of validation trajectory files")
+    p.add_argument("--data", required=True, type=Path, nargs="+", metavar="DIR", help="folder(s) of training trajectory files")
+    p.add_argument("--val", required=True, type=Path, nargs="+", metavar="DIR", help="folder(s) of validation trajectory files")
     p.add_argument("--out", required=True, type=Path, help="best-on-val checkpoint to write (e.g. model.pt)")
     d = TrainConfig()
     p.add_argument("--epochs", type=int, default=d.epochs)
@@ -86,11 +86,14 @@ def run(args: argparse.Namespace) -> int:
         select_on=args.select_on,
         device=args.device,
     )
-    train_ws = load_windows(args.data, cache_dir=args.cache_dir)
-    val_ws = load_windows(args.val, cache_dir=args.cache_dir)
+    train_ws = load_window_dirs(args.data, cache_dir=args.cache_dir)
+    val_ws = load_window_dirs(args.val, cache_dir=args.cache_dir)
     if train_ws.n_windows == 0 or val_ws.n_windows == 0:
         raise UserError("no 20-frame windows with at least 2 agents in the training or validation data")
-    data = data_spec_for(args.data, train_ws.files)
+    data = data_spec_for(args.data[0], train_ws.files)
+    for other in args.data[1:] + args.val:
+        if data_spec_for(other).units != data.units:
+            raise UserError(f"{other}: units differ from {args.data[0]} ({data.units}); do not mix SDD and SUMO data")
     model_cls, cfg_cls = MODELS[args.model]
     base = {"coord_scale": 10.0 if data.units == "px" else 1.0}
     try:
@@ -105,8 +108,8 @@ def run(args: argparse.Namespace) -> int:
         f"step {data.time_step:.3f} s; out {args.out}"
     )
     data_info = {
-        "train_dir": str(args.data),
-        "val_dir": str(args.val),
+        "train_dirs": [str(d) for d in args.data],
+        "val_dirs": [str(d) for d in args.val],
         "train_files": list(train_ws.files),
         "val_files": list(val_ws.files),
         "train_windows": train_ws.n_windows,

@@ -188,8 +188,7 @@ def load_windows(
 ) -> WindowSet:
     """Windows of every ``*.txt`` file in ``data_dir``, from the cache when the files are unchanged.
 
-    ``cache_dir=None`` uses :func:`default_cache_dir`; pass ``Path("")``-like falsy to disable? No:
-    to disable caching call :func:`build_windows` directly.
+    ``cache_dir=None`` uses :func:`default_cache_dir`. :func:`build_windows` bypasses the cache.
     """
     files = list_trajectory_files(data_dir)
     cache_dir = default_cache_dir() if cache_dir is None else Path(cache_dir)
@@ -227,3 +226,28 @@ def load_windows(
     except OSError:
         pass  # caching is an optimisation; a read-only home must not stop the run
     return ws
+
+
+def concat_windows(sets: list[WindowSet]) -> WindowSet:
+    """One window set from several (e.g. the train splits of several scenarios), in order."""
+    if len(sets) == 1:
+        return sets[0]
+    offsets = np.cumsum([0] + [len(s.files) for s in sets[:-1]])
+    sizes = np.concatenate([s.window_sizes for s in sets])
+    return WindowSet(
+        traj=np.concatenate([s.traj for s in sets]),
+        class_id=np.concatenate([s.class_id for s in sets]),
+        agent_id=np.concatenate([s.agent_id for s in sets]),
+        window_ptr=np.concatenate([[0], np.cumsum(sizes)]).astype(np.int64),
+        window_file=np.concatenate([s.window_file + o for s, o in zip(sets, offsets)]),
+        window_start=np.concatenate([s.window_start for s in sets]),
+        files=tuple(f for s in sets for f in s.files),
+        config=sets[0].config,
+    )
+
+
+def load_window_dirs(
+    dirs: list[str | Path], config: WindowConfig = WindowConfig(), cache_dir: Path | None = None
+) -> WindowSet:
+    """Windows of several data directories, concatenated (each cached on its own)."""
+    return concat_windows([load_windows(d, config, cache_dir) for d in dirs])
