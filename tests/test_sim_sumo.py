@@ -82,8 +82,8 @@ def test_snapshot_content_classes_and_skipped_truck(net_dir):
 
 def test_rider_is_not_an_agent_while_on_the_bus_and_gets_a_new_track(net_dir):
     cfg = write_cfg(net_dir, step_length=0.2, name="ride")
+    before, after, riding_ticks, bus_seen = set(), set(), 0, False
     with Simulator(SimConfig(cfg)) as sim:
-        tracks, riding_seen, bus_seen = [], False, False
         while sim.time < 120:
             s = sim.step()
             ids = list(s.agent_ids)
@@ -91,12 +91,14 @@ def test_rider_is_not_an_agent_while_on_the_bus_and_gets_a_new_track(net_dir):
                 bus_seen = True
                 assert s.class_id[ids.index("bus0")] == BUS
             if "rider" in ids:
-                tracks.append(int(s.track_ids[ids.index("rider")]))
                 assert s.class_id[ids.index("rider")] == PEDESTRIAN
-            elif tracks and "bus0" in ids:
-                riding_seen = True
-    assert bus_seen and riding_seen
-    assert len(set(tracks)) == 2  # walking to the stop, then walking from the stop
+                (after if riding_ticks else before).add(int(s.track_ids[ids.index("rider")]))
+            elif "rider" in sim.module.person.getIDList():
+                assert sim.module.person.getVehicle("rider") == "bus0"  # absent only while riding
+                riding_ticks += 1
+    assert bus_seen and riding_ticks > 10
+    assert before and after and not before & after  # walking on after the ride is a new track
+    assert len(after) == 1
 
 
 def test_jump_starts_a_new_track(net_dir):
@@ -112,6 +114,15 @@ def test_jump_starts_a_new_track(net_dir):
         after = int(s.track_ids[list(s.agent_ids).index("car0")])
         assert after > int(s.track_ids.max()) - 1 >= before  # a fresh id, the newest one
         assert sim.teleport_count == 0  # found by the jump check, not by SUMO's teleport list
+        walker = int(s.track_ids[list(s.agent_ids).index("walker")])
+        x, y = s.xy[list(s.agent_ids).index("walker")]
+        sim.module.person.moveToXY("walker", "ab", x + 2.0, y, keepRoute=2)  # 2 m: a fast step
+        s = sim.step()
+        assert int(s.track_ids[list(s.agent_ids).index("walker")]) == walker
+        x, y = s.xy[list(s.agent_ids).index("walker")]
+        sim.module.person.moveToXY("walker", "ab", x + 6.0, y, keepRoute=2)  # 6 m: a jump
+        s = sim.step()
+        assert int(s.track_ids[list(s.agent_ids).index("walker")]) > walker
 
 
 TELEPORT_ROUTES = """<routes>

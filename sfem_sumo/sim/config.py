@@ -32,8 +32,11 @@ class SimConfig:
             step length when it divides 0.4 s, else uses 0.4 s (with a warning).
         seed: SUMO's random seed (``--seed``); ``None`` keeps SUMO's default.
         extra_args: further SUMO command-line arguments, e.g. ``("--no-warnings", "true")``.
-        jump_limit_m: a displacement larger than this within one tick is a jump (teleport) and
+        jump_limit_m: a vehicle moving more than this within one tick jumped (teleport) and
             starts a new track. Default 25 m per 0.4 s tick = 62.5 m/s (225 km/h).
+        person_jump_limit_m: the same for walking persons. Default 3 m per tick = 7.5 m/s (a
+            sprint); SUMO moves a person who reaches a bus stop onto the stop's waiting spot,
+            often several metres away, and that waiting spot starts a new track.
     """
 
     sumocfg: str | Path
@@ -43,6 +46,7 @@ class SimConfig:
     seed: int | None = None
     extra_args: tuple[str, ...] = ()
     jump_limit_m: float = 25.0
+    person_jump_limit_m: float = 3.0
 
     def __post_init__(self):
         if self.backend not in BACKENDS:

@@ -323,6 +323,7 @@ class Simulator:
             rows.append((x, y, r[tc.VAR_SPEED], r[tc.VAR_ANGLE], PEDESTRIAN))
         table = np.array(rows, dtype=np.float64).reshape(-1, 5)  # (N, 5)
         jump2 = self.config.jump_limit_m**2
+        person_jump2 = self.config.person_jump_limit_m**2
         tracks: dict[tuple[bool, str], tuple[int, float, float]] = {}
         track_ids = np.empty(len(ids), dtype=np.int64)
         for i, (aid, is_person) in enumerate(zip(ids, person_flags, strict=True)):
@@ -332,7 +333,7 @@ class Simulator:
             if (
                 prev is not None
                 and not (not is_person and aid in teleported)
-                and (x - prev[1]) ** 2 + (y - prev[2]) ** 2 <= jump2
+                and (x - prev[1]) ** 2 + (y - prev[2]) ** 2 <= (person_jump2 if is_person else jump2)
             ):
                 tid = prev[0]
             else:
