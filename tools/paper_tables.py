@@ -428,12 +428,12 @@ def _m(block: dict | None, key: str, spread: bool = True) -> str:
     if v is None:
         return "–"
     if isinstance(v, dict):
-        if v.get("mean") is None:
+        if v.get("mean") is None or not math.isfinite(v["mean"]):
             return "n/a"
         if spread and v.get("std"):
             return f"{v['mean']:.2f} ± {v['std']:.2f}"
         return f"{v['mean']:.2f}"
-    return f"{v:.2f}"
+    return "n/a" if not math.isfinite(v) else f"{v:.2f}"
 
 
 def _p(x) -> str:
