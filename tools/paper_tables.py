@@ -262,7 +262,7 @@ def evaluate_spec(spec: ModelSpec, args: argparse.Namespace, test_ws: WindowSet,
         "eval_seconds": time.perf_counter() - t0,
     }
     if not spec.trainable:  # the main checkpoint: epochs done from its own log when there is one
-        entry["epochs_done"] = epochs_done(spec.out) or ckpt.info.get("epoch")
+        entry["epochs_done"] = epochs_done(spec.out) or None
     entry["status"] = _status(entry)
     store["models"][spec.key] = entry
     o = summary["overall"]
@@ -575,6 +575,18 @@ def render(store: dict, command: str) -> str:
             f"| {_m(o, 'aADE')} | {_m(o, 'aFDE')} | {_m(o, 'joint_mADE')} | {pcells} |"
         )
     L.append("")
+    full = store["models"].get("sfem", {}).get("summary")
+    if full:
+        parts = []
+        for k in ("wo_sg", "wo_pg", "wo_vg"):
+            e = store["models"].get(k)
+            if not e or not e.get("summary"):
+                continue
+            ours = _mean(e["summary"]["overall"], "mADE") / _mean(full["overall"], "mADE") - 1
+            paper = PAPER_ABLATION[k][0] / PAPER_ABLATION["sfem"][0] - 1
+            parts.append(f"{e['label']}: {ours * 100:+.1f}% (paper {paper * 100:+.1f}%)")
+        if parts:
+            L += ["Change of mADE when a graph is removed, relative to the full SFEM-GCN: " + "; ".join(parts) + ".", ""]
     L += _commands(store, ("wo_sg", "wo_pg", "wo_vg"))
     # --- grid
     L += ["### Table IV — layer grid (rows ST-GCNN layers, columns TXP-CNN layers), mADE/mFDE", ""]
@@ -688,6 +700,15 @@ def _statement(store: dict) -> list[str]:
             rel = (b - a) / b
             parts.append(f"{k} {a:.2f} vs {b:.2f} ({'wins' if a < b else 'loses'}, {abs(rel) * 100:.0f}% {'lower' if a < b else 'higher'})")
         L.append(f"- vs {label}: " + "; ".join(parts) + ".")
+    ps = PAPER_MAIN["sfem"]
+    claims = [
+        f"{PAPER_MAIN[k][0]:.2f} → {ps[0]:.2f} mADE ({(PAPER_MAIN[k][0] - ps[0]) / PAPER_MAIN[k][0] * 100:.0f}% lower) vs {name}"
+        for k, name in (("social", "Social-STGCNN"), ("semantics", "Semantics-STGCNN"), ("linear", "Linear"))
+    ]
+    L.append(
+        "- The paper's table gives: " + "; ".join(claims) + " (its text says 11%/17% lower mADE/mFDE than "
+        "Social-STGCNN and 3%/4% lower than Semantics-STGCNN, which its own table does not give)."
+    )
     L.append("")
     return L
 
