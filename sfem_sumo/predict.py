@@ -7,11 +7,15 @@ loop all use it.
 
 from __future__ import annotations
 
+import math
+import warnings
 from dataclasses import dataclass
 
+import numpy as np
 import torch
 
-from sfem_sumo.data.batching import Batch
+from sfem_sumo.data.batching import Batch, batch_from_arrays
+from sfem_sumo.errors import UserError
 from sfem_sumo.nets.gaussian import gaussian_nll, sample_displacements
 
 
@@ -57,3 +61,253 @@ def batch_nll(raw: torch.Tensor, batch: Batch, scale: float) -> torch.Tensor:
     """(B, N) mean NLL over future steps per agent (0 at padding)."""
     nll = gaussian_nll(raw, future_displacements(batch, scale))  # (B, T, N)
     return nll.mean(1) * batch.mask
+
+
+# --------------------------------------------------------------------------------------------
+# Live prediction in metres at 0.4 s ticks (the SUMO loop and the plugin)
+
+
+def _interp_matrix(t_out: np.ndarray, t_in: np.ndarray) -> np.ndarray:
+    """(len(t_out), len(t_in)) linear-interpolation weights; ``t_in`` ascending, no extrapolation
+    beyond its ends (rows outside are NaN)."""
+    W = np.zeros((len(t_out), len(t_in)))
+    for r, t in enumerate(t_out):  # tiny (<= 20 rows), computed once per predictor
+        if t < t_in[0] - 1e-9 or t > t_in[-1] + 1e-9:
+            W[r] = np.nan
+            continue
+        k = int(np.clip(np.searchsorted(t_in, t, side="right") - 1, 0, len(t_in) - 2))
+        w = (t - t_in[k]) / (t_in[k + 1] - t_in[k])
+        w = min(max(w, 0.0), 1.0)
+        W[r, k], W[r, k + 1] = 1.0 - w, w
+    return W
+
+
+@dataclass(frozen=True)
+class LivePrediction:
+    """Predictions for A agents at the next ``horizon`` ticks, metres.
+
+    Attributes:
+        mean: (A, horizon, 2) float64 mean prediction; NaN at ticks beyond the model's horizon.
+        samples: (K, A, horizon, 2) float64 samples (NaN likewise); K may be 0.
+        scene: (A,) int64 scene (neighbourhood) of each agent in the batch.
+        n_scenes: number of scenes.
+        n_passes: forward passes used (scenes of similar size share one).
+    """
+
+    mean: np.ndarray
+    samples: np.ndarray
+    scene: np.ndarray
+    n_scenes: int
+    n_passes: int
+
+
+class Predictor:
+    """A trained model predicting live road users in metres on the 0.4 s tick grid.
+
+    Wraps a model and its :class:`~sfem_sumo.checkpoint.DataSpec`:
+
+    - units: "m" models get metres; "px" models get ``x / meters_per_unit`` and
+      ``-y / meters_per_unit`` (image rows grow downwards, SUMO's y grows north) and their output
+      is mapped back. Positions are centred on each scene's mean last position first (the model
+      only sees differences, so this is exact and keeps float32 precise far from the origin).
+    - time step: when the model's step differs from 0.4 s, its ``obs_len`` observations are
+      linearly interpolated in time from the last :attr:`history_ticks` ticks, and its predicted
+      positions (plus the current one at t=0) are interpolated back to the ticks
+      0.4, 0.8, ... s. Ticks later than the model's horizon (``pred_len · time_step``) are NaN:
+      :attr:`valid_steps` of the :attr:`horizon` ticks are predicted.
+    - scenes: agents are partitioned into neighbourhoods (:func:`sfem_sumo.partition.partition`,
+      ``radius`` metres, scenes bounded by ``max_scene`` agents; ``radius=None``: one graph for
+      everyone). Scenes are batched (padded) into as few forward passes as the padding cost
+      allows, usually one or two.
+
+    Example::
+
+        p = Predictor.from_checkpoint("model/sfem_gcn_sumo.pt", samples=20)
+        pred = p.predict(history_xy, class_id)   # history_xy (A, p.history_ticks, 2) metres
+        pred.mean                                # (A, 12, 2) metres
+    """
+
+    def __init__(
+        self,
+        model: torch.nn.Module,
+        data,
+        samples: int = 20,
+        radius: float | None = 20.0,
+        max_scene: int | None = 64,
+        seed: int = 0,
+        horizon: int = 12,
+        tick_seconds: float = 0.4,
+        obs_ticks: int = 8,
+    ):
+        if samples < 0:
+            raise UserError("the number of samples must be >= 0")
+        if radius is not None and not radius > 0:
+            raise UserError(f"radius must be positive, got {radius}")
+        if data.units not in ("m", "px"):
+            raise UserError(f"checkpoint units {data.units!r} are neither 'm' nor 'px'")
+        if data.units == "px" and not data.meters_per_unit:
+            raise UserError("a pixel checkpoint needs meters_per_unit to run in metres; this one has none")
+        self.model = model.eval()
+        self.data = data
+        self.samples = int(samples)
+        self.radius = radius
+        self.max_scene = max_scene
+        self.horizon = int(horizon)
+        self.tick_seconds = float(tick_seconds)
+        self.generator = torch.Generator().manual_seed(int(seed))
+        cfg = model.cfg
+        self.obs_len, self.pred_len = int(cfg.obs_len), int(cfg.pred_len)
+        dt = float(data.time_step)
+        self.resampled = not math.isclose(dt, self.tick_seconds, rel_tol=1e-6)
+        span = (self.obs_len - 1) * dt
+        self.history_ticks = max(int(obs_ticks), int(math.ceil(span / self.tick_seconds - 1e-9)) + 1)
+        t_hist = (np.arange(self.history_ticks) - (self.history_ticks - 1)) * self.tick_seconds
+        t_obs = (np.arange(self.obs_len) - (self.obs_len - 1)) * dt
+        self._w_in = _interp_matrix(t_obs, t_hist)  # (obs_len, H)
+        t_model = np.arange(self.pred_len + 1) * dt  # 0 = the current position
+        t_tick = np.arange(1, self.horizon + 1) * self.tick_seconds
+        self._w_out = _interp_matrix(t_tick, t_model)  # (horizon, pred_len + 1), NaN rows beyond
+        self.valid_steps = int(np.isfinite(self._w_out[:, 0]).sum())
+        if self.valid_steps == 0:
+            raise UserError(f"the model's horizon ({self.pred_len * dt:.2f} s) is shorter than one tick")
+        self._scale = 1.0 if data.units == "m" else 1.0 / float(data.meters_per_unit)
+        self._flip = data.units == "px"
+
+    @classmethod
+    def from_checkpoint(cls, path, device: str = "cpu", **kwargs) -> Predictor:
+        """Load a checkpoint (:func:`~sfem_sumo.checkpoint.load_checkpoint`) and wrap it."""
+        from sfem_sumo.checkpoint import load_checkpoint
+
+        ckpt = load_checkpoint(path, device)
+        if not hasattr(ckpt.model, "cfg") or not hasattr(ckpt.model.cfg, "obs_len"):
+            raise UserError(f"{path}: model {ckpt.model_name} has no trajectory config")
+        return cls(ckpt.model, ckpt.data, **kwargs)
+
+    @property
+    def units_note(self) -> str:
+        """One paragraph on how metres and ticks map to the model's units and steps."""
+        d = self.data
+        if d.units == "m":
+            units = "model in metres: SUMO coordinates used directly (centred per scene)"
+        else:
+            units = (
+                f"model in pixels: x_px = x_m / {d.meters_per_unit:g}, y_px = -y_m / {d.meters_per_unit:g} "
+                "(image y grows downwards), centred per scene; predictions mapped back to metres"
+            )
+        if not self.resampled:
+            step = f"time step {d.time_step:g} s = the 0.4 s tick: {self.obs_len} ticks observed, {self.pred_len} predicted"
+        else:
+            step = (
+                f"time step {d.time_step:.4g} s != 0.4 s: the {self.obs_len} observations are linearly interpolated "
+                f"from the last {self.history_ticks} ticks and predictions interpolated back to 0.4 s ticks"
+            )
+        if self.valid_steps < self.horizon:
+            step += (
+                f"; the model's horizon ({self.pred_len * d.time_step:.2f} s) covers {self.valid_steps} of "
+                f"{self.horizon} ticks: later ticks are not predicted (NaN) and not scored for the model"
+            )
+        return f"{units}; {step}"
+
+    # ----------------------------------------------------------------- prediction
+
+    def scenes(self, last_xy: np.ndarray) -> np.ndarray:
+        """(A,) scene label of each agent from its last position (metres)."""
+        from sfem_sumo.partition import partition
+
+        if self.radius is None:
+            return np.zeros(len(last_xy), dtype=np.int64)
+        return partition(last_xy, self.radius, self.max_scene)
+
+    def predict(
+        self, history_xy: np.ndarray, class_id: np.ndarray, scene: np.ndarray | None = None
+    ) -> LivePrediction:
+        """Predict A agents from their last :attr:`history_ticks` tick positions.
+
+        Args:
+            history_xy: (A, H, 2) metres, oldest first, H >= :attr:`history_ticks` (the last
+                :attr:`history_ticks` are used); consecutive 0.4 s ticks.
+            class_id: (A,) int class ids.
+            scene: (A,) scene labels, or ``None`` to partition with :meth:`scenes`.
+        """
+        history_xy = np.asarray(history_xy, dtype=np.float64)
+        A = history_xy.shape[0]
+        K, T = self.samples, self.horizon
+        if A == 0:
+            return LivePrediction(np.empty((0, T, 2)), np.empty((K, 0, T, 2)), np.empty(0, np.int64), 0, 0)
+        if history_xy.shape[1] < self.history_ticks:
+            raise ValueError(f"need {self.history_ticks} ticks of history, got {history_xy.shape[1]}")
+        hist = history_xy[:, -self.history_ticks :]  # (A, H, 2)
+        last = hist[:, -1]  # (A, 2)
+        scene = self.scenes(last) if scene is None else np.asarray(scene, dtype=np.int64)
+        _, scene = np.unique(scene, return_inverse=True)
+        scene = scene.reshape(A)
+        n_scenes = int(scene.max()) + 1
+        counts = np.bincount(scene, minlength=n_scenes)
+        origin = np.stack(
+            [np.bincount(scene, last[:, c], n_scenes) / counts for c in range(2)], axis=1
+        )  # (S, 2) scene centre
+        local = hist - origin[scene][:, None, :]  # (A, H, 2) metres, centred
+        if self.resampled:
+            local = np.matmul(self._w_in, local)  # (A, obs_len, 2)
+        obs = local * self._scale
+        if self._flip:
+            obs = obs * np.array([1.0, -1.0])
+        class_id = np.asarray(class_id, dtype=np.int64)
+        mean_m = np.zeros((A, self.pred_len, 2))
+        samp_m = np.zeros((K, A, self.pred_len, 2))
+        groups = _size_groups(counts)
+        group_of_scene = np.empty(n_scenes, dtype=np.int64)
+        for g, group in enumerate(groups):
+            group_of_scene[group] = g
+        group_of_agent = group_of_scene[scene]  # (A,)
+        for g in range(len(groups)):  # few passes: scenes of similar size
+            agents = np.flatnonzero(group_of_agent == g)
+            batch = batch_from_arrays(obs[agents].astype(np.float32), class_id[agents], scene[agents], self.pred_len)
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")  # torch's notice about oneDNN TF32 on Intel GPUs
+                with torch.backends.mkldnn.flags(enabled=False):  # faster for these tiny convolutions
+                    out = predict_batch(self.model, batch, K, self.generator)
+            m = batch.mask.numpy()
+            idx = agents[batch.agent_index.numpy()[m]]  # (A_g,) rows of the flat arrays
+            mean_m[idx] = out.mean.permute(0, 2, 1, 3).numpy()[m]  # (A_g, P, 2)
+            if K:
+                samp_m[:, idx] = out.samples.permute(0, 1, 3, 2, 4).numpy()[:, m]  # (K, A_g, P, 2)
+        unflip = np.array([1.0, -1.0]) if self._flip else np.ones(2)
+        shift = origin[scene]  # (A, 2)
+        if not self.resampled and self.pred_len >= T:  # same grid: the first T steps as they are
+            mean_out = mean_m[:, :T] * (unflip / self._scale) + shift[:, None, :]
+            samp_out = samp_m[:, :, :T] * (unflip / self._scale) + shift[None, :, None, :]
+        else:
+            cur = obs[:, -1]  # (A, 2) current position, model units (the mean's start)
+            mean_full = np.concatenate([cur[:, None], mean_m], axis=1)  # (A, P+1, 2)
+            mean_out = np.matmul(self._w_out, mean_full) * (unflip / self._scale) + shift[:, None, :]
+            samp_full = np.concatenate([np.broadcast_to(cur[None, :, None], (K, A, 1, 2)), samp_m], axis=2)
+            samp_out = np.matmul(self._w_out, samp_full) * (unflip / self._scale) + shift[None, :, None, :]
+        return LivePrediction(mean_out, samp_out, scene, n_scenes, len(groups))
+
+
+def _size_groups(counts: np.ndarray, overhead: float = 400.0) -> list[np.ndarray]:
+    """Scene ids grouped into forward passes by size, trading padding against pass overhead.
+
+    Scenes are put into power-of-two size classes; adjacent classes are merged (smallest first)
+    while the padded cost of the merged pass, ``B·N·(1 + N/32)`` agent slots, stays below the
+    cost of two passes plus ``overhead`` slots (the fixed cost of a forward pass).
+    """
+    if len(counts) == 0:
+        return []
+    cls = np.ceil(np.log2(np.maximum(counts, 1))).astype(np.int64)
+    order = np.argsort(counts, kind="stable")
+    bins = [order[cls[order] == c] for c in np.unique(cls)]
+
+    def cost(ids: np.ndarray) -> float:
+        n = float(counts[ids].max())
+        return len(ids) * n * (1.0 + n / 32.0) + overhead
+
+    groups = [bins[0]]
+    for b in bins[1:]:
+        merged = np.concatenate([groups[-1], b])
+        if cost(merged) <= cost(groups[-1]) + cost(b):
+            groups[-1] = merged
+        else:
+            groups.append(b)
+    return groups

@@ -1,0 +1,746 @@
+"""Closed-loop prediction inside SUMO: predict every tick, score when the future is observed.
+
+Layers (each usable without the next):
+
+- :class:`OnlineScorer` - pending predictions of the last 12 ticks kept as arrays (one slot per
+  tick); every new snapshot fills in the observed future of each slot (vectorised lookup of track
+  ids); a slot whose 12 future ticks are all seen is scored and emitted. A prediction whose agent
+  vanished from a later tick (left the network or the region, teleported: new track id) before
+  its future was complete is *unscored*; so are the ones still pending when the run ends.
+- :class:`ClosedLoop` - one snapshot in, everything done for that tick: history buffer, scene
+  partition, model prediction (:class:`~sfem_sumo.predict.Predictor`), constant-velocity
+  baseline (:mod:`sfem_sumo.kinematic`) on the same agents, scoring, output rows.
+- :class:`RunWriter` - ``predictions.parquet`` and ``tracks.parquet``, written in row groups as
+  the run goes, closed in a ``finally`` so an interrupted run leaves valid files.
+- :class:`GuiView` - predicted means as polylines in ``sumo-gui``.
+- :func:`run_closed_loop` - the ``sfem-sumo run`` command's body: SUMO + loop + outputs
+  (``metrics.json``, ``config.json``, ``run.log``, report).
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import math
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from sfem_sumo.classes import CLASS_NAMES, NUM_CLASSES
+from sfem_sumo.errors import UserError
+from sfem_sumo.sim.history import HistoryBuffer
+from sfem_sumo.sim.snapshot import Snapshot
+
+logger = logging.getLogger("sfem_sumo.run")
+
+HORIZON = 12
+#: Metric names of one block (model); the baseline has the same (sample ones when noisy).
+METRICS = ("ADE", "FDE", "mADE", "mFDE", "aADE", "aFDE")
+
+_CLASS_NAME_ARRAY = np.array(CLASS_NAMES, dtype=object)
+
+
+# ============================================================================ scoring
+
+
+@dataclass
+class _Slot:
+    """Predictions made at one tick (A agents), waiting for their future."""
+
+    tick: int
+    time: float
+    track_ids: np.ndarray  # (A,) ascending
+    agent_ids: np.ndarray  # (A,) str
+    class_id: np.ndarray  # (A,)
+    mean: np.ndarray  # (A, T, 2)
+    samples: np.ndarray | None  # (K, A, T, 2)
+    cv_mean: np.ndarray  # (A, T, 2)
+    cv_samples: np.ndarray | None  # (K', A, T, 2)
+    truth: np.ndarray = field(default=None)  # (A, T, 2), NaN until observed
+    alive: np.ndarray = field(default=None)  # (A,) all future ticks so far observed
+    seen: int = 0  # future ticks observed so far
+
+    def __post_init__(self):
+        A, T = self.mean.shape[:2]
+        if self.truth is None:
+            self.truth = np.full((A, T, 2), np.nan)
+        if self.alive is None:
+            self.alive = np.ones(A, dtype=bool)
+
+
+@dataclass
+class FinalBlock:
+    """Predictions of one tick, final: scored rows have ``scored`` True and a full ``truth``."""
+
+    slot: _Slot
+    scored: np.ndarray  # (A,) bool
+
+
+class _Accumulator:
+    """Sums of per-agent errors by class, for means at the end (no per-agent storage)."""
+
+    def __init__(self, horizon: int, keys: tuple[str, ...]):
+        self.keys = keys
+        self.sum = {k: np.zeros(NUM_CLASSES) for k in keys}
+        self.count = np.zeros(NUM_CLASSES, dtype=np.int64)
+        self.h_sum = np.zeros((NUM_CLASSES, horizon))
+        self.h_count = np.zeros((NUM_CLASSES, horizon), dtype=np.int64)
+
+    def add(self, class_id: np.ndarray, values: dict[str, np.ndarray], step_err: np.ndarray) -> None:
+        """values: key -> (A,); step_err: (A, T) error per horizon step (NaN: not predicted)."""
+        self.count += np.bincount(class_id, minlength=NUM_CLASSES)
+        for k in self.keys:
+            self.sum[k] += np.bincount(class_id, values[k], minlength=NUM_CLASSES)
+        ok = np.isfinite(step_err)
+        for t in range(step_err.shape[1]):  # T = 12 columns
+            self.h_sum[:, t] += np.bincount(class_id, np.where(ok[:, t], step_err[:, t], 0.0), minlength=NUM_CLASSES)
+            self.h_count[:, t] += np.bincount(class_id, ok[:, t], minlength=NUM_CLASSES).astype(np.int64)
+
+    def summary(self) -> dict:
+        def block(s: dict[str, float], n: int) -> dict:
+            return {"n": int(n)} | {k: (float(s[k] / n) if n else None) for k in self.keys}
+
+        def curve(s: np.ndarray, n: np.ndarray) -> list:
+            return [float(a / b) if b else None for a, b in zip(s, n)]
+
+        total = int(self.count.sum())
+        present = [c for c in range(NUM_CLASSES) if self.count[c]]
+        return {
+            "overall": block({k: self.sum[k].sum() for k in self.keys}, total),
+            "per_class": {CLASS_NAMES[c]: block({k: self.sum[k][c] for k in self.keys}, self.count[c]) for c in present},
+            "per_horizon": {
+                "overall": curve(self.h_sum.sum(0), self.h_count.sum(0)),
+                "per_class": {CLASS_NAMES[c]: curve(self.h_sum[c], self.h_count[c]) for c in present},
+            },
+        }
+
+
+def _errors(pred_mean, pred_samples, truth, valid: int) -> tuple[dict[str, np.ndarray], np.ndarray]:
+    """Per-agent metrics over the first ``valid`` steps, and the mean's error per step (A, T)."""
+    step_err = np.sqrt(((pred_mean - truth) ** 2).sum(-1))  # (A, T), NaN beyond the model's horizon
+    e = step_err[:, :valid]
+    out = {"ADE": e.mean(1), "FDE": e[:, -1]}
+    if pred_samples is not None and len(pred_samples):
+        ek = np.sqrt(((pred_samples[:, :, :valid] - truth[None, :, :valid]) ** 2).sum(-1))  # (K, A, V)
+        ade_k, fde_k = ek.mean(2), ek[:, :, -1]
+        out |= {"mADE": ade_k.min(0), "mFDE": fde_k.min(0), "aADE": ade_k.mean(0), "aFDE": fde_k.mean(0)}
+    return out, step_err
+
+
+class OnlineScorer:
+    """Scores predictions once their agents' next ``horizon`` ticks have been observed.
+
+    Call :meth:`observe` with every snapshot (in tick order) *before* :meth:`add` of that tick's
+    predictions. Both return the :class:`FinalBlock` of predictions that became final.
+
+    Args:
+        horizon: predicted ticks (12).
+        valid_steps: ticks the model predicts (<= horizon); the model is scored on these only,
+            the baseline on the same ticks (its per-horizon curve covers all ``horizon``).
+        cv_samples: whether the baseline has samples (then its mADE... are computed).
+    """
+
+    def __init__(self, horizon: int = HORIZON, valid_steps: int | None = None, model_samples: bool = True, cv_samples: bool = False):
+        self.horizon = horizon
+        self.valid = horizon if valid_steps is None else int(valid_steps)
+        self.pending: list[_Slot] = []  # at most `horizon` slots, oldest first
+        keys_m = METRICS if model_samples else ("ADE", "FDE")
+        keys_cv = METRICS if cv_samples else ("ADE", "FDE")
+        self.model_acc = _Accumulator(horizon, keys_m)
+        self.cv_acc = _Accumulator(horizon, keys_cv)
+        self.predictions_made = 0
+        self.scored = 0
+        self.unscored = 0
+        self.unscored_at_end = 0
+        self._predicted_tracks: set[int] = set()
+        self._last_tick: int | None = None
+
+    def observe(self, snap: Snapshot) -> list[FinalBlock]:
+        """Record the positions of ``snap`` as the future of pending predictions."""
+        tids = np.asarray(snap.track_ids, dtype=np.int64)
+        order = np.argsort(tids, kind="stable")
+        tids, xy = tids[order], np.asarray(snap.xy, dtype=np.float64)[order]
+        done = []
+        keep = []
+        for slot in self.pending:
+            age = snap.tick - slot.tick  # 1..horizon
+            if age != slot.seen + 1:  # a tick was skipped: the future has a hole
+                slot.alive[:] = False
+                slot.seen = min(max(age, slot.seen), self.horizon)
+            else:
+                if len(tids):
+                    pos = np.minimum(np.searchsorted(tids, slot.track_ids), len(tids) - 1)
+                    found = tids[pos] == slot.track_ids
+                else:
+                    pos = np.zeros(len(slot.track_ids), dtype=np.int64)
+                    found = np.zeros(len(slot.track_ids), dtype=bool)
+                slot.alive &= found
+                slot.truth[found, age - 1] = xy[pos[found]]
+                slot.seen = age
+            if slot.seen >= self.horizon:
+                done.append(self._finalise(slot, at_end=False))
+            else:
+                keep.append(slot)
+        self.pending = keep
+        self._last_tick = snap.tick
+        return done
+
+    def add(self, slot: _Slot) -> None:
+        """Queue the predictions of one tick (made after :meth:`observe` of that tick)."""
+        self.predictions_made += len(slot.track_ids)
+        self._predicted_tracks.update(slot.track_ids.tolist())
+        if len(slot.track_ids):
+            self.pending.append(slot)
+
+    def finish(self) -> list[FinalBlock]:
+        """End of run: every pending prediction is final and unscored."""
+        done = [self._finalise(slot, at_end=True) for slot in self.pending]
+        self.pending = []
+        return done
+
+    def _finalise(self, slot: _Slot, at_end: bool) -> FinalBlock:
+        scored = slot.alive & (slot.seen >= self.horizon) if not at_end else np.zeros(len(slot.alive), bool)
+        n_ok = int(scored.sum())
+        self.scored += n_ok
+        self.unscored += len(scored) - n_ok
+        if at_end:
+            self.unscored_at_end += len(scored)
+        slot.truth[~scored] = np.nan
+        if n_ok:
+            truth = slot.truth[scored]
+            cls = slot.class_id[scored]
+            vals, step_err = _errors(
+                slot.mean[scored], None if slot.samples is None else slot.samples[:, scored], truth, self.valid
+            )
+            self.model_acc.add(cls, vals, step_err)
+            cv_vals, cv_err = _errors(
+                slot.cv_mean[scored], None if slot.cv_samples is None else slot.cv_samples[:, scored], truth, self.valid
+            )
+            self.cv_acc.add(cls, cv_vals, cv_err)
+        return FinalBlock(slot=slot, scored=scored)
+
+    def counts(self) -> dict:
+        return {
+            "predicted": len(self._predicted_tracks),
+            "scored": self.scored,
+            "unscored": self.unscored,
+            "unscored_at_end": self.unscored_at_end,
+            "pending": sum(len(s.track_ids) for s in self.pending),
+            "predictions_made": self.predictions_made,
+        }
+
+
+# ============================================================================ outputs
+
+_PRED_SCHEMA = (
+    ("time", "float64"), ("agent_id", "string"), ("track_id", "int64"), ("class", "string"),
+    ("step", "int8"), ("pred_x", "float64"), ("pred_y", "float64"), ("true_x", "float64"),
+    ("true_y", "float64"), ("cv_x", "float64"), ("cv_y", "float64"),
+)
+_TRACK_SCHEMA = (
+    ("time", "float64"), ("agent_id", "string"), ("track_id", "int64"), ("class", "string"),
+    ("x", "float64"), ("y", "float64"),
+)
+
+
+class _ParquetSink:
+    """Columns appended in blocks, written as a row group every ``flush_rows`` rows."""
+
+    def __init__(self, path: Path, schema: tuple[tuple[str, str], ...], flush_rows: int = 200_000):
+        import pyarrow as pa
+
+        self.path = path
+        self.schema = pa.schema([(n, getattr(pa, t)()) for n, t in schema])
+        self.flush_rows = flush_rows
+        self._blocks: list[dict[str, np.ndarray]] = []
+        self._rows = 0
+        self._writer = None
+        self.rows_written = 0
+
+    def add(self, block: dict[str, np.ndarray]) -> None:
+        n = len(next(iter(block.values())))
+        if n == 0:
+            return
+        self._blocks.append(block)
+        self._rows += n
+        if self._rows >= self.flush_rows:
+            self.flush()
+
+    def flush(self) -> None:
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+
+        if self._writer is None:
+            self._writer = pq.ParquetWriter(self.path, self.schema)
+        if not self._blocks:
+            return
+        cols = {}
+        for f in self.schema:
+            col = np.concatenate([b[f.name] for b in self._blocks])
+            if f.type == pa.string():
+                cols[f.name] = pa.array(col.astype(object), type=f.type)
+            else:
+                cols[f.name] = pa.array(col.astype(f.type.to_pandas_dtype()), type=f.type)
+        self._writer.write_table(pa.table(cols, schema=self.schema))
+        self.rows_written += self._rows
+        self._blocks, self._rows = [], 0
+
+    def close(self) -> None:
+        try:
+            self.flush()
+        finally:
+            if self._writer is not None:
+                self._writer.close()
+                self._writer = None
+
+
+class RunWriter:
+    """``predictions.parquet`` and ``tracks.parquet`` of a run folder (see ``docs/run.md``)."""
+
+    def __init__(self, out: Path, flush_rows: int = 200_000):
+        self.predictions = _ParquetSink(out / "predictions.parquet", _PRED_SCHEMA, flush_rows)
+        self.tracks = _ParquetSink(out / "tracks.parquet", _TRACK_SCHEMA, flush_rows)
+
+    def add_tracks(self, snap: Snapshot) -> None:
+        n = len(snap)
+        self.tracks.add({
+            "time": np.full(n, snap.time), "agent_id": np.asarray(snap.agent_ids, dtype=object).astype(str),
+            "track_id": np.asarray(snap.track_ids, dtype=np.int64), "class": _CLASS_NAME_ARRAY[snap.class_id],
+            "x": snap.xy[:, 0], "y": snap.xy[:, 1],
+        })
+
+    def add_final(self, block: FinalBlock) -> None:
+        s = block.slot
+        A, T = s.mean.shape[:2]
+        rep = lambda a: np.repeat(a, T)  # noqa: E731
+        self.predictions.add({
+            "time": np.full(A * T, s.time), "agent_id": rep(np.asarray(s.agent_ids, dtype=object).astype(str)),
+            "track_id": rep(s.track_ids), "class": rep(_CLASS_NAME_ARRAY[s.class_id]),
+            "step": np.tile(np.arange(1, T + 1), A),
+            "pred_x": s.mean[..., 0].ravel(), "pred_y": s.mean[..., 1].ravel(),
+            "true_x": s.truth[..., 0].ravel(), "true_y": s.truth[..., 1].ravel(),
+            "cv_x": s.cv_mean[..., 0].ravel(), "cv_y": s.cv_mean[..., 1].ravel(),
+        })
+
+    def close(self) -> None:
+        try:
+            self.predictions.close()
+        finally:
+            self.tracks.close()
+
+
+# ============================================================================ the loop
+
+
+def parse_region(text: str | None) -> tuple[float, float, float, float] | None:
+    """``"x0,y0,x1,y1"`` -> (xmin, ymin, xmax, ymax); :class:`UserError` when malformed."""
+    if text is None:
+        return None
+    try:
+        vals = [float(v) for v in str(text).split(",")]
+    except ValueError:
+        vals = []
+    if len(vals) != 4 or not all(math.isfinite(v) for v in vals):
+        raise UserError(f"--region {text!r}: expected four numbers x0,y0,x1,y1 (metres)")
+    x0, y0, x1, y1 = vals
+    if x0 == x1 or y0 == y1:
+        raise UserError(f"--region {text!r}: the box is empty")
+    return min(x0, x1), min(y0, y1), max(x0, x1), max(y0, y1)
+
+
+def filter_region(snap: Snapshot, region: tuple[float, float, float, float] | None) -> Snapshot:
+    """The agents of ``snap`` inside ``region`` (all when ``None``)."""
+    if region is None or len(snap) == 0:
+        return snap
+    x, y = snap.xy[:, 0], snap.xy[:, 1]
+    keep = (x >= region[0]) & (x <= region[2]) & (y >= region[1]) & (y <= region[3])
+    if keep.all():
+        return snap
+    return Snapshot(
+        time=snap.time, tick=snap.tick, agent_ids=snap.agent_ids[keep], is_person=snap.is_person[keep],
+        track_ids=snap.track_ids[keep], xy=snap.xy[keep], speed=snap.speed[keep], heading=snap.heading[keep],
+        class_id=snap.class_id[keep], teleported=snap.teleported, skipped_by_vclass=snap.skipped_by_vclass,
+    )
+
+
+@dataclass
+class TickResult:
+    """What one tick did (for the progress bar, the GUI and ``metrics.json``)."""
+
+    time: float
+    n_agents: int
+    n_predicted: int
+    n_scenes: int
+    latency_ms: float
+    track_ids: np.ndarray
+    class_id: np.ndarray
+    current_xy: np.ndarray  # (A, 2)
+    mean: np.ndarray  # (A, T, 2)
+
+
+class ClosedLoop:
+    """Everything done per tick, without SUMO: feed :class:`Snapshot` objects in tick order.
+
+    Args:
+        predictor: a :class:`~sfem_sumo.predict.Predictor` (or any object with its
+            ``history_ticks``, ``horizon``, ``valid_steps``, ``samples`` and ``predict``).
+        writer: a :class:`RunWriter`, or ``None`` to keep no rows.
+        region: keep only agents inside this box (xmin, ymin, xmax, ymax), metres.
+        cv_noise: ``(sigma_heading, sigma_speed)`` for K stochastic CV samples, or ``None``
+            (deterministic CV only).
+        seed: seed of the CV noise.
+    """
+
+    def __init__(self, predictor, writer: RunWriter | None = None, region=None, cv_noise=None, seed: int = 0):
+        self.predictor = predictor
+        self.writer = writer
+        self.region = region
+        self.cv_noise = cv_noise
+        self.rng = np.random.default_rng(seed)
+        self.history = HistoryBuffer(max(predictor.history_ticks, 8))
+        self.scorer = OnlineScorer(
+            predictor.horizon, predictor.valid_steps, model_samples=predictor.samples > 0, cv_samples=cv_noise is not None
+        )
+        self.ticks: list[dict] = []
+
+    def process(self, snap: Snapshot) -> TickResult:
+        """One tick: update history, score what became final, predict the agents with history."""
+        from sfem_sumo.kinematic import constant_velocity
+
+        snap = filter_region(snap, self.region)
+        t0 = time.perf_counter()
+        done = self.scorer.observe(snap)
+        self.history.update(snap)
+        hist = self.history.get(self.predictor.history_ticks)
+        A = len(hist)
+        pred = self.predictor.predict(hist.xy, hist.class_id)
+        obs8 = hist.xy[:, -8:]  # CV on the 0.4 s ticks themselves
+        if self.cv_noise is not None and self.predictor.samples > 0:
+            cv_mean, cv_samples = constant_velocity(
+                obs8, self.predictor.horizon, self.predictor.samples, self.cv_noise[0], self.cv_noise[1], self.rng
+            )
+        else:
+            cv_mean, _ = constant_velocity(obs8, self.predictor.horizon, 0)
+            cv_samples = None
+        self.scorer.add(
+            _Slot(snap.tick, snap.time, hist.track_ids, hist.agent_ids, hist.class_id, pred.mean,
+                  pred.samples if self.predictor.samples > 0 else None, cv_mean, cv_samples)
+        )
+        latency = (time.perf_counter() - t0) * 1000.0
+        if self.writer is not None:
+            self.writer.add_tracks(snap)
+            for block in done:
+                self.writer.add_final(block)
+        self.ticks.append({
+            "time": round(float(snap.time), 6), "n_agents": len(snap), "n_predicted": A,
+            "n_scenes": int(pred.n_scenes), "latency_ms": round(latency, 4),
+        })
+        return TickResult(snap.time, len(snap), A, int(pred.n_scenes), latency, hist.track_ids, hist.class_id,
+                          hist.xy[:, -1] if A else np.empty((0, 2)), pred.mean)
+
+    def finish(self) -> None:
+        """End of run: pending predictions become unscored rows."""
+        for block in self.scorer.finish():
+            if self.writer is not None:
+                self.writer.add_final(block)
+
+    def metrics(self) -> dict:
+        """The scoring part of ``metrics.json``."""
+        m = self.scorer.model_acc.summary()
+        lat = np.array([t["latency_ms"] for t in self.ticks]) if self.ticks else np.zeros(0)
+        return {
+            **m,
+            "baseline_cv": self.scorer.cv_acc.summary() | {
+                "kind": "constant velocity (last displacement)" + (
+                    f", {self.predictor.samples} samples, sigma_heading {self.cv_noise[0]:g} rad, sigma_speed {self.cv_noise[1]:g}"
+                    if self.cv_noise is not None else ", deterministic (no samples)"),
+            },
+            "scored_steps": int(self.scorer.valid),
+            "counts": self.scorer.counts(),
+            "latency_ms": {
+                "p50": float(np.percentile(lat, 50)) if len(lat) else None,
+                "p99": float(np.percentile(lat, 99)) if len(lat) else None,
+                "mean": float(lat.mean()) if len(lat) else None,
+            },
+        }
+
+
+# ============================================================================ GUI
+
+
+class GuiView:
+    """Draws predicted means as polylines in ``sumo-gui`` and removes the previous tick's.
+
+    Polylines are named ``sfem-pred-<slot>`` for slots 0..n-1: an existing slot is reshaped,
+    slots no longer needed are removed. The agents drawn are those with the lowest track ids
+    (the longest present), so the selection is stable from tick to tick.
+    """
+
+    COLORS = {0: (0, 200, 255), 1: (0, 255, 0), 2: (255, 60, 60), 3: (255, 160, 0), 4: (200, 0, 255), 5: (255, 255, 0)}
+
+    def __init__(self, sim, max_agents: int = 20):
+        self.sim = sim
+        self.max_agents = int(max_agents)
+        self.drawn = 0  # slots currently on screen
+
+    def draw(self, result: TickResult) -> None:
+        n = min(self.max_agents, len(result.track_ids))
+        for i in range(n):  # at most max_agents (20) calls per tick
+            pts = np.concatenate([result.current_xy[i : i + 1], result.mean[i]], axis=0)
+            pts = pts[np.isfinite(pts).all(1)]
+            self.sim.draw_polyline(f"sfem-pred-{i}", pts, self.COLORS.get(int(result.class_id[i]), (255, 0, 0)))
+        for i in range(n, self.drawn):
+            self.sim.remove_polyline(f"sfem-pred-{i}")
+        self.drawn = n
+
+    def clear(self) -> None:
+        for i in range(self.drawn):
+            self.sim.remove_polyline(f"sfem-pred-{i}")
+        self.drawn = 0
+
+
+# ============================================================================ the command
+
+
+@dataclass
+class RunConfig:
+    """Options of ``sfem-sumo run`` (see ``docs/run.md``)."""
+
+    scenario: str
+    checkpoint: str
+    out: str
+    duration: float | None = None
+    samples: int = 20
+    backend: str = "libsumo"
+    gui: bool = False
+    region: tuple[float, float, float, float] | None = None
+    radius: float | None = 20.0
+    max_scene: int | None = 64
+    seed: int = 0
+    max_gui_agents: int = 20
+    quiet: bool = False
+    cv_noise: tuple[float, float] | None = None
+    threads: int = 1
+
+
+def default_checkpoint() -> Path:
+    """``$SFEM_SUMO_CHECKPOINT`` when set, else ``model/sfem_gcn_sumo.pt`` beside the package."""
+    import os
+
+    import sfem_sumo
+
+    env = os.environ.get("SFEM_SUMO_CHECKPOINT")
+    if env:
+        return Path(env)
+    return Path(sfem_sumo.__file__).resolve().parents[1] / "model" / "sfem_gcn_sumo.pt"
+
+
+def default_out(scenario: str | Path) -> Path:
+    stem = Path(scenario).name.removesuffix(".sumocfg")
+    return Path("runs") / f"{stem}-{time.strftime('%Y%m%d-%H%M%S')}"
+
+
+def prepare_out(out: Path, force: bool) -> None:
+    if out.exists() and not out.is_dir():
+        raise UserError(f"--out {out}: exists and is not a folder")
+    if out.is_dir() and any(out.iterdir()) and not force:
+        raise UserError(f"--out {out}: folder exists and is not empty (use --force to overwrite)")
+    out.mkdir(parents=True, exist_ok=True)
+    for name in ("predictions.parquet", "tracks.parquet", "metrics.json", "config.json", "run.log", "report.html"):
+        (out / name).unlink(missing_ok=True)
+
+
+def _finite(obj):
+    """NaN/inf -> None, recursively (``metrics.json`` is strict JSON)."""
+    if isinstance(obj, float) or isinstance(obj, np.floating):
+        return float(obj) if math.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {k: _finite(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_finite(v) for v in obj]
+    return obj
+
+
+def _write_json(path: Path, obj) -> None:
+    tmp = path.with_name(path.name + ".part")
+    tmp.write_text(json.dumps(_finite(obj), indent=1, allow_nan=False, default=_json_default))
+    tmp.replace(path)
+
+
+def _json_default(o):
+    if isinstance(o, (np.integer,)):
+        return int(o)
+    if isinstance(o, (np.floating,)):
+        return float(o)
+    if isinstance(o, Path):
+        return str(o)
+    raise TypeError(type(o).__name__)
+
+
+def _write_report(out: Path) -> Path | None:
+    try:
+        from sfem_sumo.report import write_report
+    except ImportError:
+        logger.info("report: sfem_sumo.report.write_report not available; report.html not written")
+        return None
+    try:
+        return write_report(out)
+    except Exception as exc:  # the report must not hide the run's own outcome
+        logger.exception("report failed: %s", exc)
+        return None
+
+
+def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
+    """Run SUMO with live prediction and write the run folder ``cfg.out``; returns metrics.
+
+    ``simulator`` / ``predictor`` may be given (tests: fakes); by default they are built from
+    ``cfg``. The outputs are written in a ``finally``: a SUMO error (:class:`UserError`, re-raised)
+    or Ctrl-C (``KeyboardInterrupt``, re-raised) leaves valid files with ``status`` saying so.
+    The output folder must be prepared (:func:`prepare_out`).
+    """
+    import torch
+
+    from sfem_sumo.predict import Predictor
+    from sfem_sumo.sim import SimConfig, Simulator, read_sumocfg, sumo_version
+
+    out = Path(cfg.out)
+    torch.set_num_threads(max(1, int(cfg.threads)))
+    handler = logging.FileHandler(out / "run.log", encoding="utf-8")
+    handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(name)s: %(message)s"))
+    root = logging.getLogger("sfem_sumo")
+    root.addHandler(handler)
+    old_level = root.level
+    root.setLevel(logging.INFO)
+    writer = None
+    loop = None
+    sim = simulator
+    status = "error: did not start"
+    started = time.perf_counter()
+    sim_seconds = 0.0
+    tick_results = 0
+    begin = None
+    bar = None
+    gui = None
+    try:
+        logger.info("run %s", json.dumps(asdict(cfg), default=_json_default))
+        _write_json(out / "config.json", asdict(cfg) | {"created": time.strftime("%Y-%m-%dT%H:%M:%S%z")})
+        if predictor is None:
+            predictor = Predictor.from_checkpoint(
+                cfg.checkpoint, samples=cfg.samples, radius=cfg.radius, max_scene=cfg.max_scene, seed=cfg.seed
+            )
+        logger.info("units: %s", predictor.units_note)
+        if sim is None:
+            sim = Simulator(SimConfig(cfg.scenario, backend=cfg.backend, gui=cfg.gui, seed=cfg.seed))
+        writer = RunWriter(out)
+        loop = ClosedLoop(predictor, writer, cfg.region, cfg.cv_noise, cfg.seed)
+        if not sim.running:
+            sim.start()
+        info = getattr(sim, "info", None)
+        begin = float(sim.time)
+        end = None if cfg.duration is None else begin + float(cfg.duration)
+        if end is None and info is not None and info.end is not None:
+            total = info.end - begin
+        else:
+            total = cfg.duration
+        if cfg.gui:
+            gui = GuiView(sim, cfg.max_gui_agents)
+        from tqdm import tqdm
+
+        bar = tqdm(total=total, unit="sim s", disable=cfg.quiet, dynamic_ncols=True, bar_format=(
+            "{l_bar}{bar}| {n:.1f}/{total_fmt} s [{elapsed}<{remaining}{postfix}]" if total else None))
+        status = "running"
+        started = time.perf_counter()
+        while True:
+            if end is not None and sim.time >= end - 1e-6:
+                break
+            if sim.is_over:
+                break
+            snap = sim.step()
+            result = loop.process(snap)
+            tick_results += 1
+            sim_seconds = float(snap.time) - begin
+            if gui is not None:
+                gui.draw(result)
+            if bar is not None and not cfg.quiet:
+                bar.update(0.4)
+                if tick_results % 10 == 1:
+                    wall = time.perf_counter() - started
+                    bar.set_postfix(agents=result.n_agents, rtf=f"{sim_seconds / wall:.0f}x" if wall > 0 else "-", refresh=False)
+            if tick_results % 250 == 0:
+                logger.info("t=%.1f s agents=%d predicted=%d latency=%.2f ms", snap.time, result.n_agents,
+                            result.n_predicted, result.latency_ms)
+        status = "completed"
+    except KeyboardInterrupt:
+        status = "interrupted"
+        logger.warning("interrupted by the user")
+        raise
+    except UserError as exc:
+        status = f"error: {exc}"
+        logger.error("%s", exc)
+        raise
+    except Exception as exc:
+        status = f"error: {type(exc).__name__}: {' '.join(str(exc).split())}"
+        logger.exception("run failed")
+        raise
+    finally:
+        wall = time.perf_counter() - started
+        try:
+            if bar is not None:
+                bar.close()
+            if gui is not None:
+                try:
+                    gui.clear()
+                except Exception:  # the GUI may be gone already
+                    pass
+            if loop is not None:
+                loop.finish()
+            if writer is not None:
+                writer.close()
+            metrics = loop.metrics() if loop is not None else {}
+            try:
+                version = sumo_version()
+            except Exception:
+                version = "unknown"
+            try:
+                scenario_name = read_sumocfg(cfg.scenario).path.name.removesuffix(".sumocfg")
+            except Exception:
+                scenario_name = Path(cfg.scenario).name
+            doc = {
+                "status": status,
+                "scenario": scenario_name,
+                "scenario_path": str(Path(cfg.scenario).resolve()),
+                "checkpoint": str(cfg.checkpoint),
+                "units": None if predictor is None else predictor.data.units,
+                "units_note": None if predictor is None else predictor.units_note,
+                "model_time_step": None if predictor is None else float(predictor.data.time_step),
+                "samples": cfg.samples,
+                "radius": cfg.radius,
+                "max_scene": cfg.max_scene,
+                "region": cfg.region,
+                "duration": sim_seconds,
+                "duration_requested": cfg.duration,
+                "begin": begin,
+                "sumo_version": version,
+                "backend": cfg.backend,
+                "wall_seconds": wall,
+                "real_time_factor": (sim_seconds / wall) if wall > 0 and sim_seconds > 0 else None,
+                **metrics,
+                "teleports": getattr(sim, "teleport_count", None),
+                "skipped_by_vclass": sim.skipped_by_vclass if sim is not None and hasattr(sim, "skipped_by_vclass") else {},
+                "ticks": loop.ticks if loop is not None else [],
+            }
+            _write_json(out / "metrics.json", doc)
+            logger.info("status %s; %s", status, json.dumps(metrics.get("counts", {})))
+        finally:
+            if sim is not None:
+                try:
+                    sim.close()
+                except Exception:
+                    logger.exception("closing SUMO failed")
+            _write_report(out)
+            root.removeHandler(handler)
+            root.setLevel(old_level)
+            handler.close()
+    return doc

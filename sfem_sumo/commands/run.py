@@ -1,0 +1,127 @@
+"""``sfem-sumo run SCENARIO.sumocfg``: predict every road user live inside SUMO and score it."""
+
+from __future__ import annotations
+
+import argparse
+import math
+from pathlib import Path
+
+from sfem_sumo.errors import UserError
+
+
+def _radius(text: str) -> float | None:
+    if text.lower() in ("none", "off", "0"):
+        return None
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"invalid radius {text!r}") from None
+    if not (value > 0 and math.isfinite(value)):
+        raise argparse.ArgumentTypeError(f"radius must be positive, got {text!r}")
+    return value
+
+
+def _noise(text: str) -> tuple[float, float]:
+    try:
+        a, b = (float(v) for v in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected SIGMA_HEADING,SIGMA_SPEED, got {text!r}") from None
+    if a < 0 or b < 0:
+        raise argparse.ArgumentTypeError("noise levels must be >= 0")
+    return a, b
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser(
+        "run",
+        help="run a SUMO scenario with live SFEM-GCN prediction, score it, write a report",
+        description=(
+            "Run SCENARIO.sumocfg, predict the next 4.8 s (12 ticks of 0.4 s) of every road user "
+            "with 8 ticks of history at every tick, score predictions online against what SUMO "
+            "does, side by side with a constant-velocity baseline, and write predictions.parquet, "
+            "tracks.parquet, metrics.json, config.json, run.log and report.html into --out."
+        ),
+    )
+    p.add_argument("scenario", metavar="SCENARIO.sumocfg")
+    p.add_argument("--checkpoint", type=Path, default=None, metavar="CKPT",
+                   help="model checkpoint (default: model/sfem_gcn_sumo.pt of the repository)")
+    p.add_argument("--out", type=Path, default=None, metavar="DIR",
+                   help="output folder (default runs/<scenario>-<YYYYmmdd-HHMMSS>)")
+    p.add_argument("--force", action="store_true", help="write into a non-empty --out")
+    p.add_argument("--duration", type=float, default=None, metavar="SECONDS",
+                   help="simulated seconds from the config's begin (default: as the config says)")
+    p.add_argument("--samples", type=int, default=20, metavar="K", help="samples per agent (default 20)")
+    p.add_argument("--backend", choices=("libsumo", "traci"), default=None,
+                   help="SUMO interface (default libsumo; traci with --gui)")
+    p.add_argument("--gui", action="store_true", help="run sumo-gui and draw predicted trajectories")
+    p.add_argument("--max-gui-agents", type=int, default=20, metavar="N",
+                   help="agents drawn per tick with --gui (default 20)")
+    p.add_argument("--region", default=None, metavar="x0,y0,x1,y1",
+                   help="predict and score only agents inside this box (metres)")
+    p.add_argument("--radius", type=_radius, default=20.0, metavar="METRES",
+                   help="neighbourhood radius: agents closer than this (chained) share a scene graph; "
+                   "'none' = one graph for all agents (default 20)")
+    p.add_argument("--max-scene", type=int, default=64, metavar="N",
+                   help="largest scene; bigger neighbourhoods are split with half the radius (default 64)")
+    p.add_argument("--cv-noise", type=_noise, default=None, metavar="SIGMA_HEADING,SIGMA_SPEED",
+                   help="give the constant-velocity baseline K noisy samples (choose the noise on "
+                   "validation data, e.g. with kinematic.search_noise); default deterministic")
+    p.add_argument("--seed", type=int, default=0, help="SUMO and sampling seed (default 0)")
+    p.add_argument("--threads", type=int, default=1, help="torch threads (default 1)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from sfem_sumo.closed_loop import (
+        RunConfig,
+        default_checkpoint,
+        default_out,
+        parse_region,
+        prepare_out,
+        run_closed_loop,
+    )
+    from sfem_sumo.predict import Predictor
+    from sfem_sumo.sim import read_sumocfg
+
+    if args.samples < 0:
+        raise UserError("--samples must be >= 0")
+    if args.duration is not None and not (args.duration > 0 and math.isfinite(args.duration)):
+        raise UserError("--duration must be a positive number of seconds")
+    if args.max_gui_agents < 0 or args.max_scene < 1 or args.threads < 1:
+        raise UserError("--max-gui-agents must be >= 0, --max-scene and --threads >= 1")
+    backend = args.backend or ("traci" if args.gui else "libsumo")
+    if args.gui and backend != "traci":
+        raise UserError("--gui needs --backend traci")
+    region = parse_region(args.region)
+    read_sumocfg(args.scenario)  # bad input fails before anything is written
+    checkpoint = args.checkpoint
+    if checkpoint is None:
+        checkpoint = default_checkpoint()
+        if not checkpoint.is_file():
+            raise UserError(f"default checkpoint {checkpoint} not found; train one or pass --checkpoint")
+    predictor = Predictor.from_checkpoint(
+        checkpoint, samples=args.samples, radius=args.radius, max_scene=args.max_scene, seed=args.seed
+    )
+    out = args.out or default_out(args.scenario)
+    prepare_out(out, args.force)
+    cfg = RunConfig(
+        scenario=str(args.scenario), checkpoint=str(checkpoint), out=str(out), duration=args.duration,
+        samples=args.samples, backend=backend, gui=args.gui, region=region, radius=args.radius,
+        max_scene=args.max_scene, seed=args.seed, max_gui_agents=args.max_gui_agents, quiet=args.quiet,
+        cv_noise=args.cv_noise, threads=args.threads,
+    )
+    doc = run_closed_loop(cfg, predictor=predictor)
+    if not args.quiet:
+        o, b, c = doc.get("overall", {}), doc.get("baseline_cv", {}).get("overall", {}), doc.get("counts", {})
+
+        def f(v):
+            return "n/a" if v is None else f"{v:.2f}"
+
+        print(
+            f"{doc['status']}: {doc['duration']:.1f} s simulated, {c.get('scored', 0)} predictions scored "
+            f"({c.get('unscored', 0)} unscored); ADE {f(o.get('ADE'))} m (CV {f(b.get('ADE'))}), "
+            f"FDE {f(o.get('FDE'))} m (CV {f(b.get('FDE'))}), mADE {f(o.get('mADE'))}; "
+            f"real-time factor {f(doc.get('real_time_factor'))}; p50 tick {f(doc['latency_ms']['p50'])} ms -> {out}"
+        )
+    return 0

@@ -1,0 +1,211 @@
+"""Plugin API: SFEM-GCN predictions inside *your own* SUMO loop (TraCI or libsumo).
+
+::
+
+    import libsumo as traci                      # or: import traci
+    from sfem_sumo.plugin import SFEMPredictor
+
+    traci.start(["sumo", "-c", "my.sumocfg", "--step-length", "0.2"])
+    p = SFEMPredictor.attach(traci, samples=20)  # default checkpoint: model/sfem_gcn_sumo.pt
+    while traci.simulation.getMinExpectedNumber() > 0:
+        traci.simulationStep(traci.simulation.getTime() + 0.4)   # advance one 0.4 s tick
+        preds = p.step()                          # every agent with 8 ticks of history
+        preds.mean                                # (A, 12, 2) metres, next 12 ticks
+    traci.close()
+
+Call :meth:`SFEMPredictor.step` once per 0.4 s of simulated time (after your
+``simulationStep`` calls for that tick). Agents are read with the project's simulator code
+(:mod:`sfem_sumo.sim`): the same class table, the same track ids (a teleport or a jump starts a
+new track), riding persons are not agents. To read them the plugin subscribes every vehicle to
+position, speed and angle and every person to position, speed, angle and vehicle; if your own
+code subscribes the same agents to other variables, include these in your subscription (a
+later ``subscribe`` of the same object replaces the earlier one).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from sfem_sumo.errors import UserError
+from sfem_sumo.sim.config import TICK_SECONDS, SimConfig
+from sfem_sumo.sim.history import HistoryBuffer
+from sfem_sumo.sim.simulator import Simulator
+from sfem_sumo.sim.snapshot import Snapshot
+
+
+class AttachedReader(Simulator):
+    """The simulator's agent reader on a module that the user started and steps.
+
+    Reuses :class:`~sfem_sumo.sim.Simulator`'s snapshot code (class mapping, track ids, riding
+    persons, jump detection); it never steps or closes the simulation. Departures are found by
+    comparing ``getIDList()`` with the previous call (the user may run several SUMO steps per
+    tick, so SUMO's per-step departure lists are not enough).
+    """
+
+    def __init__(self, module: Any, jump_limit_m: float = 25.0):  # noqa: D107 - no sumocfg here
+        # Simulator.__init__ reads a sumocfg; an attached reader has none, so the fields the
+        # reading code uses are set here.
+        self.config = SimConfig("<attached>", jump_limit_m=jump_limit_m)
+        self.info = None
+        self.step_length, self.step_overridden, self.substeps = TICK_SECONDS, False, 1
+        self._module = module
+        self._exceptions = _exceptions_of(module)
+        import traci.constants as tc  # plain constants
+
+        self._tc = tc
+        self._error_log = None
+        self._tick = -1
+        self._t0 = float(module.simulation.getTime())
+        self._vclass: dict[str, int] = {}
+        self._skipped_ids: set[str] = set()
+        self._skipped: dict[str, int] = {}
+        self._tracks: dict = {}
+        self._next_track = 0
+        self.teleport_count = 0
+        self._known_vehicles: set[str] = set()
+        self._known_persons: set[str] = set()
+
+    def observe(self) -> Snapshot:
+        """The agents present now (no simulation step)."""
+        m, tc = self._module, self._tc
+        try:
+            now = float(m.simulation.getTime())
+            vids = set(m.vehicle.getIDList())
+            for vid in sorted(vids - self._known_vehicles):
+                self._subscribe_vehicle(vid)
+            for vid in self._known_vehicles - vids:
+                self._vclass.pop(vid, None)
+            self._known_vehicles = vids
+            pids = set(m.person.getIDList())
+            for pid in sorted(pids - self._known_persons):
+                self._subscribe_person(pid)
+            self._known_persons = pids
+            teleported = set(m.simulation.getStartingTeleportIDList()) | set(m.simulation.getEndingTeleportIDList())
+            vehicles = {k: r for k, r in m.vehicle.getAllSubscriptionResults().items()
+                        if tc.VAR_POSITION in r and tc.VAR_SPEED in r and tc.VAR_ANGLE in r}
+            persons = {k: r for k, r in m.person.getAllSubscriptionResults().items()
+                       if tc.VAR_POSITION in r and tc.VAR_SPEED in r and tc.VAR_ANGLE in r}
+        except self._exceptions as exc:
+            raise UserError(f"SUMO call failed: {' '.join(str(exc).split())}") from None
+        ticks = (now - self._t0) / TICK_SECONDS
+        tick = int(round(ticks))
+        if abs(ticks - tick) > 1e-6:
+            raise UserError(
+                f"SFEMPredictor.step() at t={now:g} s: call it every 0.4 s of simulated time "
+                f"(started at t={self._t0:g} s)"
+            )
+        self._tick = tick
+        self.teleport_count += len(teleported)
+        return self._snapshot(now, vehicles, persons, teleported)
+
+    def close(self) -> None:  # the user's simulation is theirs to close
+        self._module = None
+
+
+def _exceptions_of(module: Any) -> tuple[type[BaseException], ...]:
+    found = tuple(e for e in (getattr(module, "TraCIException", None), getattr(module, "FatalTraCIError", None)) if e)
+    if found:
+        return found
+    import traci.exceptions as te
+
+    return (te.TraCIException, te.FatalTraCIError)
+
+
+@dataclass(frozen=True)
+class PluginPrediction:
+    """Predictions of one tick for A agents, metres, SUMO coordinates.
+
+    Attributes:
+        time: simulation time (s).
+        agent_ids: (A,) SUMO ids (str); ``is_person`` tells vehicles from persons.
+        is_person: (A,) bool.
+        track_ids: (A,) int64 track ids.
+        class_id: (A,) int64 class ids (:data:`sfem_sumo.classes.CLASS_NAMES`).
+        position: (A, 2) current positions.
+        mean: (A, 12, 2) mean prediction for the next 12 ticks (0.4 ... 4.8 s).
+        samples: (K, A, 12, 2) samples.
+    """
+
+    time: float
+    agent_ids: np.ndarray
+    is_person: np.ndarray
+    track_ids: np.ndarray
+    class_id: np.ndarray
+    position: np.ndarray
+    mean: np.ndarray
+    samples: np.ndarray
+
+    def __len__(self) -> int:
+        return int(self.track_ids.shape[0])
+
+
+class SFEMPredictor:
+    """Predicts every road user of a running simulation, one call per 0.4 s tick.
+
+    Create with :meth:`attach`. :attr:`last` holds the latest snapshot (all agents, also those
+    without enough history yet).
+    """
+
+    def __init__(self, reader: AttachedReader, predictor):
+        self.reader = reader
+        self.predictor = predictor
+        self.history = HistoryBuffer(max(predictor.history_ticks, 8))
+        self.last: Snapshot | None = None
+        self._last_pred: PluginPrediction | None = None
+
+    @classmethod
+    def attach(
+        cls,
+        module: Any,
+        checkpoint: str | Path | None = None,
+        samples: int = 20,
+        radius: float | None = 20.0,
+        max_scene: int | None = 64,
+        seed: int = 0,
+        predictor=None,
+    ) -> SFEMPredictor:
+        """Attach to a started ``traci``/``libsumo`` module (or a TraCI connection object).
+
+        Args:
+            module: what you ``import``ed and ``start``ed (``traci``, ``libsumo``, or
+                ``traci.getConnection(label)``).
+            checkpoint: model checkpoint; default ``model/sfem_gcn_sumo.pt`` of the repository.
+            samples: K samples per agent.
+            radius, max_scene: neighbourhood partition (see :mod:`sfem_sumo.partition`).
+            seed: sampling seed.
+            predictor: a ready :class:`~sfem_sumo.predict.Predictor` (then ``checkpoint``,
+                ``samples``, ``radius``, ``max_scene`` and ``seed`` are ignored).
+        """
+        if predictor is None:
+            from sfem_sumo.closed_loop import default_checkpoint
+            from sfem_sumo.predict import Predictor
+
+            path = Path(checkpoint) if checkpoint is not None else default_checkpoint()
+            predictor = Predictor.from_checkpoint(path, samples=samples, radius=radius, max_scene=max_scene, seed=seed)
+        return cls(AttachedReader(module), predictor)
+
+    def step(self) -> PluginPrediction:
+        """Read the agents now, predict those with enough history (8 ticks). Call every 0.4 s."""
+        snap = self.reader.observe()
+        if self.last is not None and snap.tick == self.last.tick and self._last_pred is not None:
+            return self._last_pred  # called twice in the same tick
+        self.last = snap
+        self.history.update(snap)
+        hist = self.history.get(self.predictor.history_ticks)
+        pred = self.predictor.predict(hist.xy, hist.class_id)
+        order = np.searchsorted(snap.track_ids, hist.track_ids)  # snapshot is sorted by track id
+        self._last_pred = PluginPrediction(
+            time=snap.time,
+            agent_ids=hist.agent_ids,
+            is_person=snap.is_person[order] if len(snap) else np.empty(0, dtype=bool),
+            track_ids=hist.track_ids,
+            class_id=hist.class_id,
+            position=hist.xy[:, -1] if len(hist) else np.empty((0, 2)),
+            mean=pred.mean,
+            samples=pred.samples,
+        )
+        return self._last_pred
