@@ -352,26 +352,51 @@ def generate(config: GenerateConfig) -> dict:
     return meta
 
 
+def _ignore_sigint() -> None:
+    """Worker initializer: Ctrl-C is handled by the parent, which then ends the workers."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _terminate(pool: ProcessPoolExecutor) -> None:
+    terminate = getattr(pool, "terminate_workers", None)  # Python >= 3.14
+    if terminate is not None:
+        terminate()
+        return
+    for process in list((getattr(pool, "_processes", None) or {}).values()):
+        process.terminate()
+    pool.shutdown(wait=True, cancel_futures=True)
+
+
 def _run_jobs(jobs: list[SeedJob], n_jobs: int, progress: bool) -> None:
+    """Run seeds in spawned worker processes (libsumo: one simulation per process at a time).
+
+    The first failure, or Ctrl-C, cancels the remaining seeds and ends the workers at once;
+    seeds already finished stay on disk.
+    """
     if not jobs:
         return
     from tqdm import tqdm
 
     bar = tqdm(total=len(jobs), desc="seeds", unit="seed", disable=not progress)
-    with ProcessPoolExecutor(
-        max_workers=min(n_jobs, len(jobs)), mp_context=get_context("spawn")
-    ) as pool:
-        futures = {pool.submit(simulate_seed, j): j for j in jobs}
-        try:
-            for future in as_completed(futures):
-                future.result()  # re-raises the worker's UserError
-                bar.update(1)
-        except BaseException:
-            for f in futures:
-                f.cancel()
-            raise
-        finally:
-            bar.close()
+    pool = ProcessPoolExecutor(
+        max_workers=min(n_jobs, len(jobs)),
+        mp_context=get_context("spawn"),
+        initializer=_ignore_sigint,
+    )
+    try:
+        futures = [pool.submit(simulate_seed, j) for j in jobs]
+        for future in as_completed(futures):
+            future.result()  # re-raises the worker's UserError
+            bar.update(1)
+    except BaseException:
+        _terminate(pool)
+        raise
+    else:
+        pool.shutdown(wait=True)
+    finally:
+        bar.close()
 
 
 def config_as_dict(config: GenerateConfig) -> dict:

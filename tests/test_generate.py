@@ -177,12 +177,33 @@ def test_bad_route_via_subprocess(user_cfg, tmp_path):
 
 
 @pytest.mark.slow
-def test_bundled_crossroads_three_seeds_have_all_four_classes(tmp_path):
+def test_ctrl_c_keeps_finished_seeds_and_a_rerun_completes(tmp_path):
+    """Also the done-when check: bundled crossroads, seeds 0:3, all four classes in each file."""
+    import signal
+    import time
+
     cfg = REPO / "sumo_scenarios" / "crossroads" / "crossroads.sumocfg"
-    out = tmp_path / "x"
-    assert gen(cfg, "--seeds", "0:3", "--out", out, "--duration", "100", "--jobs", "2") == 0
+    out = tmp_path / "intr"
+    args = ["generate", str(cfg), "--seeds", "0:3", "--out", str(out), "--duration", "100",
+            "--no-progress"]
+    code = ("import signal, sys; signal.signal(signal.SIGINT, signal.default_int_handler);"
+            "from sfem_sumo.cli import main; sys.exit(main(sys.argv[1:]))")
+    env = dict(os.environ, PYTHONPATH=str(REPO))
+    proc = subprocess.Popen([sys.executable, "-c", code, *args], env=env, text=True,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True)
+    deadline = time.monotonic() + 60
+    while not (out / "seed_0000.txt").exists() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    os.killpg(proc.pid, signal.SIGINT)  # Ctrl-C reaches the whole process group
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130
+    assert err.strip().splitlines()[-1] == "sfem-sumo: interrupted" and "Traceback" not in err
+    done = sorted(p.name for p in out.glob("*.txt"))
+    assert done[0] == "seed_0000.txt" and len(done) < 3
+    mtime = (out / "seed_0000.txt").stat().st_mtime_ns
+    assert main(args) == 0
+    assert sorted(p.name for p in out.glob("*.txt")) == [f"seed_000{i}.txt" for i in range(3)]
+    assert (out / "seed_0000.txt").stat().st_mtime_ns == mtime
     for p in sorted(out.glob("*.txt")):
-        t = read_trajectory_file(p)
-        present = {CLASS_NAMES[c] for c in np.unique(t.class_id)}
+        present = {CLASS_NAMES[c] for c in np.unique(read_trajectory_file(p).class_id)}
         assert {"Pedestrian", "Biker", "Car", "Bus"} <= present, p
-    assert len(list(out.glob("*.txt"))) == 3
