@@ -1,9 +1,9 @@
 """Synthetic trajectory data from SUMO: one simulation per seed, sampled every 0.4 s.
 
-Each seed runs in its own process (spawn; libsumo allows one simulation per process) and writes
-one file ``seed_NNNN.txt`` in the processed format ``frame agent_id x y label`` (metres, SUMO
-coordinates as-is with y up; frame = tick index; agent_id = the simulator's track id, so an
-agent that teleports becomes a new track). ``meta.json`` beside the files records units, time
+Seeds run in spawned worker processes (libsumo allows one simulation per process at a time).
+Each writes one file ``seed_NNNN.txt`` in the processed format ``frame agent_id x y label``
+(metres, SUMO coordinates as-is with y up; frame = tick index; agent_id = the simulator's track
+id, so an agent that teleports becomes a new track). ``meta.json`` beside the files records units, time
 step, scenario, seeds, SUMO version, class counts and duration. With a split, files go into
 ``train/``, ``val/``, ``test/`` subfolders.
 
