@@ -1,0 +1,365 @@
+"""Reading a run folder for the report, tolerating anything missing or partial.
+
+Every loader returns ``None`` (or an empty result) instead of raising for absent, unreadable or
+malformed inputs, and appends a human-readable line to ``notes``; the page lists those lines.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+log = logging.getLogger(__name__)
+
+DT = 0.4  # s per prediction step (SDD's 2.5 fps, the model's tick)
+OBS_STEPS = 8  # observed past drawn on the map, in steps
+
+PRED_COLUMNS = (
+    "time",
+    "agent_id",
+    "class",
+    "step",
+    "pred_x",
+    "pred_y",
+    "true_x",
+    "true_y",
+    "cv_x",
+    "cv_y",
+)
+TRACK_COLUMNS = ("time", "agent_id", "track_id", "class", "x", "y")
+
+
+@dataclass
+class Selected:
+    """One agent at one prediction time, drawn on the map."""
+
+    agent_id: str
+    cls: str
+    time: float
+    motion: float  # metres travelled (start to end) over the true future
+    past: np.ndarray  # (P, 2), observed positions up to and including ``time``
+    pred: np.ndarray  # (T, 2) mean prediction, steps 1..T
+    true: np.ndarray  # (T, 2) observed future (NaN where unobserved)
+    cv: np.ndarray  # (T, 2) constant-velocity baseline
+
+    def errors(self, which: str) -> tuple[float, float]:
+        """(ADE, FDE) of ``which`` ("pred" or "cv") against the truth, over finite steps."""
+        p = self.pred if which == "pred" else self.cv
+        e = np.hypot(*(p - self.true).T)
+        ok = np.isfinite(e)
+        if not ok.any():
+            return math.nan, math.nan
+        return float(e[ok].mean()), float(e[-1]) if ok[-1] else math.nan
+
+
+@dataclass
+class RunInputs:
+    run_dir: Path
+    metrics: dict[str, Any] = field(default_factory=dict)
+    final: pd.DataFrame | None = None  # one row per scored prediction: class, err_model, err_cv
+    horizon: int = 12
+    n_prediction_rows: int = 0
+    selected: list[Selected] = field(default_factory=list)
+    tracks: pd.DataFrame | None = None
+    net: Any = None  # sumolib Net
+    net_path: Path | None = None
+    notes: list[str] = field(default_factory=list)
+
+    @property
+    def dt(self) -> float:
+        """Seconds per prediction step: metrics.json's ``model_time_step``, else 0.4 s."""
+        v = get(self.metrics, "model_time_step")
+        try:
+            v = float(v)
+        except (TypeError, ValueError):
+            return DT
+        return v if math.isfinite(v) and v > 0 else DT
+
+    def note(self, text: str) -> None:
+        log.warning("report: %s", text)
+        self.notes.append(text)
+
+
+def get(d: Any, *keys: str, default: Any = None) -> Any:
+    """Nested dict lookup that never raises."""
+    for k in keys:
+        if not isinstance(d, dict) or k not in d:
+            return default
+        d = d[k]
+    return d
+
+
+def load_metrics(run: RunInputs) -> None:
+    path = run.run_dir / "metrics.json"
+    if not path.is_file():
+        run.note("metrics.json is missing: no summary numbers, horizon curves or latency.")
+        return
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, ValueError) as e:
+        run.note(f"metrics.json could not be read ({type(e).__name__}: {e}).")
+        return
+    if not isinstance(data, dict):
+        run.note("metrics.json does not hold an object.")
+        return
+    run.metrics = data
+
+
+def _parquet_columns(path: Path) -> list[str] | None:
+    import pyarrow.parquet as pq
+
+    try:
+        return list(pq.read_schema(path).names)
+    except Exception as e:  # noqa: BLE001 - any reader failure means "unreadable input"
+        log.warning("report: cannot read the schema of %s: %s", path, e)
+        return None
+
+
+def _read(path: Path, columns: list[str], filters=None) -> pd.DataFrame | None:
+    try:
+        return pd.read_parquet(path, columns=columns, filters=filters)
+    except Exception as e:  # noqa: BLE001 - corrupt or truncated files are expected here
+        log.warning("report: cannot read %s: %s", path, e)
+        return None
+
+
+def load_predictions(run: RunInputs, max_selected: int = 8) -> None:
+    """Final-step errors of every scored prediction, and the few predictions drawn on the map."""
+    path = run.run_dir / "predictions.parquet"
+    if not path.is_file():
+        run.note(
+            "predictions.parquet is missing: no error histogram and no trajectories on the map."
+        )
+        return
+    cols = _parquet_columns(path)
+    if cols is None:
+        run.note("predictions.parquet could not be read.")
+        return
+    missing = [c for c in PRED_COLUMNS if c not in cols]
+    if missing:
+        run.note(f"predictions.parquet lacks columns {', '.join(missing)}.")
+        return
+    steps = _read(path, ["step"])
+    if steps is None:
+        run.note("predictions.parquet could not be read.")
+        return
+    run.n_prediction_rows = len(steps)
+    if steps.empty:
+        run.note("predictions.parquet holds no predictions.")
+        return
+    s = pd.to_numeric(steps["step"], errors="coerce")
+    if not s.notna().any():
+        run.note("predictions.parquet has no valid step numbers.")
+        return
+    run.horizon = H = int(s.max())
+    ends = _read(path, list(PRED_COLUMNS), filters=[("step", "in", sorted({1, H}))])
+    if ends is None:
+        run.note("predictions.parquet could not be read.")
+        return
+    ends["agent_id"] = ends["agent_id"].astype(str)
+    ends["class"] = ends["class"].astype(str)
+    for c in ("time", "pred_x", "pred_y", "true_x", "true_y", "cv_x", "cv_y"):
+        ends[c] = pd.to_numeric(ends[c], errors="coerce")
+    last = ends[ends["step"] == H]
+    last = last[np.isfinite(last["true_x"]) & np.isfinite(last["true_y"])]
+    run.final = pd.DataFrame(
+        {
+            "class": last["class"].to_numpy(),
+            "err_model": np.hypot(
+                last["pred_x"] - last["true_x"], last["pred_y"] - last["true_y"]
+            ).to_numpy(),
+            "err_cv": np.hypot(
+                last["cv_x"] - last["true_x"], last["cv_y"] - last["true_y"]
+            ).to_numpy(),
+        }
+    )
+    if run.final.empty:
+        run.note(
+            "No prediction has an observed future (no scored predictions): no error histogram."
+        )
+        return
+    first = ends[ends["step"] == 1][["time", "agent_id", "true_x", "true_y"]]
+    both = last[["time", "agent_id", "class", "true_x", "true_y"]].merge(
+        first, on=["time", "agent_id"], suffixes=("", "_1")
+    )
+    both["motion"] = np.hypot(both["true_x"] - both["true_x_1"], both["true_y"] - both["true_y_1"])
+    both = both[np.isfinite(both["motion"])]
+    picks = pick_agents(both, max_selected)
+    if picks.empty:
+        return
+    rows = _read(path, list(PRED_COLUMNS), filters=[("agent_id", "in", list(picks["agent_id"]))])
+    if rows is None:
+        return
+    rows["agent_id"] = rows["agent_id"].astype(str)
+    for c in ("time", "pred_x", "pred_y", "true_x", "true_y", "cv_x", "cv_y"):
+        rows[c] = pd.to_numeric(rows[c], errors="coerce")
+    by_agent = dict(tuple(rows.groupby("agent_id", sort=False)))
+    for p in picks.rename(columns={"class": "cls"}).itertuples(index=False):
+        r = by_agent.get(p.agent_id)
+        if r is None:
+            continue
+        r = r[np.isclose(r["time"].to_numpy(), p.time)].sort_values("step")
+        xy = r[["pred_x", "pred_y", "true_x", "true_y", "cv_x", "cv_y"]].to_numpy(dtype=float)
+        run.selected.append(
+            Selected(
+                agent_id=p.agent_id,
+                cls=str(p.cls),
+                time=float(p.time),
+                motion=float(p.motion),
+                past=np.zeros((0, 2)),
+                pred=xy[:, 0:2],
+                true=xy[:, 2:4],
+                cv=xy[:, 4:6],
+            )
+        )
+
+
+def pick_agents(cands: pd.DataFrame, n: int) -> pd.DataFrame:
+    """Up to ``n`` agents, one prediction each (its largest motion): first the most moving agent of
+    each class (so slow classes appear beside cars), then the most moving of the rest."""
+    if cands.empty or n <= 0:
+        return cands.iloc[:0]
+    best = cands.sort_values(["motion", "time"], ascending=[False, True]).drop_duplicates(
+        "agent_id"
+    )
+    firsts = best.drop_duplicates("class").head(n)
+    rest = best[~best["agent_id"].isin(firsts["agent_id"])].head(n - len(firsts))
+    return pd.concat([firsts, rest]).sort_values("motion", ascending=False)
+
+
+def load_tracks(run: RunInputs, max_points: int = 6000) -> None:
+    """Tracks for the map background (thinned to ``max_points``) and the selected agents' pasts."""
+    path = run.run_dir / "tracks.parquet"
+    if not path.is_file():
+        run.note("tracks.parquet is missing: the map shows no observed tracks.")
+        return
+    cols = _parquet_columns(path)
+    if cols is None:
+        run.note("tracks.parquet could not be read.")
+        return
+    missing = [c for c in ("time", "agent_id", "x", "y") if c not in cols]
+    if missing:
+        run.note(f"tracks.parquet lacks columns {', '.join(missing)}.")
+        return
+    use = [c for c in TRACK_COLUMNS if c in cols]
+    df = _read(path, use)
+    if df is None:
+        run.note("tracks.parquet could not be read.")
+        return
+    if df.empty:
+        run.note("tracks.parquet holds no positions.")
+        return
+    df["agent_id"] = df["agent_id"].astype(str)
+    df["class"] = df["class"].astype(str) if "class" in df else ""
+    if "track_id" not in df:
+        df["track_id"] = pd.factorize(df["agent_id"])[0]
+    for c in ("time", "x", "y"):
+        df[c] = pd.to_numeric(df[c], errors="coerce")
+    df = df[np.isfinite(df["x"]) & np.isfinite(df["y"]) & np.isfinite(df["time"])]
+    df = df.sort_values(["track_id", "time"], kind="stable")
+    dt = _tick(df["time"])
+    for s in run.selected:
+        mine = df[
+            (df["agent_id"] == s.agent_id)
+            & (df["time"] <= s.time + 1e-6)
+            & (df["time"] >= s.time - OBS_STEPS * max(dt, run.dt) - 1e-6)
+        ]
+        s.past = mine[["x", "y"]].to_numpy(dtype=float)
+    k = max(1, math.ceil(len(df) / max_points))
+    if k > 1:
+        idx = df.groupby("track_id", sort=False).cumcount().to_numpy()
+        is_last = ~df["track_id"].duplicated(keep="last").to_numpy()
+        df = df[(idx % k == 0) | is_last]
+    run.tracks = df[["track_id", "class", "x", "y"]].reset_index(drop=True)
+
+
+def _tick(times: pd.Series) -> float:
+    u = np.unique(times.to_numpy())
+    if u.size < 2:
+        return DT
+    return float(np.median(np.diff(u)))
+
+
+def resolve_net(run: RunInputs, net_file: Path | None) -> Path | None:
+    """The network file: the argument, else ``metrics.json``'s ``net_file`` (tried as given,
+    relative to the run folder and its parent, and beside the scenario), else the ``net-file`` of
+    the scenario's ``.sumocfg`` (``scenario_path`` or ``scenario``)."""
+    given = net_file if net_file is not None else get(run.metrics, "net_file")
+    if given and isinstance(given, (str, Path)):
+        p = Path(given)
+        cands = [p]
+        if not p.is_absolute():
+            cands += [run.run_dir / p, run.run_dir.parent / p]
+            for key in ("scenario_path", "scenario"):
+                scen = get(run.metrics, key)
+                if isinstance(scen, str) and scen:
+                    cands.append(Path(scen).parent / p)
+        for c in cands:
+            if c.is_file():
+                return c
+        run.note(f"Network file {given} was not found: the map has no roads.")
+        return None
+    from_cfg = _net_of_scenario(run)
+    if from_cfg is not None:
+        return from_cfg
+    run.note("No network file was given (net_file is null or absent): the map has no roads.")
+    return None
+
+
+def _net_of_scenario(run: RunInputs) -> Path | None:
+    for key in ("scenario_path", "scenario"):
+        scen = get(run.metrics, key)
+        if not isinstance(scen, str) or not scen.endswith(".sumocfg"):
+            continue
+        for cfg in (Path(scen), run.run_dir / scen):
+            if not cfg.is_file():
+                continue
+            try:
+                from sfem_sumo.sim.config import read_sumocfg
+
+                return read_sumocfg(cfg).net_file
+            except Exception as e:  # noqa: BLE001 - a broken config only costs the roads
+                log.warning("report: cannot read the network of %s: %s", cfg, e)
+    return None
+
+
+def load_net(run: RunInputs, net_file: Path | None) -> None:
+    path = resolve_net(run, net_file)
+    if path is None:
+        return
+    try:
+        import sumolib
+
+        run.net = sumolib.net.readNet(
+            str(path), withInternal=True, withConnections=False, withFoes=False
+        )
+        run.net_path = path
+    except Exception as e:  # noqa: BLE001 - a broken net must not stop the report
+        run.note(f"Network file {path} could not be read ({type(e).__name__}: {e}).")
+
+
+def load_run(run_dir: Path, net_file: Path | None = None) -> RunInputs:
+    """Everything the report needs from ``run_dir``; never raises for bad inputs."""
+    run = RunInputs(run_dir=Path(run_dir))
+    if not run.run_dir.is_dir():
+        run.note(f"Run folder {run_dir} does not exist.")
+    else:
+        for step in (load_metrics, load_predictions, load_tracks):
+            _guard(run, step)
+    _guard(run, lambda r: load_net(r, net_file))
+    return run
+
+
+def _guard(run: RunInputs, step) -> None:
+    try:
+        step(run)
+    except Exception as e:  # noqa: BLE001 - odd data must not stop the report; logged in full
+        log.exception("report: loading step failed")
+        run.note(f"An input could not be loaded ({type(e).__name__}: {e}).")
