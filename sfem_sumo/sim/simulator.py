@@ -296,58 +296,44 @@ class Simulator:
 
     def _snapshot(self, now: float, vehicles: dict, persons: dict, teleported: set[str]) -> Snapshot:
         tc = self._tc
-        ids: list[str] = []
-        person_flags: list[bool] = []
-        rows: list[tuple[float, float, float, float, int]] = []  # x, y, speed, angle, class
+        pos, spd, ang = tc.VAR_POSITION, tc.VAR_SPEED, tc.VAR_ANGLE
+        vclass = self._vclass
         # sorted ids: track ids do not depend on the backend's result order
-        for vid in sorted(vehicles):
-            r = vehicles[vid]
-            cid = self._vclass.get(vid)
-            if cid is None:
-                continue
-            x, y = r[tc.VAR_POSITION][:2]
-            if x < _INVALID_COORD:  # teleporting / off the network
-                continue
-            ids.append(vid)
-            person_flags.append(False)
-            rows.append((x, y, r[tc.VAR_SPEED], r[tc.VAR_ANGLE], cid))
-        for pid in sorted(persons):
-            r = persons[pid]
-            if r.get(tc.VAR_VEHICLE):  # riding: the vehicle is the agent
-                continue
-            x, y = r[tc.VAR_POSITION][:2]
-            if x < _INVALID_COORD:
-                continue
-            ids.append(pid)
-            person_flags.append(True)
-            rows.append((x, y, r[tc.VAR_SPEED], r[tc.VAR_ANGLE], PEDESTRIAN))
-        table = np.array(rows, dtype=np.float64).reshape(-1, 5)  # (N, 5)
-        jump2 = self.config.jump_limit_m**2
-        person_jump2 = self.config.person_jump_limit_m**2
-        tracks: dict[tuple[bool, str], tuple[int, float, float]] = {}
-        track_ids = np.empty(len(ids), dtype=np.int64)
-        for i, (aid, is_person) in enumerate(zip(ids, person_flags, strict=True)):
-            key = (is_person, aid)
-            x, y = table[i, 0], table[i, 1]
-            prev = self._tracks.get(key)
-            if (
-                prev is not None
-                and not (not is_person and aid in teleported)
-                and (x - prev[1]) ** 2 + (y - prev[2]) ** 2 <= (person_jump2 if is_person else jump2)
-            ):
-                tid = prev[0]
-            else:
-                tid = self._next_track
-                self._next_track += 1
-            tracks[key] = (tid, x, y)
-            track_ids[i] = tid
-        self._tracks = tracks
+        vids = [v for v in sorted(vehicles) if v in vclass]
+        pids = [p for p in sorted(persons) if not persons[p].get(tc.VAR_VEHICLE)]  # not riding
+        rows = [(*vehicles[v][pos][:2], vehicles[v][spd], vehicles[v][ang], vclass[v]) for v in vids]
+        rows += [(*persons[p][pos][:2], persons[p][spd], persons[p][ang], PEDESTRIAN) for p in pids]
+        table = np.array(rows, dtype=np.float64).reshape(-1, 5)  # (N, 5) x, y, speed, angle, class
+        is_person = np.zeros(len(rows), dtype=bool)
+        is_person[len(vids) :] = True
+        ids = np.asarray(vids + pids, dtype=object)
+        valid = table[:, 0] > _INVALID_COORD  # teleporting / off the network: left out
+        if not valid.all():
+            table, is_person, ids = table[valid], is_person[valid], ids[valid]
+        keys = list(zip(is_person.tolist(), ids.tolist(), strict=True))
+        n = len(keys)
+        # continue a track when the agent was there last tick, did not teleport and did not jump
+        previous = [self._tracks.get(k) for k in keys]
+        prev = np.array([p if p is not None else (-1, np.nan, np.nan) for p in previous])
+        prev = prev.reshape(n, 3)  # (N, 3) track id, x, y
+        d2 = ((table[:, :2] - prev[:, 1:3]) ** 2).sum(axis=1)  # NaN (no previous) compares False
+        limit = np.where(is_person, self.config.person_jump_limit_m, self.config.jump_limit_m)
+        keep = d2 <= limit**2  # (N,)
+        if teleported:
+            keep &= ~np.array([not p and a in teleported for p, a in keys], dtype=bool)
+        track_ids = prev[:, 0].astype(np.int64)
+        fresh = np.flatnonzero(~keep)
+        track_ids[fresh] = np.arange(self._next_track, self._next_track + len(fresh))
+        self._next_track += len(fresh)
+        self._tracks = dict(
+            zip(keys, zip(track_ids.tolist(), table[:, 0].tolist(), table[:, 1].tolist(), strict=True), strict=True)
+        )
         order = np.argsort(track_ids, kind="stable")
         return Snapshot(
             time=now,
             tick=self._tick,
-            agent_ids=np.asarray(ids, dtype=object)[order],
-            is_person=np.asarray(person_flags, dtype=bool)[order],
+            agent_ids=ids[order],
+            is_person=is_person[order],
             track_ids=track_ids[order],
             xy=table[order, 0:2].copy(),
             speed=table[order, 2].copy(),
