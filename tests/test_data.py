@@ -154,3 +154,16 @@ def test_collate_pads_and_masks(tmp_path):
     assert [b.tolist() for b in batches] == [[1, 4], [2, 0], [3]]
     shuffled = list(bucketed_batches(sizes, 2, np.random.default_rng(0)))
     assert sorted(np.concatenate(shuffled).tolist()) == [0, 1, 2, 3, 4]
+
+
+def test_resample_units_and_time_step_by_hand():
+    from sfem_sumo.data.resample import resample_trajectories
+
+    # Frames 0..6 and 9..12 at 0.4 s (a gap at 7, 8), x = 3 px per frame; to 1/3 s steps, x2 units.
+    frames = list(range(7)) + list(range(9, 13))
+    tr = parse_trajectory_text("".join(f"{f} 3.0 {f * 3.0} 1.0 Car\n" for f in frames), "r")
+    r = resample_trajectories(tr, 0.4, 1 / 3, 2.0)
+    assert r.frame.tolist() == [0, 1, 2, 3, 4, 5, 6, 7, 11, 12, 13, 14]
+    assert r.agent_id.tolist() == [3000] * 8 + [3001] * 4  # the gap splits the track
+    assert np.allclose(r.xy[:, 0], 15.0 * r.frame / 3.0)  # x = 6 units/frame = 15 units/s
+    assert np.allclose(r.xy[:, 1], 2.0) and (r.class_id == 2).all()

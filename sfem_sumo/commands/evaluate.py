@@ -9,9 +9,11 @@ from pathlib import Path
 
 import numpy as np
 
-from sfem_sumo.checkpoint import load_checkpoint
+from sfem_sumo.checkpoint import DataSpec, load_checkpoint
 from sfem_sumo.classes import CLASS_NAMES
-from sfem_sumo.data.windows import load_window_dirs
+from sfem_sumo.data.resample import load_windows_converted
+from sfem_sumo.data.units import data_spec_for
+from sfem_sumo.data.windows import WindowSet, concat_windows, load_window_dirs
 from sfem_sumo.errors import UserError
 from sfem_sumo.evaluate import evaluate_model
 from sfem_sumo.metrics import METRIC_KEYS
@@ -43,12 +45,22 @@ def format_table(result: dict) -> str:
     return "\n".join(lines)
 
 
+def windows_in_model_units(dirs: list[Path], model: DataSpec, cache_dir: Path | None) -> tuple[WindowSet, str]:
+    """Windows of ``dirs``, converted to the model's units and time step when the data differ."""
+    specs = [data_spec_for(d) for d in dirs]
+    same = all(s.units == model.units and abs(s.time_step - model.time_step) < 1e-6 for s in specs)
+    if same:
+        return load_window_dirs(dirs, cache_dir=cache_dir), f"data in the model's units ({model.units})"
+    parts = [load_windows_converted(d, model) for d in dirs]
+    return concat_windows([p[0] for p in parts]), parts[0][1]
+
+
 def run(args: argparse.Namespace) -> int:
     if args.samples < 1 or args.seeds < 1:
         raise UserError("--samples and --seeds must be at least 1")
     ckpt = load_checkpoint(args.checkpoint, args.device)
     model = ckpt.model
-    ws = load_window_dirs(args.data, cache_dir=args.cache_dir)
+    ws, units_note = windows_in_model_units(args.data, ckpt.data, args.cache_dir)
     if ws.n_windows == 0:
         raise UserError(f"{args.data}: no 20-frame windows with at least 2 agents")
     t0 = time.perf_counter()
@@ -62,6 +74,9 @@ def run(args: argparse.Namespace) -> int:
         "samples": args.samples,
         "seeds": args.seeds,
         "units": ckpt.data.units,
+        "meters_per_unit": ckpt.data.meters_per_unit,
+        "time_step": ckpt.data.time_step,
+        "units_note": units_note,
         "checkpoint": str(args.checkpoint),
         "data": [str(d) for d in args.data],
         "seconds": seconds,
@@ -71,6 +86,7 @@ def run(args: argparse.Namespace) -> int:
         f"{args.checkpoint}: {result['params']:,} parameters, {ws.n_windows:,} windows, {ws.n_agents:,} agents, "
         f"K={args.samples}, {args.seeds} seeds, units {ckpt.data.units}, {seconds:.1f} s"
     )
+    print(units_note)
     print(format_table(result))
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
