@@ -745,6 +745,7 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     p.add_argument("--seeds", type=int, default=5)
     p.add_argument("--timing-scenes", type=int, default=300)
     p.add_argument("--timing-rounds", type=int, default=3)
+    p.add_argument("--complete-only", action="store_true", help="evaluate only finished training runs")
     p.add_argument("--force-eval", action="store_true", help="re-evaluate unchanged checkpoints")
     p.add_argument("--threads", type=int, default=1, help="torch CPU threads")
     p.add_argument("--device", default="cpu")
@@ -785,6 +786,9 @@ def main(argv: list[str] | None = None) -> int:
                 for spec in untrained:
                     train_spec(spec, args, train_ws, val_ws)
         for spec in todo:
+            if args.complete_only and spec.trainable and epochs_done(spec.out) < spec.epochs:
+                print(f"{spec.label}: run not complete, not evaluated now (--complete-only)", flush=True)
+                continue
             evaluate_spec(spec, args, test_ws, store)
             save_store(args.store, store)
         if "timing" in parts:
