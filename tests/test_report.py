@@ -156,7 +156,10 @@ def make_run(
         )
     tracks = pd.concat(track_rows, ignore_index=True).sort_values(["time", "track_id"])
     preds = pd.concat(pred_rows, ignore_index=True)
-    preds["step"] = preds["step"].astype("int64")
+    preds["step"] = preds["step"].astype("int8")  # the dtypes ``sfem-sumo run`` writes
+    for df in (tracks, preds):
+        df["agent_id"] = df["agent_id"].astype("string")
+        df["class"] = df["class"].astype("string")
     run_dir.mkdir(parents=True, exist_ok=True)
     tracks.to_parquet(run_dir / "tracks.parquet", index=False)
     preds.to_parquet(run_dir / "predictions.parquet", index=False)
@@ -170,9 +173,9 @@ def make_run(
     sc["ecv"] = np.hypot(sc.cv_x - sc.true_x, sc.cv_y - sc.true_y)
 
     def block(df, col, model):
-        per = df.groupby(["agent_id", "time"])
-        ade = per[col].mean().groupby("agent_id").mean()
-        fde = df[df.step == H].groupby(["agent_id"])[col].mean()
+        # as ``sfem-sumo run`` scores: one sample per scored prediction (agent and time)
+        ade = df.groupby(["agent_id", "time"])[col].mean()
+        fde = df[df.step == H][col]
         b = {"ADE": float(ade.mean()), "FDE": float(fde.mean()), "n_agents": int(ade.size)}
         if model:
             b.update(
@@ -199,7 +202,6 @@ def make_run(
         for tk, na, npr in zip(n_ag.index, n_ag.to_numpy(), n_pr.to_numpy())
     ]
     lats = np.array([t["latency_ms"] for t in lat_ticks])
-    scored_agents = sc.agent_id.nunique()
     metrics = {
         "overall": block(sc, "e", True),
         "per_class": {c: block(sc[sc["class"] == c], "e", True) for c in classes},
@@ -217,8 +219,8 @@ def make_run(
         },
         "counts": {
             "predicted": int(preds.agent_id.nunique()),
-            "scored": int(scored_agents),
-            "unscored": int(preds.agent_id.nunique() - scored_agents),
+            "scored": int(len(sc) // H),
+            "unscored": int((len(preds) - len(sc)) // H),
             "predictions_made": int(len(preds) // H),
         },
         "latency_ms": {
@@ -359,7 +361,7 @@ def test_table_numbers_match_metrics(tmp_path):
     assert list(rows)[:3] == ["Overall", "Pedestrian", "Biker"]  # project class order
     for name, (m, cv) in blocks.items():
         r = rows[name]
-        assert r[("n_agents", None)][0] == str(m["n_agents"])
+        assert r[("n_agents", None)][0] == f"{m['n_agents']:,}"
         for key in ("ADE", "FDE"):
             a, b = r[(key, "sfem")], r[(key, "cv")]
             assert a[0] == f"{m[key]:,.2f}" and b[0] == f"{cv[key]:,.2f}"

@@ -32,10 +32,10 @@ body{font-family:system-ui,-apple-system,"Segoe UI",Roboto,"DejaVu Sans",Arial,s
  margin:0;background:#f3f4f6;color:#222;font-size:14px;line-height:1.4}
 main{max-width:1180px;margin:0 auto;padding:18px 20px 40px}
 h1{font-size:22px;margin:4px 0 2px}h2{font-size:17px;margin:0 0 8px}
-.sub{color:#555;margin:0 0 12px;word-break:break-all}
+.sub{color:#555;margin:0 0 12px;overflow-wrap:anywhere}
 section{background:#fff;border:1px solid #ddd;border-radius:6px;padding:14px 16px;margin:14px 0}
 dl.meta{display:grid;grid-template-columns:max-content 1fr max-content 1fr;gap:4px 14px;margin:0}
-dl.meta dt{color:#555}dl.meta dd{margin:0;word-break:break-all;font-variant-numeric:tabular-nums}
+dl.meta dt{color:#555}dl.meta dd{margin:0;overflow-wrap:anywhere;font-variant-numeric:tabular-nums}
 .badge{display:inline-block;padding:1px 8px;border-radius:10px;font-weight:600;font-size:12.5px}
 .ok{background:#d9f2dd;color:#1d6b2a}.warn{background:#fff1cc;color:#7a5600}.bad{background:#fbd9d9;color:#8f1d1d}
 .notes{background:#fff8e6;border-color:#f0d58a}.notes ul{margin:4px 0 0 18px;padding:0}
@@ -102,6 +102,13 @@ def _status(status: Any) -> str:
     return f'<span class="badge {cls}">{esc(status)}</span>'
 
 
+def _latency(lat: Any) -> str:
+    vals = [get(lat, k) for k in ("p50", "p99", "mean")]
+    if not any(math.isfinite(num(v)) for v in vals):
+        return DASH
+    return " / ".join(fnum(v, 1) for v in vals) + " ms"
+
+
 def _text(v: Any) -> str:
     if v is None or v == "":
         return DASH
@@ -148,10 +155,7 @@ def header(run: RunInputs) -> str:
         ("Predictions scored", fint(get(counts, "scored"))),
         ("Predictions unscored", fint(get(counts, "unscored"))),
         ("Real-time factor", fnum(rtf, 2, "\u00d7") if math.isfinite(rtf) else DASH),
-        (
-            "Latency p50 / p99 / mean",
-            f"{fnum(get(lat, 'p50'), 1)} / {fnum(get(lat, 'p99'), 1)} / {fnum(get(lat, 'mean'), 1)} ms",
-        ),
+        ("Latency p50 / p99 / mean", _latency(lat)),
         ("Ticks recorded", fint(len(ticks)) if isinstance(ticks, list) else DASH),
         ("Baseline", _text(cv_kind) if cv_kind else "constant velocity"),
         (
