@@ -167,3 +167,17 @@ def test_resample_units_and_time_step_by_hand():
     assert r.agent_id.tolist() == [3000] * 8 + [3001] * 4  # the gap splits the track
     assert np.allclose(r.xy[:, 0], 15.0 * r.frame / 3.0)  # x = 6 units/frame = 15 units/s
     assert np.allclose(r.xy[:, 1], 2.0) and (r.class_id == 2).all()
+
+
+def test_split_by_radius_and_thin(tmp_path):
+    from sfem_sumo.data.windows import split_windows_by_radius, thin_windows
+
+    # Three agents: 0 and 1 two metres apart, 2 far away. 22 frames -> 3 windows.
+    lines = [f"{f} {a}.0 {x} 0.0 Pedestrian\n" for f in range(22) for a, x in ((0, 0.0), (1, 2.0), (2, 500.0))]
+    ws = build_windows([write(tmp_path, "s.txt", "".join(lines))], WindowConfig())
+    assert ws.n_windows == 3 and ws.window_sizes.tolist() == [3, 3, 3]
+    split = split_windows_by_radius(ws, radius=10.0)
+    assert split.window_sizes.tolist() == [2, 1, 2, 1, 2, 1]
+    assert split.agent_id.tolist() == [0, 1, 2] * 3
+    assert split.window_start.tolist() == [0, 0, 1, 1, 2, 2]
+    assert thin_windows(ws, 2).window_start.tolist() == [0, 2]

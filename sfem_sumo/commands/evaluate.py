@@ -13,7 +13,12 @@ from sfem_sumo.checkpoint import DataSpec, load_checkpoint
 from sfem_sumo.classes import CLASS_NAMES
 from sfem_sumo.data.resample import load_windows_converted
 from sfem_sumo.data.units import data_spec_for
-from sfem_sumo.data.windows import WindowSet, concat_windows, load_window_dirs
+from sfem_sumo.data.windows import (
+    WindowSet,
+    concat_windows,
+    load_window_dirs,
+    split_windows_by_radius,
+)
 from sfem_sumo.errors import UserError
 from sfem_sumo.evaluate import evaluate_model
 from sfem_sumo.metrics import METRIC_KEYS
@@ -30,6 +35,9 @@ def add_parser(sub) -> None:
     p.add_argument("--save-samples", type=Path, default=None, metavar="OUT.npz", help="write arrays to recompute every metric")
     p.add_argument("--batch-size", type=int, default=1024, help="windows per forward pass")
     p.add_argument("--device", default="cpu")
+    p.add_argument("--scene-radius", type=float, default=None, metavar="R",
+                   help="split windows into neighbourhoods closer than R (model units) as 'run' does")
+    p.add_argument("--max-scene", type=int, default=64)
     p.add_argument("--cache-dir", type=Path, default=None)
     p.set_defaults(func=run)
 
@@ -61,6 +69,9 @@ def run(args: argparse.Namespace) -> int:
     ckpt = load_checkpoint(args.checkpoint, args.device)
     model = ckpt.model
     ws, units_note = windows_in_model_units(args.data, ckpt.data, args.cache_dir)
+    if args.scene_radius is not None:
+        ws = split_windows_by_radius(ws, args.scene_radius, args.max_scene)
+        units_note += f"; windows split into neighbourhoods of radius {args.scene_radius:g} {ckpt.data.units}"
     if ws.n_windows == 0:
         raise UserError(f"{args.data}: no 20-frame windows with at least 2 agents")
     t0 = time.perf_counter()

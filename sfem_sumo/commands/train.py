@@ -10,7 +10,12 @@ from pathlib import Path
 import torch
 
 from sfem_sumo.data.units import data_spec_for
-from sfem_sumo.data.windows import load_window_dirs
+from sfem_sumo.data.windows import (
+    WindowSet,
+    load_window_dirs,
+    split_windows_by_radius,
+    thin_windows,
+)
 from sfem_sumo.errors import UserError
 from sfem_sumo.nets.registry import MODELS
 from sfem_sumo.nets.sfem_gcn import count_parameters
@@ -41,6 +46,12 @@ def add_parser(sub) -> None:
         metavar="KEY=VALUE",
         help="model config override, e.g. --set n_stgcn=2 --set use_semantic_graph=false (repeatable)",
     )
+    p.add_argument("--window-stride", type=int, default=1, metavar="N",
+                   help="keep windows starting every N frames (default 1 = the SDD protocol)")
+    p.add_argument("--scene-radius", type=float, default=None, metavar="R",
+                   help="split windows into neighbourhoods of agents closer than R (data units) at the "
+                        "last observed frame, as 'run' does; default: no split (the SDD protocol)")
+    p.add_argument("--max-scene", type=int, default=64, help="largest neighbourhood with --scene-radius")
     p.add_argument("--cache-dir", type=Path, default=None, help="window cache (default ~/.cache/sfem-sumo)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=run)
@@ -71,6 +82,18 @@ def parse_overrides(cfg_cls, items: list[str], base: dict | None = None) -> dict
     return out
 
 
+def prepare_windows(dirs: list[Path], args: argparse.Namespace) -> WindowSet:
+    """Windows of ``dirs`` with the optional stride and neighbourhood split applied."""
+    if args.window_stride < 1:
+        raise UserError("--window-stride must be at least 1")
+    ws = thin_windows(load_window_dirs(dirs, cache_dir=args.cache_dir), args.window_stride)
+    if args.scene_radius is not None:
+        if args.scene_radius <= 0 or args.max_scene < 1:
+            raise UserError("--scene-radius and --max-scene must be positive")
+        ws = split_windows_by_radius(ws, args.scene_radius, args.max_scene)
+    return ws
+
+
 def run(args: argparse.Namespace) -> int:
     if args.device.startswith("cuda") and not torch.cuda.is_available():
         raise UserError("--device cuda: no CUDA device is available on this machine")
@@ -86,8 +109,8 @@ def run(args: argparse.Namespace) -> int:
         select_on=args.select_on,
         device=args.device,
     )
-    train_ws = load_window_dirs(args.data, cache_dir=args.cache_dir)
-    val_ws = load_window_dirs(args.val, cache_dir=args.cache_dir)
+    train_ws = prepare_windows(args.data, args)
+    val_ws = prepare_windows(args.val, args)
     if train_ws.n_windows == 0 or val_ws.n_windows == 0:
         raise UserError("no 20-frame windows with at least 2 agents in the training or validation data")
     data = data_spec_for(args.data[0], train_ws.files)
@@ -114,6 +137,9 @@ def run(args: argparse.Namespace) -> int:
         "val_files": list(val_ws.files),
         "train_windows": train_ws.n_windows,
         "val_windows": val_ws.n_windows,
+        "window_stride": args.window_stride,
+        "scene_radius": args.scene_radius,
+        "max_scene": args.max_scene if args.scene_radius is not None else None,
     }
     train(model, train_ws, val_ws, cfg, args.out, data, data_info, progress=not args.quiet)
     print(f"best checkpoint: {args.out}")

@@ -251,3 +251,50 @@ def load_window_dirs(
 ) -> WindowSet:
     """Windows of several data directories, concatenated (each cached on its own)."""
     return concat_windows([load_windows(d, config, cache_dir) for d in dirs])
+
+
+def thin_windows(ws: WindowSet, stride: int) -> WindowSet:
+    """Keep the windows whose start frame is a multiple of ``stride`` (1 keeps all).
+
+    Windows sliding by one frame overlap in 19 of 20 frames; on long synthetic runs a stride
+    cuts training cost with little loss of information.
+    """
+    if stride < 1:
+        raise ValueError("stride must be >= 1")
+    if stride == 1:
+        return ws
+    return ws.subset(np.flatnonzero(ws.window_start % stride == 0))
+
+
+def split_windows_by_radius(ws: WindowSet, radius: float, max_size: int | None = None) -> WindowSet:
+    """Split every window into neighbourhoods, as the live loop does.
+
+    Agents closer than ``radius`` at the last observed frame (chained) stay in one scene
+    (:func:`sfem_sumo.partition.partition`, with its ``max_size`` bound). Single agents become
+    scenes of one. Used for synthetic SUMO data, where a whole network is one "window".
+    """
+    from sfem_sumo.partition import partition
+
+    obs_last = ws.traj[:, ws.config.obs_len - 1]  # (A, 2)
+    labels = np.zeros(ws.n_agents, dtype=np.int64)
+    offset = 0
+    for w in range(ws.n_windows):  # per window: partition needs each window's own geometry
+        lo, hi = ws.window_ptr[w], ws.window_ptr[w + 1]
+        lab = partition(obs_last[lo:hi], radius, max_size)
+        labels[lo:hi] = lab + offset
+        offset += int(lab.max()) + 1
+    order = np.lexsort((np.arange(ws.n_agents), labels))  # group agents by new scene, stable
+    labels_sorted = labels[order]
+    sizes = np.bincount(labels_sorted)
+    parent = ws.agent_window[order]
+    first = np.concatenate([[0], np.cumsum(sizes)[:-1]])
+    return WindowSet(
+        traj=ws.traj[order],
+        class_id=ws.class_id[order],
+        agent_id=ws.agent_id[order],
+        window_ptr=np.concatenate([[0], np.cumsum(sizes)]).astype(np.int64),
+        window_file=ws.window_file[parent[first]],
+        window_start=ws.window_start[parent[first]],
+        files=ws.files,
+        config=ws.config,
+    )
