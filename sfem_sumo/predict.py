@@ -88,7 +88,7 @@ class LivePrediction:
 
     Attributes:
         mean: (A, horizon, 2) float64 mean prediction; NaN at ticks beyond the model's horizon.
-        samples: (K, A, horizon, 2) float64 samples (NaN likewise); K may be 0.
+        samples: (K, A, horizon, 2) float32 samples (NaN likewise); K may be 0.
         scene: (A,) int64 scene (neighbourhood) of each agent in the batch.
         n_scenes: number of scenes.
         n_passes: forward passes used (scenes of similar size share one).
@@ -138,6 +138,7 @@ class Predictor:
         horizon: int = 12,
         tick_seconds: float = 0.4,
         obs_ticks: int = 8,
+        jit: bool = True,
     ):
         if samples < 0:
             raise UserError("the number of samples must be >= 0")
@@ -172,6 +173,31 @@ class Predictor:
             raise UserError(f"the model's horizon ({self.pred_len * dt:.2f} s) is shorter than one tick")
         self._scale = 1.0 if data.units == "m" else 1.0 / float(data.meters_per_unit)
         self._flip = data.units == "px"
+        self.jit = jit
+        self._net = None  # the module called: TorchScript-frozen (jit) or the model itself
+
+    def _network(self) -> torch.nn.Module:
+        """The model for inference; with ``jit``, traced and frozen once (fewer Python calls per
+        forward), checked against the eager model on a probe batch, eager when that fails."""
+        if self._net is not None:
+            return self._net
+        self._net = self.model
+        if self.jit:
+            g = torch.Generator().manual_seed(0)
+            obs = torch.randn((3, self.obs_len, 5, 2), generator=g).cumsum(1)
+            cls = torch.randint(0, int(getattr(self.model.cfg, "num_classes", 1)), (3, 5), generator=g)
+            mask = torch.ones((3, 5), dtype=torch.bool)
+            mask[1, 3:] = False
+            try:
+                with warnings.catch_warnings(), torch.no_grad():
+                    warnings.simplefilter("ignore")
+                    traced = torch.jit.freeze(torch.jit.trace(self.model, (obs, cls, mask), check_trace=False))
+                    probe = (obs[:2, :, :4], cls[:2, :4], mask[:2, :4])  # other shapes than the trace's
+                    if torch.allclose(traced(*probe), self.model(*probe), atol=1e-4, rtol=1e-4):
+                        self._net = traced
+            except Exception:  # any tracing problem: stay eager
+                self._net = self.model
+        return self._net
 
     @classmethod
     def from_checkpoint(cls, path, device: str = "cpu", **kwargs) -> Predictor:
@@ -253,40 +279,60 @@ class Predictor:
         if self._flip:
             obs = obs * np.array([1.0, -1.0])
         class_id = np.asarray(class_id, dtype=np.int64)
-        mean_m = np.zeros((A, self.pred_len, 2))
-        samp_m = np.zeros((K, A, self.pred_len, 2))
+        mean_m = np.zeros((A, self.pred_len, 2), dtype=np.float32)
+        samp_m = np.zeros((K, A, self.pred_len, 2), dtype=np.float32)
         groups = _size_groups(counts)
         group_of_scene = np.empty(n_scenes, dtype=np.int64)
         for g, group in enumerate(groups):
             group_of_scene[group] = g
         group_of_agent = group_of_scene[scene]  # (A,)
         for g in range(len(groups)):  # few passes: scenes of similar size
-            agents = np.flatnonzero(group_of_agent == g)
+            agents = np.flatnonzero(group_of_agent == g) if len(groups) > 1 else np.arange(A)
             batch = batch_from_arrays(obs[agents].astype(np.float32), class_id[agents], scene[agents], self.pred_len)
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")  # torch's notice about oneDNN TF32 on Intel GPUs
                 with torch.backends.mkldnn.flags(enabled=False):  # faster for these tiny convolutions
-                    out = predict_batch(self.model, batch, K, self.generator)
-            m = batch.mask.numpy()
-            idx = agents[batch.agent_index.numpy()[m]]  # (A_g,) rows of the flat arrays
-            mean_m[idx] = out.mean.permute(0, 2, 1, 3).numpy()[m]  # (A_g, P, 2)
-            if K:
-                samp_m[:, idx] = out.samples.permute(0, 1, 3, 2, 4).numpy()[:, m]  # (K, A_g, P, 2)
-        unflip = np.array([1.0, -1.0]) if self._flip else np.ones(2)
-        shift = origin[scene]  # (A, 2)
+                    out = predict_batch(_Frozen(self._network(), self.model.cfg), batch, 0)
+            flat = batch.agent_index.reshape(-1)  # (B*N,) agent (in `agents`) per slot, -1 padding
+            slots = torch.nonzero(flat >= 0).reshape(-1)
+            idx = agents[flat[slots].numpy()]  # (A_g,) rows of the flat arrays
+            Bn, P = flat.shape[0], self.pred_len
+            mean_m[idx] = out.mean.permute(0, 2, 1, 3).reshape(Bn, P, 2).index_select(0, slots).numpy()
+            if K:  # samples of real agents only (no random numbers spent on padding)
+                raw = out.raw.permute(0, 2, 1, 3).reshape(Bn, P, 5).index_select(0, slots)  # (A_g, P, 5)
+                disp = sample_displacements(raw.permute(1, 0, 2)[None], K, self.generator)  # (K, 1, P, A_g, 2)
+                scale = self.model.cfg.coord_scale
+                samp = torch.cumsum(disp[:, 0], dim=1) * scale  # (K, P, A_g, 2) relative to the last obs
+                last = batch.obs[:, -1].reshape(Bn, 2).index_select(0, slots)  # (A_g, 2)
+                samp_m[:, idx] = (samp.permute(0, 2, 1, 3) + last[None, :, None, :]).numpy()
+        shift = origin[scene]  # (A, 2) float64
+        factor = (np.array([1.0, -1.0]) if self._flip else np.ones(2)) / self._scale
+        identity = not self._flip and self._scale == 1.0
         if not self.resampled and self.pred_len >= T:  # same grid: the first T steps as they are
-            mean_out = mean_m[:, :T] * (unflip / self._scale) + shift[:, None, :]
-            samp_out = samp_m[:, :, :T] * (unflip / self._scale) + shift[None, :, None, :]
+            mean_out = (mean_m[:, :T] if identity else mean_m[:, :T] * factor) + shift[:, None, :]
+            samp_out = samp_m[:, :, :T] if identity else samp_m[:, :, :T] * factor.astype(np.float32)
+            samp_out = samp_out + shift.astype(np.float32)[None, :, None, :]
         else:
-            cur = obs[:, -1]  # (A, 2) current position, model units (the mean's start)
+            cur = obs[:, -1].astype(np.float32)  # (A, 2) current position, model units (the mean's start)
             mean_full = np.concatenate([cur[:, None], mean_m], axis=1)  # (A, P+1, 2)
-            mean_out = np.matmul(self._w_out, mean_full) * (unflip / self._scale) + shift[:, None, :]
+            mean_out = np.matmul(self._w_out, mean_full) * factor + shift[:, None, :]
             samp_full = np.concatenate([np.broadcast_to(cur[None, :, None], (K, A, 1, 2)), samp_m], axis=2)
-            samp_out = np.matmul(self._w_out, samp_full) * (unflip / self._scale) + shift[None, :, None, :]
+            w = self._w_out.astype(np.float32)
+            samp_out = np.matmul(w, samp_full) * factor.astype(np.float32) + shift.astype(np.float32)[None, :, None, :]
         return LivePrediction(mean_out, samp_out, scene, n_scenes, len(groups))
 
 
-def _size_groups(counts: np.ndarray, overhead: float = 400.0) -> list[np.ndarray]:
+class _Frozen:
+    """Adapter: a (possibly TorchScript) network with the model's ``cfg`` for :func:`predict_batch`."""
+
+    def __init__(self, net, cfg):
+        self.net, self.cfg = net, cfg
+
+    def __call__(self, *args):
+        return self.net(*args)
+
+
+def _size_groups(counts: np.ndarray, overhead: float = 2000.0) -> list[np.ndarray]:
     """Scene ids grouped into forward passes by size, trading padding against pass overhead.
 
     Scenes are put into power-of-two size classes; adjacent classes are merged (smallest first)

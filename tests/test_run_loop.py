@@ -346,7 +346,7 @@ class LinearModel(torch.nn.Module):
 def test_predictor_pixel_units_and_resampling():
     # SDD-like: pixels (0.05 m per px, image y down), 1/3 s per step, horizon 12 steps = 4 s
     model = LinearModel()
-    p = Predictor(model, DataSpec("px", 1.0 / 3.0, 0.05), samples=2, radius=None)
+    p = Predictor(model, DataSpec("px", 1.0 / 3.0, 0.05), samples=2, radius=None, jit=False)
     assert p.resampled and p.valid_steps == 10 and p.history_ticks == 8  # 4.0 s / 0.4 s
     assert "not scored" in p.units_note
     t = np.arange(8) * 0.4
@@ -359,6 +359,7 @@ def test_predictor_pixel_units_and_resampling():
     want = hist[0, -1] + np.arange(1, 13)[:, None] * np.array([0.05 * 1.2, -0.05 * 2 * 1.2])
     assert np.allclose(pred.mean[0, :10], want[:10], atol=1e-4)
     assert np.isnan(pred.mean[0, 10:]).all() and np.isnan(pred.samples[:, 0, 10:]).all()
+    assert np.allclose(pred.samples[:, 0, :10], pred.mean[0, :10], atol=1e-3)  # sigma ~ 0
 
 
 def test_predictor_rejects_pixels_without_scale():
