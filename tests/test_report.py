@@ -601,10 +601,22 @@ def test_run_command_style_metrics(tmp_path):
     )
     m["model_time_step"] = 0.4
     m["baseline_cv"]["kind"] = "constant velocity (last displacement), deterministic (no samples)"
-    m["per_horizon"]["overall"][-1] = None
+    m["per_horizon"]["overall"][-2:] = [None, None]
+    m["scored_steps"] = 10  # the model predicts 10 of the 12 ticks: steps 11, 12 are NaN
+    m["units"] = "px"  # the model's units; predictions and metrics stay in metres
+    m["ticks"][0]["latency_ms"] = 4000.0  # warm-up
     (run / "metrics.json").write_text(json.dumps(m))
+    preds = pd.read_parquet(run / "predictions.parquet")
+    preds.loc[preds.step > 10, ["pred_x", "pred_y"]] = np.nan
+    preds.to_parquet(run / "predictions.parquet", index=False)
     html = write_report(run).read_text(encoding="utf-8")
     assert SECTION_FAILED not in html and 'id="missing"' not in html
+    assert "at step 10 (4 s, the model&#x27;s last scored step of 12)" in html
+    final = html[html.index('<section id="final">') :]
+    final = final[: final.index("</section>")]
+    assert f">{DASH}<" not in final  # the model's final errors exist (step 10, not 12)
+    assert "ADE (m)" in html and "model units: px" in html
+    assert "marked by red triangles" in html and "up to 4,000 ms" in html
     assert '<use href="#sfem-net"/>' in html and "bus_corridor.net.xml" in html
     rows = table(html)
     assert rows["Overall"][("n_agents", None)][0] == f"{metrics['overall']['n_agents']:,}"

@@ -215,65 +215,89 @@ def line_panel(
     return "".join(out)
 
 
+def log_ticks(lo: float, hi: float) -> list[float]:
+    """1-2-5 ticks between lo and hi (both > 0) for a log axis."""
+    out = []
+    for e in range(math.floor(math.log10(lo)) - 1, math.ceil(math.log10(hi)) + 1):
+        for m in (1, 2, 5):
+            v = m * 10.0**e
+            if lo * (1 - 1e-9) <= v <= hi * (1 + 1e-9):
+                out.append(float(f"{v:.10g}"))
+    if len(out) > 9:  # a wide range: decades only
+        out = [v for v in out if float(round(math.log10(v), 9)).is_integer()]
+    return out
+
+
 def histogram(
     values: Sequence[tuple[str, np.ndarray, str, str]],
     xlabel: str,
     width: int = 760,
     height: int = 300,
-    bins: int = 30,
+    bins: int = 36,
 ) -> str:
-    """Overlaid histograms on shared bins; values are (name, data, colour, dash).
+    """Overlaid histograms on shared logarithmic bins; values are (name, data, colour, dash).
 
-    The upper edge is the 95th percentile of all data (error tails are long, the baseline's
-    especially); larger values are counted in the last bin, whose label says so.
+    Errors span decades (a pedestrian's centimetres, a turning car's metres), so the x axis is
+    logarithmic, from the 0.5th percentile of all data (at least 1 cm) to the 99.5th; smaller and larger values
+    are counted in the first and last bins, which the chart says.
     """
-    data = [v[np.isfinite(v)] for _, v, _, _ in values]
+    data = [np.asarray(v, float) for _, v, _, _ in values]
+    data = [d[np.isfinite(d)] for d in data]
     pooled = np.concatenate(data) if data else np.zeros(0)
     if pooled.size == 0:
         return ""
-    hi = float(np.percentile(pooled, 95))
-    if hi <= 0:
-        hi = float(pooled.max()) or 1.0
-    xt = nice_ticks(0.0, hi, 6)
-    hi = xt[-1] if xt and xt[-1] > 0 else hi
-    edges = np.linspace(0.0, hi, bins + 1)
+    pos = pooled[pooled > 0]
+    if pos.size == 0:
+        pos = np.array([1e-3, 1.0])
+    lo = max(float(np.percentile(pos, 0.5)), 0.01)  # below 1 cm: "exact", first bin
+    hi = float(np.percentile(pos, 99.5))
+    if hi <= lo * 1.5:
+        lo, hi = lo / 2, hi * 2
+    lo, hi = 10 ** (math.floor(math.log10(lo) * 4) / 4), 10 ** (math.ceil(math.log10(hi) * 4) / 4)
+    edges = np.logspace(math.log10(lo), math.log10(hi), bins + 1)
     counts = []
     for d in data:
-        c, _ = np.histogram(np.clip(d, 0.0, hi), bins=edges)
+        c, _ = np.histogram(np.clip(d, lo, hi * 0.999999), bins=edges)
         counts.append(c)
     top = max(int(c.max()) for c in counts) or 1
     yt = nice_ticks(0, top * 1.05, 4)
-    frame = Frame(width, height, 0.0, hi, 0.0, yt[-1] if yt else top, left=54)
+    lx0, lx1 = math.log10(lo), math.log10(hi)
+    frame = Frame(width, height, lx0, lx1, 0.0, yt[-1] if yt else top, left=54)
+    xt = [math.log10(v) for v in log_ticks(lo, hi)]
     out = [svg_open(width, height, "histogram of final errors")]
-    out += frame.axes(xt, yt, xlabel, "predictions")
+    out += frame.axes(
+        xt, yt, xlabel, "predictions", xfmt=lambda v: tick_label(float(f"{10**v:.3g}"))
+    )
+    lx = np.log10(edges)
     for k, ((name, _, colour, dash), c) in enumerate(zip(values, counts)):
         if k == 0:  # filled bars
             for i, n in enumerate(c):
                 if n == 0:
                     continue
-                x = frame.sx(edges[i]) + 0.5
-                w = frame.sx(edges[i + 1]) - frame.sx(edges[i]) - 1
+                x = frame.sx(lx[i]) + 0.5
+                w = frame.sx(lx[i + 1]) - frame.sx(lx[i]) - 1
                 y = frame.sy(n)
                 out.append(
                     f'<rect x="{fcoord(x, 1)}" y="{fcoord(y, 1)}" width="{fcoord(w, 1)}" '
                     f'height="{fcoord(frame.sy(0) - y, 1)}" fill="{colour}" fill-opacity="0.45">'
-                    f"<title>{esc(name)}: {n} in [{edges[i]:.2f}, {edges[i + 1]:.2f})</title></rect>"
+                    f"<title>{esc(name)}: {n} in [{edges[i]:.3g}, {edges[i + 1]:.3g})</title></rect>"
                 )
         else:  # outlined steps
-            pts = [f"{fcoord(frame.sx(0), 1)},{fcoord(frame.sy(0), 1)}"]
+            pts = [f"{fcoord(frame.sx(lx0), 1)},{fcoord(frame.sy(0), 1)}"]
             for i, n in enumerate(c):
                 y = fcoord(frame.sy(n), 1)
-                pts.append(f"{fcoord(frame.sx(edges[i]), 1)},{y}")
-                pts.append(f"{fcoord(frame.sx(edges[i + 1]), 1)},{y}")
-            pts.append(f"{fcoord(frame.sx(hi), 1)},{fcoord(frame.sy(0), 1)}")
+                pts.append(f"{fcoord(frame.sx(lx[i]), 1)},{y}")
+                pts.append(f"{fcoord(frame.sx(lx[i + 1]), 1)},{y}")
+            pts.append(f"{fcoord(frame.sx(lx1), 1)},{fcoord(frame.sy(0), 1)}")
             dash_attr = f' stroke-dasharray="{dash}"' if dash else ""
             out.append(
                 f'<polyline points="{" ".join(pts)}" fill="none" stroke="{colour}" '
                 f'stroke-width="2"{dash_attr}><title>{esc(name)}</title></polyline>'
             )
     out.append(
-        f'<text x="{fcoord(frame.sx(hi), 1)}" y="{frame.top + 2}" text-anchor="end" fill="#777">'
-        f"last bin includes errors \u2265 {edges[-2]:.2f}</text>"
+        f'<text x="{fcoord(frame.sx(lx1), 1)}" y="{frame.top + 2}" text-anchor="end" fill="#777">'
+        f"log scale; first bin includes errors &lt; {edges[1]:.3g}, last bin \u2265 "
+        f"{edges[-2]:.3g}</text>"
     )
     out.append("</svg>")
     return "".join(out)
@@ -289,8 +313,12 @@ def scatter(
     height: int = 300,
     max_points: int = 3000,
     colour: str = MODEL_COLOUR,
+    y_cap: float | None = None,
 ) -> str:
-    """A scatter of at most ``max_points`` points (evenly thinned) with labelled horizontal lines."""
+    """A scatter of at most ``max_points`` points (evenly thinned) with labelled horizontal lines.
+
+    Points above ``y_cap`` are drawn as triangles on the top edge (outliers such as a warm-up
+    tick would otherwise flatten everything else)."""
     ok = np.isfinite(xs) & np.isfinite(ys)
     xs, ys = np.asarray(xs, float)[ok], np.asarray(ys, float)[ok]
     if xs.size == 0:
@@ -300,19 +328,31 @@ def scatter(
         xs, ys = xs[idx], ys[idx]
     hl = [(n, v, c) for n, v, c in hlines if math.isfinite(v)]
     ymax = max(float(ys.max()), *(v for _, v, _ in hl)) if hl else float(ys.max())
+    if y_cap is not None and math.isfinite(y_cap) and y_cap > 0:
+        ymax = min(ymax, y_cap)
     x0, x1 = float(xs.min()), float(xs.max())
     pad = max((x1 - x0) * 0.03, 0.5)
     xt = nice_ticks(max(0.0, x0 - pad), x1 + pad, 6)
     yt = nice_ticks(0.0, ymax * 1.08 or 1.0, 4)
-    frame = Frame(width, height, xt[0], xt[-1], 0.0, yt[-1], left=54)
+    top = yt[-1]
+    frame = Frame(width, height, xt[0], xt[-1], 0.0, top, left=54)
     out = [svg_open(width, height, "latency against agents per tick")]
     out += frame.axes(xt, yt, xlabel, ylabel)
+    inside = ys <= top
     pts = "".join(
         f'<circle cx="{fcoord(frame.sx(x), 1)}" cy="{fcoord(frame.sy(y), 1)}" r="2.4"/>'
-        for x, y in zip(xs, ys)
+        for x, y in zip(xs[inside], ys[inside])
     )
     out.append(f'<g fill="{colour}" fill-opacity="0.45">{pts}</g>')
+    above = "".join(
+        f'<path d="M{fcoord(frame.sx(x), 1)},{frame.top - 1}l-4,7h8z"><title>{y:.1f}</title></path>'
+        for x, y in zip(xs[~inside], ys[~inside])
+    )
+    if above:
+        out.append(f'<g fill="#b22222">{above}</g>')
     for name, v, c in hl:
+        if v > top:
+            continue
         y = fcoord(frame.sy(v), 1)
         out.append(
             f'<line x1="{frame.left}" x2="{fcoord(frame.left + frame.pw, 1)}" y1="{y}" y2="{y}" '

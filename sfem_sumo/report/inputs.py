@@ -49,10 +49,11 @@ class Selected:
     true: np.ndarray  # (T, 2) observed future (NaN where unobserved)
     cv: np.ndarray  # (T, 2) constant-velocity baseline
 
-    def errors(self, which: str) -> tuple[float, float]:
-        """(ADE, FDE) of ``which`` ("pred" or "cv") against the truth, over finite steps."""
+    def errors(self, which: str, steps: int | None = None) -> tuple[float, float]:
+        """(ADE, FDE) of ``which`` ("pred" or "cv") over the first ``steps`` steps (all when
+        ``None``): mean over the finite steps, and the error at the last of them."""
         p = self.pred if which == "pred" else self.cv
-        e = np.hypot(*(p - self.true).T)
+        e = np.hypot(*(p - self.true).T)[:steps]
         ok = np.isfinite(e)
         if not ok.any():
             return math.nan, math.nan
@@ -64,7 +65,9 @@ class RunInputs:
     run_dir: Path
     metrics: dict[str, Any] = field(default_factory=dict)
     final: pd.DataFrame | None = None  # one row per scored prediction: class, err_model, err_cv
-    horizon: int = 12
+    horizon: int = 12  # predicted steps in predictions.parquet
+    eval_step: int = 12  # the step of the final error: the model's last scored step
+    tick: float | None = None  # seconds between ticks, from metrics.json's ticks or the tracks
     n_prediction_rows: int = 0
     selected: list[Selected] = field(default_factory=list)
     tracks: pd.DataFrame | None = None
@@ -74,13 +77,8 @@ class RunInputs:
 
     @property
     def dt(self) -> float:
-        """Seconds per prediction step: metrics.json's ``model_time_step``, else 0.4 s."""
-        v = get(self.metrics, "model_time_step")
-        try:
-            v = float(v)
-        except (TypeError, ValueError):
-            return DT
-        return v if math.isfinite(v) and v > 0 else DT
+        """Seconds per prediction step (one tick): from the recorded ticks, else 0.4 s."""
+        return self.tick if self.tick is not None else DT
 
     def note(self, text: str) -> None:
         log.warning("report: %s", text)
@@ -110,6 +108,16 @@ def load_metrics(run: RunInputs) -> None:
         run.note("metrics.json does not hold an object.")
         return
     run.metrics = data
+    ticks = data.get("ticks")
+    if isinstance(ticks, list):
+        times = pd.to_numeric(
+            pd.Series(
+                [t.get("time") if isinstance(t, dict) else None for t in ticks], dtype=object
+            ),
+            errors="coerce",
+        ).dropna()
+        if times.size >= 2:
+            run.tick = _tick(times)
 
 
 def _parquet_columns(path: Path) -> list[str] | None:
@@ -146,7 +154,7 @@ def load_predictions(run: RunInputs, max_selected: int = 8) -> None:
     if missing:
         run.note(f"predictions.parquet lacks columns {', '.join(missing)}.")
         return
-    steps = _read(path, ["step"])
+    steps = _read(path, ["step", "pred_x"])
     if steps is None:
         run.note("predictions.parquet could not be read.")
         return
@@ -154,12 +162,19 @@ def load_predictions(run: RunInputs, max_selected: int = 8) -> None:
     if steps.empty:
         run.note("predictions.parquet holds no predictions.")
         return
-    s = pd.to_numeric(steps["step"], errors="coerce")
-    if not s.notna().any():
+    st = pd.to_numeric(steps["step"], errors="coerce")
+    if not st.notna().any():
         run.note("predictions.parquet has no valid step numbers.")
         return
-    run.horizon = H = int(s.max())
-    ends = _read(path, list(PRED_COLUMNS), filters=[("step", "in", sorted({1, H}))])
+    run.horizon = H = int(st.max())
+    predicted = st[np.isfinite(pd.to_numeric(steps["pred_x"], errors="coerce"))]
+    last_predicted = int(predicted.max()) if predicted.size else H
+    scored_steps = get(run.metrics, "scored_steps")
+    ok = isinstance(scored_steps, int) and not isinstance(scored_steps, bool)
+    S = scored_steps if ok and 1 <= scored_steps <= H else H
+    run.eval_step = S = min(S, last_predicted)
+    del steps, st, predicted
+    ends = _read(path, list(PRED_COLUMNS), filters=[("step", "in", sorted({1, S, H}))])
     if ends is None:
         run.note("predictions.parquet could not be read.")
         return
@@ -167,16 +182,18 @@ def load_predictions(run: RunInputs, max_selected: int = 8) -> None:
     ends["class"] = ends["class"].astype(str)
     for c in ("time", "pred_x", "pred_y", "true_x", "true_y", "cv_x", "cv_y"):
         ends[c] = pd.to_numeric(ends[c], errors="coerce")
+    key = ["time", "agent_id"]
     last = ends[ends["step"] == H]
-    last = last[np.isfinite(last["true_x"]) & np.isfinite(last["true_y"])]
+    last = last[np.isfinite(last["true_x"]) & np.isfinite(last["true_y"])]  # scored predictions
+    at_s = last if S == H else ends[ends["step"] == S].merge(last[key], on=key)
     run.final = pd.DataFrame(
         {
-            "class": last["class"].to_numpy(),
+            "class": at_s["class"].to_numpy(),
             "err_model": np.hypot(
-                last["pred_x"] - last["true_x"], last["pred_y"] - last["true_y"]
+                at_s["pred_x"] - at_s["true_x"], at_s["pred_y"] - at_s["true_y"]
             ).to_numpy(),
             "err_cv": np.hypot(
-                last["cv_x"] - last["true_x"], last["cv_y"] - last["true_y"]
+                at_s["cv_x"] - at_s["true_x"], at_s["cv_y"] - at_s["true_y"]
             ).to_numpy(),
         }
     )
@@ -264,12 +281,13 @@ def load_tracks(run: RunInputs, max_points: int = 6000) -> None:
         df[c] = pd.to_numeric(df[c], errors="coerce")
     df = df[np.isfinite(df["x"]) & np.isfinite(df["y"]) & np.isfinite(df["time"])]
     df = df.sort_values(["track_id", "time"], kind="stable")
-    dt = _tick(df["time"])
+    if run.tick is None and df["time"].nunique() >= 2:
+        run.tick = _tick(df["time"])
     for s in run.selected:
         mine = df[
             (df["agent_id"] == s.agent_id)
             & (df["time"] <= s.time + 1e-6)
-            & (df["time"] >= s.time - OBS_STEPS * max(dt, run.dt) - 1e-6)
+            & (df["time"] >= s.time - (OBS_STEPS - 1) * run.dt - 1e-6)
         ]
         s.past = mine[["x", "y"]].to_numpy(dtype=float)
     k = max(1, math.ceil(len(df) / max_points))

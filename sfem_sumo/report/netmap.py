@@ -331,8 +331,8 @@ def closeups(run: RunInputs, has_net: bool, size: int = 250) -> list[str]:
             f'<rect x="{fcoord(vx)}" y="{fcoord(vy)}" width="{fcoord(vw)}" height="{fcoord(vh)}" fill="#f7f7f4"/>'
             f"{net}{_agent_paths(s, mpp, with_cv=True)}{_scale_bar(vx, vy, vw, vh, mpp)}</svg>"
         )
-        ade, fde = s.errors("pred")
-        cade, cfde = s.errors("cv")
+        ade, fde = s.errors("pred", run.eval_step)
+        cade, cfde = s.errors("cv", run.eval_step)
         cap = (
             f'<figcaption><b>{i}</b> <span class="swatch" style="background:{class_colour(s.cls)}"></span>'
             f"{esc(s.cls)} <code>{esc(s.agent_id)}</code> at t = {fnum(s.time, 1)} s<br>"

@@ -23,6 +23,7 @@ log = logging.getLogger(__name__)
 
 REPORT_NAME = "report.html"
 MODEL = "SFEM-GCN"
+UNIT = "m"  # predictions, tracks and metrics are in SUMO metres (the model's units may differ)
 BASE = "constant velocity"
 SECTION_FAILED = "This section could not be rendered"
 
@@ -35,7 +36,7 @@ h1{font-size:22px;margin:4px 0 2px}h2{font-size:17px;margin:0 0 8px}
 .sub{color:#555;margin:0 0 12px;overflow-wrap:anywhere}
 section{background:#fff;border:1px solid #ddd;border-radius:6px;padding:14px 16px;margin:14px 0}
 dl.meta{display:grid;grid-template-columns:max-content 1fr max-content 1fr;gap:4px 14px;margin:0}
-dl.meta dt{color:#555}dl.meta dd{margin:0;overflow-wrap:anywhere;font-variant-numeric:tabular-nums}
+dl.meta dt{color:#555}dl.meta dt.wide{grid-column:1}dl.meta dd.wide{grid-column:2 / -1}dl.meta dd{margin:0;overflow-wrap:anywhere;font-variant-numeric:tabular-nums}
 .badge{display:inline-block;padding:1px 8px;border-radius:10px;font-weight:600;font-size:12.5px}
 .ok{background:#d9f2dd;color:#1d6b2a}.warn{background:#fff1cc;color:#7a5600}.bad{background:#fbd9d9;color:#8f1d1d}
 .notes{background:#fff8e6;border-color:#f0d58a}.notes ul{margin:4px 0 0 18px;padding:0}
@@ -126,7 +127,8 @@ def header(run: RunInputs) -> str:
     lat = get(m, "latency_ms", default={})
     rtf = num(get(m, "real_time_factor"))
     net = run.net_path if run.net_path is not None else get(m, "net_file")
-    units = get(m, "units") or "m"
+    units = UNIT
+    model_units = get(m, "units")
     ticks = get(m, "ticks")
     scen_path = get(m, "scenario_path")
     cv_kind = get(m, "baseline_cv", "kind")
@@ -160,11 +162,19 @@ def header(run: RunInputs) -> str:
         ("Baseline", _text(cv_kind) if cv_kind else "constant velocity"),
         (
             "Units",
-            f"{esc(units)}"
-            + (f" \u2014 {esc(get(m, 'units_note'))}" if get(m, "units_note") else ""),
+            "positions and errors in metres (SUMO)"
+            + (f"; model units: {esc(model_units)}" if model_units and model_units != UNIT else ""),
         ),
     ]
-    dl = "".join(f"<dt>{k}</dt><dd>{v}</dd>" for k, v in rows)
+    note = get(m, "units_note")
+    if note:
+        rows.append(("Units note", esc(note)))
+    wide = {"Units", "Units note"}
+    dl = "".join(
+        f"<dt{' class=wide' if k in wide else ''}>{k}</dt>"
+        f"<dd{' class=wide' if k in wide else ''}>{v}</dd>"
+        for k, v in rows
+    )
     return (
         f"<header><h1>SFEM-GCN in SUMO \u2014 {esc(title)}</h1>"
         f'<p class="sub">Run folder <code>{esc(run.run_dir)}</code></p>'
@@ -229,7 +239,7 @@ def summary_table(run: RunInputs) -> str:
             "No metrics to tabulate (metrics.json is missing or holds no overall/per-class blocks)."
         )
     K = fint(get(m, "samples"))
-    units = esc(get(m, "units") or "m")
+    units = UNIT
     head = (
         "<thead><tr>"
         '<th rowspan="2" class="name">Class</th><th rowspan="2">Scored<br>predictions</th>'
@@ -279,7 +289,7 @@ def horizon_charts(run: RunInputs) -> str:
     pc_cv = get(ph_cv, "per_class", default={})
     pc = pc if isinstance(pc, dict) else {}
     pc_cv = pc_cv if isinstance(pc_cv, dict) else {}
-    units = get(m, "units") or "m"
+    units = UNIT
     panels = [("Overall", get(ph, "overall"), get(ph_cv, "overall"))]
     panels += [(c, pc.get(c), pc_cv.get(c)) for c in ordered_classes(pc, pc_cv)]
     out = []
@@ -339,13 +349,14 @@ def final_error_hist(run: RunInputs) -> str:
         return _empty(
             "No scored predictions (predictions.parquet is missing, empty, or has no observed futures)."
         )
-    units = get(run.metrics, "units") or "m"
-    H = run.horizon
+    units = UNIT
+    S = run.eval_step
+    last = "" if S == run.horizon else f", the model's last scored step of {run.horizon}"
     em = f["err_model"].to_numpy(dtype=float)
     ec = f["err_cv"].to_numpy(dtype=float)
     svg = charts.histogram(
         [(MODEL, em, charts.MODEL_COLOUR, ""), (BASE, ec, charts.CV_COLOUR, "6 4")],
-        f"final displacement error at step {H} ({H * run.dt:g} s), {units}",
+        f"displacement error at step {S} ({S * run.dt:g} s{last}), {units}",
     )
     lg = charts.legend(
         [(MODEL, charts.MODEL_COLOUR, "", "box"), (BASE, charts.CV_COLOUR, "6 4", "line")]
@@ -361,9 +372,9 @@ def final_error_hist(run: RunInputs) -> str:
         f"<tbody>{''.join(rows)}</tbody></table>"
     )
     return (
-        f'{lg}{svg}{table}<p class="muted small">Final error of every scored prediction '
-        f"(rows of predictions.parquet at step {H} with an observed future; one per agent and "
-        f"prediction time). Errors in {esc(units)}.</p>"
+        f'{lg}{svg}{table}<p class="muted small">Final error of every scored prediction in '
+        "predictions.parquet (one per agent and prediction time whose whole future was observed), "
+        f"at step {S} for both {MODEL} and the baseline. Errors in {units}.</p>"
     )
 
 
@@ -388,17 +399,29 @@ def latency_chart(run: RunInputs) -> str:
         p50 = float(np.percentile(ys_a[ok], 50))
     if not math.isfinite(p99):
         p99 = float(np.percentile(ys_a[ok], 99))
+    y = ys_a[ok]
+    cap = 1.3 * max(p99, float(np.percentile(y, 99)))
+    n_above = int((y > cap).sum()) if y.max() > cap else 0
     svg = charts.scatter(
         xs_a,
         ys_a,
         "agents in the simulation at the tick",
         "prediction latency (ms)",
         hlines=[(f"p50 {p50:.1f} ms", p50, "#2a7a2a"), (f"p99 {p99:.1f} ms", p99, "#b22222")],
+        y_cap=cap if n_above else None,
     )
     thinned = " (thinned evenly to 3,000 points)" if ok.sum() > 3000 else ""
+    outl = (
+        f" {fint(n_above)} tick{'s' if n_above != 1 else ''} slower than {cap:.0f} ms "
+        f"(up to {y.max():,.0f} ms, e.g. the first tick's warm-up) are marked by red triangles "
+        "on the top edge."
+        if n_above
+        else ""
+    )
     return (
         f'{svg}<p class="muted small">One point per tick: {fint(ok.sum())} ticks{thinned}. '
-        "Latency is the wall time of one prediction step for all agents in the tick.</p>"
+        "Latency is the wall time of one prediction step for all agents in the tick."
+        f"{outl}</p>"
     )
 
 
@@ -408,7 +431,7 @@ def map_section(run: RunInputs) -> str:
         return _empty("Nothing to draw: no network, no tracks and no predictions.")
     lg = charts.legend(
         [
-            (f"observed past ({OBS_STEPS * run.dt:g} s)", PAST, ""),
+            (f"observed past ({OBS_STEPS} ticks)", PAST, ""),
             ("true future", TRUE, ""),
             (f"{MODEL} mean prediction", PRED, "6 3"),
             (f"{BASE} (close-ups)", CV, "2 3"),
