@@ -411,6 +411,7 @@ class ClosedLoop:
 
         snap = filter_region(snap, self.region)
         t0 = time.perf_counter()
+        c0 = time.thread_time()
         done = self.scorer.observe(snap)
         self.history.update(snap)
         hist = self.history.get(self.predictor.history_ticks)
@@ -429,13 +430,14 @@ class ClosedLoop:
                   pred.samples if self.predictor.samples > 0 else None, cv_mean, cv_samples)
         )
         latency = (time.perf_counter() - t0) * 1000.0
+        cpu = (time.thread_time() - c0) * 1000.0
         if self.writer is not None:
             self.writer.add_tracks(snap)
             for block in done:
                 self.writer.add_final(block)
         self.ticks.append({
             "time": round(float(snap.time), 6), "n_agents": len(snap), "n_predicted": A,
-            "n_scenes": int(pred.n_scenes), "latency_ms": round(latency, 4),
+            "n_scenes": int(pred.n_scenes), "latency_ms": round(latency, 4), "cpu_ms": round(cpu, 4),
         })
         return TickResult(snap.time, len(snap), A, int(pred.n_scenes), latency, hist.track_ids, hist.class_id,
                           hist.xy[:, -1] if A else np.empty((0, 2)), pred.mean)
@@ -450,6 +452,7 @@ class ClosedLoop:
         """The scoring part of ``metrics.json``."""
         m = self.scorer.model_acc.summary()
         lat = np.array([t["latency_ms"] for t in self.ticks]) if self.ticks else np.zeros(0)
+        cpu = np.array([t["cpu_ms"] for t in self.ticks]) if self.ticks else np.zeros(0)
         return {
             **m,
             "baseline_cv": self.scorer.cv_acc.summary() | {
@@ -463,6 +466,13 @@ class ClosedLoop:
                 "p50": float(np.percentile(lat, 50)) if len(lat) else None,
                 "p99": float(np.percentile(lat, 99)) if len(lat) else None,
                 "mean": float(lat.mean()) if len(lat) else None,
+            },
+            # the same work in CPU time of the loop's thread: what the latency is on a machine
+            # that is not shared (wall-clock latency includes waiting for a core)
+            "cpu_ms": {
+                "p50": float(np.percentile(cpu, 50)) if len(cpu) else None,
+                "p99": float(np.percentile(cpu, 99)) if len(cpu) else None,
+                "mean": float(cpu.mean()) if len(cpu) else None,
             },
         }
 
@@ -704,13 +714,15 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
             except Exception:
                 version = "unknown"
             try:
-                scenario_name = read_sumocfg(cfg.scenario).path.name.removesuffix(".sumocfg")
+                sumocfg = read_sumocfg(cfg.scenario)
+                scenario_name, net_file = sumocfg.path.name.removesuffix(".sumocfg"), str(sumocfg.net_file)
             except Exception:
-                scenario_name = Path(cfg.scenario).name
+                scenario_name, net_file = Path(cfg.scenario).name, None
             doc = {
                 "status": status,
                 "scenario": scenario_name,
                 "scenario_path": str(Path(cfg.scenario).resolve()),
+                "net_file": net_file,
                 "checkpoint": str(cfg.checkpoint),
                 "units": None if predictor is None else predictor.data.units,
                 "units_note": None if predictor is None else predictor.units_note,

@@ -374,3 +374,15 @@ def test_predictor_slow_model_needs_longer_history():
     hist = np.stack([3.0 * t, 0 * t], -1)[None]
     pred = p.predict(hist, np.array([0]))
     assert np.allclose(pred.mean[0], hist[0, -1] + np.arange(1, 13)[:, None] * np.array([0.5, 1.0]), atol=1e-5)
+
+
+def test_predictor_frozen_network_equals_eager():
+    rng = np.random.default_rng(2)
+    hist = rng.uniform(0, 100, (30, 1, 2)) + np.cumsum(rng.normal(0, 1, (30, 8, 2)), 1)
+    cls = rng.integers(0, 6, 30)
+    model = tiny_model(1)
+    a = Predictor(model, DataSpec("m", 0.4), samples=0, radius=15.0, jit=False).predict(hist, cls)
+    p = Predictor(model, DataSpec("m", 0.4), samples=0, radius=15.0, jit=True)
+    b = p.predict(hist, cls)
+    assert p._net is not model  # traced and frozen
+    assert np.array_equal(a.scene, b.scene) and np.abs(a.mean - b.mean).max() < 1e-3

@@ -70,19 +70,22 @@ def bench_synthetic(predictor, sizes, ticks, density):
     rows = []
     for n in sizes:
         loop = ClosedLoop(predictor, None)
-        lat, scenes = [], []
+        scenes = []
         for s in synthetic_snapshots(n, ticks, density):
             r = loop.process(s)
             if r.n_predicted:
-                lat.append(r.latency_ms)
                 scenes.append(r.n_scenes)
-        lat = np.array(lat[2:])  # first predicting ticks warm up allocators
+        used = [t for t in loop.ticks if t["n_predicted"]][2:]  # the first ones warm up allocators
+        lat = np.array([t["latency_ms"] for t in used])
+        cpu = np.array([t["cpu_ms"] for t in used])
         rows.append({"agents": n, "p50_ms": float(np.percentile(lat, 50)), "p99_ms": float(np.percentile(lat, 99)),
-                     "mean_ms": float(lat.mean()), "scenes": float(np.mean(scenes)),
-                     "us_per_agent": float(np.percentile(lat, 50)) * 1000 / n,
-                     "scored": loop.scorer.scored})
-        print(f"  synthetic {n:5d} agents: p50 {rows[-1]['p50_ms']:8.2f} ms  p99 {rows[-1]['p99_ms']:8.2f} ms  "
-              f"({rows[-1]['us_per_agent']:.1f} us/agent, {rows[-1]['scenes']:.0f} scenes)", flush=True)
+                     "mean_ms": float(lat.mean()), "cpu_p50_ms": float(np.percentile(cpu, 50)),
+                     "cpu_p99_ms": float(np.percentile(cpu, 99)), "scenes": float(np.mean(scenes)),
+                     "cpu_us_per_agent": float(np.percentile(cpu, 50)) * 1000 / n, "scored": loop.scorer.scored})
+        r = rows[-1]
+        print(f"  synthetic {n:5d} agents: wall p50 {r['p50_ms']:8.2f} ms p99 {r['p99_ms']:8.2f} ms | "
+              f"cpu p50 {r['cpu_p50_ms']:8.2f} ms p99 {r['cpu_p99_ms']:8.2f} ms "
+              f"({r['cpu_us_per_agent']:.1f} us/agent cpu, {r['scenes']:.0f} scenes)", flush=True)
     return rows
 
 
@@ -99,12 +102,13 @@ def bench_sumo(checkpoint, scenarios, seconds, radius, samples):
         n = [t["n_agents"] for t in doc["ticks"]]
         rows.append({"scenario": name, "radius": radius, "sim_s": doc["duration"], "wall_s": doc["wall_seconds"],
                      "rtf": doc["real_time_factor"], "p50_ms": doc["latency_ms"]["p50"],
-                     "p99_ms": doc["latency_ms"]["p99"], "mean_agents": float(np.mean(n)), "max_agents": int(max(n)),
+                     "p99_ms": doc["latency_ms"]["p99"], "cpu_p50_ms": doc["cpu_ms"]["p50"],
+                     "cpu_p99_ms": doc["cpu_ms"]["p99"], "mean_agents": float(np.mean(n)), "max_agents": int(max(n)),
                      "ADE": doc["overall"]["ADE"], "cv_ADE": doc["baseline_cv"]["overall"]["ADE"],
                      "mADE": doc["overall"].get("mADE"), "scored": doc["counts"]["scored"]})
         r = rows[-1]
         print(f"  {name:13s} radius {radius}: {r['sim_s']:.0f} s in {r['wall_s']:.1f} s = {r['rtf']:.1f}x real time, "
-              f"p50 {r['p50_ms']:.2f} ms p99 {r['p99_ms']:.2f} ms, agents mean {r['mean_agents']:.0f} max {r['max_agents']}, "
+              f"p50 {r['p50_ms']:.2f} ms p99 {r['p99_ms']:.2f} ms (cpu p50 {r['cpu_p50_ms']:.2f} p99 {r['cpu_p99_ms']:.2f}), agents mean {r['mean_agents']:.0f} max {r['max_agents']}, "
               f"ADE {r['ADE']:.2f} (CV {r['cv_ADE']:.2f})", flush=True)
     return rows
 
