@@ -621,3 +621,23 @@ def test_run_command_style_metrics(tmp_path):
     rows = table(html)
     assert rows["Overall"][("n_agents", None)][0] == f"{metrics['overall']['n_agents']:,}"
     assert "last displacement" in html
+
+
+def test_predictions_are_streamed_in_batches(tmp_path, monkeypatch):
+    """Small batches (predictions split across them) give the same final errors as one batch."""
+    from sfem_sumo.report import inputs
+
+    run = tmp_path / "run"
+    make_run(run, n_agents=16, n_ticks=60)
+    preds = pd.read_parquet(run / "predictions.parquet")
+    last = preds[(preds.step == H) & preds.true_x.notna()]
+    expect = np.sort(np.hypot(last.pred_x - last.true_x, last.pred_y - last.true_y).to_numpy())
+    monkeypatch.setattr(inputs, "BATCH_ROWS", 1000)
+    small = inputs.load_run(run)
+    monkeypatch.setattr(inputs, "BATCH_ROWS", 10_000_000)
+    big = inputs.load_run(run)
+    for r in (small, big):
+        assert not r.notes
+        np.testing.assert_allclose(np.sort(r.final["err_model"].to_numpy()), expect)
+        assert len(r.selected) == 8 and all(len(s.past) == OBS for s in r.selected)
+    assert [s.agent_id for s in small.selected] == [s.agent_id for s in big.selected]

@@ -138,84 +138,123 @@ def _read(path: Path, columns: list[str], filters=None) -> pd.DataFrame | None:
         return None
 
 
+BATCH_ROWS = 262_144  # predictions.parquet is streamed in batches of this many rows
+XY = ("pred_x", "pred_y", "true_x", "true_y", "cv_x", "cv_y")
+
+
+def _np(col) -> np.ndarray:
+    """A pyarrow column as a float64 numpy array (nulls -> NaN)."""
+    import pyarrow.compute as pc
+
+    return pc.cast(col, "float64").to_numpy(zero_copy_only=False)
+
+
 def load_predictions(run: RunInputs, max_selected: int = 8) -> None:
-    """Final-step errors of every scored prediction, and the few predictions drawn on the map."""
+    """Final errors of every scored prediction, and the few predictions drawn on the map.
+
+    The file is streamed (two passes over a few columns, then one over the rows of two steps), so
+    memory stays bounded however long the run was."""
+    import pyarrow as pa
+    import pyarrow.compute as pc
+    import pyarrow.parquet as pq
+
     path = run.run_dir / "predictions.parquet"
     if not path.is_file():
         run.note(
             "predictions.parquet is missing: no error histogram and no trajectories on the map."
         )
         return
-    cols = _parquet_columns(path)
-    if cols is None:
+    try:
+        pf = pq.ParquetFile(path)
+        cols = pf.schema_arrow.names
+    except Exception as e:  # noqa: BLE001 - corrupt or truncated file
+        log.warning("report: cannot open %s: %s", path, e)
         run.note("predictions.parquet could not be read.")
         return
     missing = [c for c in PRED_COLUMNS if c not in cols]
     if missing:
         run.note(f"predictions.parquet lacks columns {', '.join(missing)}.")
         return
-    steps = _read(path, ["step", "pred_x"])
-    if steps is None:
-        run.note("predictions.parquet could not be read.")
-        return
-    run.n_prediction_rows = len(steps)
-    if steps.empty:
+    run.n_prediction_rows = pf.metadata.num_rows
+    if run.n_prediction_rows == 0:
         run.note("predictions.parquet holds no predictions.")
         return
-    st = pd.to_numeric(steps["step"], errors="coerce")
-    if not st.notna().any():
-        run.note("predictions.parquet has no valid step numbers.")
+    try:
+        # pass 1: the horizon H and the last step the model predicts
+        H, last_predicted = 0, 0
+        for b in pf.iter_batches(batch_size=BATCH_ROWS, columns=["step", "pred_x"]):
+            st, px = _np(b.column("step")), _np(b.column("pred_x"))
+            ok = np.isfinite(st)
+            if ok.any():
+                H = max(H, int(st[ok].max()))
+                ok &= np.isfinite(px)
+                if ok.any():
+                    last_predicted = max(last_predicted, int(st[ok].max()))
+        if H < 1:
+            run.note("predictions.parquet has no valid step numbers.")
+            return
+        run.horizon = H
+        sc = get(run.metrics, "scored_steps")
+        S = sc if isinstance(sc, int) and not isinstance(sc, bool) and 1 <= sc <= H else H
+        run.eval_step = S = min(S, last_predicted or H)
+        # pass 2: rows of steps 1 and S; a prediction is scored when its truth is known
+        classes: dict[str, int] = {}
+        codes, e_model, e_cv, cands = [], [], [], []
+        read = ["time", "agent_id", "track_id", "class", "step", *XY]
+        read = [c for c in read if c in cols]
+        for b in pf.iter_batches(batch_size=BATCH_ROWS, columns=read):
+            step = b.column("step")
+            keep = pc.is_in(step, value_set=pa.array(sorted({1, S})).cast(step.type))
+            b = b.filter(keep)
+            if b.num_rows == 0:
+                continue
+            df = pd.DataFrame({c: _np(b.column(c)) for c in ("time", "step", *XY)})
+            df["agent_id"] = b.column("agent_id").to_pandas().astype(str).to_numpy()
+            df["class"] = b.column("class").to_pandas().astype(str).to_numpy()
+            at_s = df[(df["step"] == S) & np.isfinite(df["true_x"]) & np.isfinite(df["true_y"])]
+            if at_s.empty:
+                continue
+            cls = at_s["class"].to_numpy()
+            codes.append(np.array([classes.setdefault(c, len(classes)) for c in cls], np.int32))
+            e_model.append(
+                np.hypot(at_s.pred_x - at_s.true_x, at_s.pred_y - at_s.true_y).to_numpy()
+            )
+            e_cv.append(np.hypot(at_s.cv_x - at_s.true_x, at_s.cv_y - at_s.true_y).to_numpy())
+            first = df[df["step"] == 1][["time", "agent_id", "true_x", "true_y"]]
+            both = at_s[["time", "agent_id", "class", "true_x", "true_y"]].merge(
+                first, on=["time", "agent_id"], suffixes=("", "_1")
+            )
+            both["motion"] = np.hypot(both.true_x - both.true_x_1, both.true_y - both.true_y_1)
+            both = both[np.isfinite(both["motion"])]
+            cands.append(pick_agents(both, max_selected))  # the batch's best: bounded
+    except Exception as e:  # noqa: BLE001 - a file truncated mid-way
+        log.warning("report: cannot read %s: %s", path, e)
+        run.note(f"predictions.parquet could not be read completely ({type(e).__name__}).")
         return
-    run.horizon = H = int(st.max())
-    predicted = st[np.isfinite(pd.to_numeric(steps["pred_x"], errors="coerce"))]
-    last_predicted = int(predicted.max()) if predicted.size else H
-    scored_steps = get(run.metrics, "scored_steps")
-    ok = isinstance(scored_steps, int) and not isinstance(scored_steps, bool)
-    S = scored_steps if ok and 1 <= scored_steps <= H else H
-    run.eval_step = S = min(S, last_predicted)
-    del steps, st, predicted
-    ends = _read(path, list(PRED_COLUMNS), filters=[("step", "in", sorted({1, S, H}))])
-    if ends is None:
-        run.note("predictions.parquet could not be read.")
-        return
-    ends["agent_id"] = ends["agent_id"].astype(str)
-    ends["class"] = ends["class"].astype(str)
-    for c in ("time", "pred_x", "pred_y", "true_x", "true_y", "cv_x", "cv_y"):
-        ends[c] = pd.to_numeric(ends[c], errors="coerce")
-    key = ["time", "agent_id"]
-    last = ends[ends["step"] == H]
-    last = last[np.isfinite(last["true_x"]) & np.isfinite(last["true_y"])]  # scored predictions
-    at_s = last if S == H else ends[ends["step"] == S].merge(last[key], on=key)
-    run.final = pd.DataFrame(
-        {
-            "class": at_s["class"].to_numpy(),
-            "err_model": np.hypot(
-                at_s["pred_x"] - at_s["true_x"], at_s["pred_y"] - at_s["true_y"]
-            ).to_numpy(),
-            "err_cv": np.hypot(
-                at_s["cv_x"] - at_s["true_x"], at_s["cv_y"] - at_s["true_y"]
-            ).to_numpy(),
-        }
-    )
-    if run.final.empty:
+    if not codes:
         run.note(
             "No prediction has an observed future (no scored predictions): no error histogram."
         )
         return
-    first = ends[ends["step"] == 1][["time", "agent_id", "true_x", "true_y"]]
-    both = last[["time", "agent_id", "class", "true_x", "true_y"]].merge(
-        first, on=["time", "agent_id"], suffixes=("", "_1")
+    names = np.array(list(classes), dtype=object)
+    run.final = pd.DataFrame(
+        {
+            "class": names[np.concatenate(codes)],
+            "err_model": np.concatenate(e_model),
+            "err_cv": np.concatenate(e_cv),
+        }
     )
-    both["motion"] = np.hypot(both["true_x"] - both["true_x_1"], both["true_y"] - both["true_y_1"])
-    both = both[np.isfinite(both["motion"])]
-    picks = pick_agents(both, max_selected)
-    if picks.empty:
-        return
+    picks = pick_agents(pd.concat(cands, ignore_index=True), max_selected)
+    if not picks.empty:
+        _load_selected(run, path, picks)
+
+
+def _load_selected(run: RunInputs, path: Path, picks: pd.DataFrame) -> None:
     rows = _read(path, list(PRED_COLUMNS), filters=[("agent_id", "in", list(picks["agent_id"]))])
     if rows is None:
         return
     rows["agent_id"] = rows["agent_id"].astype(str)
-    for c in ("time", "pred_x", "pred_y", "true_x", "true_y", "cv_x", "cv_y"):
+    for c in ("time", "step", *XY):
         rows[c] = pd.to_numeric(rows[c], errors="coerce")
     by_agent = dict(tuple(rows.groupby("agent_id", sort=False)))
     for p in picks.rename(columns={"class": "cls"}).itertuples(index=False):
@@ -223,7 +262,7 @@ def load_predictions(run: RunInputs, max_selected: int = 8) -> None:
         if r is None:
             continue
         r = r[np.isclose(r["time"].to_numpy(), p.time)].sort_values("step")
-        xy = r[["pred_x", "pred_y", "true_x", "true_y", "cv_x", "cv_y"]].to_numpy(dtype=float)
+        xy = r[list(XY)].to_numpy(dtype=float)
         run.selected.append(
             Selected(
                 agent_id=p.agent_id,
@@ -266,26 +305,39 @@ def load_tracks(run: RunInputs, max_points: int = 6000) -> None:
         run.note(f"tracks.parquet lacks columns {', '.join(missing)}.")
         return
     use = [c for c in TRACK_COLUMNS if c in cols]
-    df = _read(path, use)
-    if df is None:
+    try:  # strings as dictionaries (categoricals): a long run's ids cost little memory
+        import pyarrow.parquet as pq
+
+        table = pq.read_table(
+            path, columns=use, read_dictionary=[c for c in ("agent_id", "class") if c in use]
+        )
+        df = pd.DataFrame(
+            {
+                c: (
+                    _np(table.column(c)) if c in ("time", "x", "y") else table.column(c).to_pandas()
+                )
+                for c in use
+            }
+        )
+        del table
+    except Exception as e:  # noqa: BLE001 - corrupt or truncated file
+        log.warning("report: cannot read %s: %s", path, e)
         run.note("tracks.parquet could not be read.")
         return
     if df.empty:
         run.note("tracks.parquet holds no positions.")
         return
-    df["agent_id"] = df["agent_id"].astype(str)
-    df["class"] = df["class"].astype(str) if "class" in df else ""
+    if "class" not in df:
+        df["class"] = ""
     if "track_id" not in df:
         df["track_id"] = pd.factorize(df["agent_id"])[0]
-    for c in ("time", "x", "y"):
-        df[c] = pd.to_numeric(df[c], errors="coerce")
     df = df[np.isfinite(df["x"]) & np.isfinite(df["y"]) & np.isfinite(df["time"])]
     df = df.sort_values(["track_id", "time"], kind="stable")
     if run.tick is None and df["time"].nunique() >= 2:
         run.tick = _tick(df["time"])
     for s in run.selected:
         mine = df[
-            (df["agent_id"] == s.agent_id)
+            (df["agent_id"] == s.agent_id)  # a categorical compares its categories: cheap
             & (df["time"] <= s.time + 1e-6)
             & (df["time"] >= s.time - (OBS_STEPS - 1) * run.dt - 1e-6)
         ]
@@ -295,7 +347,9 @@ def load_tracks(run: RunInputs, max_points: int = 6000) -> None:
         idx = df.groupby("track_id", sort=False).cumcount().to_numpy()
         is_last = ~df["track_id"].duplicated(keep="last").to_numpy()
         df = df[(idx % k == 0) | is_last]
-    run.tracks = df[["track_id", "class", "x", "y"]].reset_index(drop=True)
+    out = df[["track_id", "class", "x", "y"]].reset_index(drop=True)
+    out["class"] = out["class"].astype(str)
+    run.tracks = out
 
 
 def _tick(times: pd.Series) -> float:
