@@ -659,7 +659,8 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
         from tqdm import tqdm
 
         bar = tqdm(total=total, unit="sim s", disable=cfg.quiet, dynamic_ncols=True, bar_format=(
-            "{l_bar}{bar}| {n:.1f}/{total_fmt} s [{elapsed}<{remaining}{postfix}]" if total else None))
+            "{l_bar}{bar}| {n:.1f}/{total:.1f} s simulated [{elapsed}<{remaining}{postfix}]" if total
+            else "{n:.1f} s simulated [{elapsed}{postfix}]"))
         status = "running"
         started = time.perf_counter()
         while True:
@@ -674,7 +675,7 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
             if gui is not None:
                 gui.draw(result)
             if bar is not None and not cfg.quiet:
-                bar.update(0.4)
+                bar.update(round(min(sim_seconds, total or math.inf) - bar.n, 6))
                 if tick_results % 10 == 1:
                     wall = time.perf_counter() - started
                     bar.set_postfix(agents=result.n_agents, rtf=f"{sim_seconds / wall:.0f}x" if wall > 0 else "-", refresh=False)

@@ -115,9 +115,9 @@ class Predictor:
       positions (plus the current one at t=0) are interpolated back to the ticks
       0.4, 0.8, ... s. Ticks later than the model's horizon (``pred_len · time_step``) are NaN:
       :attr:`valid_steps` of the :attr:`horizon` ticks are predicted.
-    - scenes: agents are partitioned into neighbourhoods (:func:`sfem_sumo.partition.partition`,
-      ``radius`` metres, scenes bounded by ``max_scene`` agents; ``radius=None``: one graph for
-      everyone). Scenes are batched (padded) into as few forward passes as the padding cost
+    - scenes: up to ``max_scene`` agents form one graph (the whole scene, as in training); more
+      are partitioned into neighbourhoods (:func:`sfem_sumo.partition.partition`, ``radius``
+      metres, scenes bounded by ``max_scene`` agents; ``radius=None``: always one graph). Scenes are batched (padded) into as few forward passes as the padding cost
       allows, usually one or two.
 
     Example::
@@ -237,11 +237,16 @@ class Predictor:
     # ----------------------------------------------------------------- prediction
 
     def scenes(self, last_xy: np.ndarray) -> np.ndarray:
-        """(A,) scene label of each agent from its last position (metres)."""
+        """(A,) scene label of each agent from its last position (metres).
+
+        Up to ``max_scene`` agents in all are one scene (the whole scene, as in training); more
+        are partitioned into radius neighbourhoods of at most ``max_scene`` agents.
+        """
         from sfem_sumo.partition import partition
 
-        if self.radius is None:
-            return np.zeros(len(last_xy), dtype=np.int64)
+        n = len(last_xy)
+        if self.radius is None or (self.max_scene is not None and n <= self.max_scene):
+            return np.zeros(n, dtype=np.int64)
         return partition(last_xy, self.radius, self.max_scene)
 
     def predict(

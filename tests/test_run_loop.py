@@ -381,8 +381,8 @@ def test_predictor_frozen_network_equals_eager():
     hist = rng.uniform(0, 100, (30, 1, 2)) + np.cumsum(rng.normal(0, 1, (30, 8, 2)), 1)
     cls = rng.integers(0, 6, 30)
     model = tiny_model(1)
-    a = Predictor(model, DataSpec("m", 0.4), samples=0, radius=15.0, jit=False).predict(hist, cls)
-    p = Predictor(model, DataSpec("m", 0.4), samples=0, radius=15.0, jit=True)
+    a = Predictor(model, DataSpec("m", 0.4), samples=0, radius=15.0, max_scene=8, jit=False).predict(hist, cls)
+    p = Predictor(model, DataSpec("m", 0.4), samples=0, radius=15.0, max_scene=8, jit=True)
     b = p.predict(hist, cls)
     assert p._net is not model  # traced and frozen
     assert np.array_equal(a.scene, b.scene) and np.abs(a.mean - b.mean).max() < 1e-3
