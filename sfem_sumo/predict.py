@@ -174,6 +174,8 @@ class Predictor:
         self._scale = 1.0 if data.units == "m" else 1.0 / float(data.meters_per_unit)
         self._flip = data.units == "px"
         self.jit = jit
+        #: the checkpoint's free-form ``info`` (training data, validation metrics, ...)
+        self.info: dict = {}
         self._net = None  # the module called: TorchScript-frozen (jit) or the model itself
 
     def _network(self) -> torch.nn.Module:
@@ -207,7 +209,9 @@ class Predictor:
         ckpt = load_checkpoint(path, device)
         if not hasattr(ckpt.model, "cfg") or not hasattr(ckpt.model.cfg, "obs_len"):
             raise UserError(f"{path}: model {ckpt.model_name} has no trajectory config")
-        return cls(ckpt.model, ckpt.data, **kwargs)
+        predictor = cls(ckpt.model, ckpt.data, **kwargs)
+        predictor.info = dict(ckpt.info)
+        return predictor
 
     @property
     def units_note(self) -> str:

@@ -386,3 +386,20 @@ def test_predictor_frozen_network_equals_eager():
     b = p.predict(hist, cls)
     assert p._net is not model  # traced and frozen
     assert np.array_equal(a.scene, b.scene) and np.abs(a.mean - b.mean).max() < 1e-3
+
+
+def test_noisy_cv_baseline_has_sample_metrics():
+    snaps = scripted_snapshots()
+    for noise in ((0.0, 0.0), (0.3, 0.2)):
+        loop = ClosedLoop(FakePredictor(), None, cv_noise=noise, seed=1)
+        for s in snaps:
+            loop.process(s)
+        b = loop.metrics()["baseline_cv"]["overall"]
+        if noise == (0.0, 0.0):
+            assert b["mADE"] == pytest.approx(b["ADE"]) and b["aFDE"] == pytest.approx(b["FDE"])
+        else:
+            assert b["mADE"] <= b["aADE"] and b["mFDE"] <= b["aFDE"]
+    plain = ClosedLoop(FakePredictor(), None)
+    for s in snaps:
+        plain.process(s)
+    assert set(plain.metrics()["baseline_cv"]["overall"]) == {"n", "ADE", "FDE"}

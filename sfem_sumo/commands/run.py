@@ -65,7 +65,8 @@ def add_parser(sub) -> None:
                    help="largest scene; bigger neighbourhoods are split with half the radius (default 64)")
     p.add_argument("--cv-noise", type=_noise, default=None, metavar="SIGMA_HEADING,SIGMA_SPEED",
                    help="give the constant-velocity baseline K noisy samples (choose the noise on "
-                   "validation data, e.g. with kinematic.search_noise); default deterministic")
+                   "validation data, e.g. with kinematic.search_noise); default: the checkpoint's "
+                   "info['cv_noise'] when present, else deterministic CV only")
     p.add_argument("--seed", type=int, default=0, help="SUMO and sampling seed (default 0)")
     p.add_argument("--threads", type=int, default=1, help="torch threads (default 1)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
@@ -103,13 +104,18 @@ def run(args: argparse.Namespace) -> int:
     predictor = Predictor.from_checkpoint(
         checkpoint, samples=args.samples, radius=args.radius, max_scene=args.max_scene, seed=args.seed
     )
+    cv_noise = args.cv_noise
+    if cv_noise is None:  # validation-chosen noise stored with the checkpoint, if any
+        noise = predictor.info.get("cv_noise") if isinstance(predictor.info, dict) else None
+        if isinstance(noise, dict) and {"sigma_heading", "sigma_speed"} <= set(noise):
+            cv_noise = (float(noise["sigma_heading"]), float(noise["sigma_speed"]))
     out = args.out or default_out(args.scenario)
     prepare_out(out, args.force)
     cfg = RunConfig(
         scenario=str(args.scenario), checkpoint=str(checkpoint), out=str(out), duration=args.duration,
         samples=args.samples, backend=backend, gui=args.gui, region=region, radius=args.radius,
         max_scene=args.max_scene, seed=args.seed, max_gui_agents=args.max_gui_agents, quiet=args.quiet,
-        cv_noise=args.cv_noise, threads=args.threads,
+        cv_noise=cv_noise, threads=args.threads,
     )
     doc = run_closed_loop(cfg, predictor=predictor)
     if not args.quiet:
