@@ -616,7 +616,7 @@ def test_run_command_style_metrics(tmp_path):
     final = final[: final.index("</section>")]
     assert f">{DASH}<" not in final  # the model's final errors exist (step 10, not 12)
     assert "ADE (m)" in html and "model units: px" in html
-    assert "marked by red triangles" in html and "up to 4,000 ms" in html
+    assert "marked by red triangle" in html and "up to 4,000 ms" in html
     assert '<use href="#sfem-net"/>' in html and "bus_corridor.net.xml" in html
     rows = table(html)
     assert rows["Overall"][("n_agents", None)][0] == f"{metrics['overall']['n_agents']:,}"

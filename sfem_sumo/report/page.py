@@ -400,8 +400,9 @@ def latency_chart(run: RunInputs) -> str:
     if not math.isfinite(p99):
         p99 = float(np.percentile(ys_a[ok], 99))
     y = ys_a[ok]
-    cap = 1.3 * max(p99, float(np.percentile(y, 99)))
-    n_above = int((y > cap).sum()) if y.max() > cap else 0
+    # robust top of the chart: a warm-up tick can be 100x the rest and also lift p99
+    cap = max(10 * float(np.median(y)), 1.3 * float(np.percentile(y, 90)))
+    n_above = int((y > cap).sum())
     svg = charts.scatter(
         xs_a,
         ys_a,
@@ -411,13 +412,15 @@ def latency_chart(run: RunInputs) -> str:
         y_cap=cap if n_above else None,
     )
     thinned = " (thinned evenly to 3,000 points)" if ok.sum() > 3000 else ""
+    many = n_above != 1
     outl = (
-        f" {fint(n_above)} tick{'s' if n_above != 1 else ''} slower than {cap:.0f} ms "
-        f"(up to {y.max():,.0f} ms, e.g. the first tick's warm-up) are marked by red triangles "
-        "on the top edge."
+        f" Ticks slower than {cap:.0f} ms (often the first tick's warm-up): {fint(n_above)}, "
+        f"up to {y.max():,.0f} ms, marked by red triangle{'s' if many else ''} on the top edge."
         if n_above
         else ""
     )
+    if n_above and p99 > cap:
+        outl += f" The p99 ({p99:,.1f} ms) lies above the chart."
     return (
         f'{svg}<p class="muted small">One point per tick: {fint(ok.sum())} ticks{thinned}. '
         "Latency is the wall time of one prediction step for all agents in the tick."
