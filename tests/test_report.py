@@ -605,6 +605,7 @@ def test_run_command_style_metrics(tmp_path):
     m["scored_steps"] = 10  # the model predicts 10 of the 12 ticks: steps 11, 12 are NaN
     m["units"] = "px"  # the model's units; predictions and metrics stay in metres
     m["ticks"][0]["latency_ms"] = 4000.0  # warm-up
+    m["cpu_ms"] = {"p50": 9.25, "p99": 12.0, "mean": 9.5}
     (run / "metrics.json").write_text(json.dumps(m))
     preds = pd.read_parquet(run / "predictions.parquet")
     preds.loc[preds.step > 10, ["pred_x", "pred_y"]] = np.nan
@@ -617,6 +618,7 @@ def test_run_command_style_metrics(tmp_path):
     assert f">{DASH}<" not in final  # the model's final errors exist (step 10, not 12)
     assert "ADE (m)" in html and "model units: px" in html
     assert "marked by red triangle" in html and "up to 4,000 ms" in html
+    assert "CPU time p50 / p99 / mean</dt><dd>9.2 / 12.0 / 9.5 ms" in html
     assert '<use href="#sfem-net"/>' in html and "bus_corridor.net.xml" in html
     rows = table(html)
     assert rows["Overall"][("n_agents", None)][0] == f"{metrics['overall']['n_agents']:,}"

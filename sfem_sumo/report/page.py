@@ -158,6 +158,11 @@ def header(run: RunInputs) -> str:
         ("Predictions unscored", fint(get(counts, "unscored"))),
         ("Real-time factor", fnum(rtf, 2, "\u00d7") if math.isfinite(rtf) else DASH),
         ("Latency p50 / p99 / mean", _latency(lat)),
+        *(
+            [("CPU time p50 / p99 / mean", _latency(get(m, "cpu_ms")))]
+            if isinstance(get(m, "cpu_ms"), dict)
+            else []
+        ),
         ("Ticks recorded", fint(len(ticks)) if isinstance(ticks, list) else DASH),
         ("Baseline", _text(cv_kind) if cv_kind else "constant velocity"),
         (
