@@ -341,28 +341,35 @@ class _Frozen:
         return self.net(*args)
 
 
-def _size_groups(counts: np.ndarray, overhead: float = 2000.0) -> list[np.ndarray]:
+def _size_groups(counts: np.ndarray, overhead: float = 60.0, pair_cost: float = 1.0 / 60.0) -> list[np.ndarray]:
     """Scene ids grouped into forward passes by size, trading padding against pass overhead.
 
-    Scenes are put into power-of-two size classes; adjacent classes are merged (smallest first)
-    while the padded cost of the merged pass, ``B·N·(1 + N/32)`` agent slots, stays below the
-    cost of two passes plus ``overhead`` slots (the fixed cost of a forward pass).
+    A pass over B scenes padded to N agents costs about ``overhead + B·N·(1 + pair_cost·N)``
+    agent slots (measured on CPU: a pass costs ~60 slots, a pair of agents in a scene 1/60 of a
+    slot). Scenes sorted by size are cut into contiguous groups by dynamic programming over the
+    distinct sizes (at most ``max_scene`` of them), minimising the total cost.
     """
     if len(counts) == 0:
         return []
-    cls = np.ceil(np.log2(np.maximum(counts, 1))).astype(np.int64)
-    order = np.argsort(counts, kind="stable")
-    bins = [order[cls[order] == c] for c in np.unique(cls)]
-
-    def cost(ids: np.ndarray) -> float:
-        n = float(counts[ids].max())
-        return len(ids) * n * (1.0 + n / 32.0) + overhead
-
-    groups = [bins[0]]
-    for b in bins[1:]:
-        merged = np.concatenate([groups[-1], b])
-        if cost(merged) <= cost(groups[-1]) + cost(b):
-            groups[-1] = merged
-        else:
-            groups.append(b)
+    sizes, inverse = np.unique(counts, return_inverse=True)  # ascending distinct sizes
+    n_of = np.bincount(inverse.reshape(-1), minlength=len(sizes)).astype(np.float64)  # scenes per size
+    cum = np.concatenate([[0.0], np.cumsum(n_of)])
+    D = len(sizes)
+    best = np.full(D + 1, np.inf)
+    best[0] = 0.0
+    cut = np.zeros(D + 1, dtype=np.int64)
+    for j in range(1, D + 1):  # group = sizes[i:j], padded to sizes[j-1]
+        n = float(sizes[j - 1])
+        i = np.arange(j)
+        cost = best[i] + overhead + (cum[j] - cum[i]) * n * (1.0 + pair_cost * n)
+        k = int(np.argmin(cost))
+        best[j], cut[j] = cost[k], k
+    bounds = []
+    j = D
+    while j > 0:
+        bounds.append((cut[j], j))
+        j = cut[j]
+    groups = []
+    for i, j in reversed(bounds):
+        groups.append(np.flatnonzero((inverse >= i) & (inverse < j)))
     return groups

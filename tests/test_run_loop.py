@@ -403,3 +403,18 @@ def test_noisy_cv_baseline_has_sample_metrics():
     for s in snaps:
         plain.process(s)
     assert set(plain.metrics()["baseline_cv"]["overall"]) == {"n", "ADE", "FDE"}
+
+
+def test_size_groups_cover_every_scene_once():
+    from sfem_sumo.predict import _size_groups
+
+    rng = np.random.default_rng(0)
+    for _ in range(20):
+        counts = rng.integers(1, 65, rng.integers(1, 300))
+        groups = _size_groups(counts)
+        allids = np.concatenate(groups)
+        assert np.array_equal(np.sort(allids), np.arange(len(counts)))
+        maxes = [counts[g].max() for g in groups]
+        assert maxes == sorted(maxes)  # contiguous in size
+    assert len(_size_groups(np.array([1] * 100))) == 1
+    assert _size_groups(np.zeros(0, np.int64)) == []
