@@ -139,6 +139,7 @@ class Predictor:
         tick_seconds: float = 0.4,
         obs_ticks: int = 8,
         jit: bool = True,
+        fold: bool = True,
     ):
         if samples < 0:
             raise UserError("the number of samples must be >= 0")
@@ -174,31 +175,37 @@ class Predictor:
         self._scale = 1.0 if data.units == "m" else 1.0 / float(data.meters_per_unit)
         self._flip = data.units == "px"
         self.jit = jit
+        self.fold = fold
         #: the checkpoint's free-form ``info`` (training data, validation metrics, ...)
         self.info: dict = {}
         self._net = None  # the module called: TorchScript-frozen (jit) or the model itself
 
     def _network(self) -> torch.nn.Module:
-        """The model for inference; with ``jit``, traced and frozen once (fewer Python calls per
-        forward), checked against the eager model on a probe batch, eager when that fails."""
+        """The model for inference, built once: width-1 convolutions batch-folded (``fold``),
+        then traced and frozen (``jit``: fewer Python calls per forward). The result is checked
+        against the model itself on a probe batch of other shapes; the model is used when they
+        differ or anything fails."""
         if self._net is not None:
             return self._net
         self._net = self.model
-        if self.jit:
-            g = torch.Generator().manual_seed(0)
-            obs = torch.randn((3, self.obs_len, 5, 2), generator=g).cumsum(1)
-            cls = torch.randint(0, int(getattr(self.model.cfg, "num_classes", 1)), (3, 5), generator=g)
-            mask = torch.ones((3, 5), dtype=torch.bool)
-            mask[1, 3:] = False
-            try:
-                with warnings.catch_warnings(), torch.no_grad():
-                    warnings.simplefilter("ignore")
-                    traced = torch.jit.freeze(torch.jit.trace(self.model, (obs, cls, mask), check_trace=False))
-                    probe = (obs[:2, :, :4], cls[:2, :4], mask[:2, :4])  # other shapes than the trace's
-                    if torch.allclose(traced(*probe), self.model(*probe), atol=1e-4, rtol=1e-4):
-                        self._net = traced
-            except Exception:  # any tracing problem: stay eager
-                self._net = self.model
+        if not (self.fold or self.jit):
+            return self._net
+        g = torch.Generator().manual_seed(0)
+        obs = torch.randn((3, self.obs_len, 5, 2), generator=g).cumsum(1)
+        cls = torch.randint(0, int(getattr(self.model.cfg, "num_classes", 1)), (3, 5), generator=g)
+        mask = torch.ones((3, 5), dtype=torch.bool)
+        mask[1, 3:] = False
+        probe = (obs[:2, :, :4], cls[:2, :4], mask[:2, :4])
+        try:
+            with warnings.catch_warnings(), torch.no_grad():
+                warnings.simplefilter("ignore")
+                net = _fold_convolutions(self.model) if self.fold else self.model
+                if self.jit:
+                    net = torch.jit.freeze(torch.jit.trace(net, (obs, cls, mask), check_trace=False))
+                if torch.allclose(net(*probe), self.model(*probe), atol=1e-4, rtol=1e-4):
+                    self._net = net
+        except Exception:  # any tracing problem: the model as it is
+            self._net = self.model
         return self._net
 
     @classmethod
@@ -329,6 +336,43 @@ class Predictor:
             w = self._w_out.astype(np.float32)
             samp_out = np.matmul(w, samp_full) * factor.astype(np.float32) + shift.astype(np.float32)[None, :, None, :]
         return LivePrediction(mean_out, samp_out, scene, n_scenes, len(groups))
+
+
+class _FoldedConv(torch.nn.Module):
+    """A convolution whose kernel has width 1, applied with the batch folded into the width axis.
+
+    ``Conv2d`` on CPU loops over the batch, which is slow for many tiny scenes; a width-1 kernel
+    never mixes columns, so ``(B, C, H, W) -> (1, C, H, B·W)`` gives exactly the same result.
+    """
+
+    def __init__(self, conv: torch.nn.Conv2d):
+        super().__init__()
+        self.conv = conv
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        B, C, H, W = x.shape
+        y = self.conv(x.permute(1, 2, 0, 3).reshape(1, C, H, B * W))
+        return y.reshape(y.shape[1], y.shape[2], B, W).permute(2, 0, 1, 3)
+
+
+def _fold_convolutions(model: torch.nn.Module) -> torch.nn.Module:
+    """A copy of ``model`` with every width-1, stride-1, ungrouped ``Conv2d`` batch-folded."""
+    import copy
+
+    net = copy.deepcopy(model).eval()
+    for parent in list(net.modules()):
+        for name, child in list(parent.named_children()):
+            if (
+                type(child) is torch.nn.Conv2d
+                and child.kernel_size[1] == 1
+                and child.padding[1] == 0
+                and child.stride == (1, 1)
+                and child.dilation == (1, 1)
+                and child.groups == 1
+                and isinstance(child.padding, tuple)
+            ):
+                setattr(parent, name, _FoldedConv(child))
+    return net
 
 
 class _Frozen:

@@ -346,7 +346,7 @@ class LinearModel(torch.nn.Module):
 def test_predictor_pixel_units_and_resampling():
     # SDD-like: pixels (0.05 m per px, image y down), 1/3 s per step, horizon 12 steps = 4 s
     model = LinearModel()
-    p = Predictor(model, DataSpec("px", 1.0 / 3.0, 0.05), samples=2, radius=None, jit=False)
+    p = Predictor(model, DataSpec("px", 1.0 / 3.0, 0.05), samples=2, radius=None, jit=False, fold=False)
     assert p.resampled and p.valid_steps == 10 and p.history_ticks == 8  # 4.0 s / 0.4 s
     assert "not scored" in p.units_note
     t = np.arange(8) * 0.4
@@ -381,10 +381,16 @@ def test_predictor_frozen_network_equals_eager():
     hist = rng.uniform(0, 100, (30, 1, 2)) + np.cumsum(rng.normal(0, 1, (30, 8, 2)), 1)
     cls = rng.integers(0, 6, 30)
     model = tiny_model(1)
-    a = Predictor(model, DataSpec("m", 0.4), samples=0, radius=15.0, max_scene=8, jit=False).predict(hist, cls)
-    p = Predictor(model, DataSpec("m", 0.4), samples=0, radius=15.0, max_scene=8, jit=True)
-    b = p.predict(hist, cls)
-    assert p._net is not model  # traced and frozen
+    a = Predictor(model, DataSpec("m", 0.4), samples=0, radius=15.0, max_scene=8, jit=False, fold=False).predict(hist, cls)
+    for fold, jit in ((True, False), (False, True), (True, True)):
+        p = Predictor(model, DataSpec("m", 0.4), samples=0, radius=15.0, max_scene=8, jit=jit, fold=fold)
+        b = p.predict(hist, cls)
+        assert p._net is not model  # folded and/or traced and frozen
+        assert np.array_equal(a.scene, b.scene) and np.abs(a.mean - b.mean).max() < 1e-3
+    single = np.arange(30)  # many one-agent scenes: the folded convolutions' best case
+    a1 = Predictor(model, DataSpec("m", 0.4), samples=0, jit=False, fold=False).predict(hist, cls, scene=single)
+    b1 = p.predict(hist, cls, scene=single)
+    assert np.abs(a1.mean - b1.mean).max() < 1e-3
     assert np.array_equal(a.scene, b.scene) and np.abs(a.mean - b.mean).max() < 1e-3
 
 
