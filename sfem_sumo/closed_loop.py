@@ -616,6 +616,7 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
     from sfem_sumo.sim import SimConfig, Simulator, read_sumocfg, sumo_version
 
     out = Path(cfg.out)
+    threads_before = torch.get_num_threads()
     torch.set_num_threads(max(1, int(cfg.threads)))
     handler = logging.FileHandler(out / "run.log", encoding="utf-8")
     handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(name)s: %(message)s"))
@@ -756,4 +757,5 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
             root.removeHandler(handler)
             root.setLevel(old_level)
             handler.close()
+            torch.set_num_threads(threads_before)
     return doc
