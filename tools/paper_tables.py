@@ -161,6 +161,15 @@ def epochs_done(out: Path) -> int:
         return sum(1 for _ in csv.DictReader(f))
 
 
+def val_curve(out: Path) -> list[float]:
+    """Val mADE of every completed epoch, from the run's ``.log.csv`` (empty when absent)."""
+    log = out.with_name(out.stem + ".log.csv")
+    if not log.is_file():
+        return []
+    with open(log) as f:
+        return [float(r["val_mADE"]) for r in csv.DictReader(f)]
+
+
 def _clean(x):
     """JSON-safe copy: NaN/inf -> None, numpy scalars -> floats."""
     if isinstance(x, dict):
@@ -240,6 +249,7 @@ def evaluate_spec(spec: ModelSpec, args: argparse.Namespace, test_ws: WindowSet,
     old = store["models"].get(spec.key, {})
     protocol = {"samples": args.samples, "seeds": args.seeds, "test_windows": test_ws.n_windows}
     done = epochs_done(spec.out) if spec.trainable else None
+    entry["val_mADE_curve"] = val_curve(spec.out)
     if old.get("sha256") == digest and old.get("protocol") == protocol and not args.force_eval:
         old.update(entry | ({"epochs_done": done} if done is not None else {}))
         old["status"] = _status(old)
@@ -587,6 +597,20 @@ def render(store: dict, command: str) -> str:
             parts.append(f"{e['label']}: {ours * 100:+.1f}% (paper {paper * 100:+.1f}%)")
         if parts:
             L += ["Change of mADE when a graph is removed, relative to the full SFEM-GCN: " + "; ".join(parts) + ".", ""]
+    full_curve = store["models"].get("sfem", {}).get("val_mADE_curve") or []
+    same = []
+    for k in ("wo_sg", "wo_pg", "wo_vg"):
+        e = store["models"].get(k)
+        curve = (e or {}).get("val_mADE_curve") or []
+        if curve and len(full_curve) >= len(curve):
+            n = len(curve)
+            same.append(f"{e['label']} {min(curve):.2f} vs full {min(full_curve[:n]):.2f} (epochs 1..{n})")
+    if same:
+        L += [
+            "Same-budget check on **val** (best val mADE over the epochs each ablation run completed, against the "
+            "full model's best over the same epochs, from the training logs): " + "; ".join(same) + ".",
+            "",
+        ]
     L += _commands(store, ("wo_sg", "wo_pg", "wo_vg"))
     # --- grid
     L += ["### Table IV — layer grid (rows ST-GCNN layers, columns TXP-CNN layers), mADE/mFDE", ""]
