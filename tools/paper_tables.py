@@ -774,7 +774,11 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     p.add_argument("--sfem", default="model/sfem_gcn_sdd.pt", help="SFEM-GCN main checkpoint (never trained here)")
     p.add_argument("--sfem-epochs", type=int, default=60, help="planned epochs of the main run (for the tables)")
     p.add_argument("--sfem-decay", type=int, default=40, help="lr decay epoch of the main run")
-    p.add_argument("--only", choices=("all", "kinematic", "baselines", "ablations", "grid", "timing", "render"), default="all")
+    p.add_argument(
+        "--only",
+        default="all",
+        help="comma-separated parts: kinematic, baselines, ablations, grid, timing, render (default all)",
+    )
     p.add_argument("--skip-train", action="store_true", help="evaluate the checkpoints that exist, train nothing")
     p.add_argument("--epochs", type=int, default=60, help="Social-/Semantics-STGCNN budget")
     p.add_argument("--lr-decay-epoch", type=int, default=40)
@@ -795,6 +799,10 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     p.add_argument("--search-json", type=Path, default=Path("docs/kinematic_search.json"))
     p.add_argument("--cache-dir", type=Path, default=None)
     args = p.parse_args(argv)
+    known = {"all", "kinematic", "baselines", "ablations", "grid", "timing", "render"}
+    args.parts = {x.strip() for x in args.only.split(",") if x.strip()}
+    if not args.parts or not args.parts <= known:
+        p.error(f"--only: choose from {', '.join(sorted(known))}")
     args.train_dir, args.val_dir, args.test_dir = args.sdd / "train", args.sdd / "val", args.sdd / "test"
     return args
 
@@ -805,7 +813,8 @@ def main(argv: list[str] | None = None) -> int:
     command = "python tools/paper_tables.py " + " ".join(shlex.quote(a) for a in (argv if argv is not None else sys.argv[1:]))
     store = load_store(args.store)
     specs = model_specs(args)
-    parts = {"kinematic", "baselines", "ablations", "grid", "timing"} if args.only == "all" else {args.only}
+    parts = {"kinematic", "baselines", "ablations", "grid", "timing"} if "all" in args.parts else args.parts - {"render"}
+    parts = parts or {"render"}
     if parts != {"render"}:
         store.setdefault("commands", {}).update({part: command for part in parts})
         test_ws = load_windows(args.test_dir, cache_dir=args.cache_dir)
