@@ -115,7 +115,8 @@ class Predictor:
       positions (plus the current one at t=0) are interpolated back to the ticks
       0.4, 0.8, ... s. Ticks later than the model's horizon (``pred_len · time_step``) are NaN:
       :attr:`valid_steps` of the :attr:`horizon` ticks are predicted.
-    - scenes: up to ``max_scene`` agents form one graph (the whole scene, as in training); more
+    - scenes: up to ``max_scene`` agents form one graph (the whole scene, as in SDD training; a
+      model trained on neighbourhoods always partitions, see :attr:`always_partition`); more
       are partitioned into neighbourhoods (:func:`sfem_sumo.partition.partition`, ``radius``
       metres, scenes bounded by ``max_scene`` agents; ``radius=None``: always one graph). Scenes are batched (padded) into as few forward passes as the padding cost
       allows, usually one or two.
@@ -176,6 +177,8 @@ class Predictor:
         self._flip = data.units == "px"
         self.jit = jit
         self.fold = fold
+        #: partition into radius neighbourhoods even when all agents would fit one scene
+        self.always_partition = False
         #: the checkpoint's free-form ``info`` (training data, validation metrics, ...)
         self.info: dict = {}
         self._net = None  # the module called: TorchScript-frozen (jit) or the model itself
@@ -218,6 +221,10 @@ class Predictor:
             raise UserError(f"{path}: model {ckpt.model_name} has no trajectory config")
         predictor = cls(ckpt.model, ckpt.data, **kwargs)
         predictor.info = dict(ckpt.info)
+        # A model trained on radius neighbourhoods (``sfem-sumo train --scene-radius``) always
+        # predicts on neighbourhoods, as it was trained; one trained on whole scenes (SDD) sees
+        # whole scenes up to ``max_scene`` agents.
+        predictor.always_partition = predictor.info.get("data", {}).get("scene_radius") is not None
         return predictor
 
     @property
@@ -250,13 +257,15 @@ class Predictor:
     def scenes(self, last_xy: np.ndarray) -> np.ndarray:
         """(A,) scene label of each agent from its last position (metres).
 
-        Up to ``max_scene`` agents in all are one scene (the whole scene, as in training); more
-        are partitioned into radius neighbourhoods of at most ``max_scene`` agents.
+        Up to ``max_scene`` agents in all are one scene (the whole scene, as in SDD training);
+        more are partitioned into radius neighbourhoods of at most ``max_scene`` agents. With
+        :attr:`always_partition` (models trained on neighbourhoods) the radius always applies.
         """
         from sfem_sumo.partition import partition
 
         n = len(last_xy)
-        if self.radius is None or (self.max_scene is not None and n <= self.max_scene):
+        small = self.max_scene is not None and n <= self.max_scene and not self.always_partition
+        if self.radius is None or small:
             return np.zeros(n, dtype=np.int64)
         return partition(last_xy, self.radius, self.max_scene)
 
