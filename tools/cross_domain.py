@@ -58,8 +58,24 @@ def main() -> None:
     ap.add_argument("--samples", type=int, default=20)
     ap.add_argument("--write", type=Path, default=None, help="replace the cross-domain section of this Markdown file")
     ap.add_argument("--json", type=Path, default=REPO / "docs" / "cross_domain.json")
+    ap.add_argument("--render-only", action="store_true", help="re-render the tables from --json")
     args = ap.parse_args()
     torch.set_num_threads(2)
+    results = json.loads(args.json.read_text()) if args.render_only else evaluate_all(args)
+    text = render(results, args)
+    print(text)
+    if args.write:
+        old = args.write.read_text() if args.write.is_file() else ""
+        block = f"{BEGIN}\n{text}\n{END}"
+        if BEGIN in old:
+            new = re.sub(re.escape(BEGIN) + ".*?" + re.escape(END), lambda _: block, old, flags=re.S)
+        else:
+            new = old.rstrip() + "\n\n" + block + "\n"
+        args.write.write_text(new)
+
+
+def evaluate_all(args) -> dict:
+    """Every (model, test set) pair: model metrics over seeds and CV on the same windows."""
     results = {}
     for model_name, path in (("SDD-trained", args.sdd_model), ("SUMO-trained", args.sumo_model)):
         ckpt = load_checkpoint(path)
@@ -75,16 +91,7 @@ def main() -> None:
             }
             print(f"{model_name} on {test_name}: {ws.n_windows} scenes, {ws.n_agents} agents; {note}")
     args.json.write_text(json.dumps(results, indent=1))
-    text = render(results, args)
-    print(text)
-    if args.write:
-        old = args.write.read_text() if args.write.is_file() else ""
-        block = f"{BEGIN}\n{text}\n{END}"
-        if BEGIN in old:
-            new = re.sub(re.escape(BEGIN) + ".*?" + re.escape(END), lambda _: block, old, flags=re.S)
-        else:
-            new = old.rstrip() + "\n\n" + block + "\n"
-        args.write.write_text(new)
+    return results
 
 
 def render(results: dict, args) -> str:
@@ -104,7 +111,8 @@ def render(results: dict, args) -> str:
         cv = r["cv"]["overall"]
         out.append(f"| {key.split(' | ')[0]} | {key.split(' | ')[1]} | {r['horizon_s']:.1f} s | {r['n_windows']:,} | "
                    f"{r['n_agents']:,} | {cells} | {cv['ADE'] * f:.2f} | {cv['FDE'] * f:.2f} |")
-    out += ["", "Per class, mADE / mFDE of the model (CV ADE / FDE in brackets), metres:", "",
+    out += ["", "Per class: the model's mean-prediction ADE / FDE, CV's ADE / FDE in brackets, then the model's "
+            "mADE at K = 20; metres:", "",
             "| model | test set | " + " | ".join(CLASS_NAMES) + " |", "|---|---|" + "---|" * len(CLASS_NAMES)]
     for key, r in results.items():
         f = r["meters_per_unit"]
@@ -112,9 +120,23 @@ def render(results: dict, args) -> str:
         for name in CLASS_NAMES:
             b, c = r["model"]["per_class"].get(name), r["cv"]["per_class"].get(name)
             cells.append("–" if b is None else
-                         f"{b['mADE']['mean'] * f:.2f} / {b['mFDE']['mean'] * f:.2f} ({c['ADE'] * f:.2f} / {c['FDE'] * f:.2f}) n={b['n_agents']:,}")
+                         f"{b['ADE']['mean'] * f:.2f} / {b['FDE']['mean'] * f:.2f} ({c['ADE'] * f:.2f} / {c['FDE'] * f:.2f}); "
+                         f"{b['mADE']['mean'] * f:.2f}; n={b['n_agents']:,}")
         out.append(f"| {key.split(' | ')[0]} | {key.split(' | ')[1]} | " + " | ".join(cells) + " |")
+    out += ["", STATEMENT]
     return "\n".join(out)
+
+
+STATEMENT = (
+    "What this shows (measured 2026-12-13; mean prediction against deterministic CV on the same windows). "
+    "Real SDD test: the SDD-trained model beats CV overall (ADE 0.76 vs 0.78 m) and for pedestrians, cars and buses, "
+    "and loses for bikers, skaters and carts. The SUMO-trained model transfers to real data (mADE 0.68 m over 4.8 s) "
+    "but its mean prediction loses to CV overall (0.96 vs 0.84 m); it wins only for buses (1.12 vs 1.29 m) and ties "
+    "for cars. Held-out SUMO seeds: both models lose to CV for every class (overall 0.99 vs 0.56 m for the SDD model "
+    "at 4.0 s, 1.17 vs 0.79 m for the SUMO model at 4.8 s); simulated walkers and cyclists keep an almost constant "
+    "velocity (CV ADE 0.27 m for pedestrians over 4.8 s), which CV captures and a 2k-parameter Gaussian model trained "
+    "for 30 epochs does not. The closest gap is for cars and buses (1.64 vs 1.41 m, 2.26 vs 2.12 m)."
+)
 
 
 if __name__ == "__main__":
