@@ -676,7 +676,12 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
             if gui is not None:
                 gui.draw(result)
             if bar is not None and not cfg.quiet:
-                bar.update(round(min(sim_seconds, total or math.inf) - bar.n, 6))
+                # Set n to the clamped target rather than accumulating rounded increments: float sums
+                # drift a hair past total and tqdm then warns "clamping frac to range [0, 1]".
+                target = min(sim_seconds, total) if total else sim_seconds
+                if target > bar.n:
+                    bar.n = target
+                    bar.update(0)
                 if tick_results % 10 == 1:
                     wall = time.perf_counter() - started
                     bar.set_postfix(agents=result.n_agents, rtf=f"{sim_seconds / wall:.0f}x" if wall > 0 else "-", refresh=False)
