@@ -51,7 +51,7 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from sfem_sumo.nets.graphs import inverse_distance_kernel, normalized_adjacency
+from sfem_sumo.nets.graphs import inverse_distance_kernel, nonnegative_normalized
 from sfem_sumo.nets.layers import TXPCNN, STGCNBlock
 
 OUTPUT_CHANNELS = 5
@@ -202,9 +202,7 @@ class SemanticFusedGraph(nn.Module):
         )  # (B, N, N, 2L): [row agent's one-hot, column agent's]
         a_s = self.sem_act(self.semantic(tiled))  # (B, N, N, 1)
         a_s = self.sem_norm_act(self.sem_norm(a_s.expand(B, N, N, T)))  # (B, N, N, T)
-        fused = F.softplus(self.fusion(torch.cat([a_d, a_s], dim=-1)))  # (B, N, N, T), >= 0
-        fused = fused.permute(0, 3, 1, 2) * pair  # (B, T, N, N)
-        return normalized_adjacency(fused, mask)
+        return nonnegative_normalized(self.fusion(torch.cat([a_d, a_s], dim=-1)), pair, mask)
 
 
 class SemanticsSTGCNN(nn.Module):

@@ -48,3 +48,17 @@ def normalized_adjacency(adj: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
     a = adj + eye  # (B, T, N, N)
     deg_inv_sqrt = a.sum(-1).rsqrt()  # (B, T, N)
     return deg_inv_sqrt[..., :, None] * a * deg_inv_sqrt[..., None, :]
+
+
+def nonnegative_normalized(fused: torch.Tensor, pair_mask: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+    """Learned fusion output -> normalised adjacency: softplus (>= 0), padding masked, normalised.
+
+    Args:
+        fused: (B, N, N, T) raw output of a fusion layer.
+        pair_mask: (B, 1, N, N) bool real pairs; mask: (B, N) bool real agents.
+
+    Returns:
+        (B, T, N, N) ``Λ^{-1/2}(softplus(fused) + I)Λ^{-1/2}``.
+    """
+    adj = torch.nn.functional.softplus(fused).permute(0, 3, 1, 2) * pair_mask  # (B, T, N, N), >= 0
+    return normalized_adjacency(adj, mask)

@@ -29,7 +29,7 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from sfem_sumo.nets.graphs import inverse_distance_kernel, normalized_adjacency
+from sfem_sumo.nets.graphs import inverse_distance_kernel, nonnegative_normalized
 from sfem_sumo.nets.layers import TXPCNN, STGCNBlock
 
 OUTPUT_CHANNELS = 5
@@ -127,9 +127,7 @@ class FusedGraph(nn.Module):
         if self.cfg.use_semantic_graph:
             a_s = self.semantic_graph(class_id)  # (B, N, N)
             feats.append(a_s[..., None].expand(B, N, N, T))
-        fused = F.softplus(self.fusion(torch.cat(feats, dim=-1)))  # (B, N, N, T), >= 0
-        fused = fused.permute(0, 3, 1, 2) * pair  # (B, T, N, N)
-        return normalized_adjacency(fused, mask)
+        return nonnegative_normalized(self.fusion(torch.cat(feats, dim=-1)), pair, mask)
 
 
 class SFEMGCN(nn.Module):
