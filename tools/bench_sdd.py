@@ -73,7 +73,7 @@ def main() -> None:
     rows.append((f"per-scene inference, K=20, median ({mean_agents:.1f} agents avg)", f"{len(picks)} scenes", float(np.median(lat_ms)), "ms"))
     rows.append(("per-scene inference, K=20, p90", f"{len(picks)} scenes", float(np.percentile(lat_ms, 90)), "ms"))
 
-    print(f"\n| measurement | size | time |\n|---|---|---|")
+    print("\n| measurement | size | time |\n|---|---|---|")
     for name, size, value, unit in rows:
         print(f"| {name} | {size} | {value:.3f} {unit} |")
 
