@@ -30,3 +30,18 @@ def sdd_dir() -> Path:
 @pytest.fixture()
 def cache_dir(tmp_path: Path) -> Path:
     return tmp_path / "cache"
+
+
+@pytest.fixture(scope="session")
+def random_sumo_checkpoint(tmp_path_factory) -> Path:
+    """Random weights, SUMO-style data spec (metres, 0.4 s), agent-order independent TXP-CNN."""
+    import torch
+
+    from sfem_sumo.checkpoint import DataSpec, save_checkpoint
+    from sfem_sumo.nets.sfem_gcn import SFEMGCN, SFEMGCNConfig
+
+    torch.manual_seed(0)
+    model = SFEMGCN(SFEMGCNConfig(txp_agent_kernel=1, coord_scale=1.0)).eval()
+    path = tmp_path_factory.mktemp("ckpt") / "random.pt"
+    save_checkpoint(path, model, DataSpec(units="m", time_step=0.4, meters_per_unit=None))
+    return path

@@ -10,10 +10,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-import torch
-
-from sfem_sumo.checkpoint import DataSpec, save_checkpoint
-from sfem_sumo.nets.sfem_gcn import SFEMGCN, SFEMGCNConfig
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -40,12 +36,8 @@ def test_example_is_short_and_uses_the_api():
 
 
 @pytest.fixture(scope="module")
-def checkpoint(tmp_path_factory):
-    torch.manual_seed(0)
-    model = SFEMGCN(SFEMGCNConfig(txp_agent_kernel=1, coord_scale=1.0)).eval()
-    path = tmp_path_factory.mktemp("ckpt") / "random.pt"
-    save_checkpoint(path, model, DataSpec(units="m", time_step=0.4, meters_per_unit=None))
-    return path
+def checkpoint(random_sumo_checkpoint):
+    return random_sumo_checkpoint
 
 
 @pytest.mark.sumo

@@ -7,11 +7,8 @@ import json
 import numpy as np
 import pandas as pd
 import pytest
-import torch
 
-from sfem_sumo.checkpoint import DataSpec, save_checkpoint
 from sfem_sumo.cli import main
-from sfem_sumo.nets.sfem_gcn import SFEMGCN, SFEMGCNConfig
 
 try:
     from conftest_sumo import build_net, write_cfg
@@ -32,13 +29,8 @@ TELEPORT_ROUTES = """<routes>
 
 
 @pytest.fixture(scope="module")
-def checkpoint(tmp_path_factory):
-    """Random weights, SUMO-style data spec (metres, 0.4 s), agent-order independent."""
-    torch.manual_seed(0)
-    model = SFEMGCN(SFEMGCNConfig(txp_agent_kernel=1, coord_scale=1.0)).eval()
-    path = tmp_path_factory.mktemp("ckpt") / "random.pt"
-    save_checkpoint(path, model, DataSpec(units="m", time_step=0.4, meters_per_unit=None))
-    return path
+def checkpoint(random_sumo_checkpoint):
+    return random_sumo_checkpoint
 
 
 @pytest.fixture(scope="module")

@@ -15,7 +15,12 @@ import numpy as np
 from sfem_sumo.checkpoint import DataSpec
 from sfem_sumo.data.trajectories import Trajectories, list_trajectory_files, read_trajectory_file
 from sfem_sumo.data.units import data_spec_for, sdd_scales
-from sfem_sumo.data.windows import WindowConfig, WindowSet, concat_windows, windows_of_trajectories
+from sfem_sumo.data.windows import (
+    WindowConfig,
+    WindowSet,
+    window_set_from_parts,
+    windows_of_trajectories,
+)
 from sfem_sumo.errors import UserError
 
 
@@ -88,24 +93,14 @@ def load_windows_converted(
     if target.meters_per_unit is None:
         raise UserError("the checkpoint does not record metres per unit; cannot convert units")
     mpus = meters_per_unit_of_files(data_dir, files, source)
-    sets = []
-    for f, mpu in zip(files, mpus):
-        tr = resample_trajectories(read_trajectory_file(f), source.time_step, target.time_step, mpu / target.meters_per_unit)
-        w = windows_of_trajectories(tr, config)
-        sizes = w["sizes"]
-        sets.append(
-            WindowSet(
-                traj=w["traj"],
-                class_id=w["class_id"],
-                agent_id=w["agent_id"],
-                window_ptr=np.concatenate([[0], np.cumsum(sizes)]).astype(np.int64),
-                window_file=np.zeros(len(sizes), dtype=np.int64),
-                window_start=w["window_start"],
-                files=(f.name,),
-                config=config,
-            )
+    parts = [
+        windows_of_trajectories(
+            resample_trajectories(read_trajectory_file(f), source.time_step, target.time_step, mpu / target.meters_per_unit),
+            config,
         )
-    ws = concat_windows(sets)
+        for f, mpu in zip(files, mpus)
+    ]
+    ws = window_set_from_parts(parts, tuple(f.name for f in files), config)
     note = (
         f"data converted from {source.units} at {source.time_step:.3f} s/step to the model's {target.units} at "
         f"{target.time_step:.3f} s/step (scale {'per video from estimated_scales.yaml' if source.units == 'px' else '1 m'}"

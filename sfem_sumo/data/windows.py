@@ -165,9 +165,8 @@ def default_cache_dir() -> Path:
     return Path(env) if env else Path.home() / ".cache" / "sfem-sumo"
 
 
-def build_windows(files: list[Path], config: WindowConfig) -> WindowSet:
-    """Read, validate and window the given trajectory files (no cache)."""
-    parts = [windows_of_trajectories(read_trajectory_file(f), config) for f in files]
+def window_set_from_parts(parts: list[dict[str, np.ndarray]], names: tuple[str, ...], config: WindowConfig) -> WindowSet:
+    """One :class:`WindowSet` from per-file results of :func:`windows_of_trajectories`."""
     sizes = np.concatenate([p["sizes"] for p in parts]) if parts else np.zeros(0, np.int64)
     return WindowSet(
         traj=np.concatenate([p["traj"] for p in parts]),
@@ -178,9 +177,15 @@ def build_windows(files: list[Path], config: WindowConfig) -> WindowSet:
             [np.full(len(p["sizes"]), i, dtype=np.int64) for i, p in enumerate(parts)]
         ),
         window_start=np.concatenate([p["window_start"] for p in parts]),
-        files=tuple(f.name for f in files),
+        files=names,
         config=config,
     )
+
+
+def build_windows(files: list[Path], config: WindowConfig) -> WindowSet:
+    """Read, validate and window the given trajectory files (no cache)."""
+    parts = [windows_of_trajectories(read_trajectory_file(f), config) for f in files]
+    return window_set_from_parts(parts, tuple(f.name for f in files), config)
 
 
 def load_windows(
