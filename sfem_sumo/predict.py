@@ -1,8 +1,8 @@
 """From observed positions to predicted futures, in data units.
 
-:func:`predict_batch` is the single place that turns the network's Gaussian displacement
-parameters into positions (mean and K samples); training's validation, ``evaluate`` and the SUMO
-loop all use it.
+:func:`predict_batch` turns the network's Gaussian displacement parameters into positions
+(mean and K samples) for padded batches (training's validation, ``evaluate``); :class:`Predictor`
+does the same for live agents in metres (the SUMO loop and the plugin).
 """
 
 from __future__ import annotations
@@ -141,6 +141,7 @@ class Predictor:
         obs_ticks: int = 8,
         jit: bool = True,
         fold: bool = True,
+        flat: bool = True,
     ):
         if samples < 0:
             raise UserError("the number of samples must be >= 0")
@@ -177,11 +178,14 @@ class Predictor:
         self._flip = data.units == "px"
         self.jit = jit
         self.fold = fold
+        #: use the edge-list forward when the model allows it (:mod:`sfem_sumo.nets.flat`)
+        self.flat = flat
         #: partition into radius neighbourhoods even when all agents would fit one scene
         self.always_partition = False
         #: the checkpoint's free-form ``info`` (training data, validation metrics, ...)
         self.info: dict = {}
         self._net = None  # the module called: TorchScript-frozen (jit) or the model itself
+        self._flat_net = None  # FlatSFEMGCN, prepared on first use
 
     def _network(self) -> torch.nn.Module:
         """The model for inference, built once: width-1 convolutions batch-folded (``fold``),
@@ -260,10 +264,15 @@ class Predictor:
         Up to ``max_scene`` agents in all are one scene (the whole scene, as in SDD training);
         more are partitioned into radius neighbourhoods of at most ``max_scene`` agents. With
         :attr:`always_partition` (models trained on neighbourhoods) the radius always applies.
+        A model with an ``interaction_radius`` gets the connected components of its own graph
+        (agents closer than that radius, chained), whatever their size: its predictions are then
+        exactly those of one graph over all agents.
         """
-        from sfem_sumo.partition import partition
+        from sfem_sumo.partition import components, partition
 
         n = len(last_xy)
+        if self.interaction_radius_m is not None:  # the model's own graph: components are exact
+            return components(last_xy, self.interaction_radius_m)
         small = self.max_scene is not None and n <= self.max_scene and not self.always_partition
         if self.radius is None or small:
             return np.zeros(n, dtype=np.int64)
@@ -304,32 +313,22 @@ class Predictor:
         if self._flip:
             obs = obs * np.array([1.0, -1.0])
         class_id = np.asarray(class_id, dtype=np.int64)
-        mean_m = np.zeros((A, self.pred_len, 2), dtype=np.float32)
-        samp_m = np.zeros((K, A, self.pred_len, 2), dtype=np.float32)
-        groups = _size_groups(counts)
-        group_of_scene = np.empty(n_scenes, dtype=np.int64)
-        for g, group in enumerate(groups):
-            group_of_scene[group] = g
-        group_of_agent = group_of_scene[scene]  # (A,)
-        for g in range(len(groups)):  # few passes: scenes of similar size
-            agents = np.flatnonzero(group_of_agent == g) if len(groups) > 1 else np.arange(A)
-            batch = batch_from_arrays(obs[agents].astype(np.float32), class_id[agents], scene[agents], self.pred_len)
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore")  # torch's notice about oneDNN TF32 on Intel GPUs
-                with torch.backends.mkldnn.flags(enabled=False):  # faster for these tiny convolutions
-                    out = predict_batch(_Frozen(self._network(), self.model.cfg), batch, 0)
-            flat = batch.agent_index.reshape(-1)  # (B*N,) agent (in `agents`) per slot, -1 padding
-            slots = torch.nonzero(flat >= 0).reshape(-1)
-            idx = agents[flat[slots].numpy()]  # (A_g,) rows of the flat arrays
-            Bn, P = flat.shape[0], self.pred_len
-            mean_m[idx] = out.mean.permute(0, 2, 1, 3).reshape(Bn, P, 2).index_select(0, slots).numpy()
-            if K:  # samples of real agents only (no random numbers spent on padding)
-                raw = out.raw.permute(0, 2, 1, 3).reshape(Bn, P, 5).index_select(0, slots)  # (A_g, P, 5)
-                disp = sample_displacements(raw.permute(1, 0, 2)[None], K, self.generator)  # (K, 1, P, A_g, 2)
-                scale = self.model.cfg.coord_scale
-                samp = torch.cumsum(disp[:, 0], dim=1) * scale  # (K, P, A_g, 2) relative to the last obs
-                last = batch.obs[:, -1].reshape(Bn, 2).index_select(0, slots)  # (A_g, 2)
-                samp_m[:, idx] = (samp.permute(0, 2, 1, 3) + last[None, :, None, :]).numpy()
+        obs32 = obs.astype(np.float32)
+        if self._use_flat():
+            raw = self._raw_flat(obs32, class_id, scene, last)  # (A, P, 5)
+            n_passes = 1
+        else:
+            raw, n_passes = self._raw_padded(obs32, class_id, scene, counts)  # (A, P, 5)
+        # model units -> data units, integrated from the last observation
+        coord_scale = self.model.cfg.coord_scale
+        cur = torch.from_numpy(obs32[:, -1])  # (A, 2)
+        mean_m = (cur[:, None, :] + torch.cumsum(raw[..., :2], dim=1) * coord_scale).numpy()  # (A, P, 2)
+        if K:
+            disp = sample_displacements(raw.permute(1, 0, 2)[None], K, self.generator)  # (K, 1, P, A, 2)
+            samp = torch.cumsum(disp[:, 0], dim=1) * coord_scale  # (K, P, A, 2) relative to the last obs
+            samp_m = (samp.permute(0, 2, 1, 3) + cur[None, :, None, :]).numpy()  # (K, A, P, 2)
+        else:
+            samp_m = np.zeros((0, A, self.pred_len, 2), dtype=np.float32)
         shift = origin[scene]  # (A, 2) float64
         factor = (np.array([1.0, -1.0]) if self._flip else np.ones(2)) / self._scale
         identity = not self._flip and self._scale == 1.0
@@ -344,7 +343,62 @@ class Predictor:
             samp_full = np.concatenate([np.broadcast_to(cur[None, :, None], (K, A, 1, 2)), samp_m], axis=2)
             w = self._w_out.astype(np.float32)
             samp_out = np.matmul(w, samp_full) * factor.astype(np.float32) + shift.astype(np.float32)[None, :, None, :]
-        return LivePrediction(mean_out, samp_out, scene, n_scenes, len(groups))
+        return LivePrediction(mean_out, samp_out, scene, n_scenes, n_passes)
+
+    def _use_flat(self) -> bool:
+        """Whether the edge-list forward (:mod:`sfem_sumo.nets.flat`) computes this model."""
+        from sfem_sumo.nets.flat import supports_flat
+
+        return self.flat and supports_flat(self.model)
+
+    @property
+    def interaction_radius_m(self) -> float | None:
+        """The model's ``interaction_radius`` in metres (``None``: edges at any distance)."""
+        r = getattr(self.model.cfg, "interaction_radius", None)
+        return None if r is None else float(r) / self._scale
+
+    def _raw_flat(self, obs: np.ndarray, class_id: np.ndarray, scene: np.ndarray, last: np.ndarray) -> torch.Tensor:
+        """(A, P, 5) raw parameters from one edge-list pass over all agents.
+
+        obs: (A, obs_len, 2) float32 model data units, centred per scene; last: (A, 2) metres.
+        """
+        from sfem_sumo.nets.flat import FlatGraph, FlatSFEMGCN, radius_edges, scene_edges
+
+        radius = self.interaction_radius_m
+        if radius is None:
+            src, dst = scene_edges(scene)  # every pair of each scene
+        else:
+            src, dst = radius_edges(last, radius)  # metres, float64: no centring involved
+            same = scene[src] == scene[dst]
+            src, dst = src[same], dst[same]
+        if self._flat_net is None:
+            self._flat_net = FlatSFEMGCN(self.model)
+        graph = FlatGraph.build(src, dst, len(obs), self.obs_len)
+        return self._flat_net(torch.from_numpy(obs), torch.from_numpy(class_id), graph)
+
+    def _raw_padded(
+        self, obs: np.ndarray, class_id: np.ndarray, scene: np.ndarray, counts: np.ndarray
+    ) -> tuple[torch.Tensor, int]:
+        """(A, P, 5) raw parameters from padded passes (scenes of similar size share one)."""
+        A = len(obs)
+        raw_all = torch.zeros((A, self.pred_len, 5))
+        groups = _size_groups(counts)
+        group_of_scene = np.empty(len(counts), dtype=np.int64)
+        for g, group in enumerate(groups):
+            group_of_scene[group] = g
+        group_of_agent = group_of_scene[scene]  # (A,)
+        for g in range(len(groups)):  # few passes: scenes of similar size
+            agents = np.flatnonzero(group_of_agent == g) if len(groups) > 1 else np.arange(A)
+            batch = batch_from_arrays(obs[agents], class_id[agents], scene[agents], self.pred_len)
+            with warnings.catch_warnings(), torch.no_grad():
+                warnings.simplefilter("ignore")  # torch's notice about oneDNN TF32 on Intel GPUs
+                with torch.backends.mkldnn.flags(enabled=False):  # faster for these tiny convolutions
+                    raw = self._network()(batch.obs, batch.class_id, batch.mask)  # (B, P, N, 5)
+            flat = batch.agent_index.reshape(-1)  # (B*N,) agent (in `agents`) per slot, -1 padding
+            slots = torch.nonzero(flat >= 0).reshape(-1)
+            idx = torch.from_numpy(agents[flat[slots].numpy()])  # (A_g,)
+            raw_all[idx] = raw.permute(0, 2, 1, 3).reshape(-1, self.pred_len, 5).index_select(0, slots)
+        return raw_all, len(groups)
 
 
 class _FoldedConv(torch.nn.Module):
@@ -382,16 +436,6 @@ def _fold_convolutions(model: torch.nn.Module) -> torch.nn.Module:
             ):
                 setattr(parent, name, _FoldedConv(child))
     return net
-
-
-class _Frozen:
-    """Adapter: a (possibly TorchScript) network with the model's ``cfg`` for :func:`predict_batch`."""
-
-    def __init__(self, net, cfg):
-        self.net, self.cfg = net, cfg
-
-    def __call__(self, *args):
-        return self.net(*args)
 
 
 def _size_groups(counts: np.ndarray, overhead: float = 60.0, pair_cost: float = 1.0 / 60.0) -> list[np.ndarray]:

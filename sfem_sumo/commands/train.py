@@ -67,7 +67,9 @@ def parse_overrides(cfg_cls, items: list[str], base: dict | None = None) -> dict
             raise UserError(f"--set {item!r}: expected KEY=VALUE with KEY one of {', '.join(types)}")
         t = str(types[key])
         try:
-            if "bool" in t:
+            if "None" in t and value.lower() == "none":
+                out[key] = None
+            elif "bool" in t:
                 if value.lower() not in ("true", "false", "1", "0"):
                     raise ValueError
                 out[key] = value.lower() in ("true", "1")

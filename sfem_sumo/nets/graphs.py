@@ -32,6 +32,12 @@ def inverse_distance_kernel(x: torch.Tensor, pair_mask: torch.Tensor, eps: float
     return kernel * pair_mask
 
 
+def within_radius(xy: torch.Tensor, radius: float) -> torch.Tensor:
+    """(B, N, 2) positions -> (B, N, N) bool: pairs closer than ``radius`` (self pairs included)."""
+    diff = xy[:, :, None, :] - xy[:, None, :, :]  # (B, N, N, 2)
+    return (diff * diff).sum(-1) < radius * radius
+
+
 def normalized_adjacency(adj: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
     """``Λ^{-1/2} (A + I) Λ^{-1/2}`` per step, Λ the row-sum degree of ``A + I``.
 

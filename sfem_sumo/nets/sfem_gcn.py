@@ -29,7 +29,7 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from sfem_sumo.nets.graphs import inverse_distance_kernel, nonnegative_normalized
+from sfem_sumo.nets.graphs import inverse_distance_kernel, nonnegative_normalized, within_radius
 from sfem_sumo.nets.layers import TXPCNN, STGCNBlock
 
 OUTPUT_CHANNELS = 5
@@ -50,6 +50,11 @@ class SFEMGCNConfig:
             order independent).
         temporal_kernel: ST-GCNN temporal kernel.
         coord_scale: data units per model unit (10 for SDD pixels).
+        interaction_radius: ``None`` (the paper): every pair of agents in a scene has an edge.
+            A distance in data units: only agents closer than this at the last observed step
+            are connected (in all graphs and steps), so the model's receptive field is finite
+            and splitting a scene into radius neighbourhoods leaves its predictions unchanged
+            (see ``docs/run.md``).
     """
 
     obs_len: int = 8
@@ -64,6 +69,7 @@ class SFEMGCNConfig:
     txp_agent_kernel: int = 3
     temporal_kernel: int = 3
     coord_scale: float = 10.0
+    interaction_radius: float | None = None
 
     def __post_init__(self) -> None:
         if not (self.use_position_graph or self.use_velocity_graph or self.use_semantic_graph):
@@ -74,6 +80,8 @@ class SFEMGCNConfig:
             raise ValueError("kernel_eps and coord_scale must be positive")
         if self.txp_agent_kernel % 2 != 1:
             raise ValueError("txp_agent_kernel must be odd")
+        if self.interaction_radius is not None and not self.interaction_radius > 0:
+            raise ValueError("interaction_radius must be positive or None")
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -117,6 +125,8 @@ class FusedGraph(nn.Module):
         """pos, vel: (B, T, N, 2) model units; class_id, mask: (B, N). Returns ``Â``: (B, T, N, N)."""
         B, T, N, _ = pos.shape
         pair = (mask[:, :, None] & mask[:, None, :])[:, None]  # (B, 1, N, N)
+        if self.cfg.interaction_radius is not None:
+            pair = pair & within_radius(pos[:, -1], self.cfg.interaction_radius / self.cfg.coord_scale)[:, None]
         feats = []  # each (B, N, N, T)
         if self.cfg.use_position_graph:
             a_p = inverse_distance_kernel(pos, pair, self.cfg.kernel_eps).permute(0, 2, 3, 1)
