@@ -93,10 +93,12 @@ class _Accumulator:
         self.count += np.bincount(class_id, minlength=NUM_CLASSES)
         for k in self.keys:
             self.sum[k] += np.bincount(class_id, values[k], minlength=NUM_CLASSES)
-        ok = np.isfinite(step_err)
-        for t in range(step_err.shape[1]):  # T = 12 columns
-            self.h_sum[:, t] += np.bincount(class_id, np.where(ok[:, t], step_err[:, t], 0.0), minlength=NUM_CLASSES)
-            self.h_count[:, t] += np.bincount(class_id, ok[:, t], minlength=NUM_CLASSES).astype(np.int64)
+        ok = np.isfinite(step_err)  # (A, T)
+        T = step_err.shape[1]
+        cell = (class_id[:, None] * T + np.arange(T)[None, :]).reshape(-1)  # (A·T,) class-major bins
+        size = NUM_CLASSES * T
+        self.h_sum += np.bincount(cell, np.where(ok, step_err, 0.0).reshape(-1), minlength=size).reshape(NUM_CLASSES, T)
+        self.h_count += np.bincount(cell, ok.reshape(-1), minlength=size).astype(np.int64).reshape(NUM_CLASSES, T)
 
     def summary(self) -> dict:
         def block(s: dict[str, float], n: int) -> dict:
@@ -117,13 +119,19 @@ class _Accumulator:
         }
 
 
+def _distance(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Euclidean distance over the last axis (size 2), without a reduction over that tiny axis."""
+    d = a - b
+    return np.sqrt(d[..., 0] * d[..., 0] + d[..., 1] * d[..., 1])
+
+
 def _errors(pred_mean, pred_samples, truth, valid: int) -> tuple[dict[str, np.ndarray], np.ndarray]:
     """Per-agent metrics over the first ``valid`` steps, and the mean's error per step (A, T)."""
-    step_err = np.sqrt(((pred_mean - truth) ** 2).sum(-1))  # (A, T), NaN beyond the model's horizon
+    step_err = _distance(pred_mean, truth)  # (A, T), NaN beyond the model's horizon
     e = step_err[:, :valid]
     out = {"ADE": e.mean(1), "FDE": e[:, -1]}
     if pred_samples is not None and len(pred_samples):
-        ek = np.sqrt(((pred_samples[:, :, :valid] - truth[None, :, :valid]) ** 2).sum(-1))  # (K, A, V)
+        ek = _distance(pred_samples[:, :, :valid], truth[None, :, :valid].astype(pred_samples.dtype))  # (K, A, V)
         ade_k, fde_k = ek.mean(2), ek[:, :, -1]
         out |= {"mADE": ade_k.min(0), "mFDE": fde_k.min(0), "aADE": ade_k.mean(0), "aFDE": fde_k.mean(0)}
     return out, step_err

@@ -16,7 +16,7 @@ import torch
 
 from sfem_sumo.data.batching import Batch, batch_from_arrays
 from sfem_sumo.errors import UserError
-from sfem_sumo.nets.gaussian import gaussian_nll, sample_displacements
+from sfem_sumo.nets.gaussian import gaussian_nll, sample_displacements, sample_paths
 
 
 @dataclass(frozen=True)
@@ -298,6 +298,12 @@ class Predictor:
             raise ValueError(f"need {self.history_ticks} ticks of history, got {history_xy.shape[1]}")
         hist = history_xy[:, -self.history_ticks :]  # (A, H, 2)
         last = hist[:, -1]  # (A, 2)
+        pairs = None  # close pairs (i < j) of a radius model, computed once for scenes and edges
+        if scene is None and self.interaction_radius_m is not None:
+            from sfem_sumo.partition import close_pairs, union_find
+
+            pairs = close_pairs(last, self.interaction_radius_m)
+            scene = union_find(A, *pairs)
         scene = self.scenes(last) if scene is None else np.asarray(scene, dtype=np.int64)
         _, scene = np.unique(scene, return_inverse=True)
         scene = scene.reshape(A)
@@ -315,7 +321,7 @@ class Predictor:
         class_id = np.asarray(class_id, dtype=np.int64)
         obs32 = obs.astype(np.float32)
         if self._use_flat():
-            raw = self._raw_flat(obs32, class_id, scene, last)  # (A, P, 5)
+            raw = self._raw_flat(obs32, class_id, scene, last, pairs)  # (A, P, 5)
             n_passes = 1
         else:
             raw, n_passes = self._raw_padded(obs32, class_id, scene, counts)  # (A, P, 5)
@@ -323,19 +329,22 @@ class Predictor:
         coord_scale = self.model.cfg.coord_scale
         cur = torch.from_numpy(obs32[:, -1])  # (A, 2)
         mean_m = (cur[:, None, :] + torch.cumsum(raw[..., :2], dim=1) * coord_scale).numpy()  # (A, P, 2)
+        identity = not self._flip and self._scale == 1.0
+        same_grid = not self.resampled and self.pred_len >= T
         if K:
-            disp = sample_displacements(raw.permute(1, 0, 2)[None], K, self.generator)  # (K, 1, P, A, 2)
-            samp = torch.cumsum(disp[:, 0], dim=1) * coord_scale  # (K, P, A, 2) relative to the last obs
-            samp_m = (samp.permute(0, 2, 1, 3) + cur[None, :, None, :]).numpy()  # (K, A, P, 2)
+            # metres models on the tick grid: paths start straight at SUMO coordinates
+            start = cur + torch.from_numpy(origin[scene].astype(np.float32)) if identity and same_grid else cur
+            samp_m = sample_paths(raw[:, :T] if same_grid else raw, K, self.generator, coord_scale, start).numpy()
         else:
             samp_m = np.zeros((0, A, self.pred_len, 2), dtype=np.float32)
         shift = origin[scene]  # (A, 2) float64
         factor = (np.array([1.0, -1.0]) if self._flip else np.ones(2)) / self._scale
-        identity = not self._flip and self._scale == 1.0
-        if not self.resampled and self.pred_len >= T:  # same grid: the first T steps as they are
+        if same_grid:  # the first T steps as they are
             mean_out = (mean_m[:, :T] if identity else mean_m[:, :T] * factor) + shift[:, None, :]
-            samp_out = samp_m[:, :, :T] if identity else samp_m[:, :, :T] * factor.astype(np.float32)
-            samp_out = samp_out + shift.astype(np.float32)[None, :, None, :]
+            if identity or not K:
+                samp_out = samp_m[:, :, :T]  # already shifted
+            else:
+                samp_out = samp_m[:, :, :T] * factor.astype(np.float32) + shift.astype(np.float32)[None, :, None, :]
         else:
             cur = obs[:, -1].astype(np.float32)  # (A, 2) current position, model units (the mean's start)
             mean_full = np.concatenate([cur[:, None], mean_m], axis=1)  # (A, P+1, 2)
@@ -357,10 +366,13 @@ class Predictor:
         r = getattr(self.model.cfg, "interaction_radius", None)
         return None if r is None else float(r) / self._scale
 
-    def _raw_flat(self, obs: np.ndarray, class_id: np.ndarray, scene: np.ndarray, last: np.ndarray) -> torch.Tensor:
+    def _raw_flat(
+        self, obs: np.ndarray, class_id: np.ndarray, scene: np.ndarray, last: np.ndarray, pairs=None
+    ) -> torch.Tensor:
         """(A, P, 5) raw parameters from one edge-list pass over all agents.
 
-        obs: (A, obs_len, 2) float32 model data units, centred per scene; last: (A, 2) metres.
+        obs: (A, obs_len, 2) float32 model data units, centred per scene; last: (A, 2) metres;
+        pairs: the close pairs ``(i, j)``, i < j, of a radius model when already known.
         """
         from sfem_sumo.nets.flat import FlatGraph, FlatSFEMGCN, radius_edges, scene_edges
 
@@ -368,9 +380,14 @@ class Predictor:
         if radius is None:
             src, dst = scene_edges(scene)  # every pair of each scene
         else:
-            src, dst = radius_edges(last, radius)  # metres, float64: no centring involved
-            same = scene[src] == scene[dst]
-            src, dst = src[same], dst[same]
+            if pairs is None:
+                src, dst = radius_edges(last, radius)  # metres, float64: no centring involved
+                same = scene[src] == scene[dst]
+                src, dst = src[same], dst[same]
+            else:  # the pairs the scenes were made of: all within a scene
+                i, j = pairs
+                own = np.arange(len(obs), dtype=np.int64)
+                src, dst = np.concatenate([i, j, own]), np.concatenate([j, i, own])
         if self._flat_net is None:
             self._flat_net = FlatSFEMGCN(self.model)
         graph = FlatGraph.build(src, dst, len(obs), self.obs_len)

@@ -9,7 +9,7 @@ import torch
 
 from sfem_sumo.checkpoint import DataSpec, load_checkpoint, save_checkpoint
 from sfem_sumo.errors import UserError
-from sfem_sumo.nets.gaussian import gaussian_nll, sample_displacements
+from sfem_sumo.nets.gaussian import gaussian_nll, sample_displacements, sample_paths
 from sfem_sumo.nets.graphs import inverse_distance_kernel, normalized_adjacency
 from sfem_sumo.nets.sfem_gcn import SFEMGCN, SFEMGCNConfig, count_parameters
 
@@ -107,6 +107,27 @@ def test_gaussian_nll_matches_torch_distribution():
     samples = sample_displacements(raw[None, None, None].expand(1, 1, 1, 4, 5).clone()[0], 20000, torch.Generator().manual_seed(0))
     emp_cov = torch.cov(samples[:, 0, 0, 1].T)
     assert torch.allclose(emp_cov, cov[1], rtol=0.1, atol=0.02)
+
+
+def test_sample_paths_are_cumulated_gaussian_steps():
+    """sample_paths: step k of a path minus step k-1 follows the step's Gaussian (mean, covariance),
+    scaled; the first step starts at 0."""
+    torch.manual_seed(0)
+    raw = torch.randn(3, 2, 5) * 0.5  # (A, T, 5)
+    paths = sample_paths(raw, 40000, torch.Generator().manual_seed(1), scale=2.0)  # (K, A, T, 2)
+    steps = torch.diff(paths, dim=2, prepend=torch.zeros_like(paths[:, :, :1]))
+    sx, sy = raw[..., 2].exp(), raw[..., 3].exp()
+    rho = torch.tanh(raw[..., 4]) * 0.999
+    for a in range(3):
+        for t in range(2):
+            s = steps[:, a, t]  # (K, 2)
+            cov = 4.0 * torch.tensor([[sx[a, t] ** 2, rho[a, t] * sx[a, t] * sy[a, t]],
+                                      [rho[a, t] * sx[a, t] * sy[a, t], sy[a, t] ** 2]])
+            assert torch.allclose(s.mean(0), 2.0 * raw[a, t, :2], atol=0.03 * cov.diag().sqrt().max())
+            assert torch.allclose(torch.cov(s.T), cov, rtol=0.05, atol=0.1)
+    start = torch.tensor([[100.0, -50.0], [0.0, 1.0], [3.0, 3.0]])
+    shifted = sample_paths(raw, 40000, torch.Generator().manual_seed(1), scale=2.0, start=start)
+    assert torch.allclose(shifted, paths + start[None, :, None, :], atol=1e-4)
 
 
 def test_checkpoint_round_trip(tmp_path):

@@ -66,35 +66,46 @@ def synthetic_snapshots(n: int, ticks: int, density_per_ha: float, seed: int = 0
                        xy=pos.copy(), speed=speed, heading=np.degrees(ang), class_id=cls)
 
 
-def bench_synthetic(predictor, sizes, ticks, density, repeat=1):
-    """Per size, ``repeat`` runs; the run with the lowest median latency is reported (on a shared
-    machine that is the least disturbed one)."""
+def bench_synthetic(predictors: dict, sizes, ticks, density, repeat=1):
+    """Per size, every variant of ``predictors`` (name -> Predictor) runs the same snapshots,
+    interleaved tick by tick (so a change of machine load hits all variants alike); ``repeat``
+    runs, the one with the lowest median latency per variant reported. Returns rows per
+    (variant, size) with the CPU-time ratio to the first variant."""
     rows = []
+    names = list(predictors)
     for n in sizes:
         snaps = list(synthetic_snapshots(n, ticks, density))
-        best = None
+        best: dict = {}
         for _ in range(repeat):
-            loop = ClosedLoop(predictor, None)
-            scenes = []
+            loops = {k: ClosedLoop(p, None) for k, p in predictors.items()}
+            scenes = {k: [] for k in names}
             for s in snaps:
-                r = loop.process(s)
-                if r.n_predicted:
-                    scenes.append(r.n_scenes)
-            used = [t for t in loop.ticks if t["n_predicted"]][2:]  # the first ones warm up allocators
-            p50 = float(np.median([t["latency_ms"] for t in used]))
-            if best is None or p50 < best[0]:
-                best = (p50, loop, used, scenes)
-        _, loop, used, scenes = best
-        lat = np.array([t["latency_ms"] for t in used])
-        cpu = np.array([t["cpu_ms"] for t in used])
-        rows.append({"agents": n, "p50_ms": float(np.percentile(lat, 50)), "p99_ms": float(np.percentile(lat, 99)),
-                     "mean_ms": float(lat.mean()), "cpu_p50_ms": float(np.percentile(cpu, 50)),
-                     "cpu_p99_ms": float(np.percentile(cpu, 99)), "scenes": float(np.mean(scenes)),
-                     "cpu_us_per_agent": float(np.percentile(cpu, 50)) * 1000 / n, "scored": loop.scorer.scored})
-        r = rows[-1]
-        print(f"  synthetic {n:5d} agents: wall p50 {r['p50_ms']:8.2f} ms p99 {r['p99_ms']:8.2f} ms | "
-              f"cpu p50 {r['cpu_p50_ms']:8.2f} ms p99 {r['cpu_p99_ms']:8.2f} ms "
-              f"({r['cpu_us_per_agent']:.1f} us/agent cpu, {r['scenes']:.0f} scenes)", flush=True)
+                for k in names:
+                    r = loops[k].process(s)
+                    if r.n_predicted:
+                        scenes[k].append(r.n_scenes)
+            for k in names:
+                used = [t for t in loops[k].ticks if t["n_predicted"]][2:]  # the first ones warm up allocators
+                p50 = float(np.median([t["cpu_ms"] for t in used]))
+                if k not in best or p50 < best[k][0]:
+                    best[k] = (p50, loops[k], used, scenes[k])
+        base = None
+        for k in names:
+            _, loop, used, sc = best[k]
+            lat = np.array([t["latency_ms"] for t in used])
+            cpu = np.array([t["cpu_ms"] for t in used])
+            cpu50 = float(np.percentile(cpu, 50))
+            base = cpu50 if base is None else base
+            rows.append({"variant": k, "agents": n, "p50_ms": float(np.percentile(lat, 50)),
+                         "p99_ms": float(np.percentile(lat, 99)), "mean_ms": float(lat.mean()), "cpu_p50_ms": cpu50,
+                         "cpu_p99_ms": float(np.percentile(cpu, 99)), "scenes": float(np.mean(sc)),
+                         "cpu_us_per_agent": cpu50 * 1000 / n, "scored": loop.scorer.scored,
+                         "ratio_to_first": cpu50 / base, "ADE": loop.scorer.model_acc.summary()["overall"]["ADE"]})
+            r = rows[-1]
+            print(f"  {k:>22s} {n:5d} agents: wall p50 {r['p50_ms']:8.2f} ms p99 {r['p99_ms']:8.2f} ms | "
+                  f"cpu p50 {r['cpu_p50_ms']:8.2f} ms p99 {r['cpu_p99_ms']:8.2f} ms "
+                  f"({r['cpu_us_per_agent']:.1f} us/agent, {r['scenes']:.0f} scenes, x{r['ratio_to_first']:.2f} of {names[0]})",
+                  flush=True)
     return rows
 
 
@@ -122,32 +133,39 @@ def bench_sumo(checkpoint, scenarios, seconds, radius, samples):
     return rows
 
 
-def exactness(predictor):
-    """Max abs differences (metres): batched vs alone; partitioned vs one graph (far groups)."""
-    rng = np.random.default_rng(1)
-    groups, size = 6, 7
-    centres = np.stack([np.arange(groups) * 10_000.0, np.zeros(groups)], 1)  # 10 km apart
-    scene = np.repeat(np.arange(groups), size)
-    A = groups * size
-    hist = centres[scene][:, None] + rng.uniform(0, 30, (A, 1, 2)) + np.cumsum(rng.normal(0.8, 0.5, (A, 8, 2)), 1)
-    cls = rng.integers(0, 6, A)
-    p0 = Predictor(predictor.model, predictor.data, samples=0, radius=20.0, max_scene=None)
-    batched = p0.predict(hist, cls, scene=scene).mean
-    alone = np.empty_like(batched)
-    for s in range(groups):
-        idx = np.flatnonzero(scene == s)
-        alone[idx] = p0.predict(hist[idx], cls[idx], scene=np.zeros(len(idx))).mean
-    one_graph = p0.predict(hist, cls, scene=np.zeros(A)).mean
-    spread = np.abs(batched - hist[:, -1:, :]).max()
-    return {"batched_vs_alone_m": float(np.abs(batched - alone).max()),
-            "partitioned_vs_one_graph_m": float(np.abs(batched - one_graph).max()),
-            "partitioned_vs_one_graph_mean_m": float(np.linalg.norm(batched - one_graph, axis=-1).mean()),
-            "prediction_extent_m": float(spread)}
+def exactness(predictor, n_agents: int = 300, density: float = 25.0):
+    """Max/mean abs differences (metres) of mean predictions on one synthetic tick of
+    ``n_agents`` agents: the edge-list forward vs the padded one on the same neighbourhoods, and
+    the neighbourhoods ``run`` uses vs one dense graph over all agents."""
+    snaps = list(synthetic_snapshots(n_agents, 8, density, seed=2))
+    hist = np.stack([s.xy for s in snaps], axis=1)  # (A, 8, 2)
+    cls = snaps[-1].class_id
+    model, data = predictor.model, predictor.data
+
+    def make(**kw):
+        p = Predictor(model, data, samples=0, radius=predictor.radius, max_scene=predictor.max_scene, **kw)
+        p.always_partition = predictor.always_partition
+        return p
+
+    parts = make(flat=predictor._use_flat()).predict(hist, cls)
+    padded = make(flat=False).predict(hist, cls, scene=parts.scene)
+    one = Predictor(model, data, samples=0, radius=None, flat=False).predict(hist, cls, scene=np.zeros(len(hist), np.int64))
+    gap = np.linalg.norm(parts.mean - one.mean, axis=-1)  # (A, T)
+    return {"agents": int(len(hist)), "neighbourhoods": int(parts.n_scenes),
+            "interaction_radius_m": predictor.interaction_radius_m,
+            "edge_list_vs_padded_m": float(np.abs(parts.mean - padded.mean).max()),
+            "partitioned_vs_one_graph_m": float(gap.max()),
+            "partitioned_vs_one_graph_mean_m": float(gap.mean()),
+            "prediction_extent_m": float(np.abs(one.mean - hist[:, -1:, :]).max())}
 
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--checkpoint", type=Path, default=REPO / "model" / "sfem_gcn_sumo.pt")
+    ap.add_argument("--also", type=Path, nargs="*", default=[], metavar="CKPT",
+                    help="more checkpoints timed beside --checkpoint on the same synthetic ticks")
+    ap.add_argument("--no-padded", action="store_true",
+                    help="skip the padded-batch variant (the forward pass used before the edge-list one)")
     ap.add_argument("--sim-seconds", type=float, default=120.0)
     ap.add_argument("--scenarios", default=",".join(SCENARIOS))
     ap.add_argument("--sizes", default="100,500,2000,5000")
@@ -176,8 +194,13 @@ def main() -> int:
     result["exactness"] = exactness(predictor)
     print("  " + json.dumps(result["exactness"]), flush=True)
     print("synthetic (ClosedLoop, no SUMO):", flush=True)
+    variants = {"edge-list": predictor}
+    if not args.no_padded and predictor._use_flat():
+        variants["padded"] = Predictor.from_checkpoint(args.checkpoint, samples=args.samples, radius=args.radius, flat=False)
+    for extra in args.also:
+        variants[f"edge-list {extra.stem}"] = Predictor.from_checkpoint(extra, samples=args.samples, radius=args.radius)
     result["synthetic"] = bench_synthetic(
-        predictor, [int(s) for s in args.sizes.split(",")], args.ticks, args.density, args.repeat
+        variants, [int(s) for s in args.sizes.split(",")], args.ticks, args.density, args.repeat
     )
     if not args.skip_sumo:
         print("SUMO scenarios:", flush=True)

@@ -123,42 +123,62 @@ def _bn_affine(bn: MaskedBatchNorm2d) -> tuple[torch.Tensor, torch.Tensor]:
     return scale, bn.bias - bn.running_mean * scale
 
 
-def _fold_conv(conv: torch.nn.Conv2d, bn: MaskedBatchNorm2d | None = None) -> tuple[torch.Tensor, torch.Tensor]:
-    """A Conv2d with a (k, 1) kernel (then an optional eval batch norm) as one matrix over ``k``
-    shifted copies of the input (:func:`_taps`): weight (C_out, k·C_in), tap-major, and bias
-    (C_out, 1)."""
-    w = conv.weight[..., 0]  # (C_out, C_in, k)
-    weight = w.permute(0, 2, 1).reshape(w.shape[0], -1)  # (C_out, k·C_in)
-    bias = conv.bias if conv.bias is not None else torch.zeros(w.shape[0])
+def _banded(conv: torch.nn.Conv2d, length: int, bn: MaskedBatchNorm2d | None = None) -> tuple[torch.Tensor, torch.Tensor]:
+    """A Conv2d whose kernel is (k, 1), along an axis of ``length`` (zero padding k // 2), then
+    an optional eval batch norm, as one matrix on features laid out (C, length, ·) and flattened
+    to (C·length, ·): weight (C_out·length, C_in·length), bias (C_out·length, 1).
+
+    The matrix is banded (k nonzero taps per row block); at the sizes of this model one dense
+    matrix product is faster than padding, shifting and a product per tap.
+    """
+    w = conv.weight[..., 0].detach()  # (C_out, C_in, k)
+    c_out, c_in, k = w.shape
+    half = conv.padding[0]
+    big = torch.zeros(c_out, length, c_in, length)
+    for tap in range(k):  # output position l reads input position l + tap - half
+        for pos in range(length):
+            src = pos + tap - half
+            if 0 <= src < length:
+                big[:, pos, :, src] = w[:, :, tap]
+    bias = conv.bias.detach() if conv.bias is not None else torch.zeros(c_out)
     if bn is not None:
         scale, shift = _bn_affine(bn)
-        weight, bias = weight * scale[:, None], bias * scale + shift
-    return weight.detach().clone(), bias.detach().clone()[:, None]
+        big, bias = big * scale[:, None, None, None], bias * scale + shift
+    return big.reshape(c_out * length, c_in * length).contiguous(), bias.repeat_interleave(length)[:, None].clone()
 
 
-def _taps(x: torch.Tensor, k: int) -> torch.Tensor:
-    """(C, L, B) -> (k·C, L·B): the ``k`` shifts of ``x`` along L (zero padded, tap-major),
-    the input of a (k, 1) convolution along L as one matrix product."""
-    C, L, B = x.shape
-    if k == 1:
-        return x.reshape(C, L * B)
-    half = k // 2
-    padded = F.pad(x, (0, 0, half, half))  # (C, L + 2·half, B)
-    return torch.cat([padded[:, i : i + L] for i in range(k)], dim=0).reshape(k * C, L * B)
+def _txp_banded(conv: torch.nn.Conv2d, channels: int) -> tuple[torch.Tensor, torch.Tensor]:
+    """A TXP-CNN convolution (time as channels, a (3, 1) kernel along the ``channels`` = 5 axis)
+    as one matrix from features (C, T_in, ·) to (C, T_out, ·), flattened: weight
+    (C·T_out, C·T_in), bias (C·T_out, 1)."""
+    w = conv.weight[..., 0].detach()  # (T_out, T_in, k) over the C axis
+    t_out, t_in, k = w.shape
+    half = conv.padding[0]
+    big = torch.zeros(channels, t_out, channels, t_in)
+    for tap in range(k):
+        for c in range(channels):
+            src = c + tap - half
+            if 0 <= src < channels:
+                big[c, :, src, :] = w[:, :, tap]
+    bias = conv.bias.detach().repeat(channels)[:, None].clone()  # row c·T_out + p -> bias[p]
+    return big.reshape(channels * t_out, channels * t_in).contiguous(), bias
 
 
 def _linear(weight: torch.Tensor, bias: torch.Tensor, x: torch.Tensor) -> torch.Tensor:
-    """``weight @ x + bias`` with features first: (C_out, C_in) @ (C_in, M) -> (C_out, M).
+    """``weight @ x + bias`` with features first: (F_out, F_in) @ (F_in, A) -> (F_out, A).
 
-    Wide products are several times faster on CPU than ``F.linear`` on (M, C_in) for the few
-    channels of this model."""
+    Wide products are several times faster on CPU than ``F.linear`` on (A, F_in) for the few
+    features of this model."""
     return torch.addmm(bias, weight, x)
 
 
 class FlatSFEMGCN:
-    """An SFEM-GCN prepared for edge-list inference: batch norms folded into the convolutions,
-    every convolution one matrix product with features first, (C, T, A) node and (T, E) edge
-    layouts.
+    """An SFEM-GCN prepared for edge-list inference.
+
+    Node features are laid out (C, T, A), viewed as (C, T·A) for the 1×1 convolutions and as
+    (C·T, A) for the temporal and TXP-CNN ones (banded matrices), so each convolution (batch
+    norms folded in) is one dense matrix product; edge quantities are (T, E); the graph
+    convolution is one sparse product (:class:`FlatGraph`).
 
     Computes ``model``'s eval-mode function (:func:`supports_flat` must hold); later changes to
     the model's weights are not seen (prepare again).
@@ -169,8 +189,8 @@ class FlatSFEMGCN:
             raise ValueError("flat inference needs an SFEM-GCN with txp_agent_kernel = 1")
         cfg, g = model.cfg, model.graph
         self.cfg = cfg
-        self.k_t = int(cfg.temporal_kernel)
         T = cfg.obs_len
+        eye = torch.eye(T)
         with torch.no_grad():
             def norm(lin, act):
                 return lin.weight.clone(), lin.bias.clone()[:, None], act.weight.clone()
@@ -186,48 +206,58 @@ class FlatSFEMGCN:
                 self.sem_row, self.sem_col = w[:L].clone(), w[L:].clone()
                 self.sem_bias, self.sem_act = g.semantic.bias.clone(), g.sem_act.weight.clone()
                 self.fusion["s"] = self.fusion["s"].sum(1, keepdim=True)  # (T, 1): A^s is the same at every step
+
+            def pointwise(conv, bn=None):  # 1×1 conv (+ bn) on (C, T·A)
+                wt, bias = conv.weight[:, :, 0, 0], conv.bias
+                if bn is not None:
+                    scale, shift = _bn_affine(bn)
+                    wt, bias = wt * scale[:, None], bias * scale + shift
+                return wt.contiguous().clone(), bias[:, None].clone()
+
             self.blocks = []
             for b in model.stgcn:
                 s1, t1 = _bn_affine(b.bn1)
-                gw, gb = _fold_conv(b.gcn)
+                gw, gb = pointwise(b.gcn)
                 self.blocks.append({
-                    "res": None if b.res_conv is None else _fold_conv(b.res_conv, b.res_bn),
+                    "res": None if b.res_conv is None else pointwise(b.res_conv, b.res_bn),
                     "gcn": (gw * s1[:, None], gb * s1[:, None]),  # bn1's scale commutes with the aggregation
-                    "shift1": t1.detach().clone()[:, None],
+                    "shift1": t1[:, None].clone(),
                     "prelu1": b.prelu1.weight.clone(),
-                    "tconv": _fold_conv(b.tconv, b.bn2),
+                    "tconv": _banded(b.tconv, T, b.bn2),
                     "prelu_out": b.prelu_out.weight.clone(),
                 })
-            txp = model.txp
-            self.txp = [(_fold_conv(c), p.weight.clone()) for c, p in zip(txp.convs, txp.prelus)]
-            self.txp_out = _fold_conv(txp.out)
+            txp, C = model.txp, self.blocks[-1]["gcn"][0].shape[0]
+            self.channels = C
+            self.txp = [(_txp_banded(c, C), p.weight.clone()) for c, p in zip(txp.convs, txp.prelus)]
+            self.txp_out = _txp_banded(txp.out, C)
 
     def _adjacency(self, pos: torch.Tensor, vel: torch.Tensor, class_id: torch.Tensor, graph: FlatGraph) -> torch.Tensor:
         """Normalised fused adjacency per edge, (T, E): ``Â_t[src, dst]`` of the padded model.
 
-        pos, vel: (T, A, 2) model units; class_id: (A,)."""
+        pos, vel: (2, T, A) model units (x and y planes); class_id: (A,)."""
         src, dst = graph.src, graph.dst
-        eps = self.cfg.kernel_eps
-        both = torch.cat([pos, vel], dim=-1)  # (T, A, 4)
-        diff = both.index_select(1, src) - both.index_select(1, dst)  # (T, E, 4)
+        T, A = pos.shape[1], pos.shape[2]
+        # rows of one (A, 4·T) table are gathered per edge (row gathers are fast; column gathers are not)
+        table = torch.cat([pos, vel], dim=0).reshape(4 * T, A).t().contiguous()  # (A, 4·T): px, py, vx, vy
+        diff = (table.index_select(0, src) - table.index_select(0, dst)).reshape(-1, 4, T)  # (E, 4, T)
         sq = diff * diff
-        dist = torch.sqrt(sq[..., 0::2] + sq[..., 1::2])  # (T, E, 2): position, velocity
-        kern = torch.where(dist > 0, 1.0 / dist.clamp(min=eps), torch.zeros_like(dist))  # (T, E, 2)
+        dist = torch.sqrt(sq[:, 0::2] + sq[:, 1::2]).permute(1, 2, 0).contiguous()  # (2, T, E): position, velocity
+        kern = torch.where(dist > 0, 1.0 / dist.clamp(min=self.cfg.kernel_eps), torch.zeros_like(dist))
         fused = self.fusion_bias  # (T, 1), broadcast over edges
         if self.pos is not None:
             w, b, a = self.pos
-            fused = fused + self.fusion["p"] @ F.prelu(_linear(w, b, kern[..., 0]), a)  # (T, E)
+            fused = fused + self.fusion["p"] @ F.prelu(_linear(w, b, kern[0]), a)  # (T, E)
         if self.vel is not None:
             w, b, a = self.vel
-            fused = fused + self.fusion["v"] @ F.prelu(_linear(w, b, kern[..., 1]), a)
+            fused = fused + self.fusion["v"] @ F.prelu(_linear(w, b, kern[1]), a)
         if self.cfg.use_semantic_graph:
-            onehot = F.one_hot(class_id, self.cfg.num_classes).to(pos.dtype)  # (A, L)
-            a_s = F.prelu((onehot @ self.sem_row)[src] + (onehot @ self.sem_col)[dst] + self.sem_bias, self.sem_act)
+            row, col = self.sem_row[class_id], self.sem_col[class_id]  # (A,) each: the one-hot products
+            a_s = F.prelu(row[src] + col[dst] + self.sem_bias, self.sem_act)  # (E,)
             fused = fused + self.fusion["s"] * a_s[None, :]  # (T, E)
         adj = F.softplus(fused) + (src == dst).to(fused.dtype)[None, :]  # (T, E): A^f + I
-        deg = torch.zeros((adj.shape[0], pos.shape[1]), dtype=adj.dtype).index_add_(1, src, adj)  # (T, A) row sums
+        deg = torch.zeros((A, T), dtype=adj.dtype).index_add_(0, src, adj.t())  # (A, T) row sums
         d = deg.rsqrt()
-        return d.index_select(1, src) * adj * d.index_select(1, dst)
+        return adj * (d.index_select(0, src) * d.index_select(0, dst)).t()  # (T, E)
 
     def __call__(self, obs: torch.Tensor, class_id: torch.Tensor, graph: FlatGraph) -> torch.Tensor:
         """Gaussian parameters for A agents connected by the edges of ``graph``.
@@ -243,25 +273,25 @@ class FlatSFEMGCN:
         """
         with torch.no_grad():
             A, T = obs.shape[:2]
-            pos = obs.transpose(0, 1) / self.cfg.coord_scale  # (T, A, 2)
-            vel = torch.cat([torch.zeros_like(pos[:1]), pos[1:] - pos[:-1]], dim=0)  # (T, A, 2)
+            pos = obs.permute(2, 1, 0) / self.cfg.coord_scale  # (2, T, A)
+            vel = torch.cat([torch.zeros_like(pos[:, :1]), pos[:, 1:] - pos[:, :-1]], dim=1)  # (2, T, A)
             M = graph.matrix(self._adjacency(pos, vel, class_id, graph))  # (T·A, T·A)
-            x = vel.permute(2, 0, 1).reshape(2, T * A)  # (C, T·A) features first
+            x = vel.reshape(2, T * A)  # (C, T·A): the (C, T, A) layout, flattened two ways below
             for b in self.blocks:
                 res = x if b["res"] is None else _linear(*b["res"], x)
                 h = _linear(*b["gcn"], x)  # (C_out, T·A)
-                agg = (M @ h.t()).t()  # Σ_v Â_t[v,w] h_(t,v)
-                h = F.prelu(agg + b["shift1"], b["prelu1"])
-                h = _linear(*b["tconv"], _taps(h.reshape(-1, T, A), self.k_t))  # temporal conv + bn2
-                x = F.prelu(h + res, b["prelu_out"])
-            C = x.shape[0]
-            v = x.reshape(C, T, A).transpose(0, 1)  # (T_obs, C, A): time as channels, C as length
+                c_out = h.shape[0]
+                agg = (M @ h.t()).t()  # (C_out, T·A) Σ_v Â_t[v,w] h_(t,v)
+                h = F.prelu(agg + b["shift1"], b["prelu1"]).reshape(c_out * T, A)
+                h = _linear(*b["tconv"], h)  # (C_out·T, A) temporal conv + bn2
+                x = F.prelu(h.reshape(c_out, T * A) + res, b["prelu_out"])
+            x = x.reshape(-1, A)  # (C·T_obs, A)
             (w, bias), a = self.txp[0]
-            v = F.prelu(_linear(w, bias, _taps(v, 3)), a).reshape(-1, C, A)  # (T_pred, C, A)
+            v = F.prelu(_linear(w, bias, x), a)  # (C·T_pred, A)
             for (w, bias), a in self.txp[1:]:
-                v = (F.prelu(_linear(w, bias, _taps(v, 3)), a)).reshape(-1, C, A) + v
-            out = _linear(*self.txp_out, _taps(v, 3)).reshape(-1, C, A)  # (T_pred, 5, A)
-            return out.permute(2, 0, 1)  # (A, T_pred, 5)
+                v = F.prelu(_linear(w, bias, v), a) + v
+            out = _linear(*self.txp_out, v)  # (C·T_pred, A), C = the 5 output channels
+            return out.reshape(self.channels, -1, A).permute(2, 1, 0)  # (A, T_pred, 5)
 
 
 def flat_forward(

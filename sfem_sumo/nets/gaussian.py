@@ -45,3 +45,39 @@ def sample_displacements(raw: torch.Tensor, n_samples: int, generator: torch.Gen
     dx = mu[..., 0] + sigma[..., 0] * eps[..., 0]
     dy = mu[..., 1] + sigma[..., 1] * (rho * eps[..., 0] + torch.sqrt(1.0 - rho * rho) * eps[..., 1])
     return torch.stack((dx, dy), dim=-1)
+
+
+def sample_paths(
+    raw: torch.Tensor,
+    n_samples: int,
+    generator: torch.Generator | None,
+    scale: float = 1.0,
+    start: torch.Tensor | None = None,
+) -> torch.Tensor:
+    """K sampled paths of A agents: cumulative sums of sampled per-step displacements.
+
+    The same distribution as :func:`sample_displacements` followed by a cumulative sum, in the
+    (K, A, T) layout of the live loop and with fewer passes over the K-sized arrays: each step's
+    displacement is ``μ + L ε`` with ``L`` the Cholesky factor ``[[σx, 0], [ρσy, σy√(1-ρ²)]]``.
+
+    Args:
+        raw: (A, T, 5) raw parameters.
+        n_samples: K.
+        generator: torch random generator.
+        scale: data units per model unit, applied to the paths.
+        start: (A, 2) positions the paths start from (default: 0, i.e. relative paths).
+
+    Returns:
+        (K, A, T, 2) positions, data units.
+    """
+    mu, sigma, rho = split_params(raw)  # (A, T, 2), (A, T, 2), (A, T)
+    col0 = torch.stack((sigma[..., 0], rho * sigma[..., 1]), dim=-1) * scale  # (A, T, 2)
+    col1 = torch.stack((torch.zeros_like(rho), torch.sqrt(1.0 - rho * rho) * sigma[..., 1]), dim=-1) * scale
+    base = mu * scale  # (A, T, 2)
+    if start is not None:
+        base = base.clone()
+        base[:, 0] += start  # the first step starts from ``start``: the cumulative sum carries it
+    eps = torch.randn((n_samples, *mu.shape), generator=generator, dtype=mu.dtype, device=mu.device)  # (K, A, T, 2)
+    steps = torch.addcmul(base, eps[..., 0:1], col0)  # (K, A, T, 2)
+    steps.addcmul_(eps[..., 1:2], col1)
+    return torch.cumsum(steps, dim=2, out=eps)
