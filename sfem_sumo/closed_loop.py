@@ -650,6 +650,8 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
                 cfg.checkpoint, samples=cfg.samples, radius=cfg.radius, max_scene=cfg.max_scene, seed=cfg.seed
             )
         logger.info("units: %s", predictor.units_note)
+        if getattr(predictor, "graph_note", None):
+            logger.info("graphs: %s", predictor.graph_note)
         if sim is None:
             sim = Simulator(SimConfig(cfg.scenario, backend=cfg.backend, gui=cfg.gui, seed=cfg.seed))
         writer = RunWriter(out)
@@ -741,6 +743,7 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
                 "checkpoint": str(cfg.checkpoint),
                 "units": None if predictor is None else predictor.data.units,
                 "units_note": None if predictor is None else predictor.units_note,
+                "graph_note": getattr(predictor, "graph_note", None),
                 "model_time_step": None if predictor is None else float(predictor.data.time_step),
                 "samples": cfg.samples,
                 "radius": cfg.radius,

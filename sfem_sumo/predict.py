@@ -256,6 +256,32 @@ class Predictor:
             )
         return f"{units}; {step}"
 
+    @property
+    def graph_note(self) -> str:
+        """One sentence on how agents are grouped into graphs and which forward pass runs."""
+        r = self.interaction_radius_m
+        forward = (
+            "one edge-list forward pass over all agents" if self._use_flat()
+            else "padded forward passes, scenes of similar size batched together"
+        )
+        if r is not None:
+            return (
+                f"model with a {r:g} m interaction radius: scenes are the connected components of its own graph "
+                f"(agents closer than {r:g} m at the last tick, chained), so they give exactly the predictions of "
+                f"one graph over all agents; {forward}"
+            )
+        if self.radius is None:
+            scenes = "all agents of a tick form one graph"
+        elif self.always_partition:
+            scenes = f"agents are split into {self.radius:g} m neighbourhoods (as in training) of at most {self.max_scene} agents"
+        else:
+            scenes = (f"up to {self.max_scene} agents form one graph, more are split into {self.radius:g} m neighbourhoods"
+                      if self.max_scene is not None else "all agents of a tick form one graph")
+        return (
+            f"{scenes}; the model has edges at any distance, so neighbourhoods change its predictions "
+            f"compared with one graph; {forward}"
+        )
+
     # ----------------------------------------------------------------- prediction
 
     def scenes(self, last_xy: np.ndarray) -> np.ndarray:

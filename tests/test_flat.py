@@ -136,3 +136,10 @@ def test_interaction_radius_makes_the_partition_exact():
 def test_interaction_radius_config_is_validated():
     with pytest.raises(ValueError):
         SFEMGCNConfig(interaction_radius=0.0)
+
+
+def test_graph_note_says_whether_neighbourhoods_are_exact():
+    exact = Predictor(random_model(interaction_radius=12.0), DataSpec("m", 0.4)).graph_note
+    approx = Predictor(random_model(), DataSpec("m", 0.4)).graph_note
+    assert "exactly" in exact and "12 m" in exact and "edge-list" in exact
+    assert "change its predictions" in approx

@@ -60,9 +60,11 @@ def add_parser(sub) -> None:
                    help="predict and score only agents inside this box (metres)")
     p.add_argument("--radius", type=_radius, default=20.0, metavar="METRES",
                    help="neighbourhood radius: agents closer than this (chained) share a scene graph; "
-                   "'none' = one graph for all agents (default 20)")
+                   "'none' = one graph for all agents (default 20). A checkpoint with an interaction "
+                   "radius uses its own radius instead, which is exact")
     p.add_argument("--max-scene", type=int, default=64, metavar="N",
-                   help="largest scene; bigger neighbourhoods are split with half the radius (default 64)")
+                   help="largest scene; bigger neighbourhoods are split with half the radius (default 64; "
+                   "not used with an interaction-radius checkpoint)")
     p.add_argument("--cv-noise", type=_noise, default=None, metavar="SIGMA_HEADING,SIGMA_SPEED",
                    help="give the constant-velocity baseline K noisy samples (choose the noise on "
                    "validation data, e.g. with kinematic.search_noise); default: the checkpoint's "

@@ -174,7 +174,10 @@ def header(run: RunInputs) -> str:
     note = get(m, "units_note")
     if note:
         rows.append(("Units note", esc(note)))
-    wide = {"Units", "Units note"}
+    graphs = get(m, "graph_note")
+    if graphs:
+        rows.append(("Scene graphs", esc(graphs)))
+    wide = {"Units", "Units note", "Scene graphs"}
     dl = "".join(
         f"<dt{' class=wide' if k in wide else ''}>{k}</dt>"
         f"<dd{' class=wide' if k in wide else ''}>{v}</dd>"
