@@ -152,3 +152,16 @@ def test_bad_checkpoints_are_user_errors(tmp_path):
         load_checkpoint(tmp_path / "foreign.pt")
     with pytest.raises(UserError, match="not found"):
         load_checkpoint(tmp_path / "missing.pt")
+
+
+def test_velocity_residual_with_a_silent_head_is_constant_velocity():
+    torch.manual_seed(0)
+    model = SFEMGCN(SFEMGCNConfig(coord_scale=1.0, velocity_residual=True)).eval()
+    with torch.no_grad():
+        model.txp.out.weight.zero_()
+        model.txp.out.bias.zero_()
+    obs = torch.randn(2, 8, 3, 2).cumsum(1)
+    raw = model(obs, torch.zeros(2, 3, dtype=torch.int64), torch.ones(2, 3, dtype=torch.bool))
+    last_step = obs[:, -1] - obs[:, -2]  # (B, N, 2)
+    assert torch.allclose(raw[..., :2], last_step[:, None].expand(-1, 12, -1, -1), atol=1e-6)
+    assert torch.equal(raw[..., 2:], torch.zeros_like(raw[..., 2:]))

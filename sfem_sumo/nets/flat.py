@@ -290,8 +290,10 @@ class FlatSFEMGCN:
             v = F.prelu(_linear(w, bias, x), a)  # (C·T_pred, A)
             for (w, bias), a in self.txp[1:]:
                 v = F.prelu(_linear(w, bias, v), a) + v
-            out = _linear(*self.txp_out, v)  # (C·T_pred, A), C = the 5 output channels
-            return out.reshape(self.channels, -1, A).permute(2, 1, 0)  # (A, T_pred, 5)
+            out = _linear(*self.txp_out, v).reshape(self.channels, -1, A)  # (C, T_pred, A), C = the 5 outputs
+            if self.cfg.velocity_residual:  # + the last observed displacement, every future step
+                out = torch.cat([out[:2] + vel[:, -1:, :], out[2:]], dim=0)
+            return out.permute(2, 1, 0)  # (A, T_pred, 5)
 
 
 def flat_forward(

@@ -55,6 +55,10 @@ class SFEMGCNConfig:
             are connected (in all graphs and steps), so the model's receptive field is finite
             and splitting a scene into radius neighbourhoods leaves its predictions unchanged
             (see ``docs/run.md``).
+        velocity_residual: ``False`` (the paper): the network outputs each future step's
+            displacement. ``True``: it outputs the difference from the last observed
+            displacement (constant velocity), which is added back, so an untrained network
+            starts from the constant-velocity prediction.
     """
 
     obs_len: int = 8
@@ -70,6 +74,7 @@ class SFEMGCNConfig:
     temporal_kernel: int = 3
     coord_scale: float = 10.0
     interaction_radius: float | None = None
+    velocity_residual: bool = False
 
     def __post_init__(self) -> None:
         if not (self.use_position_graph or self.use_velocity_graph or self.use_semantic_graph):
@@ -173,8 +178,11 @@ class SFEMGCN(nn.Module):
         x = vel.permute(0, 3, 1, 2)  # (B, 2, T, N)
         for block in self.stgcn:
             x = block(x, adj, m)  # (B, 5, T, N)
-        v = self.txp(x.permute(0, 2, 1, 3), m)  # (B, T_pred, 5, N)
-        return v.permute(0, 1, 3, 2)  # (B, T_pred, N, 5)
+        v = self.txp(x.permute(0, 2, 1, 3), m).permute(0, 1, 3, 2)  # (B, T_pred, N, 5)
+        if self.cfg.velocity_residual:  # + the last observed displacement, every future step
+            last = F.pad(vel[:, -1], (0, 3))  # (B, N, 5): (vx, vy, 0, 0, 0)
+            v = v + last[:, None]
+        return v
 
 
 def count_parameters(model: nn.Module) -> int:
