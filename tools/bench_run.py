@@ -6,10 +6,12 @@
    :func:`sfem_sumo.closed_loop.run_closed_loop`: real-time factor, p50/p99 tick latency;
 2. synthetic agents (100, 500, 2,000, 5,000) spread over a plane at ``--density`` agents per
    hectare, moving at walking to driving speeds: per-tick latency of :class:`ClosedLoop`
-   (scoring + history + partition + model + CV), without SUMO;
-3. exactness: all neighbourhoods in one padded batch vs each alone (must agree to float32
-   resolution), and partitioned vs one-graph predictions for groups 10 km apart (SFEM-GCN has
-   distance-independent edges, so these differ: the number says by how much).
+   (scoring + history + partition + model + CV), without SUMO; the edge-list forward pass
+   (default) and the padded one it replaced run the same ticks, interleaved, and each row gives
+   its CPU time as a ratio to the first variant (``--also CKPT`` adds checkpoints);
+3. exactness on one synthetic tick: edge-list vs padded forward on the same neighbourhoods, and
+   the neighbourhoods ``run`` uses vs one dense graph over all agents (exact for a checkpoint
+   with an interaction radius; not for one without).
 
 Prints a table; ``--json`` writes the numbers. Also prints the machine's load average and a
 fixed numpy reference timing, because the machine may be shared.
@@ -109,7 +111,7 @@ def bench_synthetic(predictors: dict, sizes, ticks, density, repeat=1):
     return rows
 
 
-def bench_sumo(checkpoint, scenarios, seconds, radius, samples):
+def bench_sumo(checkpoint, scenarios, seconds, radius, samples, threads=1):
     rows = []
     for name in scenarios:
         cfg_path = REPO / "sumo_scenarios" / name / f"{name}.sumocfg"
@@ -117,7 +119,7 @@ def bench_sumo(checkpoint, scenarios, seconds, radius, samples):
             out = Path(tmp) / "run"
             prepare_out(out, force=False)
             cfg = RunConfig(scenario=str(cfg_path), checkpoint=str(checkpoint), out=str(out), duration=seconds,
-                            samples=samples, radius=radius, quiet=True)
+                            samples=samples, radius=radius, quiet=True, threads=threads)
             doc = run_closed_loop(cfg)
         n = [t["n_agents"] for t in doc["ticks"]]
         rows.append({"scenario": name, "radius": radius, "sim_s": doc["duration"], "wall_s": doc["wall_seconds"],
@@ -176,23 +178,27 @@ def main() -> int:
     ap.add_argument("--radius", type=float, default=20.0)
     ap.add_argument("--compare-one-graph", action="store_true", help="also run the scenarios with --radius none")
     ap.add_argument("--skip-sumo", action="store_true")
+    ap.add_argument("--threads", type=int, default=1, help="torch threads (default 1, as sfem-sumo run)")
+    ap.add_argument("--skip-exactness", action="store_true")
     ap.add_argument("--json", type=Path, default=None)
     args = ap.parse_args()
     import torch
 
-    torch.set_num_threads(1)
+    torch.set_num_threads(args.threads)
     if not args.checkpoint.is_file():
         print(f"checkpoint {args.checkpoint} not found (pass --checkpoint)", file=sys.stderr)
         return 2
     predictor = Predictor.from_checkpoint(args.checkpoint, samples=args.samples, radius=args.radius)
     env = {"load_average": os.getloadavg(), "cpus": os.cpu_count(), "reference_ms": reference_ms(),
-           "command": " ".join(["tools/bench_run.py", *sys.argv[1:]]), "checkpoint": str(args.checkpoint)}
+           "command": " ".join(["tools/bench_run.py", *sys.argv[1:]]), "checkpoint": str(args.checkpoint),
+           "threads": args.threads}
     print(f"machine: {env['cpus']} cpus, load average {env['load_average'][0]:.1f}, "
           f"reference workload {env['reference_ms']:.1f} ms", flush=True)
     result = {"env": env}
-    print("exactness:", flush=True)
-    result["exactness"] = exactness(predictor)
-    print("  " + json.dumps(result["exactness"]), flush=True)
+    if not args.skip_exactness:
+        print("exactness:", flush=True)
+        result["exactness"] = exactness(predictor)
+        print("  " + json.dumps(result["exactness"]), flush=True)
     print("synthetic (ClosedLoop, no SUMO):", flush=True)
     variants = {"edge-list": predictor}
     if not args.no_padded and predictor._use_flat():
@@ -205,9 +211,9 @@ def main() -> int:
     if not args.skip_sumo:
         print("SUMO scenarios:", flush=True)
         names = args.scenarios.split(",")
-        result["sumo"] = bench_sumo(args.checkpoint, names, args.sim_seconds, args.radius, args.samples)
+        result["sumo"] = bench_sumo(args.checkpoint, names, args.sim_seconds, args.radius, args.samples, args.threads)
         if args.compare_one_graph:
-            result["sumo_one_graph"] = bench_sumo(args.checkpoint, names, args.sim_seconds, None, args.samples)
+            result["sumo_one_graph"] = bench_sumo(args.checkpoint, names, args.sim_seconds, None, args.samples, args.threads)
     env["reference_ms_after"] = reference_ms()
     env["load_average_after"] = os.getloadavg()
     print(f"machine after: load average {env['load_average_after'][0]:.1f}, reference {env['reference_ms_after']:.1f} ms")
