@@ -45,10 +45,29 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+#: options whose value may start with "-" (a list of numbers such as ``--region -50,-50,50,50``)
+_NUMBER_LIST_OPTIONS = ("--region", "--cv-noise")
+
+
+def _join_number_lists(argv: list[str]) -> list[str]:
+    """``["--region", "-50,-50,50,50"]`` -> ``["--region=-50,-50,50,50"]``: argparse would read a
+    value starting with "-" as an option."""
+    out: list[str] = []
+    i = 0
+    while i < len(argv):
+        if argv[i] in _NUMBER_LIST_OPTIONS and i + 1 < len(argv) and argv[i + 1][:1] == "-" and "," in argv[i + 1]:
+            out.append(f"{argv[i]}={argv[i + 1]}")
+            i += 2
+        else:
+            out.append(argv[i])
+            i += 1
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
     try:
         parser = build_parser()  # imports the commands: Ctrl-C may land here too
-        args = parser.parse_args(argv)
+        args = parser.parse_args(_join_number_lists(list(sys.argv[1:] if argv is None else argv)))
         if not getattr(args, "func", None):
             parser.print_help()
             return 2

@@ -424,3 +424,12 @@ def test_size_groups_cover_every_scene_once():
         assert maxes == sorted(maxes)  # contiguous in size
     assert len(_size_groups(np.array([1] * 100))) == 1
     assert _size_groups(np.zeros(0, np.int64)) == []
+
+
+def test_negative_number_lists_parse_without_equals_sign():
+    from sfem_sumo.cli import _join_number_lists, build_parser
+
+    argv = _join_number_lists(["run", "x.sumocfg", "--region", "-50,-50,50,50", "--cv-noise", "0.1,0.2", "--quiet"])
+    args = build_parser().parse_args(argv)
+    assert args.region == "-50,-50,50,50" and args.quiet
+    assert _join_number_lists(["run", "--region", "-5"]) == ["run", "--region", "-5"]  # not a list: untouched
