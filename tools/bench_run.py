@@ -52,7 +52,7 @@ def reference_ms() -> float:
 
 
 def synthetic_snapshots(n: int, ticks: int, density_per_ha: float, seed: int = 0):
-    """n agents on a square plane (wrapping around), classes mixed, steady velocities."""
+    """n agents on a square plane (bouncing off its edges), classes mixed, steady velocities."""
     rng = np.random.default_rng(seed)
     side = np.sqrt(n / density_per_ha * 1e4)  # metres
     cls = rng.choice(6, n, p=[0.4, 0.15, 0.3, 0.05, 0.05, 0.05])
@@ -63,7 +63,11 @@ def synthetic_snapshots(n: int, ticks: int, density_per_ha: float, seed: int = 0
     ids = np.array([f"a{i}" for i in range(n)], dtype=object)
     for t in range(ticks):
         ang += rng.normal(0, 0.05, n)
-        pos = (pos + 0.4 * speed[:, None] * np.stack([np.cos(ang), np.sin(ang)], 1)) % side
+        pos = pos + 0.4 * speed[:, None] * np.stack([np.cos(ang), np.sin(ang)], 1)
+        low, high = pos < 0, pos > side  # bounce off the edges (no jumps in the tracks)
+        pos = np.where(low, -pos, np.where(high, 2 * side - pos, pos))
+        ang = np.where(low[:, 0] | high[:, 0], np.pi - ang, ang)
+        ang = np.where(low[:, 1] | high[:, 1], -ang, ang)
         yield Snapshot(time=0.4 * (t + 1), tick=t, agent_ids=ids, is_person=cls == 0, track_ids=tid,
                        xy=pos.copy(), speed=speed, heading=np.degrees(ang), class_id=cls)
 

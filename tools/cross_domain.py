@@ -44,7 +44,7 @@ def test_windows(name: str, spec, sdd: Path, sumo: Path):
     parts = [load_windows_converted(sumo / s / "test", spec) for s in SCENARIOS]
     ws = concat_windows([p[0] for p in parts])
     radius = 20.0 / spec.meters_per_unit  # 20 m in model units
-    return split_windows_by_radius(ws, radius, 64), parts[0][1] + "; 20 m neighbourhoods"
+    return split_windows_by_radius(ws, radius, None), parts[0][1] + "; 20 m neighbourhoods"
 
 
 def main() -> None:
@@ -102,7 +102,8 @@ def render(results: dict, args) -> str:
            "with each video's estimated scale; tracks resampled linearly in time between 1/3 s and 0.4 s), so "
            "the SDD model predicts 4.0 s ahead (12 x 1/3 s) and the SUMO model 4.8 s (12 x 0.4 s); CV is the "
            "deterministic constant-velocity baseline on exactly the same windows. SUMO held-out = seed 9 of each "
-           "bundled scenario, split into 20 m neighbourhoods.", "",
+           "bundled scenario, split into 20 m neighbourhoods (connected components at the last observed tick, "
+           "unbounded in size, as `sfem-sumo run` forms them for a checkpoint with an interaction radius).", "",
            "| model | test set | horizon | scenes | agents | mADE | mFDE | ADE | FDE | CV ADE | CV FDE |",
            "|---|---|---|---|---|---|---|---|---|---|---|"]
     for key, r in results.items():

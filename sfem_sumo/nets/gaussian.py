@@ -58,7 +58,8 @@ def sample_paths(
 
     The same distribution as :func:`sample_displacements` followed by a cumulative sum, in the
     (K, A, T) layout of the live loop and with fewer passes over the K-sized arrays: each step's
-    displacement is ``μ + L ε`` with ``L`` the Cholesky factor ``[[σx, 0], [ρσy, σy√(1-ρ²)]]``.
+    displacement is ``μ + L ε`` with ``L`` the Cholesky factor ``[[σx, 0], [ρσy, σy√(1-ρ²)]]``,
+    computed one coordinate plane at a time.
 
     Args:
         raw: (A, T, 5) raw parameters.
@@ -71,13 +72,18 @@ def sample_paths(
         (K, A, T, 2) positions, data units.
     """
     mu, sigma, rho = split_params(raw)  # (A, T, 2), (A, T, 2), (A, T)
-    col0 = torch.stack((sigma[..., 0], rho * sigma[..., 1]), dim=-1) * scale  # (A, T, 2)
-    col1 = torch.stack((torch.zeros_like(rho), torch.sqrt(1.0 - rho * rho) * sigma[..., 1]), dim=-1) * scale
     base = mu * scale  # (A, T, 2)
     if start is not None:
         base = base.clone()
         base[:, 0] += start  # the first step starts from ``start``: the cumulative sum carries it
-    eps = torch.randn((n_samples, *mu.shape), generator=generator, dtype=mu.dtype, device=mu.device)  # (K, A, T, 2)
-    steps = torch.addcmul(base, eps[..., 0:1], col0)  # (K, A, T, 2)
-    steps.addcmul_(eps[..., 1:2], col1)
-    return torch.cumsum(steps, dim=2, out=eps)
+    sx, sy = sigma[..., 0] * scale, sigma[..., 1] * scale  # (A, T)
+    K = int(n_samples)
+    eps = torch.randn((2, K, *rho.shape), generator=generator, dtype=mu.dtype, device=mu.device)  # (2, K, A, T)
+    # one contiguous plane per coordinate: dx = μx + σx ε0, dy = μy + σy (ρ ε0 + √(1-ρ²) ε1)
+    dx = torch.addcmul(base[..., 0], eps[0], sx)  # (K, A, T)
+    dy = torch.addcmul(base[..., 1], eps[0], rho * sy)
+    dy.addcmul_(eps[1], torch.sqrt(1.0 - rho * rho) * sy)
+    out = torch.empty((K, *mu.shape), dtype=mu.dtype, device=mu.device)  # (K, A, T, 2)
+    torch.cumsum(dx, dim=2, out=out[..., 0])
+    torch.cumsum(dy, dim=2, out=out[..., 1])
+    return out
