@@ -3,6 +3,9 @@
 from __future__ import annotations
 
 import json
+import os
+import shutil
+import subprocess
 
 import numpy as np
 import pandas as pd
@@ -131,3 +134,49 @@ def test_sumo_error_at_start_is_one_line(tmp_path, checkpoint, capsys):
 from pathlib import Path as _Path  # noqa: E402
 
 CROSSROADS_ABS = str(_Path(__file__).resolve().parents[1] / CROSSROADS)
+
+
+@pytest.fixture()
+def virtual_display(monkeypatch):
+    """An Xvfb screen for sumo-gui (skipped where Debian's xvfb is not installed)."""
+    if shutil.which("Xvfb") is None:
+        reason = "Xvfb not installed (apt-get install xvfb): sumo-gui needs a screen"
+        if os.environ.get("SFEM_SUMO_REQUIRE_SHARED") == "1":  # CI installs it: there it must run
+            pytest.fail(reason + "; .ci/run installs it")
+        pytest.skip(reason)
+    read, write = os.pipe()
+    proc = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0", "1024x768x24", "-nolisten", "tcp"],
+                            pass_fds=(write,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    os.close(write)
+    with os.fdopen(read) as f:
+        number = f.readline().strip()
+    monkeypatch.setenv("DISPLAY", f":{number}")
+    yield
+    proc.terminate()
+    proc.wait(timeout=10)
+
+
+def test_gui_draws_prediction_polylines_in_sumo_gui(virtual_display, checkpoint, repo_cwd, monkeypatch):
+    """--gui in a real sumo-gui: the predicted means appear as polygons, at most N, reshaped each tick."""
+    from sfem_sumo.closed_loop import ClosedLoop, GuiView
+    from sfem_sumo.predict import Predictor
+    from sfem_sumo.sim import SimConfig, Simulator
+
+    monkeypatch.chdir(repo_cwd)
+    predictor = Predictor.from_checkpoint(checkpoint, samples=0)
+    loop = ClosedLoop(predictor, None)
+    with Simulator(SimConfig(CROSSROADS, backend="traci", gui=True, seed=0)) as sim:
+        view = GuiView(sim, max_agents=3)
+        drawn = []
+        for _ in range(60):
+            result = loop.process(sim.step())
+            view.draw(result)
+            ids = [p for p in sim.module.polygon.getIDList() if p.startswith("sfem-pred-")]
+            drawn.append(len(ids))
+            if ids:
+                shape = sim.module.polygon.getShape(ids[0])
+                assert len(shape) == 13  # the current position and 12 predicted ticks
+                assert np.allclose(shape[0], result.current_xy[0], atol=0.01)
+        assert max(drawn) == 3 and all(n <= 3 for n in drawn)
+        view.clear()
+        assert not [p for p in sim.module.polygon.getIDList() if p.startswith("sfem-pred-")]

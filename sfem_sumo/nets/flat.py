@@ -190,7 +190,6 @@ class FlatSFEMGCN:
         cfg, g = model.cfg, model.graph
         self.cfg = cfg
         T = cfg.obs_len
-        eye = torch.eye(T)
         with torch.no_grad():
             def norm(lin, act):
                 return lin.weight.clone(), lin.bias.clone()[:, None], act.weight.clone()
