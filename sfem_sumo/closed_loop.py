@@ -217,16 +217,12 @@ class OnlineScorer:
             self.unscored_at_end += len(scored)
         slot.truth[~scored] = np.nan
         if n_ok:
-            truth = slot.truth[scored]
+            # errors of every agent of the slot (unscored ones are NaN and dropped after), so the
+            # (K, A, T, 2) sample arrays are never copied by a boolean index
             cls = slot.class_id[scored]
-            vals, step_err = _errors(
-                slot.mean[scored], None if slot.samples is None else slot.samples[:, scored], truth, self.valid
-            )
-            self.model_acc.add(cls, vals, step_err)
-            cv_vals, cv_err = _errors(
-                slot.cv_mean[scored], None if slot.cv_samples is None else slot.cv_samples[:, scored], truth, self.valid
-            )
-            self.cv_acc.add(cls, cv_vals, cv_err)
+            for acc, mean, samples in ((self.model_acc, slot.mean, slot.samples), (self.cv_acc, slot.cv_mean, slot.cv_samples)):
+                vals, step_err = _errors(mean, samples, slot.truth, self.valid)
+                acc.add(cls, {k: v[scored] for k, v in vals.items()}, step_err[scored])
         return FinalBlock(slot=slot, scored=scored)
 
     def counts(self) -> dict:

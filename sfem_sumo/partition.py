@@ -15,8 +15,8 @@ agents are split into neighbourhoods, one scene each:
   predictions for the others are exactly those of the components on their own.
 - :func:`close_pairs` - the candidate pairs themselves (i < j, distance < radius).
 
-Everything is numpy; there is no Python loop over agents (only over the 5 neighbour-cell
-offsets and the union-find rounds, O(log N) of them in practice).
+Everything is numpy; there is no Python loop over agents (only over the union-find rounds,
+O(log N) of them in practice); the five neighbour cells of all points are looked up at once.
 """
 
 from __future__ import annotations
@@ -50,30 +50,24 @@ def close_pairs(xy: np.ndarray, radius: float) -> tuple[np.ndarray, np.ndarray]:
     key = (cell[:, 0] + 1) * width + (cell[:, 1] + 1)  # (N,)
     order = np.argsort(key, kind="stable")
     sorted_key = key[order]
-    out_i, out_j = [], []
-    r2 = radius * radius
-    for dx, dy in _OFFSETS:
-        target = key + dx * width + dy  # (N,) the neighbour cell of each point
-        lo = np.searchsorted(sorted_key, target, side="left")
-        hi = np.searchsorted(sorted_key, target, side="right")
-        count = hi - lo  # (N,)
-        total = int(count.sum())
-        if total == 0:
-            continue
-        src = np.repeat(np.arange(n), count)  # (P,)
-        # position inside each run: 0..count-1
-        start = np.repeat(lo - np.cumsum(count) + count, count)
-        dst = order[np.arange(total) + start]
-        if dx == 0 and dy == 0:
-            keep = src < dst  # same cell: each unordered pair once, no self pairs
-            src, dst = src[keep], dst[keep]
-        d = xy[src] - xy[dst]
-        near = (d * d).sum(1) < r2
-        out_i.append(src[near])
-        out_j.append(dst[near])
-    if not out_i:
+    offsets = np.array([dx * width + dy for dx, dy in _OFFSETS])  # (5,)
+    # all five neighbour cells of every point at once: (N·5,) targets, (N·5,) runs in sorted_key
+    target = (key[:, None] + offsets[None, :]).reshape(-1)
+    lo = np.searchsorted(sorted_key, target, side="left")
+    count = np.searchsorted(sorted_key, target, side="right") - lo  # (N·5,)
+    total = int(count.sum())
+    if total == 0:
         return empty, empty
-    return np.concatenate(out_i), np.concatenate(out_j)
+    run = np.repeat(np.arange(len(target)), count)  # (P,) which (point, offset) each candidate is
+    start = np.cumsum(count) - count  # (N·5,) first candidate of each run
+    dst = order[lo[run] + np.arange(total) - start[run]]
+    src = run // len(_OFFSETS)
+    same_cell = run % len(_OFFSETS) == 0  # offset (0, 0): each unordered pair once, no self pairs
+    keep = ~same_cell | (src < dst)
+    src, dst = src[keep], dst[keep]
+    d = xy[src] - xy[dst]
+    near = (d * d).sum(1) < radius * radius
+    return src[near], dst[near]
 
 
 def union_find(n: int, i: np.ndarray, j: np.ndarray) -> np.ndarray:

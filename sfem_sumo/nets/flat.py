@@ -272,8 +272,9 @@ class FlatSFEMGCN:
         """
         with torch.no_grad():
             A, T = obs.shape[:2]
-            pos = obs.permute(2, 1, 0) / self.cfg.coord_scale  # (2, T, A)
-            vel = torch.cat([torch.zeros_like(pos[:, :1]), pos[:, 1:] - pos[:, :-1]], dim=1)  # (2, T, A)
+            pos = (obs.permute(2, 1, 0) / self.cfg.coord_scale).contiguous()  # (2, T, A)
+            vel = torch.zeros_like(pos)  # (2, T, A), the first step's displacement is 0
+            torch.sub(pos[:, 1:], pos[:, :-1], out=vel[:, 1:])
             M = graph.matrix(self._adjacency(pos, vel, class_id, graph))  # (T·A, T·A)
             x = vel.reshape(2, T * A)  # (C, T·A): the (C, T, A) layout, flattened two ways below
             for b in self.blocks:
