@@ -329,10 +329,11 @@ class Predictor:
             from sfem_sumo.partition import close_pairs, union_find
 
             pairs = close_pairs(last, self.interaction_radius_m)
-            scene = union_find(A, *pairs)
-        scene = self.scenes(last) if scene is None else np.asarray(scene, dtype=np.int64)
-        _, scene = np.unique(scene, return_inverse=True)
-        scene = scene.reshape(A)
+            scene = union_find(A, *pairs)  # labels 0..S-1 already
+        else:
+            scene = self.scenes(last) if scene is None else np.asarray(scene, dtype=np.int64)
+            _, scene = np.unique(scene, return_inverse=True)
+            scene = scene.reshape(A)
         n_scenes = int(scene.max()) + 1
         counts = np.bincount(scene, minlength=n_scenes)
         origin = np.stack(
