@@ -415,7 +415,7 @@ class ClosedLoop:
 
         snap = filter_region(snap, self.region)
         t0 = time.perf_counter()
-        c0 = time.thread_time()
+        c0 = time.process_time()  # all threads of the process (the normals helper included)
         done = self.scorer.observe(snap)
         self.history.update(snap)
         hist = self.history.get(self.predictor.history_ticks)
@@ -434,7 +434,7 @@ class ClosedLoop:
                   pred.samples if self.predictor.samples > 0 else None, cv_mean, cv_samples)
         )
         latency = (time.perf_counter() - t0) * 1000.0
-        cpu = (time.thread_time() - c0) * 1000.0
+        cpu = (time.process_time() - c0) * 1000.0
         if self.writer is not None:
             self.writer.add_tracks(snap)
             for block in done:
@@ -471,8 +471,9 @@ class ClosedLoop:
                 "p99": float(np.percentile(lat, 99)) if len(lat) else None,
                 "mean": float(lat.mean()) if len(lat) else None,
             },
-            # the same work in CPU time of the loop's thread: what the latency is on a machine
-            # that is not shared (wall-clock latency includes waiting for a core)
+            # the same work in CPU time of the process (all its threads, the helper drawing the
+            # samples' normals included): what the latency is on a machine that is not shared
+            # (wall-clock latency includes waiting for a core)
             "cpu_ms": {
                 "p50": float(np.percentile(cpu, 50)) if len(cpu) else None,
                 "p99": float(np.percentile(cpu, 99)) if len(cpu) else None,

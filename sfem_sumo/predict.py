@@ -142,6 +142,7 @@ class Predictor:
         jit: bool = True,
         fold: bool = True,
         flat: bool = True,
+        prefetch_normals: bool = True,
     ):
         if samples < 0:
             raise UserError("the number of samples must be >= 0")
@@ -159,6 +160,10 @@ class Predictor:
         self.horizon = int(horizon)
         self.tick_seconds = float(tick_seconds)
         self.generator = torch.Generator().manual_seed(int(seed))
+        from sfem_sumo.rng import NormalStream
+
+        #: the samples' standard normals, drawn one chunk ahead on a helper thread (``prefetch_normals``)
+        self.normals = NormalStream(self.generator, background=prefetch_normals) if samples > 0 else None
         cfg = model.cfg
         self.obs_len, self.pred_len = int(cfg.obs_len), int(cfg.pred_len)
         dt = float(data.time_step)
@@ -361,7 +366,9 @@ class Predictor:
         if K:
             # metres models on the tick grid: paths start straight at SUMO coordinates
             start = cur + torch.from_numpy(origin[scene].astype(np.float32)) if identity and same_grid else cur
-            samp_m = sample_paths(raw[:, :T] if same_grid else raw, K, self.generator, coord_scale, start).numpy()
+            samp_m = sample_paths(
+                raw[:, :T] if same_grid else raw, K, self.generator, coord_scale, start, self.normals
+            ).numpy()
         else:
             samp_m = np.zeros((0, A, self.pred_len, 2), dtype=np.float32)
         shift = origin[scene]  # (A, 2) float64

@@ -165,3 +165,17 @@ def test_velocity_residual_with_a_silent_head_is_constant_velocity():
     last_step = obs[:, -1] - obs[:, -2]  # (B, N, 2)
     assert torch.allclose(raw[..., :2], last_step[:, None].expand(-1, 12, -1, -1), atol=1e-6)
     assert torch.equal(raw[..., 2:], torch.zeros_like(raw[..., 2:]))
+
+
+def test_normal_stream_is_the_generator_stream_cut_anywhere():
+    """Takes of any sizes return the generator's chunks in order, with or without the helper thread."""
+    from sfem_sumo.rng import NormalStream
+
+    for chunk, background in ((1000, False), (64, True), (7, True)):
+        ref = torch.Generator().manual_seed(5)
+        expected = torch.cat([torch.randn(chunk, generator=ref) for _ in range(-(-1000 // chunk))])[:1000]
+        stream = NormalStream(torch.Generator().manual_seed(5), chunk=chunk, background=background)
+        takes = [stream.take((3, 5)), stream.take((100,)), stream.take((2, 0)), stream.take((885,))]
+        stream.close()
+        assert [t.shape for t in takes] == [(3, 5), (100,), (2, 0), (885,)]
+        assert torch.equal(torch.cat([t.reshape(-1) for t in takes]), expected)

@@ -53,6 +53,7 @@ def sample_paths(
     generator: torch.Generator | None,
     scale: float = 1.0,
     start: torch.Tensor | None = None,
+    normals=None,
 ) -> torch.Tensor:
     """K sampled paths of A agents: cumulative sums of sampled per-step displacements.
 
@@ -67,6 +68,8 @@ def sample_paths(
         generator: torch random generator.
         scale: data units per model unit, applied to the paths.
         start: (A, 2) positions the paths start from (default: 0, i.e. relative paths).
+        normals: a :class:`~sfem_sumo.rng.NormalStream` to take the standard normals from
+            (default: ``torch.randn`` with ``generator``).
 
     Returns:
         (K, A, T, 2) positions, data units.
@@ -78,7 +81,11 @@ def sample_paths(
         base[:, 0] += start  # the first step starts from ``start``: the cumulative sum carries it
     sx, sy = sigma[..., 0] * scale, sigma[..., 1] * scale  # (A, T)
     K = int(n_samples)
-    eps = torch.randn((2, K, *rho.shape), generator=generator, dtype=mu.dtype, device=mu.device)  # (2, K, A, T)
+    shape = (2, K, *rho.shape)
+    if normals is not None:
+        eps = normals.take(shape).to(dtype=mu.dtype, device=mu.device)  # (2, K, A, T)
+    else:
+        eps = torch.randn(shape, generator=generator, dtype=mu.dtype, device=mu.device)
     # one contiguous plane per coordinate: dx = μx + σx ε0, dy = μy + σy (ρ ε0 + √(1-ρ²) ε1)
     dx = torch.addcmul(base[..., 0], eps[0], sx)  # (K, A, T)
     dy = torch.addcmul(base[..., 1], eps[0], rho * sy)
