@@ -538,6 +538,7 @@ class RunConfig:
     quiet: bool = False
     cv_noise: tuple[float, float] | None = None
     threads: int = 1
+    sumo_args: tuple[str, ...] = ()  # further SUMO options, e.g. ("--scale", "4")
 
 
 def default_checkpoint() -> Path:
@@ -650,7 +651,8 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
         if getattr(predictor, "graph_note", None):
             logger.info("graphs: %s", predictor.graph_note)
         if sim is None:
-            sim = Simulator(SimConfig(cfg.scenario, backend=cfg.backend, gui=cfg.gui, seed=cfg.seed))
+            sim = Simulator(SimConfig(cfg.scenario, backend=cfg.backend, gui=cfg.gui, seed=cfg.seed,
+                                      extra_args=tuple(cfg.sumo_args)))
         writer = RunWriter(out)
         loop = ClosedLoop(predictor, writer, cfg.region, cfg.cv_noise, cfg.seed)
         if not sim.running:

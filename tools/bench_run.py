@@ -3,7 +3,10 @@
     OMP_NUM_THREADS=1 .venv/bin/python tools/bench_run.py --checkpoint model/sfem_gcn_sumo.pt
 
 1. each bundled scenario for ``--sim-seconds`` (120) simulated seconds through
-   :func:`sfem_sumo.closed_loop.run_closed_loop`: real-time factor, p50/p99 tick latency;
+   :func:`sfem_sumo.closed_loop.run_closed_loop`: real-time factor, p50/p99 tick latency, the
+   crowd's density (neighbours within 20 m per agent) and the time per tick outside the loop
+   (SUMO + file writing); then one dense crowd, ``--dense campus:8`` = campus with SUMO's
+   ``--scale 8`` (eight times the demand);
 2. synthetic agents (100, 500, 2,000, 5,000) spread over a plane at ``--density`` agents per
    hectare, moving at walking to driving speeds: per-tick latency of :class:`ClosedLoop`
    (scoring + history + partition + model + CV), without SUMO; the edge-list forward pass
@@ -115,7 +118,23 @@ def bench_synthetic(predictors: dict, sizes, ticks, density, repeat=1):
     return rows
 
 
-def bench_sumo(checkpoint, scenarios, seconds, radius, samples, threads=1):
+def close_pairs_per_agent(tracks_parquet: Path, radius: float, every: int = 10) -> float:
+    """Mean number of agents within ``radius`` of an agent (every ``every``-th tick of a run):
+    how dense the crowd is, i.e. how many graph edges the model has per agent."""
+    import pandas as pd
+
+    from sfem_sumo.partition import close_pairs
+
+    tracks = pd.read_parquet(tracks_parquet, columns=["time", "x", "y"])
+    counts = []
+    for k, (_, frame) in enumerate(tracks.groupby("time", sort=True)):
+        if k % every == 0 and len(frame) > 1:
+            i, _ = close_pairs(frame[["x", "y"]].to_numpy(), radius)
+            counts.append(2 * len(i) / len(frame))
+    return float(np.mean(counts)) if counts else 0.0
+
+
+def bench_sumo(checkpoint, scenarios, seconds, radius, samples, threads=1, sumo_args=()):
     rows = []
     for name in scenarios:
         cfg_path = REPO / "sumo_scenarios" / name / f"{name}.sumocfg"
@@ -123,10 +142,15 @@ def bench_sumo(checkpoint, scenarios, seconds, radius, samples, threads=1):
             out = Path(tmp) / "run"
             prepare_out(out, force=False)
             cfg = RunConfig(scenario=str(cfg_path), checkpoint=str(checkpoint), out=str(out), duration=seconds,
-                            samples=samples, radius=radius, quiet=True, threads=threads)
+                            samples=samples, radius=radius, quiet=True, threads=threads,
+                            sumo_args=tuple(sumo_args))
             doc = run_closed_loop(cfg)
+            pairs_per_agent = close_pairs_per_agent(out / "tracks.parquet", radius or 20.0)
         n = [t["n_agents"] for t in doc["ticks"]]
-        rows.append({"scenario": name, "radius": radius, "sim_s": doc["duration"], "wall_s": doc["wall_seconds"],
+        loop_s = sum(t["latency_ms"] for t in doc["ticks"]) / 1000.0
+        rows.append({"scenario": name + ("" if not sumo_args else " " + " ".join(sumo_args)), "radius": radius,
+                     "close_pairs_per_agent": pairs_per_agent,
+                     "outside_loop_ms_per_tick": (doc["wall_seconds"] - loop_s) * 1000.0 / max(1, len(doc["ticks"])), "sim_s": doc["duration"], "wall_s": doc["wall_seconds"],
                      "rtf": doc["real_time_factor"], "p50_ms": doc["latency_ms"]["p50"],
                      "p99_ms": doc["latency_ms"]["p99"], "cpu_p50_ms": doc["cpu_ms"]["p50"],
                      "cpu_p99_ms": doc["cpu_ms"]["p99"], "mean_agents": float(np.mean(n)), "max_agents": int(max(n)),
@@ -135,7 +159,7 @@ def bench_sumo(checkpoint, scenarios, seconds, radius, samples, threads=1):
         r = rows[-1]
         print(f"  {name:13s} radius {radius}: {r['sim_s']:.0f} s in {r['wall_s']:.1f} s = {r['rtf']:.1f}x real time, "
               f"p50 {r['p50_ms']:.2f} ms p99 {r['p99_ms']:.2f} ms (cpu p50 {r['cpu_p50_ms']:.2f} p99 {r['cpu_p99_ms']:.2f}), agents mean {r['mean_agents']:.0f} max {r['max_agents']}, "
-              f"ADE {r['ADE']:.2f} (CV {r['cv_ADE']:.2f})", flush=True)
+              f"ADE {r['ADE']:.2f} (CV {r['cv_ADE']:.2f}); {r['close_pairs_per_agent']:.1f} neighbours within 20 m per agent; SUMO + writing {r['outside_loop_ms_per_tick']:.1f} ms per tick", flush=True)
     return rows
 
 
@@ -182,6 +206,8 @@ def main() -> int:
     ap.add_argument("--radius", type=float, default=20.0)
     ap.add_argument("--compare-one-graph", action="store_true", help="also run the scenarios with --radius none")
     ap.add_argument("--skip-sumo", action="store_true")
+    ap.add_argument("--dense", default="campus:8", metavar="SCENARIO:SCALE",
+                    help="also run SCENARIO with SUMO's --scale SCALE (a dense crowd; default campus:8; 'none' to skip)")
     ap.add_argument("--threads", type=int, default=1, help="torch threads (default 1, as sfem-sumo run)")
     ap.add_argument("--skip-exactness", action="store_true")
     ap.add_argument("--json", type=Path, default=None)
@@ -216,6 +242,11 @@ def main() -> int:
         print("SUMO scenarios:", flush=True)
         names = args.scenarios.split(",")
         result["sumo"] = bench_sumo(args.checkpoint, names, args.sim_seconds, args.radius, args.samples, args.threads)
+        if args.dense and args.dense != "none":
+            name, _, scale = args.dense.partition(":")
+            print(f"SUMO, dense ({name} with --scale {scale}):", flush=True)
+            result["sumo_dense"] = bench_sumo(args.checkpoint, [name], args.sim_seconds, args.radius, args.samples,
+                                              args.threads, ("--scale", scale))
         if args.compare_one_graph:
             result["sumo_one_graph"] = bench_sumo(args.checkpoint, names, args.sim_seconds, None, args.samples, args.threads)
     env["reference_ms_after"] = reference_ms()

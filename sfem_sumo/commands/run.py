@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import shlex
 import math
 from pathlib import Path
 
@@ -70,6 +71,8 @@ def add_parser(sub) -> None:
                    "validation data, e.g. with kinematic.search_noise); default: the checkpoint's "
                    "info['cv_noise'] when present, else deterministic CV only")
     p.add_argument("--seed", type=int, default=0, help="SUMO and sampling seed (default 0)")
+    p.add_argument("--sumo-args", default=None, metavar="'OPTIONS'",
+                   help="further SUMO options, quoted, e.g. --sumo-args '--scale 4' (4x the demand)")
     p.add_argument("--threads", type=int, default=1, help="torch threads (default 1)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=run)
@@ -117,7 +120,7 @@ def run(args: argparse.Namespace) -> int:
         scenario=str(args.scenario), checkpoint=str(checkpoint), out=str(out), duration=args.duration,
         samples=args.samples, backend=backend, gui=args.gui, region=region, radius=args.radius,
         max_scene=args.max_scene, seed=args.seed, max_gui_agents=args.max_gui_agents, quiet=args.quiet,
-        cv_noise=cv_noise, threads=args.threads,
+        cv_noise=cv_noise, threads=args.threads, sumo_args=tuple(shlex.split(args.sumo_args or "")),
     )
     doc = run_closed_loop(cfg, predictor=predictor)
     if not args.quiet:
