@@ -131,12 +131,14 @@ def render(results: dict, args) -> str:
 STATEMENT = (
     "What this shows (measured 2026-12-13; mean prediction against deterministic CV on the same windows). "
     "Real SDD test: the SDD-trained model beats CV overall (ADE 0.76 vs 0.78 m) and for pedestrians, cars and buses, "
-    "and loses for bikers, skaters and carts. The SUMO-trained model transfers to real data (mADE 0.68 m over 4.8 s) "
-    "but its mean prediction loses to CV overall (0.96 vs 0.84 m); it wins only for buses (1.12 vs 1.29 m) and ties "
-    "for cars. Held-out SUMO seeds: both models lose to CV for every class (overall 0.99 vs 0.56 m for the SDD model "
-    "at 4.0 s, 1.17 vs 0.79 m for the SUMO model at 4.8 s); simulated walkers and cyclists keep an almost constant "
-    "velocity (CV ADE 0.27 m for pedestrians over 4.8 s), which CV captures and a 2k-parameter Gaussian model trained "
-    "for 30 epochs does not. The closest gap is for cars and buses (1.64 vs 1.41 m, 2.26 vs 2.12 m)."
+    "and loses for bikers, skaters and carts. The SUMO-trained model transfers to real data (mADE 0.66 m over 4.8 s) "
+    "and its mean prediction is level with CV there (0.85 vs 0.84 m: better for cars and skaters by 0.01-0.02 m, "
+    "behind by 0.01-0.07 m for the other classes). Held-out SUMO seeds: the SDD model loses to CV for every class "
+    "(0.99 vs 0.56 m at 4.0 s); the SUMO model is 5 % behind CV overall (0.83 vs 0.79 m at 4.8 s), level for buses "
+    "(ADE 2.12 vs 2.12 m, FDE 5.21 vs 5.27 m) and 0.01-0.08 m behind for the other classes. Simulated walkers and "
+    "cyclists keep an almost constant velocity (CV ADE 0.27 m for pedestrians over 4.8 s), which leaves a learned "
+    "model little to add; the previous SUMO checkpoint (paper output parameterisation) was 48 % behind CV here "
+    "(1.17 vs 0.79 m)."
 )
 
 
