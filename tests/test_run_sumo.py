@@ -180,3 +180,17 @@ def test_gui_draws_prediction_polylines_in_sumo_gui(virtual_display, checkpoint,
         assert max(drawn) == 3 and all(n <= 3 for n in drawn)
         view.clear()
         assert not [p for p in sim.module.polygon.getIDList() if p.startswith("sfem-pred-")]
+
+
+def test_sumo_args_reach_sumo(tmp_path, checkpoint, repo_cwd, monkeypatch):
+    """--sumo-args '--scale 3' triples the demand (more agents than the same run without it)."""
+    monkeypatch.chdir(repo_cwd)
+    agents = {}
+    for name, extra in (("plain", []), ("scaled", ["--sumo-args", "--scale 3"])):
+        out = tmp_path / name
+        assert main(["run", CROSSROADS, "--checkpoint", str(checkpoint), "--out", str(out), "--duration", "20",
+                     "--samples", "0", "--quiet", *extra]) == 0
+        agents[name] = max(t["n_agents"] for t in json.loads((out / "metrics.json").read_text())["ticks"])
+    assert agents["scaled"] > 2 * agents["plain"]
+    assert main(["run", CROSSROADS, "--checkpoint", str(checkpoint), "--out", str(tmp_path / "bad"),
+                 "--duration", "2", "--quiet", "--sumo-args", "--no-such-option 1"]) == 2
