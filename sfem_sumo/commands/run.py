@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import argparse
-import shlex
 import math
+import shlex
 from pathlib import Path
 
 from sfem_sumo.errors import UserError
