@@ -17,6 +17,7 @@ import torch
 from sfem_sumo.data.batching import Batch, batch_from_arrays
 from sfem_sumo.errors import UserError
 from sfem_sumo.nets.gaussian import gaussian_nll, sample_displacements, sample_paths
+from sfem_sumo.rng import NormalStream
 
 
 @dataclass(frozen=True)
@@ -160,8 +161,6 @@ class Predictor:
         self.horizon = int(horizon)
         self.tick_seconds = float(tick_seconds)
         self.generator = torch.Generator().manual_seed(int(seed))
-        from sfem_sumo.rng import NormalStream
-
         #: the samples' standard normals, drawn one chunk ahead on a helper thread (``prefetch_normals``)
         self.normals = NormalStream(self.generator, background=prefetch_normals) if samples > 0 else None
         cfg = model.cfg
@@ -299,11 +298,11 @@ class Predictor:
         (agents closer than that radius, chained), whatever their size: its predictions are then
         exactly those of one graph over all agents.
         """
-        from sfem_sumo.partition import components, partition
+        from sfem_sumo.partition import partition
 
         n = len(last_xy)
         if self.interaction_radius_m is not None:  # the model's own graph: components are exact
-            return components(last_xy, self.interaction_radius_m)
+            return self._components(last_xy)[0]
         small = self.max_scene is not None and n <= self.max_scene and not self.always_partition
         if self.radius is None or small:
             return np.zeros(n, dtype=np.int64)
@@ -331,10 +330,7 @@ class Predictor:
         last = hist[:, -1]  # (A, 2)
         pairs = None  # close pairs (i < j) of a radius model, computed once for scenes and edges
         if scene is None and self.interaction_radius_m is not None:
-            from sfem_sumo.partition import close_pairs, union_find
-
-            pairs = close_pairs(last, self.interaction_radius_m)
-            scene = union_find(A, *pairs)  # labels 0..S-1 already
+            scene, pairs = self._components(last)  # labels 0..S-1 already
         else:
             scene = self.scenes(last) if scene is None else np.asarray(scene, dtype=np.int64)
             _, scene = np.unique(scene, return_inverse=True)
@@ -388,6 +384,14 @@ class Predictor:
             samp_out = np.matmul(w, samp_full) * factor.astype(np.float32) + shift.astype(np.float32)[None, :, None, :]
         return LivePrediction(mean_out, samp_out, scene, n_scenes, n_passes)
 
+    def _components(self, last_xy: np.ndarray) -> tuple[np.ndarray, tuple[np.ndarray, np.ndarray]]:
+        """Components of a radius model's graph at ``last_xy`` (metres): (A,) labels 0..S-1 and
+        the close pairs ``(i, j)``, i < j, they were made of (the graph's edges)."""
+        from sfem_sumo.partition import close_pairs, union_find
+
+        pairs = close_pairs(last_xy, self.interaction_radius_m)
+        return union_find(len(last_xy), *pairs), pairs
+
     def _use_flat(self) -> bool:
         """Whether the edge-list forward (:mod:`sfem_sumo.nets.flat`) computes this model."""
         from sfem_sumo.nets.flat import supports_flat
@@ -408,7 +412,13 @@ class Predictor:
         obs: (A, obs_len, 2) float32 model data units, centred per scene; last: (A, 2) metres;
         pairs: the close pairs ``(i, j)``, i < j, of a radius model when already known.
         """
-        from sfem_sumo.nets.flat import FlatGraph, FlatSFEMGCN, radius_edges, scene_edges
+        from sfem_sumo.nets.flat import (
+            FlatGraph,
+            FlatSFEMGCN,
+            edges_from_pairs,
+            radius_edges,
+            scene_edges,
+        )
 
         radius = self.interaction_radius_m
         if radius is None:
@@ -419,9 +429,7 @@ class Predictor:
                 same = scene[src] == scene[dst]
                 src, dst = src[same], dst[same]
             else:  # the pairs the scenes were made of: all within a scene
-                i, j = pairs
-                own = np.arange(len(obs), dtype=np.int64)
-                src, dst = np.concatenate([i, j, own]), np.concatenate([j, i, own])
+                src, dst = edges_from_pairs(*pairs, len(obs))
         if self._flat_net is None:
             self._flat_net = FlatSFEMGCN(self.model)
         graph = FlatGraph.build(src, dst, len(obs), self.obs_len)

@@ -68,9 +68,14 @@ def radius_edges(xy: np.ndarray, radius: float) -> tuple[np.ndarray, np.ndarray]
     """
     from sfem_sumo.partition import close_pairs
 
-    i, j = close_pairs(xy, radius)
-    self_pairs = np.arange(len(xy), dtype=np.int64)
-    return np.concatenate([i, j, self_pairs]), np.concatenate([j, i, self_pairs])
+    return edges_from_pairs(*close_pairs(xy, radius), len(xy))
+
+
+def edges_from_pairs(i: np.ndarray, j: np.ndarray, n_agents: int) -> tuple[np.ndarray, np.ndarray]:
+    """Unordered pairs ``(i, j)`` -> ordered edges ``(src, dst)``: both directions plus every
+    self pair of the ``n_agents`` agents."""
+    own = np.arange(n_agents, dtype=np.int64)
+    return np.concatenate([i, j, own]), np.concatenate([j, i, own])
 
 
 @dataclass(frozen=True)
