@@ -1,0 +1,183 @@
+"""Conflict detection on hand-built pairs, and the vectorised detector against a loop oracle."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from sfem_sumo.classes import BIKER, BUS, CAR, PEDESTRIAN
+from sfem_sumo.safety.conflicts import (
+    VEH_CYC,
+    VEH_PED,
+    VEH_VEH,
+    ConflictConfig,
+    candidate_pairs,
+    detect,
+    pair_kind,
+    pair_probabilities,
+)
+
+CFG = ConflictConfig()
+T = 12
+
+
+def line(start, velocity, steps=T + 1, dt=0.4):
+    """(steps, 2) straight path from ``start`` at ``velocity`` m/s."""
+    t = np.arange(steps)[:, None] * dt
+    return np.asarray(start, float)[None] + t * np.asarray(velocity, float)[None]
+
+
+def oracle(pi, pj, kind, cfg=CFG):
+    """One pair, plain loops over steps and segments: (conflict, severe, ttc, min_sep, pet, ongoing)."""
+    S = len(pi)
+    dist, sev_d = cfg.distance[kind], cfg.severe_distance[kind]
+    seps = [math.dist(pi[s], pj[s]) for s in range(S)]
+    min_sep = min(seps[1:])
+    first = next((s for s in range(1, S) if seps[s] < dist), None)
+    best = None  # (gap, later passage) in steps
+    for s in range(S - 1):
+        ax, ay = pi[s]
+        dax, day = pi[s + 1][0] - ax, pi[s + 1][1] - ay
+        for t in range(S - 1):
+            bx, by = pj[t]
+            dbx, dby = pj[t + 1][0] - bx, pj[t + 1][1] - by
+            la, lb = math.hypot(dax, day), math.hypot(dbx, dby)
+            if la <= cfg.moving_speed * cfg.dt or lb <= cfg.moving_speed * cfg.dt:
+                continue
+            den = dax * dby - day * dbx
+            if abs(den) < math.sin(math.radians(cfg.min_crossing_angle_deg)) * la * lb:
+                continue
+            rx, ry = bx - ax, by - ay
+            u = (rx * dby - ry * dbx) / den
+            w = (rx * day - ry * dax) / den
+            if 0 <= u <= 1 and 0 <= w <= 1:
+                cand = (abs((s + u) - (t + w)), max(s + u, t + w))
+                if best is None or cand[0] < best[0]:
+                    best = cand
+    pet = None if best is None else best[0] * cfg.dt
+    pet_conflict = pet is not None and pet < cfg.pet and best[1] > 0
+    conflict = min_sep < dist or pet_conflict
+    severe = min_sep < sev_d or (pet_conflict and pet < cfg.severe_pet)
+    onsets = [s for s in (first, best[1] if pet_conflict else None) if s is not None]
+    ttc = min(onsets) * cfg.dt if conflict else None
+    return conflict, severe, ttc, min_sep, pet, seps[0] < dist
+
+
+def check_against_oracle(pi, pj, kind):
+    r = detect(pi[None], pj[None], np.array([kind]), CFG)
+    c, s, ttc, ms, pet, ongoing = oracle(pi.tolist(), pj.tolist(), kind)
+    assert bool(r.conflict[0]) == c and bool(r.severe[0]) == s and bool(r.ongoing[0]) == ongoing
+    assert r.min_sep[0] == pytest.approx(ms)
+    assert (np.isnan(r.ttc[0]) and ttc is None) or r.ttc[0] == pytest.approx(ttc)
+    assert (np.isnan(r.pet[0]) and pet is None) or r.pet[0] == pytest.approx(pet)
+    return r
+
+
+def test_pair_kinds():
+    ci = np.array([CAR, PEDESTRIAN, BUS, BIKER, PEDESTRIAN, CAR])
+    cj = np.array([PEDESTRIAN, CAR, BIKER, BIKER, PEDESTRIAN, BUS])
+    assert pair_kind(ci, cj).tolist() == [VEH_PED, VEH_PED, VEH_CYC, -1, -1, VEH_VEH]
+
+
+def test_crossing_at_the_same_time_is_a_severe_conflict():
+    car = line((-20, 0), (10, 0))  # reaches x = 0 at 2.0 s (step 5)
+    ped = line((0, -2.5), (0, 1.25))  # reaches y = 0 at 2.0 s
+    r = check_against_oracle(car, ped, VEH_PED)
+    assert r.conflict[0] and r.severe[0] and r.pet[0] == pytest.approx(0.0)
+    # first step closer than 2 m: |(-20 + 4 s, -2.5 + 0.5 s)| < 2 from s = 5 - ...
+    assert r.ttc[0] == pytest.approx(0.4 * min(s for s in range(1, 13) if math.hypot(-20 + 4 * s, -2.5 + 0.5 * s) < 2))
+
+
+def test_crossing_with_a_gap_is_a_pet_conflict_only_below_two_seconds():
+    car = line((-20, 0), (10, 0))  # at x = 0 at step 5
+    ped_late = line((0, -7.2), (0, 2.0))  # at y = 0 at 3.6 s: PET 1.6 s
+    r = check_against_oracle(car, ped_late, VEH_PED)
+    assert r.conflict[0] and not r.severe[0] and r.pet[0] == pytest.approx(1.6)
+    assert r.min_sep[0] == pytest.approx(3.2) and r.ttc[0] == pytest.approx(3.6)  # the later passage
+    ped_later = line((0, -8.8), (0, 2.0))  # PET 2.4 s
+    r = check_against_oracle(car, ped_later, VEH_PED)
+    assert not r.conflict[0] and r.pet[0] == pytest.approx(2.4)
+
+
+def test_parallel_lanes_are_no_conflict():
+    a = line((0, 0), (10, 0))
+    b = line((2, 3.2), (10, 0))
+    r = check_against_oracle(a, b, VEH_VEH)
+    assert not r.conflict[0] and np.isnan(r.pet[0]) and r.min_sep[0] == pytest.approx(math.hypot(2, 3.2))
+
+
+def test_following_in_one_lane_is_no_crossing():
+    leader = line((10, 0), (10, 0))
+    follower = line((0, 0), (10, 0))  # 1 s behind: same points, same direction
+    r = check_against_oracle(leader, follower, VEH_VEH)
+    assert not r.conflict[0] and np.isnan(r.pet[0])
+
+
+def test_head_on_and_passing():
+    a = line((0, 0), (10, 0))
+    head_on = line((80, 0), (-10, 0))  # meet at 4 s in the same lane
+    r = check_against_oracle(a, head_on, VEH_VEH)
+    assert r.conflict[0] and r.severe[0] and np.isnan(r.pet[0])  # oncoming is not a crossing
+    passing = line((80, 3.2), (-10, 0))  # the next lane: pass 3.2 m apart
+    r = check_against_oracle(a, passing, VEH_VEH)
+    assert not r.conflict[0] and r.min_sep[0] == pytest.approx(3.2)
+
+
+def test_standing_pedestrian_beside_the_road_and_ongoing():
+    car = line((-20, 0), (10, 0))
+    ped = line((0, 1.5), (0, 0))  # standing 1.5 m from the car's path
+    r = check_against_oracle(car, ped, VEH_PED)
+    assert r.conflict[0] and not r.severe[0] and np.isnan(r.pet[0])  # a standing person crosses nothing
+    close = line((0.5, 0.5), (0, 0))
+    r = check_against_oracle(line((0, 0), (0, 0)), close, VEH_PED)
+    assert r.ongoing[0]
+
+
+def test_vectorised_detector_matches_the_loop_oracle_on_random_pairs():
+    rng = np.random.default_rng(3)
+    P = 300
+    start_i = rng.uniform(-15, 15, (P, 2))
+    start_j = rng.uniform(-15, 15, (P, 2))
+    vel_i = rng.normal(0, 5, (P, 2))
+    vel_j = rng.normal(0, 2, (P, 2))
+    turn = rng.normal(0, 0.3, (P, 1))
+    t = np.arange(T + 1)[None, :, None] * 0.4
+    pi = start_i[:, None] + t * vel_i[:, None]  # (P, S, 2) straight
+    ang = turn * np.arange(T + 1)[None]  # (P, S) curving j
+    step_j = np.stack([np.cos(ang), np.sin(ang)], -1) * np.linalg.norm(vel_j, axis=1)[:, None, None] * 0.4
+    pj = start_j[:, None] + np.cumsum(step_j, axis=1) - step_j[:, :1]
+    pj[rng.random(P) < 0.2] = start_j[rng.random(P) < 1.0][:1, None]  # some stand still
+    kind = rng.integers(0, 3, P)
+    small = ConflictConfig(chunk_elements=5000)  # several chunks
+    r = detect(pi, pj, kind, small)
+    n_conf = 0
+    for p in range(P):
+        c, s, ttc, ms, pet, ongoing = oracle(pi[p].tolist(), pj[p].tolist(), int(kind[p]))
+        n_conf += c
+        assert (bool(r.conflict[p]), bool(r.severe[p]), bool(r.ongoing[p])) == (c, s, ongoing), p
+        assert r.min_sep[p] == pytest.approx(ms)
+        assert (np.isnan(r.ttc[p]) and ttc is None) or r.ttc[p] == pytest.approx(ttc)
+        assert (np.isnan(r.pet[p]) and pet is None) or r.pet[p] == pytest.approx(pet)
+    assert 10 < n_conf < P - 10  # both outcomes are exercised
+
+
+def test_probabilities_count_samples_and_pruning_is_exact():
+    car_now, ped_now = np.array([-20.0, 0.0]), np.array([0.0, -2.5])
+    last = np.stack([car_now, ped_now, [500.0, 500.0]])  # a far car: never a candidate
+    hits = line(car_now, (10, 0))[1:]
+    misses = line(car_now, (2, 0))[1:]  # too slow to meet the pedestrian
+    ped = line(ped_now, (0, 1.25))[1:]
+    far = np.full((T, 2), 500.0)
+    samples = np.stack([np.stack([hits, ped, far])] * 3 + [np.stack([misses, ped, far])])  # (K=4, A=3, T, 2)
+    cls = np.array([CAR, PEDESTRIAN, CAR])
+    i, j, kind = candidate_pairs(last, cls, CFG)
+    assert list(zip(i.tolist(), j.tolist(), kind.tolist())) == [(0, 1, VEH_PED)]
+    out = pair_probabilities(samples.astype(np.float32), last, i, j, kind, CFG)
+    assert out["prob"][0] == pytest.approx(0.75) and out["severe"][0] == pytest.approx(0.75)
+    assert np.isfinite(out["ttc"][0])
+    # a pair pruned by the reach bound has probability 0, as the detector says
+    i2, j2, k2 = np.array([0]), np.array([2]), np.array([VEH_VEH])
+    assert pair_probabilities(samples, last, i2, j2, k2, CFG)["prob"][0] == 0.0
+    assert not detect(samples[:, [0]], samples[:, [2]], k2, CFG).conflict.any()
