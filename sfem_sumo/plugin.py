@@ -15,7 +15,8 @@
 
 Call :meth:`SFEMPredictor.step` once per 0.4 s of simulated time (after your
 ``simulationStep`` calls for that tick). Agents are read with the project's simulator code
-(:mod:`sfem_sumo.sim`): the same class table, the same track ids (a teleport or a jump starts a
+(:meth:`Simulator.attach <sfem_sumo.sim.Simulator.attach>` and
+:meth:`~sfem_sumo.sim.Simulator.observe`, the simulator's public API): the same class table, the same track ids (a teleport or a jump starts a
 new track), riding persons are not agents. To read them the plugin subscribes every vehicle to
 position, speed and angle and every person to position, speed, angle and vehicle; if your own
 code subscribes the same agents to other variables, include these in your subscription (a
@@ -30,89 +31,9 @@ from typing import Any
 
 import numpy as np
 
-from sfem_sumo.errors import UserError
-from sfem_sumo.sim.config import TICK_SECONDS, SimConfig
 from sfem_sumo.sim.history import HistoryBuffer
 from sfem_sumo.sim.simulator import Simulator
 from sfem_sumo.sim.snapshot import Snapshot
-
-
-class AttachedReader(Simulator):
-    """The simulator's agent reader on a module that the user started and steps.
-
-    Reuses :class:`~sfem_sumo.sim.Simulator`'s snapshot code (class mapping, track ids, riding
-    persons, jump detection); it never steps or closes the simulation. Departures are found by
-    comparing ``getIDList()`` with the previous call (the user may run several SUMO steps per
-    tick, so SUMO's per-step departure lists are not enough).
-    """
-
-    def __init__(self, module: Any, jump_limit_m: float = 25.0):  # noqa: D107 - no sumocfg here
-        # Simulator.__init__ reads a sumocfg; an attached reader has none, so the fields the
-        # reading code uses are set here.
-        self.config = SimConfig("<attached>", jump_limit_m=jump_limit_m)
-        self.info = None
-        self.step_length, self.step_overridden, self.substeps = TICK_SECONDS, False, 1
-        self._module = module
-        self._exceptions = _exceptions_of(module)
-        import traci.constants as tc  # plain constants
-
-        self._tc = tc
-        self._error_log = None
-        self._tick = -1
-        self._t0 = float(module.simulation.getTime())
-        self._vclass: dict[str, int] = {}
-        self._skipped_ids: set[str] = set()
-        self._skipped: dict[str, int] = {}
-        self._tracks: dict = {}
-        self._next_track = 0
-        self.teleport_count = 0
-        self._known_vehicles: set[str] = set()
-        self._known_persons: set[str] = set()
-
-    def observe(self) -> Snapshot:
-        """The agents present now (no simulation step)."""
-        m, tc = self._module, self._tc
-        try:
-            now = float(m.simulation.getTime())
-            vids = set(m.vehicle.getIDList())
-            for vid in sorted(vids - self._known_vehicles):
-                self._subscribe_vehicle(vid)
-            for vid in self._known_vehicles - vids:
-                self._vclass.pop(vid, None)
-            self._known_vehicles = vids
-            pids = set(m.person.getIDList())
-            for pid in sorted(pids - self._known_persons):
-                self._subscribe_person(pid)
-            self._known_persons = pids
-            teleported = set(m.simulation.getStartingTeleportIDList()) | set(m.simulation.getEndingTeleportIDList())
-            vehicles = {k: r for k, r in m.vehicle.getAllSubscriptionResults().items()
-                        if tc.VAR_POSITION in r and tc.VAR_SPEED in r and tc.VAR_ANGLE in r}
-            persons = {k: r for k, r in m.person.getAllSubscriptionResults().items()
-                       if tc.VAR_POSITION in r and tc.VAR_SPEED in r and tc.VAR_ANGLE in r}
-        except self._exceptions as exc:
-            raise UserError(f"SUMO call failed: {' '.join(str(exc).split())}") from None
-        ticks = (now - self._t0) / TICK_SECONDS
-        tick = int(round(ticks))
-        if abs(ticks - tick) > 1e-6:
-            raise UserError(
-                f"SFEMPredictor.step() at t={now:g} s: call it every 0.4 s of simulated time "
-                f"(started at t={self._t0:g} s)"
-            )
-        self._tick = tick
-        self.teleport_count += len(teleported)
-        return self._snapshot(now, vehicles, persons, teleported)
-
-    def close(self) -> None:  # the user's simulation is theirs to close
-        self._module = None
-
-
-def _exceptions_of(module: Any) -> tuple[type[BaseException], ...]:
-    found = tuple(e for e in (getattr(module, "TraCIException", None), getattr(module, "FatalTraCIError", None)) if e)
-    if found:
-        return found
-    import traci.exceptions as te
-
-    return (te.TraCIException, te.FatalTraCIError)
 
 
 @dataclass(frozen=True)
@@ -150,7 +71,7 @@ class SFEMPredictor:
     without enough history yet).
     """
 
-    def __init__(self, reader: AttachedReader, predictor):
+    def __init__(self, reader: Simulator, predictor):
         self.reader = reader
         self.predictor = predictor
         self.history = HistoryBuffer(max(predictor.history_ticks, 8))
@@ -186,7 +107,7 @@ class SFEMPredictor:
 
             path = Path(checkpoint) if checkpoint is not None else default_checkpoint()
             predictor = Predictor.from_checkpoint(path, samples=samples, radius=radius, max_scene=max_scene, seed=seed)
-        return cls(AttachedReader(module), predictor)
+        return cls(Simulator.attach(module), predictor)
 
     def step(self) -> PluginPrediction:
         """Read the agents now, predict those with enough history (8 ticks). Call every 0.4 s."""

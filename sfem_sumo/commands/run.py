@@ -100,7 +100,11 @@ def run(args: argparse.Namespace) -> int:
     if args.gui and backend != "traci":
         raise UserError("--gui needs --backend traci")
     region = parse_region(args.region)
-    read_sumocfg(args.scenario)  # bad input fails before anything is written
+    try:
+        sumo_args = tuple(shlex.split(args.sumo_args or ""))
+    except ValueError as exc:  # e.g. an unbalanced quote
+        raise UserError(f"--sumo-args {args.sumo_args!r}: {exc}") from None
+    read_sumocfg(args.scenario, sumo_args)  # bad input fails before anything is written
     checkpoint = args.checkpoint
     if checkpoint is None:
         checkpoint = default_checkpoint()
@@ -120,7 +124,7 @@ def run(args: argparse.Namespace) -> int:
         scenario=str(args.scenario), checkpoint=str(checkpoint), out=str(out), duration=args.duration,
         samples=args.samples, backend=backend, gui=args.gui, region=region, radius=args.radius,
         max_scene=args.max_scene, seed=args.seed, max_gui_agents=args.max_gui_agents, quiet=args.quiet,
-        cv_noise=cv_noise, threads=args.threads, sumo_args=tuple(shlex.split(args.sumo_args or "")),
+        cv_noise=cv_noise, threads=args.threads, sumo_args=sumo_args,
     )
     doc = run_closed_loop(cfg, predictor=predictor)
     if not args.quiet:

@@ -6,7 +6,9 @@ sampling interval of the trajectory model. SUMO's own step length must divide it
 
 from __future__ import annotations
 
+import gzip
 import math
+import re
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
@@ -31,7 +33,11 @@ class SimConfig:
         step_length: SUMO step length in seconds; must divide 0.4 s. ``None`` keeps the config's
             step length when it divides 0.4 s, else uses 0.4 s (with a warning).
         seed: SUMO's random seed (``--seed``); ``None`` keeps SUMO's default.
-        extra_args: further SUMO command-line arguments, e.g. ``("--no-warnings", "true")``.
+        extra_args: further SUMO command-line arguments, e.g. ``("--no-warnings", "true")``;
+            inputs given here (``-n``, ``-a``, ``--end`` ...) are read as SUMO reads them.
+        output_dir: folder for every output the scenario names (tripinfo, log, detector
+            files, ...; see :func:`plan_outputs`); ``None`` switches them off (a private
+            temporary folder, removed when the simulation closes).
         jump_limit_m: a vehicle moving more than this within one tick jumped (teleport) and
             starts a new track. Default 25 m per 0.4 s tick = 62.5 m/s (225 km/h).
         person_jump_limit_m: the same for walking persons. Default 3 m per tick = 7.5 m/s (a
@@ -47,6 +53,7 @@ class SimConfig:
     extra_args: tuple[str, ...] = ()
     jump_limit_m: float = 25.0
     person_jump_limit_m: float = 3.0
+    output_dir: str | Path | None = None
 
     def __post_init__(self):
         if self.backend not in BACKENDS:
@@ -71,16 +78,18 @@ def divides_tick(step_length: float) -> bool:
 
 @dataclass(frozen=True)
 class SumoCfgInfo:
-    """What the project reads from a ``.sumocfg`` (paths absolute).
+    """What the project reads from a ``.sumocfg`` and the command line (paths absolute).
 
     Attributes:
         path: the config file.
         net_file: the network file.
         route_files: route/demand files (may be empty).
-        additional_files: additional files (bus stops, ...).
-        step_length: the config's step length in seconds (SUMO's default 1 s when absent).
+        additional_files: additional files (bus stops, detectors, ...).
+        step_length: the step length in seconds (SUMO's default 1 s when absent).
         begin: simulation begin time (s), default 0.
         end: simulation end time (s) or ``None`` when not set.
+        options: every option of the config as ``(name, value)`` in file order, command-line
+            options given to :func:`read_sumocfg` after them (later ones win, as in SUMO).
     """
 
     path: Path
@@ -90,62 +99,168 @@ class SumoCfgInfo:
     step_length: float
     begin: float
     end: float | None
+    options: tuple[tuple[str, str], ...] = ()
+
+    def option(self, name: str) -> str | None:
+        """The last value given for option ``name`` (long name without dashes), or ``None``."""
+        found = None
+        for key, value in self.options:
+            if key == name:
+                found = value
+        return found
 
 
-def _value(root: ET.Element, names: tuple[str, ...]) -> str | None:
+#: Root elements ``sumo -c`` accepts (``<sumoConfiguration>`` is what ``sumo --save-configuration``
+#: and many published scenarios write).
+CONFIG_ROOTS = ("configuration", "sumoConfiguration")
+
+#: SUMO's one-letter option abbreviations that name inputs this project reads.
+_SHORT_OPTIONS = {"c": "configuration-file", "n": "net-file", "r": "route-files", "a": "additional-files",
+                  "b": "begin", "e": "end", "l": "log", "C": "save-configuration"}
+_ALIASES = {"sumo-net-file": "net-file", "additional": "additional-files", "routes": "route-files",
+            "net": "net-file"}
+
+
+def split_file_list(text: str) -> list[str]:
+    """A SUMO file list: names separated by commas and/or white space (empty items dropped)."""
+    return [p for p in re.split(r"[,\s]+", text.strip()) if p]
+
+
+def _open_xml(path: Path) -> ET.Element:
+    """The root of an XML file, gzipped or not (SUMO reads both)."""
+    with open(path, "rb") as raw:
+        gz = raw.read(2) == b"\x1f\x8b"
+    try:
+        if gz:
+            with gzip.open(path, "rb") as fh:
+                return ET.parse(fh).getroot()
+        return ET.parse(path).getroot()
+    except ET.ParseError as exc:
+        raise UserError(f"{path}: malformed XML ({exc})") from None
+    except (OSError, EOFError) as exc:  # a truncated or corrupt .gz
+        raise UserError(f"{path}: cannot be read ({' '.join(str(exc).split())})") from None
+
+
+def _local(tag: str) -> str:
+    return tag.rsplit("}", 1)[-1] if isinstance(tag, str) else ""
+
+
+def config_options(path: Path) -> list[tuple[str, str]]:
+    """Every ``<option value="..."/>`` of a SUMO config in file order (section elements skipped)."""
+    root = _open_xml(path)
+    if _local(root.tag) not in CONFIG_ROOTS:
+        raise UserError(
+            f"{path}: not a SUMO config (root element <{_local(root.tag)}>, expected <configuration> "
+            "or <sumoConfiguration>)"
+        )
+    found = []
     for element in root.iter():
-        if element.tag in names and "value" in element.attrib:
-            return element.attrib["value"]
-    return None
+        if element is root:
+            continue
+        name = _local(element.tag)
+        if "value" in element.attrib:
+            found.append((_ALIASES.get(name, name), element.attrib["value"]))
+        elif len(element) == 0 and (element.text or "").strip():  # <net-file>x.net.xml</net-file>
+            found.append((_ALIASES.get(name, name), element.text.strip()))
+    return found
+
+
+def command_line_options(args: tuple[str, ...] | list[str]) -> list[tuple[str, str]]:
+    """``("--end", "60", "-n", "x.net.xml", "--seed=3")`` -> ``[("end", "60"), ("net-file", ...), ...]``.
+
+    Flags without a value (the next word is another option) get ``"true"``.
+    """
+    found = []
+    args = list(args)
+    i = 0
+    while i < len(args):
+        word = args[i]
+        i += 1
+        if not word.startswith("-") or word == "-":
+            continue
+        name = word.lstrip("-")
+        value = None
+        if "=" in name:
+            name, value = name.split("=", 1)
+        elif i < len(args) and not (args[i].startswith("-") and not _is_number(args[i])):
+            value = args[i]
+            i += 1
+        if not word.startswith("--"):
+            name = _SHORT_OPTIONS.get(name, name)
+        found.append((_ALIASES.get(name, name), "true" if value is None else value))
+    return found
 
 
 def _float(path: Path, name: str, text: str | None, default: float | None) -> float | None:
     if text is None:
         return default
     try:
-        return float(text)
+        value = float(text)
     except ValueError:
         raise UserError(f"{path}: {name} {text!r} is not a number") from None
+    if not math.isfinite(value):
+        raise UserError(f"{path}: {name} {text!r} is not a finite number")
+    return value
 
 
-def read_sumocfg(path: str | Path) -> SumoCfgInfo:
-    """Parse a ``.sumocfg``; raises :class:`UserError` for a missing or malformed file or net."""
+def _is_number(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
+
+
+def read_sumocfg(path: str | Path, extra_args: tuple[str, ...] | list[str] = ()) -> SumoCfgInfo:
+    """Parse a ``.sumocfg`` and SUMO command-line options as ``sumo -c`` would.
+
+    Both root names (``<configuration>``, ``<sumoConfiguration>``), gzipped files, paths relative
+    to the config (command-line paths relative to the working directory), file lists separated by
+    commas or spaces. ``extra_args`` (e.g. ``("--end", "300", "-a", "more.add.xml")``) override
+    the config. Raises :class:`UserError` for a missing or malformed file, or a missing input.
+    """
     path = Path(path)
     if not path.is_file():
         raise UserError(f"{path}: no such SUMO config file")
-    try:
-        root = ET.parse(path).getroot()
-    except ET.ParseError as exc:
-        raise UserError(f"{path}: malformed XML ({exc})") from None
-    if root.tag != "configuration":
-        raise UserError(f"{path}: not a SUMO config (root element <{root.tag}>, expected <configuration>)")
     base = path.parent
+    options = [(k, v, base) for k, v in config_options(path)]
+    options += [(k, v, Path.cwd()) for k, v in command_line_options(extra_args)]
 
-    def files(names: tuple[str, ...]) -> tuple[Path, ...]:
-        text = _value(root, names)
-        if not text:
+    def last(name: str) -> tuple[str, Path] | None:
+        hits = [(v, b) for k, v, b in options if k == name]
+        return hits[-1] if hits else None
+
+    def files(name: str) -> tuple[Path, ...]:
+        hit = last(name)
+        if hit is None:
             return ()
-        return tuple((base / p.strip()).resolve() for p in text.split(",") if p.strip())
+        return tuple((hit[1] / p).resolve() for p in split_file_list(hit[0]))
 
-    nets = files(("net-file", "sumo-net-file"))
+    nets = files("net-file")
     if not nets:
-        raise UserError(f"{path}: no <net-file> given")
+        raise UserError(f"{path}: no <net-file> given (in the config or as -n/--net-file)")
     net = nets[0]
     if not net.is_file():
         raise UserError(f"{path}: net file {net} does not exist")
-    routes = files(("route-files",))
-    additionals = files(("additional-files",))
+    routes = files("route-files")
+    additionals = files("additional-files")
     for f in routes + additionals:
         if not f.is_file():
             raise UserError(f"{path}: input file {f} does not exist")
+
+    def number(name: str, default):
+        hit = last(name)
+        return _float(path, name, None if hit is None else hit[0], default)
+
     return SumoCfgInfo(
         path=path.resolve(),
         net_file=net,
         route_files=routes,
         additional_files=additionals,
-        step_length=_float(path, "step-length", _value(root, ("step-length",)), 1.0),
-        begin=_float(path, "begin", _value(root, ("begin",)), 0.0),
-        end=_float(path, "end", _value(root, ("end",)), None),
+        step_length=number("step-length", 1.0),
+        begin=number("begin", 0.0),
+        end=number("end", None),
+        options=tuple((k, v) for k, v, _ in options),
     )
 
 
@@ -160,3 +275,121 @@ def resolve_step_length(config: SimConfig, info: SumoCfgInfo) -> tuple[float, bo
     if divides_tick(info.step_length):
         return info.step_length, False
     return TICK_SECONDS, True
+
+
+# ============================================================================ outputs
+
+#: SUMO options that name a file SUMO writes (``sumo --help``, SUMO 1.2x). Each is redirected.
+OUTPUT_OPTIONS = (
+    "log", "message-log", "save-configuration", "save-template", "save-schema", "netstate-dump",
+    "emission-output", "battery-output", "elechybrid-output", "chargingstations-output",
+    "overheadwiresegments-output", "substations-output", "fcd-output", "person-fcd-output",
+    "full-output", "queue-output", "vtk-output", "amitran-output", "summary-output",
+    "person-summary-output", "tripinfo-output", "personinfo-output", "vehroute-output",
+    "personroute-output", "link-output", "railsignal-block-output", "railsignal-vehicle-output",
+    "bt-output", "lanechange-output", "stop-output", "collision-output", "edgedata-output",
+    "lanedata-output", "statistic-output", "deadlock-output", "save-state.files",
+    "save-state.prefix", "pedestrian.jupedsim.wkt", "pedestrian.jupedsim.py",
+    "device.rerouting.output", "device.ssm.file", "device.toc.file",
+    "device.taxi.dispatch-algorithm.output", "device.taxi.idle-algorithm.output",
+    "gui-testing.setting-output",
+)
+
+#: additional-file elements and the attribute that names a file SUMO writes.
+OUTPUT_ELEMENTS = {
+    "e1Detector": "file", "inductionLoop": "file", "instantInductionLoop": "file",
+    "e2Detector": "file", "laneAreaDetector": "file", "e3Detector": "file",
+    "entryExitDetector": "file", "edgeData": "file", "laneData": "file", "edgeRelations": "file",
+    "tazRelations": "file", "routeProbe": "file", "vTypeProbe": "file", "calibrator": "output",
+    "laneCalibrator": "output", "timedEvent": "dest",
+}
+
+#: attributes of other elements that name a file SUMO *reads* (made absolute in a rewritten copy).
+_INPUT_ATTRIBUTES = ("file", "href", "imgFile")
+
+
+@dataclass(frozen=True)
+class OutputPlan:
+    """Where SUMO's outputs go for one job.
+
+    Attributes:
+        args: SUMO command-line options that put every output into the job's folder (the
+            config's own output options, and ``--additional-files`` with rewritten copies of the
+            additional files that name outputs).
+        redirected: ``(what, as named by the scenario, where it is written now)`` per output.
+    """
+
+    args: tuple[str, ...]
+    redirected: tuple[tuple[str, str, str], ...]
+
+
+def plan_outputs(info: SumoCfgInfo, out_dir: Path) -> OutputPlan:
+    """Send every output the scenario names into ``out_dir`` (never beside the scenario).
+
+    Config-level outputs (``tripinfo-output``, ``log``, ...) become options with paths inside
+    ``out_dir``. SUMO's ``--output-prefix`` cannot do this for additional-file outputs: it is
+    glued to the last path component of a name that SUMO has already resolved against the
+    additional file's own folder. So an additional file with detector / meandata / probe
+    outputs is copied into ``out_dir/inputs`` with those names pointing into ``out_dir`` and its
+    relative input references made absolute; files without outputs are used as they are.
+    Writes the copies (atomically); ``out_dir`` is created.
+    """
+    out_dir = Path(out_dir).resolve()
+    out_dir.mkdir(parents=True, exist_ok=True)
+    args: list[str] = []
+    redirected: list[tuple[str, str, str]] = []
+    used: dict[str, str] = {}
+
+    def target(original: str) -> str:
+        name = Path(original).name or "output"
+        return used.setdefault(original, str(out_dir / name))
+
+    for name in OUTPUT_OPTIONS:
+        value = info.option(name)
+        if value is None or value.strip().lower() in ("", "false"):
+            continue
+        if name == "save-state.prefix":
+            dest = str(out_dir / (Path(value).name or "state"))
+        else:
+            dest = ",".join(target(v) for v in split_file_list(value))
+        args += [f"--{name}", dest]
+        redirected.append((f"option {name}", value, dest))
+    new_additionals = []
+    changed = False
+    for index, source in enumerate(info.additional_files):
+        copy, found = _rewrite_additional(source, index, out_dir, target)
+        redirected += found
+        new_additionals.append(str(copy))
+        changed |= copy != source
+    if changed:
+        args += ["--additional-files", ",".join(new_additionals)]
+    return OutputPlan(tuple(args), tuple(redirected))
+
+
+def _rewrite_additional(source: Path, index: int, out_dir: Path, target) -> tuple[Path, list[tuple[str, str, str]]]:
+    root = _open_xml(source)
+    found = []
+    for element in root.iter():
+        tag = _local(element.tag)
+        attr = OUTPUT_ELEMENTS.get(tag)
+        if attr and element.attrib.get(attr):
+            original = element.attrib[attr]
+            if original.upper() in ("NUL", "/DEV/NULL"):
+                continue
+            element.attrib[attr] = target(original)
+            found.append((f"{source.name}: <{tag} {attr}>", original, element.attrib[attr]))
+    if not found:
+        return source, []
+    for element in root.iter():  # the copy lives elsewhere: its relative inputs become absolute
+        tag = _local(element.tag)
+        for attr in _INPUT_ATTRIBUTES:
+            value = element.attrib.get(attr)
+            if value and OUTPUT_ELEMENTS.get(tag) != attr and not Path(value).is_absolute():
+                element.attrib[attr] = str((source.parent / value).resolve())
+    inputs = out_dir / "inputs"
+    inputs.mkdir(exist_ok=True)
+    dest = inputs / f"{index:02d}_{source.name.removesuffix('.gz')}"  # index: same names never collide
+    tmp = dest.with_name("." + dest.name + ".tmp")
+    ET.ElementTree(root).write(tmp, encoding="utf-8", xml_declaration=True)
+    tmp.replace(dest)
+    return dest, found

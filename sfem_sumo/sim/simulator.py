@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import logging
 import os
+import shutil
 import sys
 import tempfile
 import time
@@ -18,12 +19,14 @@ from typing import Any
 
 import numpy as np
 
-from sfem_sumo.classes import PEDESTRIAN, sumo_class_id
+from sfem_sumo.classes import PEDESTRIAN, sumo_class_id, sumo_skip_reason
 from sfem_sumo.errors import UserError
 from sfem_sumo.sim.config import (
     TICK_SECONDS,
+    OutputPlan,
     SimConfig,
     SumoCfgInfo,
+    plan_outputs,
     read_sumocfg,
     resolve_step_length,
 )
@@ -100,10 +103,19 @@ class Simulator:
 
     def __init__(self, config: SimConfig):
         self.config = config
-        self.info: SumoCfgInfo = read_sumocfg(config.sumocfg)
+        self.info: SumoCfgInfo | None = read_sumocfg(config.sumocfg, config.extra_args)
         #: SUMO's step length in seconds (divides 0.4 s).
         self.step_length, self.step_overridden = resolve_step_length(config, self.info)
+        self._init_state()
+
+    def _init_state(self) -> None:
         self.substeps = max(1, round(TICK_SECONDS / self.step_length))
+        self._attached = False
+        self._known_vehicles: set[str] = set()
+        self._known_persons: set[str] = set()
+        #: where SUMO's outputs went (:class:`~sfem_sumo.sim.config.OutputPlan`), after start
+        self.output_plan: OutputPlan | None = None
+        self._temp_outputs: str | None = None
         self._module: Any = None
         self._exceptions: tuple[type[BaseException], ...] = ()
         self._tc: Any = None
@@ -116,6 +128,65 @@ class Simulator:
         self._tracks: dict[tuple[bool, str], tuple[int, float, float]] = {}
         self._next_track = 0
         self.teleport_count = 0
+
+    @classmethod
+    def attach(cls, module: Any, jump_limit_m: float = 25.0, person_jump_limit_m: float = 3.0) -> Simulator:
+        """A simulator handle on a simulation that *you* started and step (the plugin API).
+
+        ``module`` is what you started: ``libsumo``, ``traci`` or a TraCI connection. Read the
+        agents with :meth:`observe` after your ``simulationStep`` calls of each 0.4 s tick; the
+        handle never steps or closes your simulation (:meth:`close` only detaches). Agents are
+        read with the same code as :meth:`step`: class table, track ids, jump detection.
+        """
+        self = cls.__new__(cls)
+        self.config = SimConfig("<attached>", jump_limit_m=jump_limit_m, person_jump_limit_m=person_jump_limit_m)
+        self.info = None
+        self.step_length, self.step_overridden = TICK_SECONDS, False
+        self._init_state()
+        self._attached = True
+        self._module = module
+        self._exceptions = _exceptions_of(module)
+        import traci.constants as tc  # plain constants
+
+        self._tc = tc
+        self._t0 = float(module.simulation.getTime())
+        return self
+
+    def observe(self) -> Snapshot:
+        """The agents present now, without a simulation step (for an :meth:`attach` handle).
+
+        Departures are found by comparing ``getIDList()`` with the previous call (the caller
+        may run several SUMO steps per tick, so SUMO's per-step departure lists are not enough).
+        Raises :class:`UserError` when not called on a 0.4 s tick boundary.
+        """
+        m, tc = self._require(), self._tc
+        try:
+            now = float(m.simulation.getTime())
+            vids = set(m.vehicle.getIDList())
+            for vid in sorted(vids - self._known_vehicles):
+                self._subscribe_vehicle(vid)
+            for vid in self._known_vehicles - vids:
+                self._vclass.pop(vid, None)
+            self._known_vehicles = vids
+            pids = set(m.person.getIDList())
+            for pid in sorted(pids - self._known_persons):
+                self._subscribe_person(pid)
+            self._known_persons = pids
+            teleported = set(m.simulation.getStartingTeleportIDList()) | set(m.simulation.getEndingTeleportIDList())
+            wanted = (tc.VAR_POSITION, tc.VAR_SPEED, tc.VAR_ANGLE)
+            vehicles = {k: r for k, r in m.vehicle.getAllSubscriptionResults().items() if all(w in r for w in wanted)}
+            persons = {k: r for k, r in m.person.getAllSubscriptionResults().items() if all(w in r for w in wanted)}
+        except self._exceptions as exc:
+            raise UserError(f"SUMO call failed: {' '.join(str(exc).split())}") from None
+        ticks = (now - self._t0) / TICK_SECONDS
+        tick = int(round(ticks))
+        if abs(ticks - tick) > 1e-6:
+            raise UserError(
+                f"observe() at t={now:g} s: call it every 0.4 s of simulated time (started at t={self._t0:g} s)"
+            )
+        self._tick = tick
+        self.teleport_count += len(teleported)
+        return self._snapshot(now, vehicles, persons, teleported)
 
     # ----------------------------------------------------------------- lifecycle
 
@@ -159,7 +230,13 @@ class Simulator:
             )
         fd, self._error_log = tempfile.mkstemp(prefix="sfem_sumo_", suffix=".log")
         os.close(fd)
-        cmd = self.command() + ["--error-log", self._error_log]
+        out_dir = self.config.output_dir
+        if out_dir is None:  # outputs switched off: a private folder, removed by close()
+            self._temp_outputs = out_dir = tempfile.mkdtemp(prefix="sfem_sumo_out_")
+        self.output_plan = plan_outputs(self.info, Path(out_dir))
+        for what, original, dest in self.output_plan.redirected:
+            logger.info("SUMO output %s %r -> %s", what, original, dest if self._temp_outputs is None else "(off)")
+        cmd = self.command() + list(self.output_plan.args) + ["--error-log", self._error_log]
         if self.config.backend == "libsumo":
             module = _import_libsumo()
             import traci.constants as tc  # plain constants, no connection
@@ -188,10 +265,12 @@ class Simulator:
 
             self._exceptions = (traci.TraCIException, traci.FatalTraCIError)
             label = f"sfem_sumo_{id(self)}"
+            captured = self._error_log + ".stderr"  # the SUMO process keeps this as its stderr
             try:
-                traci.start(cmd, numRetries=1, label=label)
+                with _stderr_to(captured):
+                    traci.start(cmd, numRetries=1, label=label)
             except self._exceptions as exc:
-                raise self._error("SUMO could not start", exc) from None
+                raise self._error("SUMO could not start", exc, _read(captured)) from None
             self._module = traci.getConnection(label)
         self._tc = tc
         self._tick = -1
@@ -218,14 +297,18 @@ class Simulator:
     def close(self) -> None:
         """End the simulation (safe to call twice)."""
         module, self._module = self._module, None
-        if module is not None:
+        if module is not None and not self._attached:  # an attached simulation is the caller's
             try:
                 module.close()
             except self._exceptions:
                 pass
         if self._error_log:
             Path(self._error_log).unlink(missing_ok=True)
+            Path(self._error_log + ".stderr").unlink(missing_ok=True)
             self._error_log = None
+        if self._temp_outputs:
+            shutil.rmtree(self._temp_outputs, ignore_errors=True)
+            self._temp_outputs = None
         self._vclass.clear()
         self._tracks.clear()
 
@@ -255,7 +338,7 @@ class Simulator:
     @property
     def is_over(self) -> bool:
         """True when no agent is left or expected, or the config's end time is reached."""
-        if self.info.end is not None and self.time >= self.info.end - 1e-9:
+        if self.info is not None and self.info.end is not None and self.time >= self.info.end - 1e-9:
             return True
         return self.min_expected_number <= 0
 
@@ -263,6 +346,11 @@ class Simulator:
     def skipped_by_vclass(self) -> dict[str, int]:
         """Distinct agents skipped so far because their vClass has no class id."""
         return dict(self._skipped)
+
+    @property
+    def skipped(self) -> list[dict]:
+        """What was skipped and why: ``[{"vclass", "agents", "reason"}]`` (for the run folder)."""
+        return [{"vclass": v, "agents": n, "reason": sumo_skip_reason(v)} for v, n in sorted(self._skipped.items())]
 
     # ----------------------------------------------------------------- stepping
 
@@ -429,6 +517,17 @@ class Simulator:
         text = " ".join(text.split())  # one line
         if what != "SUMO could not start":
             self.close()
-        return UserError(f"{self.info.path.name}: {what}: {text}")
+        name = self.info.path.name if self.info is not None else "SUMO"
+        return UserError(f"{name}: {what}: {text}")
+
+
+def _exceptions_of(module: Any) -> tuple[type[BaseException], ...]:
+    """TraCI's exception classes as ``module`` (libsumo, traci or a connection) raises them."""
+    found = tuple(e for e in (getattr(module, "TraCIException", None), getattr(module, "FatalTraCIError", None)) if e)
+    if found:
+        return found
+    import traci.exceptions as te
+
+    return (te.TraCIException, te.FatalTraCIError)
 
 
