@@ -18,9 +18,7 @@ import math
 import os
 import time
 from collections.abc import Sequence
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import asdict, dataclass
-from multiprocessing import get_context
 from pathlib import Path
 
 import numpy as np
@@ -50,6 +48,9 @@ class GenerateConfig:
         step_length: SUMO step length (must divide 0.4 s); ``None`` keeps/overrides as
             :class:`~sfem_sumo.sim.SimConfig` does.
         progress: show a progress bar.
+        engine: where seeds run: ``"local"`` (process pool) or ``"ray"``
+            (:mod:`sfem_sumo.execution`).
+        address: Ray cluster address (``engine="ray"``); ``None``: a Ray instance started here.
     """
 
     sumocfg: Path
@@ -62,6 +63,8 @@ class GenerateConfig:
     backend: str = "libsumo"
     step_length: float | None = None
     progress: bool = True
+    engine: str = "local"
+    address: str | None = None
 
 
 @dataclass(frozen=True)
@@ -319,7 +322,9 @@ def generate(config: GenerateConfig) -> dict:
         for stale in _copies(out, j.seed):
             if stale != Path(j.out_file):
                 stale.unlink()
-    _run_jobs(todo, config.jobs, config.progress)
+    from sfem_sumo.execution import EngineConfig
+
+    _run_jobs(todo, EngineConfig(config.engine, config.jobs, config.address), config.progress)
 
     per_file = {}
     for j in jobs:
@@ -352,25 +357,8 @@ def generate(config: GenerateConfig) -> dict:
     return meta
 
 
-def _ignore_sigint() -> None:
-    """Worker initializer: Ctrl-C is handled by the parent, which then ends the workers."""
-    import signal
-
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-
-
-def _terminate(pool: ProcessPoolExecutor) -> None:
-    terminate = getattr(pool, "terminate_workers", None)  # Python >= 3.14
-    if terminate is not None:
-        terminate()
-        return
-    for process in list((getattr(pool, "_processes", None) or {}).values()):
-        process.terminate()
-    pool.shutdown(wait=True, cancel_futures=True)
-
-
-def _run_jobs(jobs: list[SeedJob], n_jobs: int, progress: bool) -> None:
-    """Run seeds in spawned worker processes (libsumo: one simulation per process at a time).
+def _run_jobs(jobs: list[SeedJob], engine, progress: bool) -> None:
+    """Run seeds through :func:`sfem_sumo.execution.run_tasks` (one simulation per process).
 
     The first failure, or Ctrl-C, cancels the remaining seeds and ends the workers at once;
     seeds already finished stay on disk.
@@ -379,23 +367,17 @@ def _run_jobs(jobs: list[SeedJob], n_jobs: int, progress: bool) -> None:
         return
     from tqdm import tqdm
 
+    from sfem_sumo.execution import run_tasks
+
     bar = tqdm(total=len(jobs), desc="seeds", unit="seed", disable=not progress)
-    pool = ProcessPoolExecutor(
-        max_workers=min(n_jobs, len(jobs)),
-        mp_context=get_context("spawn"),
-        initializer=_ignore_sigint,
-    )
+    outcomes = run_tasks(simulate_seed, jobs, engine)
     try:
-        futures = [pool.submit(simulate_seed, j) for j in jobs]
-        for future in as_completed(futures):
-            future.result()  # re-raises the worker's UserError
+        for outcome in outcomes:
+            if outcome.exception is not None:
+                raise outcome.exception  # the worker's UserError
             bar.update(1)
-    except BaseException:
-        _terminate(pool)
-        raise
-    else:
-        pool.shutdown(wait=True)
     finally:
+        outcomes.close()  # stopped early: the remaining seeds are cancelled, workers ended
         bar.close()
 
 

@@ -27,7 +27,13 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
         metavar="SECONDS",
         help="simulated seconds per seed (default: the config's end - begin, else 600)",
     )
-    p.add_argument("--jobs", type=int, default=1, metavar="N", help="parallel simulations (default 1)")
+    p.add_argument("--jobs", type=int, default=1, metavar="N",
+                   help="parallel simulations: processes (local) or CPUs of a Ray instance started here (default 1)")
+    p.add_argument("--engine", choices=("local", "ray"), default="local",
+                   help="local: a process pool here (default); ray: a Ray cluster (pip install 'sfem-sumo[ray]'; "
+                   "on several machines DIR and the scenario must be on a filesystem they share)")
+    p.add_argument("--address", default=None, metavar="ADDR",
+                   help="Ray cluster address (auto, HOST:6379, ray://HOST:10001); default: a Ray instance started here")
     p.add_argument(
         "--split",
         default=None,
@@ -68,6 +74,8 @@ def run(args: argparse.Namespace) -> int:
         backend=args.backend,
         step_length=args.step_length,
         progress=not args.no_progress,
+        engine=args.engine,
+        address=args.address,
     )
     meta = generate(config)
     total = meta["total"]["tracks"]
