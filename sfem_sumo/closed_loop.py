@@ -542,15 +542,10 @@ class RunConfig:
 
 
 def default_checkpoint() -> Path:
-    """``$SFEM_SUMO_CHECKPOINT`` when set, else ``model/sfem_gcn_sumo.pt`` beside the package."""
-    import os
+    """The shipped SUMO checkpoint (kept here for old imports): :func:`sfem_sumo.resources.default_checkpoint`."""
+    from sfem_sumo.resources import default_checkpoint as shipped
 
-    import sfem_sumo
-
-    env = os.environ.get("SFEM_SUMO_CHECKPOINT")
-    if env:
-        return Path(env)
-    return Path(sfem_sumo.__file__).resolve().parents[1] / "model" / "sfem_gcn_sumo.pt"
+    return shipped()
 
 
 def default_out(scenario: str | Path) -> Path:

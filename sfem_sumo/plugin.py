@@ -102,8 +102,8 @@ class SFEMPredictor:
                 ``samples``, ``radius``, ``max_scene`` and ``seed`` are ignored).
         """
         if predictor is None:
-            from sfem_sumo.closed_loop import default_checkpoint
             from sfem_sumo.predict import Predictor
+            from sfem_sumo.resources import default_checkpoint
 
             path = Path(checkpoint) if checkpoint is not None else default_checkpoint()
             predictor = Predictor.from_checkpoint(path, samples=samples, radius=radius, max_scene=max_scene, seed=seed)
