@@ -19,6 +19,7 @@ from sfem_sumo.errors import UserError
 COMMAND_MODULES = (
     "sfem_sumo.commands.run",
     "sfem_sumo.commands.generate",
+    "sfem_sumo.commands.synth",
     "sfem_sumo.commands.sweep",
     "sfem_sumo.commands.train",
     "sfem_sumo.commands.evaluate",
