@@ -210,7 +210,12 @@ def _run_ray(fn, items: list, config: EngineConfig) -> Iterator[TaskOutcome]:
     if not ray.is_initialized():
         kwargs: dict[str, Any] = {"include_dashboard": False, "log_to_driver": False, "logging_level": "WARNING"}
         if config.address is None:
+            # a Ray instance of this machine: its workers import what this process imports
+            # (as spawned local workers do); cluster nodes need the package installed
+            import sys
+
             kwargs["num_cpus"] = config.jobs
+            kwargs["runtime_env"] = {"env_vars": {"PYTHONPATH": os.pathsep.join(p for p in sys.path if p)}}
         else:
             kwargs["address"] = config.address
         try:
@@ -236,8 +241,9 @@ def _run_ray(fn, items: list, config: EngineConfig) -> Iterator[TaskOutcome]:
                     original = getattr(exc, "cause", None)
                     err = original if isinstance(original, BaseException) else cause
                     yield TaskOutcome(i, error=describe_error(err), exception=err)
-                except ray.exceptions.RayError as exc:  # worker died, node lost
-                    yield TaskOutcome(i, error=f"Ray: {describe_error(exc)}", exception=exc)
+                except ray.exceptions.RayError as exc:  # worker died, node lost, unpicklable
+                    first = (str(exc).strip().splitlines() or [""])[0][:300]
+                    yield TaskOutcome(i, error=f"Ray: {type(exc).__name__}: {first}", exception=exc)
                 else:
                     yield TaskOutcome(i, value=value)
     finally:
