@@ -10,8 +10,9 @@ Layers (each usable without the next):
 - :class:`ClosedLoop` - one snapshot in, everything done for that tick: history buffer, scene
   partition, model prediction (:class:`~sfem_sumo.predict.Predictor`), constant-velocity
   baseline (:mod:`sfem_sumo.kinematic`) on the same agents, scoring, output rows.
-- :class:`RunWriter` - ``predictions.parquet`` and ``tracks.parquet``, written in row groups as
-  the run goes, closed in a ``finally`` so an interrupted run leaves valid files.
+- :class:`~sfem_sumo.run_folder.RunWriter` (in :mod:`sfem_sumo.run_folder`, the run folder's
+  owner) - ``predictions.parquet`` and ``tracks.parquet`` committed as parts every few ticks,
+  readable after any stop.
 - :class:`GuiView` - predicted means as polylines in ``sumo-gui``.
 - :func:`run_closed_loop` - the ``sfem-sumo run`` command's body: SUMO + loop + outputs
   (``metrics.json``, ``config.json``, ``run.log``, report).
@@ -29,7 +30,10 @@ from pathlib import Path
 import numpy as np
 
 from sfem_sumo.classes import CLASS_NAMES, NUM_CLASSES
-from sfem_sumo.errors import UserError
+from sfem_sumo.errors import Terminated, UserError
+from sfem_sumo.run_folder import RunWriter, StopSignals, prepare_out, write_json
+
+__all__ = ["ClosedLoop", "GuiView", "OnlineScorer", "RunConfig", "RunWriter", "prepare_out", "run_closed_loop"]
 from sfem_sumo.sim.history import HistoryBuffer
 from sfem_sumo.sim.snapshot import Snapshot
 
@@ -38,8 +42,6 @@ logger = logging.getLogger("sfem_sumo.run")
 HORIZON = 12
 #: Metric names of one block (model); the baseline has the same (sample ones when noisy).
 METRICS = ("ADE", "FDE", "mADE", "mFDE", "aADE", "aFDE")
-
-_CLASS_NAME_ARRAY = np.array(CLASS_NAMES, dtype=object)
 
 
 # ============================================================================ scoring
@@ -236,105 +238,6 @@ class OnlineScorer:
         }
 
 
-# ============================================================================ outputs
-
-_PRED_SCHEMA = (
-    ("time", "float64"), ("agent_id", "string"), ("track_id", "int64"), ("class", "string"),
-    ("step", "int8"), ("pred_x", "float64"), ("pred_y", "float64"), ("true_x", "float64"),
-    ("true_y", "float64"), ("cv_x", "float64"), ("cv_y", "float64"),
-)
-_TRACK_SCHEMA = (
-    ("time", "float64"), ("agent_id", "string"), ("track_id", "int64"), ("class", "string"),
-    ("x", "float64"), ("y", "float64"),
-)
-
-
-class _ParquetSink:
-    """Columns appended in blocks, written as a row group every ``flush_rows`` rows."""
-
-    def __init__(self, path: Path, schema: tuple[tuple[str, str], ...], flush_rows: int = 200_000):
-        import pyarrow as pa
-
-        self.path = path
-        self.schema = pa.schema([(n, getattr(pa, t)()) for n, t in schema])
-        self.flush_rows = flush_rows
-        self._blocks: list[dict[str, np.ndarray]] = []
-        self._rows = 0
-        self._writer = None
-        self.rows_written = 0
-
-    def add(self, block: dict[str, np.ndarray]) -> None:
-        n = len(next(iter(block.values())))
-        if n == 0:
-            return
-        self._blocks.append(block)
-        self._rows += n
-        if self._rows >= self.flush_rows:
-            self.flush()
-
-    def flush(self) -> None:
-        import pyarrow as pa
-        import pyarrow.parquet as pq
-
-        if self._writer is None:
-            self._writer = pq.ParquetWriter(self.path, self.schema)
-        if not self._blocks:
-            return
-        cols = {}
-        for f in self.schema:
-            col = np.concatenate([b[f.name] for b in self._blocks])
-            if f.type == pa.string():
-                cols[f.name] = pa.array(col.astype(object), type=f.type)
-            else:
-                cols[f.name] = pa.array(col.astype(f.type.to_pandas_dtype()), type=f.type)
-        self._writer.write_table(pa.table(cols, schema=self.schema))
-        self.rows_written += self._rows
-        self._blocks, self._rows = [], 0
-
-    def close(self) -> None:
-        try:
-            self.flush()
-        finally:
-            if self._writer is not None:
-                self._writer.close()
-                self._writer = None
-
-
-class RunWriter:
-    """``predictions.parquet`` and ``tracks.parquet`` of a run folder (see ``docs/run.md``)."""
-
-    def __init__(self, out: Path, flush_rows: int = 200_000):
-        self.predictions = _ParquetSink(out / "predictions.parquet", _PRED_SCHEMA, flush_rows)
-        self.tracks = _ParquetSink(out / "tracks.parquet", _TRACK_SCHEMA, flush_rows)
-
-    def add_tracks(self, snap: Snapshot) -> None:
-        n = len(snap)
-        self.tracks.add({
-            "time": np.full(n, snap.time), "agent_id": np.asarray(snap.agent_ids, dtype=object).astype(str),
-            "track_id": np.asarray(snap.track_ids, dtype=np.int64), "class": _CLASS_NAME_ARRAY[snap.class_id],
-            "x": snap.xy[:, 0], "y": snap.xy[:, 1],
-        })
-
-    def add_final(self, block: FinalBlock) -> None:
-        s = block.slot
-        A, T = s.mean.shape[:2]
-        rep = lambda a: np.repeat(a, T)  # noqa: E731
-        self.predictions.add({
-            "time": np.full(A * T, s.time), "agent_id": rep(np.asarray(s.agent_ids, dtype=object).astype(str)),
-            "track_id": rep(s.track_ids), "class": rep(_CLASS_NAME_ARRAY[s.class_id]),
-            "step": np.tile(np.arange(1, T + 1), A),
-            "pred_x": s.mean[..., 0].ravel(), "pred_y": s.mean[..., 1].ravel(),
-            "true_x": s.truth[..., 0].ravel(), "true_y": s.truth[..., 1].ravel(),
-            "cv_x": s.cv_mean[..., 0].ravel(), "cv_y": s.cv_mean[..., 1].ravel(),
-        })
-
-    def close(self) -> None:
-        try:
-            self.predictions.close()
-        finally:
-            self.tracks.close()
-
-
 # ============================================================================ the loop
 
 
@@ -408,6 +311,11 @@ class ClosedLoop:
             predictor.horizon, predictor.valid_steps, model_samples=predictor.samples > 0, cv_samples=cv_noise is not None
         )
         self.ticks: list[dict] = []
+        self._unwritten: list[FinalBlock] = []  # final blocks of the current tick, not written yet
+        #: objects with ``on_tick(snap, hist, slot, done) -> dict`` (fields of the tick's timing
+        #: row) and ``metrics() -> dict`` (merged into metrics.json), e.g.
+        #: :class:`sfem_sumo.safety.scoring.SafetyMonitor`; their time counts in the tick's latency
+        self.observers: list = []
 
     def process(self, snap: Snapshot) -> TickResult:
         """One tick: update history, score what became final, predict the agents with history."""
@@ -417,6 +325,7 @@ class ClosedLoop:
         t0 = time.perf_counter()
         c0 = time.process_time()  # all threads of the process (the normals helper included)
         done = self.scorer.observe(snap)
+        self._unwritten = done  # counted as final: written even if this tick fails (finish())
         self.history.update(snap)
         hist = self.history.get(self.predictor.history_ticks)
         A = len(hist)
@@ -429,26 +338,29 @@ class ClosedLoop:
         else:
             cv_mean, _ = constant_velocity(obs8, self.predictor.horizon, 0)
             cv_samples = None
-        self.scorer.add(
-            _Slot(snap.tick, snap.time, hist.track_ids, hist.agent_ids, hist.class_id, pred.mean,
-                  pred.samples if self.predictor.samples > 0 else None, cv_mean, cv_samples)
-        )
+        slot = _Slot(snap.tick, snap.time, hist.track_ids, hist.agent_ids, hist.class_id, pred.mean,
+                     pred.samples if self.predictor.samples > 0 else None, cv_mean, cv_samples)
+        self.scorer.add(slot)
+        extra = {}
+        for observer in self.observers:
+            extra |= observer.on_tick(snap, hist, slot, done) or {}
         latency = (time.perf_counter() - t0) * 1000.0
         cpu = (time.process_time() - c0) * 1000.0
         if self.writer is not None:
             self.writer.add_tracks(snap)
             for block in done:
                 self.writer.add_final(block)
+        self._unwritten = []
         self.ticks.append({
             "time": round(float(snap.time), 6), "n_agents": len(snap), "n_predicted": A,
-            "n_scenes": int(pred.n_scenes), "latency_ms": round(latency, 4), "cpu_ms": round(cpu, 4),
+            "n_scenes": int(pred.n_scenes), "latency_ms": round(latency, 4), "cpu_ms": round(cpu, 4), **extra,
         })
         return TickResult(snap.time, len(snap), A, int(pred.n_scenes), latency, hist.track_ids, hist.class_id,
                           hist.xy[:, -1] if A else np.empty((0, 2)), pred.mean)
 
     def finish(self) -> None:
-        """End of run: pending predictions become unscored rows."""
-        for block in self.scorer.finish():
+        """End of run: pending predictions become unscored rows (and a failed tick's final ones)."""
+        for block in self._unwritten + self.scorer.finish():
             if self.writer is not None:
                 self.writer.add_final(block)
 
@@ -459,6 +371,7 @@ class ClosedLoop:
         cpu = np.array([t["cpu_ms"] for t in self.ticks]) if self.ticks else np.zeros(0)
         return {
             **m,
+            **{k: v for observer in self.observers for k, v in observer.metrics().items()},
             "baseline_cv": self.scorer.cv_acc.summary() | {
                 "kind": "constant velocity (last displacement)" + (
                     f", {self.predictor.samples} samples, sigma_heading {self.cv_noise[0]:g} rad, sigma_speed {self.cv_noise[1]:g}"
@@ -539,6 +452,22 @@ class RunConfig:
     cv_noise: tuple[float, float] | None = None
     threads: int = 1
     sumo_args: tuple[str, ...] = ()  # further SUMO options, e.g. ("--scale", "4")
+    commit_ticks: int = 50  # ticks between two commits of the run folder (parts + metrics.json)
+    conflicts: bool = True  # score predicted conflicts (sfem_sumo.safety; "conflicts" in metrics.json)
+    careless: float = 0.0  # share of careless drivers (sfem_sumo.safety.control.Careless)
+    control: str = "none"  # prediction-aware control policy (sfem_sumo.safety.control.POLICIES)
+    control_threshold: float = 0.3  # conflict probability at which the policy acts
+    safety_outputs: bool = False  # SSM device and junction collision checks into <out>/sumo/
+
+
+def _safety_args(cfg: RunConfig, out: Path) -> tuple[str, ...]:
+    """SUMO options of :attr:`RunConfig.safety_outputs` (SSM, collision checks), else none."""
+    if not cfg.safety_outputs:
+        return ()
+    from sfem_sumo.safety.control import sumo_safety_args
+
+    (out / "sumo").mkdir(parents=True, exist_ok=True)
+    return sumo_safety_args(out / "sumo")
 
 
 def default_checkpoint() -> Path:
@@ -551,43 +480,6 @@ def default_checkpoint() -> Path:
 def default_out(scenario: str | Path) -> Path:
     stem = Path(scenario).name.removesuffix(".sumocfg")
     return Path("runs") / f"{stem}-{time.strftime('%Y%m%d-%H%M%S')}"
-
-
-def prepare_out(out: Path, force: bool) -> None:
-    if out.exists() and not out.is_dir():
-        raise UserError(f"--out {out}: exists and is not a folder")
-    if out.is_dir() and any(out.iterdir()) and not force:
-        raise UserError(f"--out {out}: folder exists and is not empty (use --force to overwrite)")
-    out.mkdir(parents=True, exist_ok=True)
-    for name in ("predictions.parquet", "tracks.parquet", "metrics.json", "config.json", "run.log", "report.html"):
-        (out / name).unlink(missing_ok=True)
-
-
-def _finite(obj):
-    """NaN/inf -> None, recursively (``metrics.json`` is strict JSON)."""
-    if isinstance(obj, float) or isinstance(obj, np.floating):
-        return float(obj) if math.isfinite(obj) else None
-    if isinstance(obj, dict):
-        return {k: _finite(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [_finite(v) for v in obj]
-    return obj
-
-
-def _write_json(path: Path, obj) -> None:
-    tmp = path.with_name(path.name + ".part")
-    tmp.write_text(json.dumps(_finite(obj), indent=1, allow_nan=False, default=_json_default))
-    tmp.replace(path)
-
-
-def _json_default(o):
-    if isinstance(o, (np.integer,)):
-        return int(o)
-    if isinstance(o, (np.floating,)):
-        return float(o)
-    if isinstance(o, Path):
-        return str(o)
-    raise TypeError(type(o).__name__)
 
 
 def _write_report(out: Path) -> Path | None:
@@ -603,18 +495,88 @@ def _write_report(out: Path) -> Path | None:
         return None
 
 
+@dataclass
+class _RunState:
+    """What ``metrics.json`` says about a run, as it goes (see :func:`run_closed_loop`)."""
+
+    cfg: RunConfig
+    status: str = "error: did not start"
+    predictor: object = None
+    sim: object = None
+    loop: ClosedLoop | None = None
+    begin: float | None = None
+    sim_seconds: float = 0.0
+    started: float = field(default_factory=time.perf_counter)
+    scenario: tuple[str, str | None] = ("", None)
+
+    def doc(self) -> dict:
+        cfg, predictor, sim, loop = self.cfg, self.predictor, self.sim, self.loop
+        wall = time.perf_counter() - self.started
+        metrics = loop.metrics() if loop is not None else {}
+        try:
+            from sfem_sumo.sim import sumo_version
+
+            version = sumo_version()
+        except Exception:
+            version = "unknown"
+        plan = getattr(sim, "output_plan", None)
+        return {
+            "status": self.status,
+            "scenario": self.scenario[0],
+            "scenario_path": str(Path(cfg.scenario).resolve()),
+            "net_file": self.scenario[1],
+            "checkpoint": str(cfg.checkpoint),
+            "units": None if predictor is None else predictor.data.units,
+            "units_note": None if predictor is None else predictor.units_note,
+            "graph_note": getattr(predictor, "graph_note", None),
+            "model_time_step": None if predictor is None else float(predictor.data.time_step),
+            "samples": cfg.samples,
+            "radius": cfg.radius,
+            "max_scene": cfg.max_scene,
+            "region": cfg.region,
+            "duration": self.sim_seconds,
+            "duration_requested": cfg.duration,
+            "begin": self.begin,
+            "sumo_version": version,
+            "backend": cfg.backend,
+            "wall_seconds": wall,
+            "real_time_factor": (self.sim_seconds / wall) if wall > 0 and self.sim_seconds > 0 else None,
+            **metrics,
+            "teleports": getattr(sim, "teleport_count", None),
+            "skipped_by_vclass": sim.skipped_by_vclass if sim is not None and hasattr(sim, "skipped_by_vclass") else {},
+            # what was left out, and why (vClasses without a class id; SUMO outputs moved)
+            "skipped": getattr(sim, "skipped", []) if sim is not None else [],
+            "sumo_outputs": [{"what": w, "scenario_name": o, "written_to": d} for w, o, d in plan.redirected]
+            if plan is not None else [],
+            "ticks": loop.ticks if loop is not None else [],
+        }
+
+
+def _scenario_names(scenario: str) -> tuple[str, str | None]:
+    from sfem_sumo.sim import read_sumocfg
+
+    try:
+        info = read_sumocfg(scenario)
+        return info.path.name.removesuffix(".sumocfg"), str(info.net_file)
+    except Exception:
+        return Path(scenario).name, None
+
+
 def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
     """Run SUMO with live prediction and write the run folder ``cfg.out``; returns metrics.
 
     ``simulator`` / ``predictor`` may be given (tests: fakes); by default they are built from
-    ``cfg``. The outputs are written in a ``finally``: a SUMO error (:class:`UserError`, re-raised)
-    or Ctrl-C (``KeyboardInterrupt``, re-raised) leaves valid files with ``status`` saying so.
-    The output folder must be prepared (:func:`prepare_out`).
+    ``cfg``. The folder is written as :mod:`sfem_sumo.run_folder` describes: parts committed every
+    ``cfg.commit_ticks`` ticks with ``metrics.json`` refreshed (``status: running``), SIGINT and
+    SIGTERM stopping at a tick boundary, the outputs completed in a ``finally``: a SUMO error
+    (:class:`UserError`), Ctrl-C (``KeyboardInterrupt``) or SIGTERM (:class:`Terminated`) is
+    re-raised after leaving valid files with ``status`` saying so. The output folder must be
+    prepared (:func:`prepare_out`).
     """
     import torch
 
     from sfem_sumo.predict import Predictor
-    from sfem_sumo.sim import SimConfig, Simulator, read_sumocfg, sumo_version
+    from sfem_sumo.sim import SimConfig, Simulator
 
     out = Path(cfg.out)
     threads_before = torch.get_num_threads()
@@ -626,34 +588,37 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
     old_level = root.level
     root.setLevel(logging.INFO)
     writer = None
-    loop = None
-    sim = simulator
-    status = "error: did not start"
-    started = time.perf_counter()
-    sim_seconds = 0.0
+    state = _RunState(cfg, predictor=predictor, sim=simulator, scenario=_scenario_names(cfg.scenario))
     tick_results = 0
-    begin = None
     bar = None
     gui = None
+    stop = StopSignals()
     try:
-        logger.info("run %s", json.dumps(asdict(cfg), default=_json_default))
-        _write_json(out / "config.json", asdict(cfg) | {"created": time.strftime("%Y-%m-%dT%H:%M:%S%z")})
-        if predictor is None:
-            predictor = Predictor.from_checkpoint(
+        stop.__enter__()
+        logger.info("run %s", json.dumps(asdict(cfg), default=str))
+        write_json(out / "config.json", asdict(cfg) | {"created": time.strftime("%Y-%m-%dT%H:%M:%S%z")})
+        if state.predictor is None:
+            state.predictor = Predictor.from_checkpoint(
                 cfg.checkpoint, samples=cfg.samples, radius=cfg.radius, max_scene=cfg.max_scene, seed=cfg.seed
             )
+        predictor = state.predictor
         logger.info("units: %s", predictor.units_note)
         if getattr(predictor, "graph_note", None):
             logger.info("graphs: %s", predictor.graph_note)
-        if sim is None:
-            sim = Simulator(SimConfig(cfg.scenario, backend=cfg.backend, gui=cfg.gui, seed=cfg.seed,
-                                      extra_args=tuple(cfg.sumo_args)))
+        if state.sim is None:
+            state.sim = Simulator(SimConfig(cfg.scenario, backend=cfg.backend, gui=cfg.gui, seed=cfg.seed,
+                                            extra_args=tuple(cfg.sumo_args) + _safety_args(cfg, out), output_dir=out / "sumo"))
+        sim = state.sim
         writer = RunWriter(out)
-        loop = ClosedLoop(predictor, writer, cfg.region, cfg.cv_noise, cfg.seed)
+        state.loop = loop = ClosedLoop(predictor, writer, cfg.region, cfg.cv_noise, cfg.seed)
         if not sim.running:
             sim.start()
+        if cfg.conflicts:
+            from sfem_sumo.safety.control import monitor_for_run
+
+            loop.observers.append(monitor_for_run(sim, cfg.careless, cfg.control, cfg.control_threshold, cfg.seed))
         info = getattr(sim, "info", None)
-        begin = float(sim.time)
+        state.begin = begin = float(sim.time)
         end = None if cfg.duration is None else begin + float(cfg.duration)
         if end is None and info is not None and info.end is not None:
             total = info.end - begin
@@ -666,9 +631,10 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
         bar = tqdm(total=total, unit="sim s", disable=cfg.quiet, dynamic_ncols=True, bar_format=(
             "{l_bar}{bar}| {n:.1f}/{total:.1f} s simulated [{elapsed}<{remaining}{postfix}]" if total
             else "{n:.1f} s simulated [{elapsed}{postfix}]"))
-        status = "running"
-        started = time.perf_counter()
+        state.status = "running"
+        state.started = started = time.perf_counter()
         while True:
+            stop.check()  # SIGINT / SIGTERM: stop here, between two ticks
             if end is not None and sim.time >= end - 1e-6:
                 break
             if sim.is_over:
@@ -676,9 +642,13 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
             snap = sim.step()
             result = loop.process(snap)
             tick_results += 1
-            sim_seconds = float(snap.time) - begin
+            state.sim_seconds = sim_seconds = float(snap.time) - begin
             if gui is not None:
                 gui.draw(result)
+            if tick_results % max(1, int(cfg.commit_ticks)) == 0:  # a consistent point: between ticks
+                doc = state.doc()
+                writer.commit(doc, loop.scorer.pending)
+                write_json(out / "metrics.json", doc)
             if bar is not None and not cfg.quiet:
                 # Set n to the clamped target rather than accumulating rounded increments: float sums
                 # drift a hair past total and tqdm then warns "clamping frac to range [0, 1]".
@@ -692,21 +662,24 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
             if tick_results % 250 == 0:
                 logger.info("t=%.1f s agents=%d predicted=%d latency=%.2f ms", snap.time, result.n_agents,
                             result.n_predicted, result.latency_ms)
-        status = "completed"
+        state.status = "completed"
+    except Terminated:
+        state.status = "interrupted (SIGTERM)"
+        logger.warning("terminated (SIGTERM)")
+        raise
     except KeyboardInterrupt:
-        status = "interrupted"
+        state.status = "interrupted"
         logger.warning("interrupted by the user")
         raise
     except UserError as exc:
-        status = f"error: {exc}"
+        state.status = f"error: {exc}"
         logger.error("%s", exc)
         raise
     except Exception as exc:
-        status = f"error: {type(exc).__name__}: {' '.join(str(exc).split())}"
+        state.status = f"error: {type(exc).__name__}: {' '.join(str(exc).split())}"
         logger.exception("run failed")
         raise
     finally:
-        wall = time.perf_counter() - started
         try:
             if bar is not None:
                 bar.close()
@@ -715,52 +688,18 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
                     gui.clear()
                 except Exception:  # the GUI may be gone already
                     pass
-            if loop is not None:
-                loop.finish()
+            if state.loop is not None:
+                state.loop.finish()
             if writer is not None:
                 writer.close()
-            metrics = loop.metrics() if loop is not None else {}
-            try:
-                version = sumo_version()
-            except Exception:
-                version = "unknown"
-            try:
-                sumocfg = read_sumocfg(cfg.scenario)
-                scenario_name, net_file = sumocfg.path.name.removesuffix(".sumocfg"), str(sumocfg.net_file)
-            except Exception:
-                scenario_name, net_file = Path(cfg.scenario).name, None
-            doc = {
-                "status": status,
-                "scenario": scenario_name,
-                "scenario_path": str(Path(cfg.scenario).resolve()),
-                "net_file": net_file,
-                "checkpoint": str(cfg.checkpoint),
-                "units": None if predictor is None else predictor.data.units,
-                "units_note": None if predictor is None else predictor.units_note,
-                "graph_note": getattr(predictor, "graph_note", None),
-                "model_time_step": None if predictor is None else float(predictor.data.time_step),
-                "samples": cfg.samples,
-                "radius": cfg.radius,
-                "max_scene": cfg.max_scene,
-                "region": cfg.region,
-                "duration": sim_seconds,
-                "duration_requested": cfg.duration,
-                "begin": begin,
-                "sumo_version": version,
-                "backend": cfg.backend,
-                "wall_seconds": wall,
-                "real_time_factor": (sim_seconds / wall) if wall > 0 and sim_seconds > 0 else None,
-                **metrics,
-                "teleports": getattr(sim, "teleport_count", None),
-                "skipped_by_vclass": sim.skipped_by_vclass if sim is not None and hasattr(sim, "skipped_by_vclass") else {},
-                "ticks": loop.ticks if loop is not None else [],
-            }
-            _write_json(out / "metrics.json", doc)
-            logger.info("status %s; %s", status, json.dumps(metrics.get("counts", {})))
+            doc = state.doc()
+            write_json(out / "metrics.json", doc)
+            logger.info("status %s; %s", state.status, json.dumps(doc.get("counts", {})))
         finally:
-            if sim is not None:
+            stop.__exit__(None, None, None)
+            if state.sim is not None:
                 try:
-                    sim.close()
+                    state.sim.close()
                 except Exception:
                     logger.exception("closing SUMO failed")
             _write_report(out)

@@ -7,3 +7,9 @@ class UserError(Exception):
 
 class DataFormatError(UserError):
     """A data file that does not follow the processed format; the message names file and line."""
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM (``timeout``, containers, batch schedulers): handled like Ctrl-C, exit code 143."""
+
+    exit_code = 143

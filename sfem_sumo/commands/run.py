@@ -74,6 +74,9 @@ def add_parser(sub) -> None:
     p.add_argument("--sumo-args", default=None, metavar="'OPTIONS'",
                    help="further SUMO options, quoted, e.g. --sumo-args '--scale 4' (4x the demand)")
     p.add_argument("--threads", type=int, default=1, help="torch threads (default 1)")
+    p.add_argument("--commit-ticks", type=int, default=50, metavar="N",
+                   help="ticks between two commits of the run folder: parquet parts closed and "
+                   "metrics.json refreshed, what survives a kill -9 (default 50 = 20 s simulated)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=run)
 
@@ -94,8 +97,8 @@ def run(args: argparse.Namespace) -> int:
         raise UserError("--samples must be >= 0")
     if args.duration is not None and not (args.duration > 0 and math.isfinite(args.duration)):
         raise UserError("--duration must be a positive number of seconds")
-    if args.max_gui_agents < 0 or args.max_scene < 1 or args.threads < 1:
-        raise UserError("--max-gui-agents must be >= 0, --max-scene and --threads >= 1")
+    if args.max_gui_agents < 0 or args.max_scene < 1 or args.threads < 1 or args.commit_ticks < 1:
+        raise UserError("--max-gui-agents must be >= 0, --max-scene, --threads and --commit-ticks >= 1")
     backend = args.backend or ("traci" if args.gui else "libsumo")
     if args.gui and backend != "traci":
         raise UserError("--gui needs --backend traci")
@@ -124,7 +127,7 @@ def run(args: argparse.Namespace) -> int:
         scenario=str(args.scenario), checkpoint=str(checkpoint), out=str(out), duration=args.duration,
         samples=args.samples, backend=backend, gui=args.gui, region=region, radius=args.radius,
         max_scene=args.max_scene, seed=args.seed, max_gui_agents=args.max_gui_agents, quiet=args.quiet,
-        cv_noise=cv_noise, threads=args.threads, sumo_args=sumo_args,
+        cv_noise=cv_noise, threads=args.threads, sumo_args=sumo_args, commit_ticks=args.commit_ticks,
     )
     doc = run_closed_loop(cfg, predictor=predictor)
     if not args.quiet:

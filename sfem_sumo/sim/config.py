@@ -377,7 +377,9 @@ def _rewrite_additional(source: Path, index: int, out_dir: Path, target) -> tupl
             if original.upper() in ("NUL", "/DEV/NULL"):
                 continue
             element.attrib[attr] = target(original)
-            found.append((f"{source.name}: <{tag} {attr}>", original, element.attrib[attr]))
+            entry = (f"{source.name}: <{tag} {attr}>", original, element.attrib[attr])
+            if entry not in found:  # one entry per output file, not per detector
+                found.append(entry)
     if not found:
         return source, []
     for element in root.iter():  # the copy lives elsewhere: its relative inputs become absolute

@@ -1,0 +1,429 @@
+"""The run folder of ``sfem-sumo run``: the one owner of its files, their consistency and the signals.
+
+Crash consistency (see ``docs/run.md``):
+
+- every file is written under a temporary name and renamed into place (:func:`write_json`,
+  :func:`write_text`);
+- during the run ``predictions.parquet`` and ``tracks.parquet`` are *folders of parts*
+  (``part-00001.parquet``, ...): every ``commit_ticks`` ticks the rows gathered since the last
+  commit are written as one part, closed and renamed, so ``pandas.read_parquet`` reads the folder
+  after any stop, ``kill -9`` included (names starting with ``.`` or ``_`` are ignored by it);
+- each commit ``k`` also writes ``predictions.parquet/_state-k.json`` (the whole ``metrics.json``
+  as of that tick, ``status: running``) and ``_pending-k.parquet`` (predictions whose future is
+  not complete yet, as unscored rows), then refreshes ``metrics.json``. The counts of a commit
+  equal the rows of parts ``1..k`` exactly, because commits happen between ticks;
+- at a normal end (completed, Ctrl-C, SIGTERM, error) the last rows are committed and the parts are
+  merged into one file per table; after ``kill -9``, :func:`recover` (``sfem-sumo report RUN_DIR``)
+  finds the last complete commit, turns its pending predictions into unscored rows, merges the
+  parts and rewrites ``metrics.json``;
+- :class:`StopSignals`: SIGINT and SIGTERM ask the loop to stop at the next tick boundary (a
+  second signal stops at once); the run then ends like Ctrl-C, SIGTERM with exit code 143.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import math
+import os
+import re
+import shutil
+import signal
+import threading
+from pathlib import Path
+
+import numpy as np
+
+from sfem_sumo.classes import CLASS_NAMES
+from sfem_sumo.errors import Terminated, UserError
+
+logger = logging.getLogger("sfem_sumo.run")
+
+PRED_SCHEMA = (
+    ("time", "float64"), ("agent_id", "string"), ("track_id", "int64"), ("class", "string"),
+    ("step", "int8"), ("pred_x", "float64"), ("pred_y", "float64"), ("true_x", "float64"),
+    ("true_y", "float64"), ("cv_x", "float64"), ("cv_y", "float64"),
+)
+TRACK_SCHEMA = (
+    ("time", "float64"), ("agent_id", "string"), ("track_id", "int64"), ("class", "string"),
+    ("x", "float64"), ("y", "float64"),
+)
+#: files of a run folder (removed by :func:`prepare_out` with ``--force``)
+RUN_FILES = ("predictions.parquet", "tracks.parquet", "metrics.json", "config.json", "run.log", "report.html")
+STATUS_RUNNING = "running"
+STATUS_RECOVERED = "killed (recovered by sfem-sumo report)"
+
+_CLASS_NAME_ARRAY = np.array(CLASS_NAMES, dtype=object)
+_PART = re.compile(r"^part-(\d{5,})\.parquet$")
+
+
+# ============================================================================ atomic writes
+
+
+def _finite(obj):
+    """NaN/inf -> None, recursively (``metrics.json`` is strict JSON)."""
+    if isinstance(obj, (float, np.floating)):
+        return float(obj) if math.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {k: _finite(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_finite(v) for v in obj]
+    return obj
+
+
+def _json_default(o):
+    if isinstance(o, np.integer):
+        return int(o)
+    if isinstance(o, np.floating):
+        return float(o) if math.isfinite(o) else None
+    if isinstance(o, Path):
+        return str(o)
+    raise TypeError(type(o).__name__)
+
+
+def write_text(path: Path, text: str) -> None:
+    """Write ``text`` to ``path`` through a temporary name and a rename (never half a file)."""
+    path = Path(path)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    try:
+        with open(tmp, "w", encoding="utf-8") as fh:
+            fh.write(text)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except OSError as exc:
+        tmp.unlink(missing_ok=True)
+        raise UserError(f"cannot write {path}: {exc.strerror or exc}") from None
+
+
+def write_json(path: Path, obj) -> None:
+    """Strict JSON (NaN and inf become ``null``), written atomically."""
+    write_text(path, json.dumps(_finite(obj), indent=1, allow_nan=False, default=_json_default))
+
+
+def check_writable(folder: Path, option: str = "--out") -> None:
+    """Create ``folder`` and prove a file can be written there; :class:`UserError` if not."""
+    folder = Path(folder)
+    if folder.exists() and not folder.is_dir():
+        raise UserError(f"{option} {folder}: exists and is not a folder")
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        probe = folder / f".write-test-{os.getpid()}"
+        probe.write_bytes(b"")
+        probe.unlink()
+    except OSError as exc:
+        raise UserError(f"{option} {folder}: cannot write there ({exc.strerror or exc})") from None
+
+
+def prepare_out(out: Path, force: bool) -> None:
+    """Make ``out`` an empty, writable run folder (``force``: remove an earlier run's files)."""
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise UserError(f"--out {out}: exists and is not a folder")
+    if out.is_dir() and any(out.iterdir()) and not force:
+        raise UserError(f"--out {out}: folder exists and is not empty (use --force to overwrite)")
+    check_writable(out)
+    for name in RUN_FILES:
+        path = out / name
+        if path.is_dir():
+            shutil.rmtree(path)
+        else:
+            path.unlink(missing_ok=True)
+    for stale in out.glob(".*.parts"):
+        shutil.rmtree(stale, ignore_errors=True)
+
+
+# ============================================================================ parquet parts
+
+
+def _schema(fields):
+    import pyarrow as pa
+
+    return pa.schema([(n, getattr(pa, t)()) for n, t in fields])
+
+
+def _table(schema, blocks: list[dict[str, np.ndarray]]):
+    import pyarrow as pa
+
+    cols = {}
+    for f in schema:
+        col = np.concatenate([b[f.name] for b in blocks]) if blocks else np.zeros(0)
+        if f.type == pa.string():
+            cols[f.name] = pa.array(col.astype(object) if len(col) else [], type=f.type)
+        else:
+            cols[f.name] = pa.array(col.astype(f.type.to_pandas_dtype()), type=f.type)
+    return pa.table(cols, schema=schema)
+
+
+def _write_parquet(path: Path, table) -> None:
+    import pyarrow.parquet as pq
+
+    tmp = path.with_name(f".{path.name}.tmp")
+    pq.write_table(table, tmp)
+    os.replace(tmp, path)
+
+
+class PartSink:
+    """A table written as a folder of parquet parts, one per commit (see the module docstring)."""
+
+    def __init__(self, folder: Path, fields):
+        self.folder = Path(folder)
+        self.schema = _schema(fields)
+        self._blocks: list[dict[str, np.ndarray]] = []
+        self.rows_buffered = 0
+        self.rows_committed = 0
+
+    def add(self, block: dict[str, np.ndarray]) -> None:
+        n = len(next(iter(block.values())))
+        if n:
+            self._blocks.append(block)
+            self.rows_buffered += n
+
+    def commit(self, index: int) -> None:
+        """Write the buffered rows as part ``index`` (also when empty: every commit has its part)."""
+        self.folder.mkdir(parents=True, exist_ok=True)
+        _write_parquet(self.folder / f"part-{index:05d}.parquet", _table(self.schema, self._blocks))
+        self.rows_committed += self.rows_buffered
+        self._blocks, self.rows_buffered = [], 0
+
+
+def merge_parts(path: Path, flush_rows: int = 200_000) -> int:
+    """Turn a folder of parts at ``path`` into one parquet file at ``path``; returns its rows.
+
+    Crash-safe: the file is written as ``.NAME.tmp``, the folder renamed to ``.NAME.parts``, the
+    file renamed into place, the folder removed. :func:`_undo_half_merge` repairs a stop between.
+    """
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    path = Path(path)
+    if not path.is_dir():
+        return pq.ParquetFile(path).metadata.num_rows if path.is_file() else 0
+    parts = sorted(p for p in path.iterdir() if _PART.match(p.name))
+    tmp = path.with_name(f".{path.name}.tmp")
+    rows = 0
+    writer = None
+    try:
+        pending, n_pending = [], 0
+        for part in parts:
+            t = pq.read_table(part)
+            if writer is None:
+                writer = pq.ParquetWriter(tmp, t.schema)
+            pending.append(t)
+            n_pending += t.num_rows
+            if n_pending >= flush_rows:
+                writer.write_table(pa.concat_tables(pending))
+                rows += n_pending
+                pending, n_pending = [], 0
+        if writer is None:
+            raise UserError(f"{path}: no parts to merge")
+        if pending:
+            writer.write_table(pa.concat_tables(pending))
+            rows += n_pending
+    finally:
+        if writer is not None:
+            writer.close()
+    parked = path.with_name(f".{path.name}.parts")
+    os.replace(path, parked)
+    os.replace(tmp, path)
+    shutil.rmtree(parked)
+    return rows
+
+
+def _undo_half_merge(path: Path) -> None:
+    parked = path.with_name(f".{path.name}.parts")
+    if parked.is_dir():
+        if path.exists():  # the merged file is in place: the parts are no longer needed
+            shutil.rmtree(parked)
+        else:
+            os.replace(parked, path)
+    path.with_name(f".{path.name}.tmp").unlink(missing_ok=True)
+
+
+# ============================================================================ rows
+
+
+def track_rows(snap) -> dict[str, np.ndarray]:
+    """``tracks.parquet`` rows of one snapshot."""
+    n = len(snap)
+    return {
+        "time": np.full(n, snap.time), "agent_id": np.asarray(snap.agent_ids, dtype=object).astype(str),
+        "track_id": np.asarray(snap.track_ids, dtype=np.int64), "class": _CLASS_NAME_ARRAY[snap.class_id],
+        "x": snap.xy[:, 0], "y": snap.xy[:, 1],
+    }
+
+
+def prediction_rows(slot, truth: np.ndarray | None = None) -> dict[str, np.ndarray]:
+    """``predictions.parquet`` rows of one tick's predictions (``truth`` (A, T, 2) default the slot's)."""
+    A, T = slot.mean.shape[:2]
+    truth = slot.truth if truth is None else truth
+    rep = lambda a: np.repeat(a, T)  # noqa: E731
+    return {
+        "time": np.full(A * T, slot.time), "agent_id": rep(np.asarray(slot.agent_ids, dtype=object).astype(str)),
+        "track_id": rep(np.asarray(slot.track_ids, dtype=np.int64)), "class": rep(_CLASS_NAME_ARRAY[slot.class_id]),
+        "step": np.tile(np.arange(1, T + 1), A),
+        "pred_x": slot.mean[..., 0].ravel(), "pred_y": slot.mean[..., 1].ravel(),
+        "true_x": truth[..., 0].ravel(), "true_y": truth[..., 1].ravel(),
+        "cv_x": slot.cv_mean[..., 0].ravel(), "cv_y": slot.cv_mean[..., 1].ravel(),
+    }
+
+
+class RunWriter:
+    """``predictions.parquet`` and ``tracks.parquet`` of a run folder, as parts (see above).
+
+    Rows are buffered; :meth:`commit` writes them as part ``k`` of both tables, with the run's
+    state and its pending predictions beside them; :meth:`close` commits what is left and merges
+    the parts into one file per table.
+    """
+
+    def __init__(self, out: Path):
+        self.out = Path(out)
+        self.predictions = PartSink(self.out / "predictions.parquet", PRED_SCHEMA)
+        self.tracks = PartSink(self.out / "tracks.parquet", TRACK_SCHEMA)
+        self.commits = 0
+
+    def add_tracks(self, snap) -> None:
+        self.tracks.add(track_rows(snap))
+
+    def add_final(self, block) -> None:
+        """Rows of a final block (scored rows have their truth, unscored ones NaN)."""
+        self.predictions.add(prediction_rows(block.slot))
+
+    def commit(self, state: dict | None = None, pending=()) -> int:
+        """Commit the buffered rows as one part per table; returns the commit index.
+
+        ``state``: the run's ``metrics.json`` as of now (stored as ``_state-k.json``);
+        ``pending``: slots whose future is incomplete, stored as unscored rows in
+        ``_pending-k.parquet`` so that :func:`recover` loses none of them.
+        """
+        k = self.commits + 1
+        self.tracks.commit(k)
+        self.predictions.commit(k)
+        folder = self.predictions.folder
+        if pending:
+            blocks = [prediction_rows(s, np.full_like(s.mean, np.nan, dtype=np.float64)) for s in pending]
+            _write_parquet(folder / f"_pending-{k:05d}.parquet", _table(self.predictions.schema, blocks))
+        if state is not None:
+            commit = {"index": k, "prediction_rows": self.predictions.rows_committed,
+                      "track_rows": self.tracks.rows_committed, "pending_predictions":
+                      int(sum(len(s.track_ids) for s in pending))}
+            write_json(folder / f"_state-{k:05d}.json", state | {"commit": commit})
+        for old in folder.glob("_*-*"):  # the previous commit's side files
+            m = re.search(r"-(\d+)\.", old.name)
+            if m and int(m.group(1)) < k:
+                old.unlink(missing_ok=True)
+        self.commits = k
+        return k
+
+    def close(self) -> None:
+        """Commit what is buffered and merge the parts (one file per table)."""
+        self.commit()
+        for sink in (self.predictions, self.tracks):
+            for side in sink.folder.glob("_*"):
+                side.unlink()
+            merge_parts(sink.folder)
+
+
+# ============================================================================ recovery
+
+
+def recover(run_dir: Path) -> dict:
+    """Complete a run folder left by ``kill -9`` (or any stop); returns its ``metrics.json``.
+
+    The last commit whose parts and state all exist is kept; later, incomplete parts are removed
+    (they were never counted); the commit's pending predictions become unscored rows; parts are
+    merged. A finished folder is left as it is. Raises :class:`UserError` for a folder that is
+    not a run folder.
+    """
+    run_dir = Path(run_dir)
+    if not run_dir.is_dir():
+        raise UserError(f"{run_dir}: no such run folder")
+    preds, tracks = run_dir / "predictions.parquet", run_dir / "tracks.parquet"
+    for p in (preds, tracks):
+        _undo_half_merge(p)
+    metrics_path = run_dir / "metrics.json"
+    if not preds.is_dir():
+        if not metrics_path.is_file():
+            raise UserError(f"{run_dir}: not a run folder (no metrics.json and no predictions.parquet)")
+        try:
+            return json.loads(metrics_path.read_text(encoding="utf-8"))
+        except (OSError, ValueError) as exc:
+            raise UserError(f"{metrics_path}: unreadable ({exc})") from None
+    def indices(folder: Path) -> set[int]:
+        return {int(m.group(1)) for p in folder.iterdir() if (m := _PART.match(p.name))} if folder.is_dir() else set()
+
+    states = {int(m.group(1)) for p in preds.glob("_state-*.json") if (m := re.search(r"-(\d+)\.json$", p.name))}
+    complete = sorted(k for k in states if k in indices(preds) and k in indices(tracks))
+    if not complete:
+        raise UserError(f"{run_dir}: the run stopped before its first commit; nothing to recover")
+    k = complete[-1]
+    try:
+        state = json.loads((preds / f"_state-{k:05d}.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError) as exc:
+        raise UserError(f"{run_dir}: state of commit {k} unreadable ({exc})") from None
+    for folder in (preds, tracks):
+        for p in list(folder.iterdir()):
+            m = _PART.match(p.name)
+            if (m and int(m.group(1)) > k) or p.name.startswith("."):
+                p.unlink()
+    pending = preds / f"_pending-{k:05d}.parquet"
+    n_pending = int(state.get("commit", {}).get("pending_predictions", 0))
+    if pending.is_file():
+        os.replace(pending, preds / f"part-{k + 1:05d}.parquet")
+    counts = state.get("counts") or {}
+    if counts:
+        counts["unscored"] = int(counts.get("unscored", 0)) + n_pending
+        counts["unscored_at_end"] = int(counts.get("unscored_at_end", 0)) + n_pending
+        counts["pending"] = 0
+    for side in preds.glob("_*"):
+        side.unlink()
+    merge_parts(preds)
+    merge_parts(tracks)
+    state["status"] = STATUS_RECOVERED if state.get("status") == STATUS_RUNNING else state.get("status")
+    state.pop("commit", None)
+    write_json(metrics_path, state)
+    return state
+
+
+# ============================================================================ signals
+
+
+class StopSignals:
+    """SIGINT/SIGTERM ask for a stop at the next tick boundary; a second one stops at once.
+
+    Use as a context manager around the loop and call :meth:`check` between ticks: it raises
+    ``KeyboardInterrupt`` (SIGINT) or :class:`~sfem_sumo.errors.Terminated` (SIGTERM). Outside the
+    main thread it does nothing (signals can only be handled there).
+    """
+
+    def __init__(self):
+        self.requested: int | None = None
+        self._saved: dict[int, object] = {}
+
+    def _handle(self, signum, frame):  # noqa: ARG002 - signal handler signature
+        if self.requested is not None:
+            self._raise(signum)
+        self.requested = signum
+        logger.warning("%s received: stopping after this tick", signal.Signals(signum).name)
+
+    @staticmethod
+    def _raise(signum: int):
+        if signum == signal.SIGTERM:
+            raise Terminated()
+        raise KeyboardInterrupt()
+
+    def check(self) -> None:
+        """Raise the requested stop, if any (call between ticks)."""
+        if self.requested is not None:
+            self._raise(self.requested)
+
+    def __enter__(self) -> StopSignals:
+        if threading.current_thread() is threading.main_thread():
+            for s in (signal.SIGINT, signal.SIGTERM):
+                self._saved[s] = signal.signal(s, self._handle)
+        return self
+
+    def __exit__(self, *exc) -> None:
+        for s, handler in self._saved.items():
+            signal.signal(s, handler)
+        self._saved.clear()
