@@ -13,17 +13,18 @@ import importlib
 import sys
 
 from sfem_sumo import __version__
-from sfem_sumo.errors import UserError
+from sfem_sumo.errors import Terminated, UserError
 
 #: Subcommand modules, in the order ``--help`` lists them.
 COMMAND_MODULES = (
     "sfem_sumo.commands.run",
     "sfem_sumo.commands.generate",
-    "sfem_sumo.commands.synth",
     "sfem_sumo.commands.sweep",
+    "sfem_sumo.commands.synth",
     "sfem_sumo.commands.train",
     "sfem_sumo.commands.evaluate",
     "sfem_sumo.commands.sdd",
+    "sfem_sumo.commands.report",
 )
 
 
@@ -66,7 +67,24 @@ def _join_number_lists(argv: list[str]) -> list[str]:
     return out
 
 
+def _on_sigterm(signum, frame):  # noqa: ARG001 - SIGTERM is handled like Ctrl-C (exit 143)
+    raise Terminated()
+
+
 def main(argv: list[str] | None = None) -> int:
+    import signal
+    import threading
+
+    main_thread = threading.current_thread() is threading.main_thread()
+    previous = signal.signal(signal.SIGTERM, _on_sigterm) if main_thread else None
+    try:
+        return _main(argv)
+    finally:
+        if main_thread:
+            signal.signal(signal.SIGTERM, previous)
+
+
+def _main(argv: list[str] | None) -> int:
     try:
         parser = build_parser()  # imports the commands: Ctrl-C may land here too
         args = parser.parse_args(_join_number_lists(list(sys.argv[1:] if argv is None else argv)))
@@ -77,6 +95,9 @@ def main(argv: list[str] | None = None) -> int:
     except UserError as exc:
         print(f"sfem-sumo: error: {exc}", file=sys.stderr)
         return 2
+    except Terminated:
+        print("sfem-sumo: terminated (SIGTERM)", file=sys.stderr)
+        return Terminated.exit_code
     except KeyboardInterrupt:
         print("sfem-sumo: interrupted", file=sys.stderr)
         return 130
