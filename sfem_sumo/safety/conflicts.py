@@ -52,8 +52,8 @@ class ConflictConfig:
 
     dt: float = 0.4  # seconds per step
     search_radius: float = 50.0  # pairs considered: closer than this now (SUMO SSM's default range)
-    distance: tuple[float, float, float] = (2.0, 2.0, 2.0)  # conflict: d_min below this
-    severe_distance: tuple[float, float, float] = (1.0, 1.0, 1.0)  # severe: d_min below this
+    distance: tuple[float, float, float] = (2.0, 1.5, 2.0)  # conflict: d_min below this
+    severe_distance: tuple[float, float, float] = (1.0, 0.75, 1.0)  # severe: d_min below this
     pet: float = 2.0  # conflict: PET below this (SSM default)
     severe_pet: float = 1.0  # severe: PET below this
     min_crossing_angle_deg: float = 30.0  # crossing directions differ by at least this
@@ -120,17 +120,19 @@ def with_start(last_xy: np.ndarray, future: np.ndarray) -> np.ndarray:
     return np.concatenate([start, future], axis=-2)
 
 
-def reach(paths: np.ndarray) -> np.ndarray:
-    """(..., A, T+1, 2) -> (A,) the farthest any path of an agent gets from its step 0."""
-    d = paths - paths[..., :1, :]
-    r = np.sqrt((d * d).sum(-1)).max(-1)  # (..., A)
-    return r.reshape(-1, r.shape[-1]).max(0) if r.ndim > 1 else r
+def boxes(paths: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(..., A, T+1, 2) -> (A, 2) lower and (A, 2) upper corner of each agent's paths' bounding box."""
+    lo = paths.min(-2).reshape(-1, paths.shape[-3], 2).min(0)
+    hi = paths.max(-2).reshape(-1, paths.shape[-3], 2).max(0)
+    return lo, hi
 
 
-def prune(last_xy: np.ndarray, i: np.ndarray, j: np.ndarray, reach_a: np.ndarray, cfg: ConflictConfig) -> np.ndarray:
-    """(P,) bool: pairs that can conflict at all given each agent's reach (exact bound)."""
-    d = last_xy[i] - last_xy[j]
-    return np.sqrt((d * d).sum(1)) < reach_a[i] + reach_a[j] + cfg.reach_margin()
+def prune(paths: np.ndarray, i: np.ndarray, j: np.ndarray, cfg: ConflictConfig) -> np.ndarray:
+    """(P,) bool: pairs that can conflict at all (exact bound: their paths' bounding boxes,
+    grown by the largest conflict distance, overlap). ``paths``: (..., A, T+1, 2)."""
+    lo, hi = boxes(paths)
+    m = cfg.reach_margin()
+    return ((lo[i] <= hi[j] + m) & (lo[j] <= hi[i] + m)).all(1)
 
 
 def detect(pi: np.ndarray, pj: np.ndarray, kind: np.ndarray, cfg: ConflictConfig) -> PairConflicts:
@@ -163,6 +165,54 @@ def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
 
 
+def _crossings(pi: np.ndarray, pj: np.ndarray, cfg: ConflictConfig) -> tuple[np.ndarray, np.ndarray]:
+    """Smallest passage gap over crossing segments, and the later passage there (steps).
+
+    Every segment s (steps s..s+1) of i against every segment t of j, but the intersection is
+    solved only where the two segments' bounding boxes overlap (few of the (S-1)² combinations).
+    Ties of the gap go to the first (s, t) in row-major order. (..., P, S, 2) -> two (..., P).
+    """
+    a0, da = pi[..., :-1, :], np.diff(pi, axis=-2)  # (..., P, S-1, 2)
+    b0, db = pj[..., :-1, :], np.diff(pj, axis=-2)
+    alo, ahi = np.minimum(a0, pi[..., 1:, :]), np.maximum(a0, pi[..., 1:, :])
+    blo, bhi = np.minimum(b0, pj[..., 1:, :]), np.maximum(b0, pj[..., 1:, :])
+    # x extents overlap: tested on the whole (..., P, S-1, S-1) grid; y on the survivors only
+    overlap = alo[..., :, None, 0] <= bhi[..., None, :, 0]
+    overlap &= blo[..., None, :, 0] <= ahi[..., :, None, 0]
+    lead_shape = pi.shape[:-2]
+    best_gap = np.full(lead_shape, np.inf)
+    later = np.full(lead_shape, np.nan)
+    *lead, si, ti = np.nonzero(overlap)  # candidate segment pairs
+    lead = tuple(lead)
+    ok = (alo[lead + (si, 1)] <= bhi[lead + (ti, 1)]) & (blo[lead + (ti, 1)] <= ahi[lead + (si, 1)])
+    lead, si, ti = tuple(x[ok] for x in lead), si[ok], ti[ok]
+    if len(si) == 0:
+        return best_gap, later
+    va, vb = da[lead + (si,)], db[lead + (ti,)]  # (C, 2)
+    r = b0[lead + (ti,)] - a0[lead + (si,)]
+    la, lb = np.sqrt((va * va).sum(1)), np.sqrt((vb * vb).sum(1))
+    den = _cross(va, vb)  # |den| = la·lb·sin(angle)
+    norm = la * lb
+    moving = cfg.moving_speed * cfg.dt
+    valid = (np.abs(den) >= np.sin(np.deg2rad(cfg.min_crossing_angle_deg)) * norm) & (la > moving) & (lb > moving) & (norm > 0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        u = _cross(r, vb) / den  # where along segment s of i
+        w = _cross(r, va) / den  # where along segment t of j
+    hit = valid & (u >= 0) & (u <= 1) & (w >= 0) & (w <= 1)
+    h = np.flatnonzero(hit)
+    if len(h) == 0:
+        return best_gap, later
+    pass_i, pass_j = si[h] + u[h], ti[h] + w[h]
+    gap = np.abs(pass_i - pass_j)
+    flat = np.ravel_multi_index(tuple(x[h] for x in lead), lead_shape)
+    order = np.lexsort((ti[h], si[h], gap, flat))
+    first = np.r_[True, flat[order][1:] != flat[order][:-1]]
+    pick = order[first]
+    best_gap.reshape(-1)[flat[pick]] = gap[pick]
+    later.reshape(-1)[flat[pick]] = np.maximum(pass_i, pass_j)[pick]
+    return best_gap, later
+
+
 def _detect_chunk(pi, pj, kind, cfg: ConflictConfig) -> dict[str, np.ndarray]:
     dist_thr = np.asarray(cfg.distance)[kind]  # (P,)
     severe_thr = np.asarray(cfg.severe_distance)[kind]
@@ -172,29 +222,7 @@ def _detect_chunk(pi, pj, kind, cfg: ConflictConfig) -> dict[str, np.ndarray]:
     ongoing = sep[..., 0] < dist_thr
     close = sep[..., 1:] < dist_thr[:, None]  # (..., P, S-1)
     first_close = np.where(close.any(-1), np.argmax(close, axis=-1) + 1.0, np.inf)  # (..., P) steps
-    # crossings: every segment s (steps s..s+1) of i against every segment t of j
-    a0, da = pi[..., :-1, :], np.diff(pi, axis=-2)  # (..., P, S-1, 2)
-    b0, db = pj[..., :-1, :], np.diff(pj, axis=-2)
-    la, lb = np.sqrt((da * da).sum(-1)), np.sqrt((db * db).sum(-1))  # (..., P, S-1) metres per step
-    r = b0[..., None, :, :] - a0[..., :, None, :]  # (..., P, S-1, S-1, 2)
-    dam, dbm = da[..., :, None, :], db[..., None, :, :]
-    den = _cross(dam, dbm)  # (..., P, S-1, S-1), |den| = la·lb·sin(angle)
-    norm = la[..., :, None] * lb[..., None, :]
-    moving = cfg.moving_speed * cfg.dt
-    steep = np.abs(den) >= np.sin(np.deg2rad(cfg.min_crossing_angle_deg)) * norm
-    valid = steep & (la[..., :, None] > moving) & (lb[..., None, :] > moving) & (norm > 0)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        u = _cross(r, dbm) / den  # where along segment s of i
-        w = _cross(r, dam) / den  # where along segment t of j
-    hit = valid & (u >= 0) & (u <= 1) & (w >= 0) & (w <= 1)
-    seg = np.arange(pi.shape[-2] - 1, dtype=np.float64)
-    ti = seg[:, None] + np.where(hit, u, 0.0)  # (..., P, S-1, S-1) passage time of i, steps
-    tj = seg[None, :] + np.where(hit, w, 0.0)
-    gap = np.where(hit, np.abs(ti - tj), np.inf)
-    flat = gap.reshape(gap.shape[:-2] + (-1,))
-    at = np.argmin(flat, axis=-1)[..., None]
-    best_gap = np.take_along_axis(flat, at, -1)[..., 0]  # (..., P) steps
-    later = np.take_along_axis(np.maximum(ti, tj).reshape(flat.shape), at, -1)[..., 0]
+    best_gap, later = _crossings(pi, pj, cfg)  # (..., P) steps; inf/NaN without a crossing
     has_cross = np.isfinite(best_gap)
     pet = np.where(has_cross, best_gap * cfg.dt, np.nan)
     pet_s = np.where(has_cross, pet, np.inf)
@@ -226,8 +254,9 @@ def pair_probabilities(
     min_sep = np.full(P, np.inf)
     if P == 0 or samples.shape[1] == 0:
         return {"prob": prob, "severe": sev, "ttc": ttc, "min_sep": min_sep}
-    paths = with_start(np.asarray(last_xy, dtype=np.float64), np.asarray(samples, dtype=np.float64))  # (K, A, S, 2)
-    ok = prune(last_xy, i, j, reach(paths), cfg)
+    # float32 (the model's samples are): half the memory traffic of the (K, P, S-1, S-1) grids
+    paths = with_start(np.asarray(last_xy, dtype=np.float32), np.asarray(samples, dtype=np.float32))  # (K, A, S, 2)
+    ok = prune(paths, i, j, cfg)
     idx = np.flatnonzero(ok)
     if len(idx):
         r = detect(paths[:, i[idx]], paths[:, j[idx]], kind[idx], cfg)  # (K, P') each
@@ -245,4 +274,15 @@ def truth_conflicts(
 ) -> PairConflicts:
     """Ground truth: :func:`detect` on the observed futures ``truth`` (A, T, 2) of pairs (P,)."""
     paths = with_start(np.asarray(last_xy, dtype=np.float64), np.asarray(truth, dtype=np.float64))  # (A, S, 2)
-    return detect(paths[i], paths[j], kind, cfg)
+    P, S = len(i), paths.shape[-2]
+    d = paths[i] - paths[j]
+    sep = np.sqrt((d * d).sum(-1))  # (P, S)
+    out = PairConflicts(conflict=np.zeros(P, bool), severe=np.zeros(P, bool), ttc=np.full(P, np.nan),
+                        min_sep=sep[:, 1:].min(1) if S > 1 else np.full(P, np.inf), pet=np.full(P, np.nan),
+                        ongoing=sep[:, 0] < np.asarray(cfg.distance)[kind])
+    idx = np.flatnonzero(prune(paths, i, j, cfg))  # the others are far apart: no conflict, no crossing
+    if len(idx):
+        r = detect(paths[i[idx]], paths[j[idx]], kind[idx], cfg)
+        for name in ("conflict", "severe", "ttc", "min_sep", "pet", "ongoing"):
+            getattr(out, name)[idx] = getattr(r, name)
+    return out

@@ -1,0 +1,205 @@
+"""The SUMO side of safety: careless drivers, prediction-aware slowing, traffic statistics.
+
+- :class:`Careless` - a share of the drivers (chosen by a hash of seed and vehicle id, so the
+  same vehicles in an A/B pair of runs) ignore foes and pedestrians: junction-model parameters
+  set on each vehicle as it departs (``vehicle.setParameter("junctionModel.<param>")``), the
+  scenario's files are never touched.
+- :class:`SlowDownPolicy` - ``--control slow``/``stop``: a vehicle whose predicted path
+  conflicts with a pedestrian's or cyclist's with probability >= ``threshold`` is slowed through
+  TraCI (``vehicle.slowDown`` to ``speed``) and released (``setSpeed(-1)``) once no warning has
+  concerned it for ``release_ticks`` ticks.
+- :class:`TrafficStats` - hard-braking events and travel times per class, from the snapshots.
+- :func:`sumo_safety_args` - SUMO options of a safety run: SSM device (vehicle-vehicle
+  TTC/PET into ``ssm.xml``), junction collision checks with intermodal collisions reported
+  (``collisions.xml``).
+"""
+
+from __future__ import annotations
+
+import zlib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from sfem_sumo.classes import BUS, CAR, CART, CLASS_NAMES
+from sfem_sumo.safety.conflicts import VEH_CYC, VEH_PED, vehicle_side
+
+POLICIES = ("none", "slow", "stop")
+
+#: Junction-model parameters of a careless driver (SUMO's names; see docs/safety.md).
+CARELESS_PARAMS: tuple[tuple[str, str], ...] = (
+    ("junctionModel.jmIgnoreFoeProb", "1"),  # ignore foes that are slow...
+    ("junctionModel.jmIgnoreFoeSpeed", "100"),  # ...up to this speed (all of them)
+    ("junctionModel.jmIgnoreJunctionFoeProb", "1"),  # ignore foes already on the junction
+    ("junctionModel.jmCrossingGap", "0"),  # no gap kept to pedestrians on crossings
+    ("junctionModel.impatience", "1"),
+)
+
+
+def sumo_safety_args(out: Path) -> tuple[str, ...]:
+    """SUMO options: SSM device on every vehicle, junction collision checks (warn only)."""
+    return (
+        "--device.ssm.probability", "1", "--device.ssm.file", str(out / "ssm.xml"),
+        "--device.ssm.measures", "TTC PET", "--device.ssm.thresholds", "3.0 2.0",
+        "--device.ssm.range", "50", "--device.ssm.trajectories", "false",
+        "--collision.check-junctions", "true", "--collision.action", "warn",
+        "--intermodal-collision.action", "warn", "--collision-output", str(out / "collisions.xml"),
+    )
+
+
+def _chosen(seed: int, agent_id: str, share: float) -> bool:
+    return zlib.crc32(f"{seed}:{agent_id}".encode()) / 2.0**32 < share
+
+
+@dataclass
+class Careless:
+    """Makes ``share`` of the motor vehicles (cars, buses, carts) careless as they appear."""
+
+    sim: object
+    share: float
+    seed: int = 0
+    params: tuple[tuple[str, str], ...] = CARELESS_PARAMS
+    seen: set = field(default_factory=set)
+    chosen: int = 0
+    considered: int = 0
+
+    def on_snapshot(self, snap) -> None:
+        motor = np.isin(snap.class_id, [CAR, BUS, CART]) & ~snap.is_person
+        for vid in snap.agent_ids[motor]:  # new vehicles only: a few per tick
+            if vid in self.seen:
+                continue
+            self.seen.add(vid)
+            self.considered += 1
+            if _chosen(self.seed, str(vid), self.share):
+                ok = all(self.sim.set_vehicle_parameter(str(vid), k, v) for k, v in self.params)
+                self.chosen += int(ok)
+
+    def summary(self) -> dict:
+        return {"share": self.share, "vehicles": self.considered, "careless": self.chosen,
+                "parameters": dict(self.params)}
+
+
+@dataclass
+class SlowDownPolicy:
+    """Slows vehicles with a predicted conflict with a VRU (see the module docstring)."""
+
+    sim: object
+    name: str = "slow"
+    threshold: float = 0.3
+    speed: float = 2.0  # m/s target ("stop": 0)
+    decel_time: float = 1.0  # s over which slowDown reaches the target
+    release_ticks: int = 3
+    max_ttc: float = 4.8  # act only on conflicts expected within this many seconds
+    held: dict = field(default_factory=dict)  # vehicle id -> ticks since its last warning
+    actions: int = 0
+    held_ticks: int = 0
+
+    def act(self, latest: dict) -> None:
+        vru = np.isin(latest["kind"], [VEH_PED, VEH_CYC])
+        hot = vru & (latest["prob"] >= self.threshold) & (np.nan_to_num(latest["ttc"], nan=np.inf) <= self.max_ttc)
+        side = vehicle_side(latest["class_i"], latest["class_j"])
+        ids = np.where(side == 0, latest["agent_i"], latest["agent_j"])[hot]
+        warned = {str(v) for v in ids}
+        for vid in warned:
+            if vid not in self.held:
+                if self.sim.slow_down(vid, self.speed, self.decel_time):
+                    self.actions += 1
+                else:
+                    continue
+            self.held[vid] = 0
+        for vid in list(self.held):
+            if vid in warned:
+                continue
+            self.held[vid] += 1
+            if self.held[vid] >= self.release_ticks:
+                self.sim.release(vid)
+                del self.held[vid]
+        self.held_ticks += len(self.held)
+
+    def summary(self) -> dict:
+        return {"policy": self.name, "threshold": self.threshold, "speed": self.speed, "release_ticks": self.release_ticks,
+                "slowdowns": self.actions, "vehicle_seconds_held": self.held_ticks * 0.4}
+
+
+class TrafficStats:
+    """Hard braking (deceleration above ``hard_brake`` m/s² between ticks) and travel times.
+
+    Travel time of a track: from its first to its last tick, for tracks that appeared after
+    the first tick and disappeared before the run ended (complete trips).
+    """
+
+    def __init__(self, hard_brake: float = 4.5, dt: float = 0.4):
+        self.hard_brake = hard_brake
+        self.dt = dt
+        self.first = np.zeros(0)
+        self.last = np.zeros(0)
+        self.cls = np.zeros(0, dtype=np.int64)
+        self.ids: dict[int, str] = {}
+        self._prev_tracks = np.zeros(0, dtype=np.int64)
+        self._prev_speed = np.zeros(0)
+        self.hard_brakes = np.zeros(len(CLASS_NAMES), dtype=np.int64)
+        self.t_begin: float | None = None
+        self.t_end = 0.0
+
+    def on_snapshot(self, snap) -> None:
+        tids = np.asarray(snap.track_ids, dtype=np.int64)
+        if self.t_begin is None:
+            self.t_begin = float(snap.time)
+        self.t_end = float(snap.time)
+        if len(tids):
+            n = int(tids.max()) + 1
+            if n > len(self.first):
+                grow = n - len(self.first)
+                self.first = np.r_[self.first, np.full(grow, np.nan)]
+                self.last = np.r_[self.last, np.full(grow, np.nan)]
+                self.cls = np.r_[self.cls, np.full(grow, -1, dtype=np.int64)]
+            new = np.isnan(self.first[tids])
+            self.first[tids[new]] = snap.time
+            self.cls[tids[new]] = snap.class_id[new]
+            for t, a in zip(tids[new].tolist(), snap.agent_ids[new].tolist(), strict=True):
+                self.ids[t] = str(a)
+            self.last[tids] = snap.time
+            # deceleration of tracks present in both ticks (tracks are sorted)
+            pos = np.searchsorted(self._prev_tracks, tids)
+            pos = np.minimum(pos, max(len(self._prev_tracks) - 1, 0))
+            both = (len(self._prev_tracks) > 0) & (self._prev_tracks[pos] == tids) if len(self._prev_tracks) else np.zeros(len(tids), bool)
+            decel = np.where(both, (self._prev_speed[pos] if len(self._prev_speed) else 0) - snap.speed, 0.0) / self.dt
+            hard = both & (decel > self.hard_brake) & ~snap.is_person
+            self.hard_brakes += np.bincount(snap.class_id[hard], minlength=len(CLASS_NAMES))
+        self._prev_tracks, self._prev_speed = tids, np.asarray(snap.speed, dtype=np.float64)
+
+    def trips(self) -> dict[str, np.ndarray]:
+        """Complete trips: ``agent_id``, ``class`` (id), ``duration`` (s)."""
+        if self.t_begin is None or not len(self.first):
+            return {"agent_id": np.zeros(0, dtype=object), "class": np.zeros(0, np.int64), "duration": np.zeros(0)}
+        ok = np.isfinite(self.first) & (self.first > self.t_begin + 1e-6) & (self.last < self.t_end - 1e-6)
+        t = np.flatnonzero(ok)
+        return {"agent_id": np.array([self.ids[int(k)] for k in t], dtype=object), "class": self.cls[t],
+                "duration": self.last[t] - self.first[t]}
+
+    def summary(self) -> dict:
+        tr = self.trips()
+        per = {}
+        for c in np.unique(tr["class"]):
+            d = tr["duration"][tr["class"] == c]
+            per[CLASS_NAMES[int(c)]] = {"trips": int(len(d)), "mean_s": float(d.mean())}
+        return {
+            "hard_braking": {"threshold_mps2": self.hard_brake, "total": int(self.hard_brakes.sum()),
+                             "per_class": {CLASS_NAMES[c]: int(v) for c, v in enumerate(self.hard_brakes) if v}},
+            "travel_time": per,
+            "trips": {"agent_id": tr["agent_id"].tolist(), "class": [CLASS_NAMES[int(c)] for c in tr["class"]],
+                      "duration": np.round(tr["duration"], 2).tolist()},
+        }
+
+
+def monitor_for_run(sim, careless: float = 0.0, control: str = "none", threshold: float = 0.3, seed: int = 0):
+    """The :class:`~sfem_sumo.safety.scoring.SafetyMonitor` of a ``sfem-sumo run``."""
+    from sfem_sumo.safety.scoring import SafetyMonitor
+
+    if control not in POLICIES:
+        raise ValueError(f"unknown control policy {control!r}")
+    policy = None
+    if control != "none":
+        policy = SlowDownPolicy(sim, name=control, threshold=threshold, speed=0.0 if control == "stop" else 2.0)
+    return SafetyMonitor(controller=policy, careless=Careless(sim, careless, seed) if careless > 0 else None)

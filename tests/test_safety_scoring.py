@@ -1,0 +1,102 @@
+"""Warning scores on hand-computed cases, and the monitor in a ClosedLoop on synthetic snapshots."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from sfem_sumo.classes import CAR, PEDESTRIAN
+from sfem_sumo.safety.scoring import (
+    SafetyMonitor,
+    average_precision,
+    events,
+    false_alarm_episodes,
+    lead_times,
+    pair_keys,
+)
+
+
+def test_average_precision_by_hand():
+    p = np.array([0.9, 0.8, 0.7, 0.1])
+    y = np.array([1, 0, 1, 0], bool)
+    # thresholds 0.9: P 1, R .5; 0.8: P .5, R .5; 0.7: P 2/3, R 1; 0.1: P .5, R 1
+    assert average_precision(p, y) == pytest.approx(0.5 * 1 + 0.5 * 2 / 3)
+    # ties form one threshold: both at 0.5 -> P .5 at R 1
+    assert average_precision(np.array([0.5, 0.5]), np.array([1, 0], bool)) == pytest.approx(0.5)
+    # unlisted zero-score negatives only add to the last (score 0) threshold
+    p0 = np.array([0.9, 0.0])
+    y0 = np.array([1, 1], bool)
+    assert average_precision(p0, y0, zero_neg=2) == pytest.approx(0.5 * 1 + 0.5 * 2 / 4)
+    assert average_precision(p, np.zeros(4, bool)) is None
+
+
+def test_false_alarm_episodes_and_lead_times():
+    key = np.array([1, 1, 1, 1, 2, 2, 2], dtype=np.int64)
+    tick = np.array([0, 1, 2, 5, 0, 1, 2])
+    y = np.array([0, 0, 1, 0, 0, 0, 0], bool)
+    warn = np.array([1, 1, 0, 1, 1, 0, 1], bool)
+    # episodes: pair 1 ticks 0-1 (no conflict ahead: false), tick 5 (false); pair 2 ticks 0 and 2 (both false)
+    assert false_alarm_episodes(key, tick, warn, y) == 4
+    warn2 = np.array([1, 1, 1, 0, 0, 0, 0], bool)  # one episode 0-2 that contains the conflict
+    assert false_alarm_episodes(key, tick, warn2, y) == 0
+    rows = {
+        "key": np.array([7, 7, 7, 9], np.int64), "tick": np.array([3, 4, 5, 4]), "time": np.array([1.2, 1.6, 2.0, 1.6]),
+        "y": np.array([1, 1, 1, 1], bool), "y_severe": np.array([0, 1, 0, 0], bool), "ttc_true": np.array([2.0, 1.6, 1.2, 0.4]),
+        "kind": np.array([0, 0, 0, 2], np.int8), "min_sep": np.array([1.5, 1.2, 1.0, 1.9], np.float32),
+        "x": np.zeros(4, np.float32), "y_pos": np.zeros(4, np.float32),
+    }
+    ev = events(rows)
+    assert len(ev["start"]) == 2 and ev["onset"].tolist() == pytest.approx([3.2, 2.0])
+    assert ev["severe"].tolist() == [True, False] and ev["min_sep"].tolist() == pytest.approx([1.0, 1.9])
+    lead = lead_times(rows, np.array([0, 1, 1, 0], bool))  # first warning of event 1 at 1.6 s; event 2 missed
+    assert lead[0] == pytest.approx(3.2 - 1.6) and np.isnan(lead[1])
+
+
+def test_pair_keys_are_symmetric():
+    assert pair_keys(np.array([3, 9]), np.array([9, 3])).tolist() == [(3 << 32) | 9] * 2
+
+
+# ---------------------------------------------------------------- the monitor in a loop
+
+
+class _LinePredictor:
+    """Constant velocity from the last two positions, K identical samples (a fake model)."""
+
+    history_ticks, horizon, valid_steps, samples = 8, 12, 12, 4
+
+    def predict(self, xy, class_id):
+        from types import SimpleNamespace
+
+        v = xy[:, -1] - xy[:, -2]
+        mean = xy[:, -1][:, None] + np.arange(1, 13)[None, :, None] * v[:, None]
+        return SimpleNamespace(mean=mean, samples=np.broadcast_to(mean, (4,) + mean.shape).astype(np.float32), n_scenes=1)
+
+
+def _snapshots(n_ticks: int):
+    """A car driving east at 10 m/s through x = 0 at 8 s, a pedestrian crossing north there at the same time."""
+    from sfem_sumo.sim.snapshot import Snapshot
+
+    for k in range(n_ticks):
+        t = 0.4 * (k + 1)
+        xy = np.array([[-80.0 + 10 * t, 0.0], [0.0, -10.0 + 1.25 * t]])
+        yield Snapshot(time=t, tick=k, agent_ids=np.array(["car", "ped"], dtype=object), is_person=np.array([False, True]),
+                       track_ids=np.array([0, 1]), xy=xy, speed=np.array([10.0, 1.25]), heading=np.zeros(2),
+                       class_id=np.array([CAR, PEDESTRIAN]))
+
+
+def test_monitor_finds_the_crossing_and_warns_ahead():
+    from sfem_sumo.closed_loop import ClosedLoop
+
+    loop = ClosedLoop(_LinePredictor())
+    monitor = SafetyMonitor()
+    loop.observers.append(monitor)
+    for snap in _snapshots(40):
+        loop.process(snap)
+    m = loop.metrics()["conflicts"]
+    assert m["true_conflicts"]["overall"] == 1 and m["true_conflicts"]["per_kind"]["vehicle-pedestrian"]["events"] == 1
+    at = m["model"]["overall"]["at"]["0.5"]
+    # a perfect straight-line predictor: warned as soon as the conflict enters the 4.8 s horizon
+    assert at["recall"] == 1.0 and at["precision"] == 1.0 and at["false_alarms"] == 0
+    assert at["lead_time_s"]["n"] == 1 and 4.0 <= at["lead_time_s"]["mean"] <= 4.8
+    assert m["model"]["overall"]["pr_auc"] == pytest.approx(1.0) and m["cv"]["overall"]["pr_auc"] == pytest.approx(1.0)
+    assert "safety_ms" in loop.ticks[-1] and loop.ticks[15]["n_pairs"] == 1 and loop.ticks[-1]["n_pairs"] == 0  # 80 m apart
