@@ -455,6 +455,37 @@ class Simulator:
         except self._exceptions:
             pass
 
+    # ----------------------------------------------------------------- acting on vehicles
+
+    def slow_down(self, vehicle_id: str, speed: float, duration: float) -> bool:
+        """Bring a vehicle to ``speed`` (m/s) over ``duration`` s and hold it there (TraCI
+        ``vehicle.slowDown`` then ``setSpeed``) until :meth:`release`. False when it is gone."""
+
+        def act(module):
+            module.vehicle.slowDown(vehicle_id, float(speed), float(duration))
+
+        return self._vehicle_call(act)
+
+    def set_speed(self, vehicle_id: str, speed: float) -> bool:
+        """Hold a vehicle at ``speed`` m/s (TraCI ``setSpeed``); -1 gives control back to SUMO."""
+        return self._vehicle_call(lambda m: m.vehicle.setSpeed(vehicle_id, float(speed)))
+
+    def release(self, vehicle_id: str) -> bool:
+        """End :meth:`slow_down` / :meth:`set_speed`: SUMO's driver model decides again."""
+        return self.set_speed(vehicle_id, -1.0)
+
+    def set_vehicle_parameter(self, vehicle_id: str, key: str, value: str) -> bool:
+        """``vehicle.setParameter`` (e.g. ``junctionModel.jmIgnoreFoeProb``); False when gone."""
+        return self._vehicle_call(lambda m: m.vehicle.setParameter(vehicle_id, key, str(value)))
+
+    def _vehicle_call(self, fn) -> bool:
+        module = self._require()
+        try:
+            fn(module)
+        except self._exceptions:  # the vehicle left the network meanwhile
+            return False
+        return True
+
     # ----------------------------------------------------------------- drawing (GUI)
 
     def draw_polyline(
