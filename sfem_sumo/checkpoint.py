@@ -13,6 +13,7 @@ A checkpoint is a plain dict of primitives and tensors, saved with ``torch.save`
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -64,10 +65,15 @@ def save_checkpoint(path: str | Path, model: torch.nn.Module, data: DataSpec, in
         "state_dict": {k: v.detach().cpu() for k, v in model.state_dict().items()},
         "info": info or {},
     }
-    path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.name + ".part")
-    torch.save(payload, tmp)
-    tmp.replace(path)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        torch.save(payload, tmp)
+        tmp.replace(path)
+    except OSError as exc:
+        if tmp.parent.is_dir():
+            tmp.unlink(missing_ok=True)
+        raise UserError(f"{path}: cannot write the checkpoint ({exc.strerror or exc})") from None
 
 
 def load_checkpoint(path: str | Path, device: str | torch.device = "cpu") -> LoadedCheckpoint:
@@ -86,15 +92,56 @@ def load_checkpoint(path: str | Path, device: str | torch.device = "cpu") -> Loa
             f"{path}: checkpoint format version {payload.get('format_version')} is not supported "
             f"(this sfem-sumo reads version {FORMAT_VERSION})"
         )
+    _check_fields(path, payload)
     if list(payload["class_names"]) != list(CLASS_NAMES):
         raise UserError(f"{path}: checkpoint class map {payload['class_names']} differs from {list(CLASS_NAMES)}")
+    bad = [k for k, v in payload["state_dict"].items()
+           if not isinstance(v, torch.Tensor) or (v.is_floating_point() and not bool(torch.isfinite(v).all()))]
+    if bad:
+        raise UserError(f"{path}: checkpoint weights {', '.join(bad[:3])} are not finite tensors (NaN or inf)")
     try:
         model = build_model(payload["model"], payload["model_config"])
         model.load_state_dict(payload["state_dict"])
-    except (KeyError, TypeError, ValueError, RuntimeError) as exc:
-        raise UserError(f"{path}: checkpoint does not match its model ({exc})") from None
+    except UserError as exc:
+        raise UserError(f"{path}: {exc}") from None
+    except Exception as exc:  # noqa: BLE001 - any config the model rejects (wrong types, sizes)
+        raise UserError(f"{path}: checkpoint does not match its model ({' '.join(str(exc).split())[:300]})") from None
     model.to(device).eval()
     data = DataSpec(
         units=payload["units"], time_step=float(payload["time_step"]), meters_per_unit=payload.get("meters_per_unit")
     )
     return LoadedCheckpoint(model=model, data=data, info=dict(payload.get("info", {})), model_name=payload["model"])
+
+
+#: required fields of a checkpoint and the types they must have
+_FIELDS: dict[str, tuple[type, ...]] = {
+    "model": (str,),
+    "model_config": (dict,),
+    "class_names": (list, tuple),
+    "units": (str,),
+    "time_step": (int, float),
+    "state_dict": (dict,),
+}
+
+
+def _check_fields(path: Path, payload: dict) -> None:
+    """:class:`UserError` naming the first missing or wrongly typed field."""
+    for key, types in _FIELDS.items():
+        if key not in payload:
+            raise UserError(f"{path}: checkpoint field {key!r} is missing")
+        value = payload[key]
+        if not isinstance(value, types) or isinstance(value, bool):
+            raise UserError(
+                f"{path}: checkpoint field {key!r} is a {type(value).__name__}, expected "
+                f"{' or '.join(t.__name__ for t in types)}"
+            )
+    if payload["units"] not in ("px", "m"):
+        raise UserError(f"{path}: checkpoint units {payload['units']!r} (expected 'px' or 'm')")
+    step = float(payload["time_step"])
+    if not (step > 0 and math.isfinite(step)):
+        raise UserError(f"{path}: checkpoint time_step {payload['time_step']!r} is not a positive number")
+    mpu = payload.get("meters_per_unit")
+    if mpu is not None and (not isinstance(mpu, (int, float)) or isinstance(mpu, bool) or not (mpu > 0 and math.isfinite(mpu))):
+        raise UserError(f"{path}: checkpoint meters_per_unit {mpu!r} is not a positive number or None")
+    if not isinstance(payload.get("info", {}), dict):
+        raise UserError(f"{path}: checkpoint field 'info' is a {type(payload['info']).__name__}, expected dict")

@@ -477,6 +477,43 @@ def default_checkpoint() -> Path:
     return shipped()
 
 
+def available_memory() -> int | None:
+    """Bytes of memory available to a new allocation (Linux ``MemAvailable``), or ``None``."""
+    try:
+        with open("/proc/meminfo", encoding="ascii") as fh:
+            for line in fh:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except (OSError, ValueError, IndexError):
+        pass
+    try:
+        import os
+
+        return os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    except (OSError, ValueError, AttributeError):
+        return None
+
+
+def check_memory(need: float, what: str, fraction: float = 0.8) -> None:
+    """:class:`UserError` when ``need`` bytes exceed ``fraction`` of the available memory."""
+    have = available_memory()
+    if have is not None and need > fraction * have:
+        raise UserError(
+            f"{what} needs about {need / 2**30:.1f} GiB of memory, more than the {have / 2**30:.1f} GiB "
+            "available; use fewer samples"
+        )
+
+
+#: agents per tick assumed by the ``--samples`` memory check of ``run`` (a busy junction)
+MEMORY_CHECK_AGENTS = 100
+
+
+def samples_memory(samples: int, agents: int = MEMORY_CHECK_AGENTS, horizon: int = HORIZON) -> int:
+    """Bytes the samples of ``agents`` take in a run: 12 pending ticks of (K, A, 12, 2) float32,
+    for the model and (with ``--cv-noise``) the baseline, plus the tick's working arrays."""
+    return (horizon + 2) * 2 * samples * agents * horizon * 2 * 4
+
+
 def default_out(scenario: str | Path) -> Path:
     stem = Path(scenario).name.removesuffix(".sumocfg")
     return Path("runs") / f"{stem}-{time.strftime('%Y%m%d-%H%M%S')}"

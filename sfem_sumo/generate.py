@@ -229,7 +229,12 @@ def _finished(job: SeedJob, out: Path) -> bool:
             f"in {Path(job.out_file).relative_to(out)} (another --split or seed range); use --force "
             "to rewrite it or choose another --out"
         )
-    stats = json.loads(stats_file.read_text(encoding="utf-8"))
+    try:
+        stats = json.loads(stats_file.read_text(encoding="utf-8"))
+    except (OSError, ValueError):  # a half-written or corrupt statistics file: run the seed again
+        return False
+    if not isinstance(stats, dict):
+        return False
     made = (stats.get("sumocfg"), stats.get("duration_s"), stats.get("step_length"))
     wanted = (job.sumocfg, job.duration, job.step_length)
     if made != wanted:
@@ -290,13 +295,16 @@ def generate(config: GenerateConfig) -> dict:
         duration = info.end - info.begin
     else:
         duration = DEFAULT_DURATION_S
-    if not duration >= TICK_SECONDS:
+    if not (duration >= TICK_SECONDS and math.isfinite(duration)):
         raise UserError(f"--duration {duration:g}: must be at least {TICK_SECONDS} s")
     if config.jobs < 1:
         raise UserError(f"--jobs {config.jobs}: must be >= 1")
     out = Path(config.out)
     if out.exists() and not out.is_dir():
         raise UserError(f"--out {out}: exists and is not a directory")
+    from sfem_sumo.run_folder import check_writable
+
+    check_writable(out)  # before any seed runs
     splits = assign_splits(config.seeds, config.split) if config.split else {}
 
     jobs = []

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import csv
 import json
+import math
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -56,8 +57,15 @@ class TrainConfig:
     device: str = "cpu"
 
     def __post_init__(self) -> None:
-        if self.epochs < 1 or self.batch_size < 1 or self.lr <= 0 or self.lr_after <= 0:
-            raise UserError("epochs, batch size and learning rates must be positive")
+        if self.epochs < 1 or self.batch_size < 1 or self.lr_decay_epoch < 0 or self.val_samples < 1:
+            raise UserError("epochs, batch size and val samples must be positive, lr decay epoch >= 0")
+        for name, value, low, high in (("lr", self.lr, 0.0, None), ("lr_after", self.lr_after, 0.0, None),
+                                       ("momentum", self.momentum, None, 1.0), ("clip_grad", self.clip_grad, None, None)):
+            if not math.isfinite(value) or (low is not None and value <= low) or (high is not None and value >= high):
+                raise UserError(f"--{name.replace('_', '-')} {value!r}: must be a finite number"
+                                + (" > 0" if low is not None else " in [0, 1)" if high is not None else ""))
+        if self.momentum < 0 or self.clip_grad < 0:
+            raise UserError("--momentum and --clip-grad must be >= 0")
         if self.select_on not in ("NLL", "mADE"):
             raise UserError(f"select_on must be NLL or mADE, not {self.select_on!r}")
 
@@ -73,12 +81,16 @@ def state_path(out: Path) -> Path:
 def _write_logs(out: Path, history: list[dict]) -> None:
     if not history:
         return
-    csv_path = out.with_name(out.stem + ".log.csv")
-    with open(csv_path, "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=list(history[0]))
-        writer.writeheader()
-        writer.writerows(history)
-    out.with_name(out.stem + ".log.json").write_text(json.dumps(history, indent=1))
+    import io
+
+    from sfem_sumo.run_folder import write_json, write_text
+
+    text = io.StringIO()
+    writer = csv.DictWriter(text, fieldnames=list(history[0]))
+    writer.writeheader()
+    writer.writerows(history)
+    write_text(out.with_name(out.stem + ".log.csv"), text.getvalue())  # atomic: temp name + rename
+    write_json(out.with_name(out.stem + ".log.json"), history)
 
 
 def train_one_epoch(
@@ -145,7 +157,15 @@ def train(
     sp = state_path(out)
     run_id = {"train": asdict(cfg) | {"device": None}, "model": model.cfg.to_dict(), "model_name": type(model).__name__}
     if sp.is_file():
-        state = torch.load(sp, map_location=cfg.device, weights_only=True)
+        try:
+            state = torch.load(sp, map_location=cfg.device, weights_only=True)
+            if not isinstance(state, dict) or not {"run_id", "model", "optimizer", "history", "best", "epoch"} <= set(state):
+                raise ValueError("fields missing")
+        except Exception as exc:  # noqa: BLE001 - truncated, foreign or corrupt file
+            raise UserError(
+                f"{sp}: training state file is corrupt ({type(exc).__name__}); delete it to start over "
+                f"(the best checkpoint {out.name}, if any, is kept)"
+            ) from None
         if state.get("run_id") != json.loads(json.dumps(run_id)):
             raise UserError(
                 f"{sp} holds a run with other settings; delete it (and {out.name}) to start over, "
@@ -197,7 +217,10 @@ def train(
             "epoch": epoch + 1,
         }
         tmp = sp.with_name(sp.name + ".part")
-        torch.save(state, tmp)
-        tmp.replace(sp)
+        try:
+            torch.save(state, tmp)
+            tmp.replace(sp)
+        except OSError as exc:
+            raise UserError(f"{sp}: cannot write the training state ({exc.strerror or exc})") from None
         _write_logs(out, history)
     return history

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import json
 import time
 from pathlib import Path
 
@@ -64,8 +63,18 @@ def windows_in_model_units(dirs: list[Path], model: DataSpec, cache_dir: Path | 
 
 
 def run(args: argparse.Namespace) -> int:
-    if args.samples < 1 or args.seeds < 1:
-        raise UserError("--samples and --seeds must be at least 1")
+    from sfem_sumo.closed_loop import check_memory
+    from sfem_sumo.run_folder import check_writable, write_json
+
+    if args.samples < 1 or args.seeds < 1 or args.batch_size < 1 or args.max_scene < 1:
+        raise UserError("--samples, --seeds, --batch-size and --max-scene must be at least 1")
+    if args.scene_radius is not None and not (args.scene_radius > 0 and np.isfinite(args.scene_radius)):
+        raise UserError(f"--scene-radius {args.scene_radius!r}: must be a positive finite number")
+    for option, path in (("--json", args.json), ("--save-samples", args.save_samples)):
+        if path is not None:  # fail before the evaluation, not after it
+            if path.is_dir():
+                raise UserError(f"{option} {path}: is a folder; give a file name")
+            check_writable(path.parent if str(path.parent) else Path("."), option)
     ckpt = load_checkpoint(args.checkpoint, args.device)
     model = ckpt.model
     ws, units_note = windows_in_model_units(args.data, ckpt.data, args.cache_dir)
@@ -74,6 +83,9 @@ def run(args: argparse.Namespace) -> int:
         units_note += f"; windows split into neighbourhoods of radius {args.scene_radius:g} {ckpt.data.units}"
     if ws.n_windows == 0:
         raise UserError(f"{args.data}: no 20-frame windows with at least 2 agents")
+    # samples of every agent are kept (K, A, 12, 2) float32, plus about as much in working arrays
+    check_memory(2 * args.samples * ws.n_agents * ws.config.pred_len * 2 * 4,
+                 f"--samples {args.samples} for {ws.n_agents:,} agents")
     t0 = time.perf_counter()
     summary, first = evaluate_model(model, ws, args.samples, args.seeds, args.batch_size, args.device)
     seconds = time.perf_counter() - t0
@@ -100,8 +112,7 @@ def run(args: argparse.Namespace) -> int:
     print(units_note)
     print(format_table(result))
     if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(result, indent=1))
+        write_json(args.json, result)  # strict JSON: a non-finite number is written as null
     if args.save_samples:
         args.save_samples.parent.mkdir(parents=True, exist_ok=True)
         obs_len = ws.config.obs_len

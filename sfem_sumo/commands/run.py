@@ -78,23 +78,29 @@ def add_parser(sub) -> None:
                    help="ticks between two commits of the run folder: parquet parts closed and "
                    "metrics.json refreshed, what survives a kill -9 (default 50 = 20 s simulated)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    from sfem_sumo.safety.cli import add_arguments
+
+    add_arguments(p)  # --careless, --control, --ab
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
     from sfem_sumo.closed_loop import (
+        MEMORY_CHECK_AGENTS,
         RunConfig,
+        check_memory,
         default_checkpoint,
         default_out,
         parse_region,
         prepare_out,
-        run_closed_loop,
+        samples_memory,
     )
     from sfem_sumo.predict import Predictor
     from sfem_sumo.sim import read_sumocfg
 
     if args.samples < 0:
         raise UserError("--samples must be >= 0")
+    check_memory(samples_memory(args.samples), f"--samples {args.samples} at {MEMORY_CHECK_AGENTS} agents per tick")
     if args.duration is not None and not (args.duration > 0 and math.isfinite(args.duration)):
         raise UserError("--duration must be a positive number of seconds")
     if args.max_gui_agents < 0 or args.max_scene < 1 or args.threads < 1 or args.commit_ticks < 1:
@@ -129,7 +135,10 @@ def run(args: argparse.Namespace) -> int:
         max_scene=args.max_scene, seed=args.seed, max_gui_agents=args.max_gui_agents, quiet=args.quiet,
         cv_noise=cv_noise, threads=args.threads, sumo_args=sumo_args, commit_ticks=args.commit_ticks,
     )
-    doc = run_closed_loop(cfg, predictor=predictor)
+    from sfem_sumo.safety.cli import run_with_safety  # --careless, --control, --ab
+
+    doc = run_with_safety(cfg, args, predictor, lambda: Predictor.from_checkpoint(
+        checkpoint, samples=args.samples, radius=args.radius, max_scene=args.max_scene, seed=args.seed))
     if not args.quiet:
         o, b, c = doc.get("overall", {}), doc.get("baseline_cv", {}).get("overall", {}), doc.get("counts", {})
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 from dataclasses import fields
 from pathlib import Path
 
@@ -97,8 +98,15 @@ def prepare_windows(dirs: list[Path], args: argparse.Namespace) -> WindowSet:
 
 
 def run(args: argparse.Namespace) -> int:
+    from sfem_sumo.run_folder import check_writable
+
     if args.device.startswith("cuda") and not torch.cuda.is_available():
         raise UserError("--device cuda: no CUDA device is available on this machine")
+    if args.out.is_dir():
+        raise UserError(f"--out {args.out}: is a folder; give the checkpoint's file name (e.g. model.pt)")
+    check_writable(args.out.parent if str(args.out.parent) else Path("."))  # fail now, not after an epoch
+    if args.scene_radius is not None and not math.isfinite(args.scene_radius):
+        raise UserError(f"--scene-radius {args.scene_radius!r}: must be a finite number")
     cfg = TrainConfig(
         epochs=args.epochs,
         lr=args.lr,

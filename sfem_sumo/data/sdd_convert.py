@@ -15,6 +15,7 @@ Rows are written grouped by track, in the raw file's order.
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -49,9 +50,14 @@ def convert_raw_annotations(path: str | Path) -> str:
                 f"{path}:{i}: unknown label {label!r}; expected one of {', '.join(CLASS_NAMES)}"
             )
         try:
-            rows.append([float(v) for v in parts[:6]])
+            values = [float(v) for v in parts[:9]]
         except ValueError:
             raise DataFormatError(f"{path}:{i}: non-numeric field in {line.strip()[:80]!r}") from None
+        if not all(math.isfinite(v) for v in values):
+            raise DataFormatError(f"{path}:{i}: non-finite number (NaN or inf) in {line.strip()[:80]!r}")
+        if values[5] != int(values[5]) or values[5] < 0:
+            raise DataFormatError(f"{path}:{i}: frame {parts[5]!r} is not a whole number >= 0")
+        rows.append(values[:6])
         labels.append(label)
     if not rows:
         raise DataFormatError(f"{path}: no annotation rows")
@@ -62,6 +68,11 @@ def convert_raw_annotations(path: str | Path) -> str:
     frame = table[:, 5].astype(np.int64)
     max_x, max_y = x.max(), y.max()
     keep = frame % FRAME_STRIDE == 0
+    if not keep.any():
+        raise DataFormatError(
+            f"{path}: no frame number is divisible by {FRAME_STRIDE} (the processed split keeps every "
+            f"{FRAME_STRIDE}th video frame); is this an SDD annotation file?"
+        )
     keep &= (x >= max_x * BORDER_FRACTION) & (x <= max_x - max_x * BORDER_FRACTION)
     keep &= (y >= max_y * BORDER_FRACTION) & (y <= max_y - max_y * BORDER_FRACTION)
     out = [
@@ -83,14 +94,18 @@ def convert_raw_tree(raw_root: str | Path, out_dir: str | Path) -> list[Path]:
         raise DataFormatError(
             f"{raw_root}: no '<scene>/video<N>/annotations.txt' files found (expected the raw SDD layout)"
         )
-    out_dir.mkdir(parents=True, exist_ok=True)
-    written = []
-    for src in sources:
-        scene = src.parent.parent.name
-        video = src.parent.name.removeprefix("video")
-        target = out_dir / f"stan_{scene}_{video}.txt"
-        tmp = target.with_suffix(".txt.part")
-        tmp.write_text(convert_raw_annotations(src), encoding="utf-8")
-        tmp.replace(target)
-        written.append(target)
-    return written
+    targets = [out_dir / f"stan_{src.parent.parent.name}_{src.parent.name.removeprefix('video')}.txt" for src in sources]
+    if out_dir.is_dir():
+        others = sorted(p.name for p in out_dir.iterdir() if p not in targets)
+        if others:
+            raise DataFormatError(
+                f"{out_dir}: holds other files ({', '.join(others[:3])}{', ...' if len(others) > 3 else ''}); "
+                "convert into an empty folder so that old and new files are not mixed"
+            )
+    from sfem_sumo.run_folder import check_writable, write_text
+
+    check_writable(out_dir, "OUT_DIR")
+    texts = [convert_raw_annotations(src) for src in sources]  # every file checked before any is written
+    for target, text in zip(targets, texts, strict=True):
+        write_text(target, text)
+    return targets

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import logging
 import os
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -201,7 +202,7 @@ def load_windows(
     if path.is_file():
         try:
             with np.load(path, allow_pickle=False) as z:
-                return WindowSet(
+                cached = WindowSet(
                     traj=z["traj"],
                     class_id=z["class_id"],
                     agent_id=z["agent_id"],
@@ -211,8 +212,17 @@ def load_windows(
                     files=tuple(str(s) for s in z["files"]),
                     config=config,
                 )
-        except (OSError, KeyError, ValueError):
-            pass  # a broken cache entry is rebuilt below
+            if len(cached.window_ptr) and int(cached.window_ptr[-1]) > len(cached.traj):
+                raise ValueError("window pointers beyond the trajectories")
+            return cached
+        except Exception as exc:  # noqa: BLE001 - BadZipFile, EOFError, zlib errors, ...: rebuild
+            logging.getLogger(__name__).warning(
+                "window cache %s is corrupt (%s); rebuilding it", path, type(exc).__name__
+            )
+            try:
+                path.unlink(missing_ok=True)
+            except OSError:
+                pass  # a read-only cache: the entry is rebuilt in memory only
     ws = build_windows(files, config)
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
