@@ -1,8 +1,8 @@
 """The SUMO side of safety: careless drivers, prediction-aware slowing, traffic statistics.
 
 - :class:`Careless` - a share of the drivers (chosen by a hash of seed and vehicle id, so the
-  same vehicles in an A/B pair of runs) ignore foes and pedestrians: junction-model parameters
-  set on each vehicle as it departs (``vehicle.setParameter("junctionModel.<param>")``), the
+  same vehicles in an A/B pair of runs) ignore pedestrians, cyclists and right of way: set on
+  each vehicle as it departs through TraCI (``junctionModel.ignoreTypes``, speed mode); the
   scenario's files are never touched.
 - :class:`SlowDownPolicy` - ``--control slow``/``stop``: a vehicle whose predicted path
   conflicts with a pedestrian's or cyclist's with probability >= ``threshold`` is slowed through
@@ -27,14 +27,11 @@ from sfem_sumo.safety.conflicts import VEH_CYC, VEH_PED, vehicle_side
 
 POLICIES = ("none", "slow", "stop")
 
-#: Junction-model parameters of a careless driver (SUMO's names; see docs/safety.md).
-CARELESS_PARAMS: tuple[tuple[str, str], ...] = (
-    ("junctionModel.jmIgnoreFoeProb", "1"),  # ignore foes that are slow...
-    ("junctionModel.jmIgnoreFoeSpeed", "100"),  # ...up to this speed (all of them)
-    ("junctionModel.jmIgnoreJunctionFoeProb", "1"),  # ignore foes already on the junction
-    ("junctionModel.jmCrossingGap", "0"),  # no gap kept to pedestrians on crossings
-    ("junctionModel.impatience", "1"),
-)
+#: Speed mode of a careless driver: SUMO's default 31 without bit 3 (regard right of way at
+#: intersections) and with bit 5 (disregard right of way within intersections): 0b110111.
+CARELESS_SPEED_MODE = 55
+#: vClasses whose vehicle types a careless driver ignores at junctions (``junctionModel.ignoreTypes``).
+IGNORED_VCLASSES = ("pedestrian", "bicycle", "scooter")
 
 
 def sumo_safety_args(out: Path) -> tuple[str, ...]:
@@ -54,30 +51,39 @@ def _chosen(seed: int, agent_id: str, share: float) -> bool:
 
 @dataclass
 class Careless:
-    """Makes ``share`` of the motor vehicles (cars, buses, carts) careless as they appear."""
+    """Makes ``share`` of the motor vehicles (cars, buses, carts) careless as they appear.
+
+    A careless driver ignores pedestrians and cyclists at junctions and crossings
+    (``junctionModel.ignoreTypes`` = every loaded vType of :data:`IGNORED_VCLASSES`) and right
+    of way (:data:`CARELESS_SPEED_MODE`); it still brakes for red lights and its leader.
+    """
 
     sim: object
     share: float
     seed: int = 0
-    params: tuple[tuple[str, str], ...] = CARELESS_PARAMS
     seen: set = field(default_factory=set)
     chosen: int = 0
     considered: int = 0
+    ignored_types: str | None = None
 
     def on_snapshot(self, snap) -> None:
         motor = np.isin(snap.class_id, [CAR, BUS, CART]) & ~snap.is_person
+        if self.ignored_types is None:
+            self.ignored_types = " ".join(self.sim.vehicle_types(IGNORED_VCLASSES))
         for vid in snap.agent_ids[motor]:  # new vehicles only: a few per tick
             if vid in self.seen:
                 continue
             self.seen.add(vid)
             self.considered += 1
             if _chosen(self.seed, str(vid), self.share):
-                ok = all(self.sim.set_vehicle_parameter(str(vid), k, v) for k, v in self.params)
+                ok = self.sim.set_speed_mode(str(vid), CARELESS_SPEED_MODE)
+                if self.ignored_types:
+                    ok &= self.sim.set_vehicle_parameter(str(vid), "junctionModel.ignoreTypes", self.ignored_types)
                 self.chosen += int(ok)
 
     def summary(self) -> dict:
         return {"share": self.share, "vehicles": self.considered, "careless": self.chosen,
-                "parameters": dict(self.params)}
+                "speed_mode": CARELESS_SPEED_MODE, "ignored_types": self.ignored_types}
 
 
 @dataclass

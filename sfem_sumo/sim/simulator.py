@@ -77,6 +77,22 @@ def _import_libsumo():
     return libsumo
 
 
+def _without_outputs(args) -> list[str]:
+    """``args`` minus output options (``start`` adds each one redirected into the output folder)."""
+    from sfem_sumo.sim.config import OUTPUT_OPTIONS
+
+    kept, skip = [], False
+    for a in args:
+        if skip:
+            skip = False
+            continue
+        if a.startswith("-") and a.lstrip("-").split("=", 1)[0] in OUTPUT_OPTIONS:
+            skip = "=" not in a
+            continue
+        kept.append(a)
+    return kept
+
+
 def _read(path: str | None) -> str:
     if not path:
         return ""
@@ -214,7 +230,7 @@ class Simulator:
             cmd += ["--seed", str(int(self.config.seed))]
         if self.config.gui:
             cmd += ["--start", "true", "--quit-on-end", "true"]
-        return cmd + list(self.config.extra_args)
+        return cmd + _without_outputs(self.config.extra_args)
 
     def start(self) -> Simulator:
         """Start SUMO; raises :class:`UserError` when SUMO rejects the input."""
@@ -477,6 +493,14 @@ class Simulator:
     def set_vehicle_parameter(self, vehicle_id: str, key: str, value: str) -> bool:
         """``vehicle.setParameter`` (e.g. ``junctionModel.jmIgnoreFoeProb``); False when gone."""
         return self._vehicle_call(lambda m: m.vehicle.setParameter(vehicle_id, key, str(value)))
+
+    def set_speed_mode(self, vehicle_id: str, mode: int) -> bool:
+        """TraCI ``vehicle.setSpeedMode`` (bit field; 31 is SUMO's default); False when gone."""
+        return self._vehicle_call(lambda m: m.vehicle.setSpeedMode(vehicle_id, int(mode)))
+
+    def vehicle_types(self, vclasses: tuple[str, ...]) -> list[str]:
+        """Ids of the loaded vehicle types whose vClass is one of ``vclasses`` (persons' too)."""
+        return self._call(lambda m: [t for t in m.vehicletype.getIDList() if m.vehicletype.getVehicleClass(t) in vclasses])
 
     def _vehicle_call(self, fn) -> bool:
         module = self._require()

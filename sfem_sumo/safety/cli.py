@@ -1,0 +1,249 @@
+"""``sfem-sumo run`` safety options: ``--careless``, ``--control``, ``--ab``, SSM cross-check.
+
+:func:`add_arguments` adds the options to the ``run`` parser; :func:`run_with_safety` runs one
+run (or the A/B pair: the same scenario and seed with control off, then on, into
+``<out>/control_off`` and ``<out>/control_on``), then reads SUMO's SSM and collision outputs
+into the ``conflicts`` block of each run's ``metrics.json`` and writes ``ab.json``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import logging
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+from sfem_sumo.errors import UserError
+from sfem_sumo.safety.control import POLICIES
+
+logger = logging.getLogger("sfem_sumo.safety")
+
+
+def _share(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a share in [0, 1], got {text!r}") from None
+    if not 0.0 <= v <= 1.0:
+        raise argparse.ArgumentTypeError(f"expected a share in [0, 1], got {text!r}")
+    return v
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    """The safety options of ``sfem-sumo run``."""
+    g = p.add_argument_group("safety (docs/safety.md)")
+    g.add_argument("--careless", type=_share, default=0.0, metavar="SHARE",
+                   help="make this share of the motor vehicles careless: they ignore foes and pedestrians "
+                   "(junction-model parameters set at run time; the scenario files are not changed)")
+    g.add_argument("--control", choices=POLICIES, default="none",
+                   help="prediction-aware control: 'slow' (to 2 m/s) or 'stop' a vehicle whose predicted "
+                   "path conflicts with a pedestrian's or cyclist's (default none)")
+    g.add_argument("--control-threshold", type=_share, default=0.3, metavar="P",
+                   help="conflict probability at which --control acts (default 0.3)")
+    g.add_argument("--ab", action="store_true",
+                   help="A/B: run twice with the same seed, control off then on (--control, default slow), "
+                   "into OUT/control_off and OUT/control_on, and compare them in OUT/ab.json")
+    g.add_argument("--ssm", action="store_true",
+                   help="SUMO's SSM device and junction collision checks on (implied by --careless, --control, --ab)")
+    g.add_argument("--no-conflicts", action="store_true", help="do not score predicted conflicts")
+
+
+def run_with_safety(cfg, args: argparse.Namespace, predictor, make_predictor) -> dict:
+    """Run ``cfg`` with the safety options of ``args``; returns the (last) run's metrics."""
+    from sfem_sumo.closed_loop import prepare_out, run_closed_loop
+
+    careless, control = float(getattr(args, "careless", 0.0)), getattr(args, "control", "none")
+    ab = bool(getattr(args, "ab", False))
+    if getattr(args, "no_conflicts", False) and (control != "none" or ab):
+        raise UserError("--control and --ab need conflict scoring (drop --no-conflicts)")
+    cfg = dataclasses.replace(
+        cfg, conflicts=not getattr(args, "no_conflicts", False), careless=careless, control=control,
+        control_threshold=float(getattr(args, "control_threshold", 0.3)),
+        safety_outputs=bool(careless > 0 or control != "none" or ab or getattr(args, "ssm", False)),
+    )
+    if not ab:
+        doc = run_closed_loop(cfg, predictor=predictor)
+        add_sumo_outputs(Path(cfg.out))
+        return doc
+    out = Path(cfg.out)
+    policy = control if control != "none" else "slow"
+    docs = {}
+    for name, pol, pred in (("control_off", "none", predictor), ("control_on", policy, None)):
+        sub = out / name
+        prepare_out(sub, True)
+        docs[name] = run_closed_loop(dataclasses.replace(cfg, out=str(sub), control=pol),
+                                     predictor=pred if pred is not None else make_predictor())
+        add_sumo_outputs(sub)
+    table = compare_ab(out / "control_off", out / "control_on")
+    text = json.dumps(table, indent=1)
+    for folder in (out, out / "control_on"):
+        tmp = folder / "ab.json.part"
+        tmp.write_text(text)
+        tmp.replace(folder / "ab.json")
+    try:  # the control-on report shows the A/B table
+        from sfem_sumo.report import write_report
+
+        write_report(out / "control_on")
+    except Exception:  # noqa: BLE001 - the runs are done; the report must not hide them
+        logger.exception("report with the A/B table failed")
+    if not getattr(args, "quiet", False):
+        print(format_ab(table))
+    return docs["control_on"]
+
+
+# ============================================================================ SUMO outputs
+
+
+def read_ssm(path: Path) -> list[dict]:
+    """Conflicts of a SUMO SSM output file: ego, foe, begin, end, min TTC, PET (None if absent)."""
+    rows = []
+    if not path.is_file() or path.stat().st_size == 0:
+        return rows
+    try:
+        root = ET.parse(path).getroot()
+    except ET.ParseError as exc:
+        raise UserError(f"{path}: not a readable SSM output: {exc}") from None
+    def value(c, tag):
+        e = c.find(tag)
+        v = None if e is None else e.get("value")
+        try:
+            return float(v) if v not in (None, "NA") else None
+        except ValueError:
+            return None
+
+    for c in root.iter("conflict"):
+        rows.append({"ego": c.get("ego"), "foe": c.get("foe"), "begin": float(c.get("begin", "nan")),
+                     "end": float(c.get("end", "nan")), "min_ttc": value(c, "minTTC"), "pet": value(c, "PET")})
+    return rows
+
+
+def read_collisions(path: Path) -> list[dict]:
+    """Collisions of a SUMO collision output file (attributes as strings)."""
+    if not path.is_file() or path.stat().st_size == 0:
+        return []
+    try:
+        root = ET.parse(path).getroot()
+    except ET.ParseError as exc:
+        raise UserError(f"{path}: not a readable collision output: {exc}") from None
+    return [dict(c.attrib) for c in root.iter("collision")]
+
+
+def _is_person_type(t: str | None) -> bool:
+    return bool(t) and ("PED" in t.upper() or "pedestrian" in t.lower() or t.lower() == "ped")
+
+
+def add_sumo_outputs(run_dir: Path) -> dict:
+    """Cross-check SSM (vehicle-vehicle) and count collisions; added to ``metrics.json``."""
+    from sfem_sumo.run_folder import write_json
+
+    path = run_dir / "metrics.json"
+    if not path.is_file():
+        return {}
+    doc = json.loads(path.read_text())
+    block = doc.get("conflicts")
+    if not isinstance(block, dict):
+        return {}
+    sumo = run_dir / "sumo"
+    ssm_file, coll_file = sumo / "ssm.xml", sumo / "collisions.xml"
+    extra = {}
+    if ssm_file.is_file():
+        ssm = read_ssm(ssm_file)
+        pet = [r for r in ssm if r["pet"] is not None and r["pet"] < 2.0]
+        ttc = [r for r in ssm if r["min_ttc"] is not None and r["min_ttc"] < 3.0]
+        ssm_pairs = {frozenset((r["ego"], r["foe"])) for r in pet + ttc}
+        ev = block.get("events", {})
+        ours = {frozenset(a) for a, k in zip(ev.get("agents", []), ev.get("kind", []), strict=False) if k == "vehicle-vehicle"}
+        extra["ssm"] = {
+            "file": str(ssm_file.relative_to(run_dir)), "encounters": len(ssm), "pet_below_2s": len(pet),
+            "ttc_below_3s": len(ttc), "pairs": len(ssm_pairs), "our_vehicle_pairs": len(ours),
+            "our_pairs_also_in_ssm": len(ours & ssm_pairs), "ssm_pairs_also_ours": len(ssm_pairs & ours),
+        }
+    if coll_file.is_file():
+        col = read_collisions(coll_file)
+        inter = [c for c in col if _is_person_type(c.get("victimType")) or _is_person_type(c.get("colliderType"))
+                 or c.get("type", "").startswith("sharedLane") or "walkingarea" in c.get("lane", "") or "crossing" in c.get("type", "")]
+        extra["collisions"] = {"file": str(coll_file.relative_to(run_dir)), "total": len(col), "intermodal": len(inter),
+                               "by_type": _count(c.get("type", "?") for c in col)}
+    if extra:
+        block.update(extra)
+        write_json(path, doc)
+    return extra
+
+
+def _count(items) -> dict:
+    out: dict[str, int] = {}
+    for x in items:
+        out[x] = out.get(x, 0) + 1
+    return out
+
+
+# ============================================================================ A/B
+
+
+def _get(d, *keys, default=None):
+    for k in keys:
+        if not isinstance(d, dict) or k not in d:
+            return default
+        d = d[k]
+    return d
+
+
+def compare_ab(off_dir: Path, on_dir: Path) -> dict:
+    """The A/B table: conflicts by severity, min separation, collisions, hard braking, travel time."""
+    import numpy as np
+
+    a = json.loads((off_dir / "metrics.json").read_text()).get("conflicts", {})
+    b = json.loads((on_dir / "metrics.json").read_text()).get("conflicts", {})
+    rows = {}
+
+    def row(name, va, vb):
+        rel = (vb - va) / va if isinstance(va, (int, float)) and isinstance(vb, (int, float)) and va else None
+        rows[name] = {"off": va, "on": vb, "change": rel}
+
+    row("true conflicts", _get(a, "true_conflicts", "overall"), _get(b, "true_conflicts", "overall"))
+    row("severe conflicts", _get(a, "true_conflicts", "severe"), _get(b, "true_conflicts", "severe"))
+    for kind in ("vehicle-pedestrian", "vehicle-cyclist", "vehicle-vehicle"):
+        for what in ("events", "severe"):
+            row(f"{kind} {'conflicts' if what == 'events' else 'severe'}",
+                _get(a, "true_conflicts", "per_kind", kind, what, default=0), _get(b, "true_conflicts", "per_kind", kind, what, default=0))
+    for kind in ("vehicle-pedestrian", "vehicle-cyclist"):
+        for lim, upto in (("< 1 m", 2), ("< 2 m", 4)):
+            ca, cb = _get(a, "min_separation", kind, "counts"), _get(b, "min_separation", kind, "counts")
+            row(f"{kind} encounters closer than {lim}", sum(ca[:upto]) if ca else 0, sum(cb[:upto]) if cb else 0)
+    row("intermodal collisions (SUMO)", _get(a, "collisions", "intermodal"), _get(b, "collisions", "intermodal"))
+    row("collisions (SUMO)", _get(a, "collisions", "total"), _get(b, "collisions", "total"))
+    row("hard braking events", _get(a, "traffic", "hard_braking", "total"), _get(b, "traffic", "hard_braking", "total"))
+    # travel time per class over the trips completed in both runs (same agent id)
+    ta, tb = _get(a, "traffic", "trips", default={}) or {}, _get(b, "traffic", "trips", default={}) or {}
+    da = dict(zip(ta.get("agent_id", []), zip(ta.get("class", []), ta.get("duration", []), strict=True), strict=True))
+    db = dict(zip(tb.get("agent_id", []), tb.get("duration", []), strict=True))
+    common = sorted(set(da) & set(db))
+    travel = {}
+    for cls in sorted({da[k][0] for k in common}):
+        ks = [k for k in common if da[k][0] == cls]
+        off = float(np.mean([da[k][1] for k in ks]))
+        on = float(np.mean([db[k] for k in ks]))
+        travel[cls] = {"trips": len(ks), "off_s": off, "on_s": on, "change": (on - off) / off if off else None}
+    if common:
+        off = float(np.mean([da[k][1] for k in common]))
+        on = float(np.mean([db[k] for k in common]))
+        travel["all"] = {"trips": len(common), "off_s": off, "on_s": on, "change": (on - off) / off if off else None}
+    return {"off": str(off_dir), "on": str(on_dir), "rows": rows, "travel_time": travel,
+            "control": _get(b, "control"), "careless": _get(b, "careless")}
+
+
+def format_ab(table: dict) -> str:
+    """The A/B table as aligned text."""
+    def f(v):
+        if v is None:
+            return "n/a"
+        return f"{v:+.1%}" if isinstance(v, float) and abs(v) <= 100 else f"{v}"
+
+    lines = [f"{'A/B (control off -> on)':<48} {'off':>8} {'on':>8} {'change':>8}"]
+    for name, r in table["rows"].items():
+        lines.append(f"{name:<48} {r['off'] if r['off'] is not None else 'n/a':>8} {r['on'] if r['on'] is not None else 'n/a':>8} {f(r['change']):>8}")
+    for cls, r in table["travel_time"].items():
+        lines.append(f"{'travel time ' + cls + ' (s, ' + str(r['trips']) + ' trips)':<48} {r['off_s']:>8.1f} {r['on_s']:>8.1f} {f(r['change']):>8}")
+    return "\n".join(lines)
