@@ -49,6 +49,9 @@ class PluginPrediction:
         position: (A, 2) current positions.
         mean: (A, 12, 2) mean prediction for the next 12 ticks (0.4 ... 4.8 s).
         samples: (K, A, 12, 2) samples.
+        conflicts: nearby pairs' predicted conflict probabilities
+            (:class:`sfem_sumo.safety.conflicts.ConflictPairs`; ``None`` when switched off with
+            ``predictor.conflicts = False``).
     """
 
     time: float
@@ -59,6 +62,7 @@ class PluginPrediction:
     position: np.ndarray
     mean: np.ndarray
     samples: np.ndarray
+    conflicts: Any = None
 
     def __len__(self) -> int:
         return int(self.track_ids.shape[0])
@@ -77,6 +81,7 @@ class SFEMPredictor:
         self.history = HistoryBuffer(max(predictor.history_ticks, 8))
         self.last: Snapshot | None = None
         self._last_pred: PluginPrediction | None = None
+        self.conflicts = True  # pair conflict probabilities in every step() (docs/safety.md)
 
     @classmethod
     def attach(
@@ -128,5 +133,14 @@ class SFEMPredictor:
             position=hist.xy[:, -1] if len(hist) else np.empty((0, 2)),
             mean=pred.mean,
             samples=pred.samples,
+            conflicts=self._conflicts(hist, pred) if self.conflicts else None,
         )
         return self._last_pred
+
+    @staticmethod
+    def _conflicts(hist, pred):
+        from sfem_sumo.safety.conflicts import predicted_pairs
+
+        samples = pred.samples if pred.samples.shape[0] else np.asarray(pred.mean)[None]
+        last = hist.xy[:, -1] if len(hist) else np.empty((0, 2))
+        return predicted_pairs(last, hist.class_id, hist.agent_ids, samples)

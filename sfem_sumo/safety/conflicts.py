@@ -286,3 +286,44 @@ def truth_conflicts(
         for name in ("conflict", "severe", "ttc", "min_sep", "pet", "ongoing"):
             getattr(out, name)[idx] = getattr(r, name)
     return out
+
+
+@dataclass(frozen=True)
+class ConflictPairs:
+    """Nearby pairs of one tick and their predicted conflicts (P pairs).
+
+    Attributes:
+        i, j: (P,) indices of the two agents in the tick's prediction arrays, ``i < j``.
+        agent_i, agent_j: (P,) their SUMO ids.
+        kind: (P,) pair kind ids (:data:`KIND_NAMES`).
+        prob: (P,) probability of a conflict within the horizon (share of the K samples).
+        severe: (P,) probability of a severe conflict.
+        ttc: (P,) expected time to conflict (s) over the conflicting samples, NaN when none.
+    """
+
+    i: np.ndarray
+    j: np.ndarray
+    agent_i: np.ndarray
+    agent_j: np.ndarray
+    kind: np.ndarray
+    prob: np.ndarray
+    severe: np.ndarray
+    ttc: np.ndarray
+
+    def __len__(self) -> int:
+        return int(self.i.shape[0])
+
+
+def predicted_pairs(
+    last_xy: np.ndarray, class_id: np.ndarray, agent_ids: np.ndarray, samples: np.ndarray, cfg: ConflictConfig | None = None
+) -> ConflictPairs:
+    """Candidate pairs of A agents and their conflict probabilities from ``samples`` (K, A, T, 2)."""
+    cfg = cfg or ConflictConfig()
+    last_xy = np.asarray(last_xy, dtype=np.float64).reshape(-1, 2)
+    if len(last_xy):
+        i, j, kind = candidate_pairs(last_xy, np.asarray(class_id, dtype=np.int64), cfg)
+    else:
+        i = j = kind = np.empty(0, dtype=np.int64)
+    out = pair_probabilities(samples, last_xy, i, j, kind, cfg)
+    ids = np.asarray(agent_ids, dtype=object)
+    return ConflictPairs(i, j, ids[i], ids[j], kind, out["prob"], out["severe"], out["ttc"])
