@@ -5,9 +5,10 @@
   each vehicle as it departs through TraCI (``junctionModel.ignoreTypes``, speed mode); the
   scenario's files are never touched.
 - :class:`SlowDownPolicy` - ``--control slow``/``stop``: a vehicle whose predicted path
-  conflicts with a pedestrian's or cyclist's with probability >= ``threshold`` is slowed through
-  TraCI (``vehicle.slowDown`` to ``speed``) and released (``setSpeed(-1)``) once no warning has
-  concerned it for ``release_ticks`` ticks.
+  conflicts with a pedestrian's or cyclist's with probability >= ``threshold`` within ``max_ttc``
+  seconds (3 s, SSM's TTC threshold) is slowed through TraCI (``vehicle.slowDown`` to ``speed`` at
+  a comfortable ``decel``) and released (``setSpeed(-1)``) once no warning has concerned it for
+  ``release_ticks`` ticks.
 - :class:`TrafficStats` - hard-braking events and travel times per class, from the snapshots.
 - :func:`sumo_safety_args` - SUMO options of a safety run: SSM device (vehicle-vehicle
   TTC/PET into ``ssm.xml``), junction collision checks with intermodal collisions reported
@@ -94,9 +95,9 @@ class SlowDownPolicy:
     name: str = "slow"
     threshold: float = 0.3
     speed: float = 2.0  # m/s target ("stop": 0)
-    decel_time: float = 1.0  # s over which slowDown reaches the target
+    decel: float = 3.0  # m/s², comfortable: slowDown takes (v - speed) / decel seconds
     release_ticks: int = 3
-    max_ttc: float = 4.8  # act only on conflicts expected within this many seconds
+    max_ttc: float = 3.0  # act only on conflicts expected this soon (SSM's TTC threshold, s)
     held: dict = field(default_factory=dict)  # vehicle id -> ticks since its last warning
     actions: int = 0
     held_ticks: int = 0
@@ -106,10 +107,11 @@ class SlowDownPolicy:
         hot = vru & (latest["prob"] >= self.threshold) & (np.nan_to_num(latest["ttc"], nan=np.inf) <= self.max_ttc)
         side = vehicle_side(latest["class_i"], latest["class_j"])
         ids = np.where(side == 0, latest["agent_i"], latest["agent_j"])[hot]
-        warned = {str(v) for v in ids}
-        for vid in warned:
+        speeds = np.where(side == 0, latest["speed_i"], latest["speed_j"])[hot]
+        warned = dict(zip((str(v) for v in ids), speeds.tolist(), strict=True))
+        for vid, v in warned.items():
             if vid not in self.held:
-                if self.sim.slow_down(vid, self.speed, self.decel_time):
+                if self.sim.slow_down(vid, self.speed, max(0.4, (v - self.speed) / self.decel)):
                     self.actions += 1
                 else:
                     continue
@@ -124,7 +126,8 @@ class SlowDownPolicy:
         self.held_ticks += len(self.held)
 
     def summary(self) -> dict:
-        return {"policy": self.name, "threshold": self.threshold, "speed": self.speed, "release_ticks": self.release_ticks,
+        return {"policy": self.name, "threshold": self.threshold, "speed": self.speed, "decel": self.decel,
+                "max_ttc": self.max_ttc, "release_ticks": self.release_ticks,
                 "slowdowns": self.actions, "vehicle_seconds_held": self.held_ticks * 0.4}
 
 
