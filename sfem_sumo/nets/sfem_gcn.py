@@ -162,14 +162,25 @@ class SFEMGCN(nn.Module):
     def forward(self, obs: torch.Tensor, class_id: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
         """Gaussian parameters of future displacements.
 
+        Computed on packed agents (:func:`sfem_sumo.nets.packed.packed_forward`): the same
+        function as :meth:`forward_padded`, in training and eval mode, about twice as fast.
+
         Args:
             obs: (B, T_obs, N, 2) observed positions in data units.
             class_id: (B, N) int64 class ids.
             mask: (B, N) bool real agents.
 
         Returns:
-            (B, T_pred, N, 5) raw parameters in model units (see :mod:`sfem_sumo.nets.gaussian`).
+            (B, T_pred, N, 5) raw parameters in model units (see :mod:`sfem_sumo.nets.gaussian`),
+            zero at padded agents.
         """
+        from sfem_sumo.nets.packed import packed_forward
+
+        return packed_forward(self, obs, class_id, mask)
+
+    def forward_padded(self, obs: torch.Tensor, class_id: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+        """:meth:`forward` on padded ``(B, C, T, N)`` tensors layer by layer: the reference
+        implementation the packed and edge-list passes are tested against."""
         pos = obs / self.cfg.coord_scale  # (B, T, N, 2)
         vel = torch.cat([torch.zeros_like(pos[:, :1]), pos[:, 1:] - pos[:, :-1]], dim=1)  # (B, T, N, 2)
         m = mask[:, None, None, :].to(pos.dtype)  # (B, 1, 1, N)
