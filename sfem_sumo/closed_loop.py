@@ -31,6 +31,7 @@ import numpy as np
 
 from sfem_sumo.classes import CLASS_NAMES, NUM_CLASSES
 from sfem_sumo.errors import Terminated, UserError
+from sfem_sumo.nets.gaussian import DEFAULT_SAMPLING
 from sfem_sumo.run_folder import RunWriter, StopSignals, prepare_out, write_json
 
 __all__ = ["ClosedLoop", "GuiView", "OnlineScorer", "RunConfig", "RunWriter", "prepare_out", "run_closed_loop"]
@@ -441,6 +442,7 @@ class RunConfig:
     out: str
     duration: float | None = None
     samples: int = 20
+    sampling: str = DEFAULT_SAMPLING  # how the K paths' normals are tied over time (nets.gaussian)
     backend: str = "libsumo"
     gui: bool = False
     region: tuple[float, float, float, float] | None = None
@@ -636,7 +638,8 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
         write_json(out / "config.json", asdict(cfg) | {"created": time.strftime("%Y-%m-%dT%H:%M:%S%z")})
         if state.predictor is None:
             state.predictor = Predictor.from_checkpoint(
-                cfg.checkpoint, samples=cfg.samples, radius=cfg.radius, max_scene=cfg.max_scene, seed=cfg.seed
+                cfg.checkpoint, samples=cfg.samples, radius=cfg.radius, max_scene=cfg.max_scene, seed=cfg.seed,
+                sampling=cfg.sampling,
             )
         predictor = state.predictor
         logger.info("units: %s", predictor.units_note)
@@ -684,8 +687,8 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
                 gui.draw(result)
             if tick_results % max(1, int(cfg.commit_ticks)) == 0:  # a consistent point: between ticks
                 doc = state.doc()
-                writer.commit(doc, loop.scorer.pending)
-                write_json(out / "metrics.json", doc)
+                commit = writer.commit(doc, loop.scorer.pending)
+                write_json(out / "metrics.json", doc | {"commit": commit})  # the same counts as the parts
             if bar is not None and not cfg.quiet:
                 # Set n to the clamped target rather than accumulating rounded increments: float sums
                 # drift a hair past total and tqdm then warns "clamping frac to range [0, 1]".

@@ -289,8 +289,9 @@ class RunWriter:
         """Rows of a final block (scored rows have their truth, unscored ones NaN)."""
         self.predictions.add(prediction_rows(block.slot))
 
-    def commit(self, state: dict | None = None, pending=()) -> int:
-        """Commit the buffered rows as one part per table; returns the commit index.
+    def commit(self, state: dict | None = None, pending=()) -> dict:
+        """Commit the buffered rows as one part per table; returns the commit's ``commit`` block
+        (index, rows committed, pending predictions) as stored in its state.
 
         ``state``: the run's ``metrics.json`` as of now (stored as ``_state-k.json``);
         ``pending``: slots whose future is incomplete, stored as unscored rows in
@@ -303,17 +304,17 @@ class RunWriter:
         if pending:
             blocks = [prediction_rows(s, np.full_like(s.mean, np.nan, dtype=np.float64)) for s in pending]
             _write_parquet(folder / f"_pending-{k:05d}.parquet", _table(self.predictions.schema, blocks))
+        commit = {"index": k, "prediction_rows": self.predictions.rows_committed,
+                  "track_rows": self.tracks.rows_committed, "pending_predictions":
+                  int(sum(len(s.track_ids) for s in pending))}
         if state is not None:
-            commit = {"index": k, "prediction_rows": self.predictions.rows_committed,
-                      "track_rows": self.tracks.rows_committed, "pending_predictions":
-                      int(sum(len(s.track_ids) for s in pending))}
             write_json(folder / f"_state-{k:05d}.json", state | {"commit": commit})
         for old in folder.glob("_*-*"):  # the previous commit's side files
             m = re.search(r"-(\d+)\.", old.name)
             if m and int(m.group(1)) < k:
                 old.unlink(missing_ok=True)
         self.commits = k
-        return k
+        return commit
 
     def close(self) -> None:
         """Commit what is buffered and merge the parts (one file per table)."""

@@ -267,7 +267,9 @@ class Simulator:
                     module.close()
                 except self._exceptions:
                     pass
-                raise self._error("SUMO could not start", exc, _read(captured)) from None
+                error = self._error("SUMO could not start", exc, _read(captured))
+                self.close()  # temporary files and folders
+                raise error from None
             finally:
                 text = _read(captured)
                 Path(captured).unlink(missing_ok=True)
@@ -286,7 +288,9 @@ class Simulator:
                 with _stderr_to(captured):
                     traci.start(cmd, numRetries=1, label=label)
             except self._exceptions as exc:
-                raise self._error("SUMO could not start", exc, _read(captured)) from None
+                error = self._error("SUMO could not start", exc, _read(captured))
+                self.close()
+                raise error from None
             self._module = traci.getConnection(label)
         self._tc = tc
         self._tick = -1
@@ -560,12 +564,13 @@ class Simulator:
 
     def _error(self, what: str, exc: BaseException, extra: str = "") -> UserError:
         messages = _sumo_errors(_read(self._error_log), extra)
-        if not messages and self.config.backend == "traci":
-            # the SUMO process may still be writing its error log while it quits
-            deadline = time.monotonic() + 3.0
+        if not messages and self.config.backend == "traci" and self._error_log:
+            # the SUMO process may still be starting or writing its messages while it quits (an
+            # option error goes to its stderr, captured beside the error log)
+            deadline = time.monotonic() + 10.0
             while not messages and time.monotonic() < deadline:
                 time.sleep(0.05)
-                messages = _sumo_errors(_read(self._error_log))
+                messages = _sumo_errors(_read(self._error_log), _read(self._error_log + ".stderr"))
         text = "; ".join(messages) if messages else " ".join(str(exc).split())
         if not text:
             text = type(exc).__name__

@@ -1,0 +1,416 @@
+"""Fault injection for ``sfem-sumo run``: stop real runs by SIGINT, SIGTERM or SIGKILL at random
+ticks and check what they leave (used by ``tests/test_faults.py`` and ``tools/fault_injection.py``).
+
+Each run is a child process started by a ``forkserver`` (the project is imported once, so a
+child costs no interpreter start-up); it runs ``sfem-sumo run`` exactly as the command line
+does. The parent waits until the run folder's ``metrics.json`` reports a randomly chosen commit
+(so the stop lands at a random tick), waits a random fraction of a second more, and sends the
+signal. :func:`check_stopped` then verifies the folder against a completed reference run of the
+same scenario and seed:
+
+- the exit code (130 SIGINT, 143 SIGTERM, killed by SIGKILL) and, after SIGKILL,
+  ``sfem-sumo report RUN_DIR`` completing the folder;
+- ``predictions.parquet`` and ``tracks.parquet`` readable by ``pandas.read_parquet``,
+  ``metrics.json`` strict JSON, ``report.html`` present;
+- counts equal rows: ``12 x predictions_made`` prediction rows, ``12 x scored`` rows with a
+  truth, one track row per agent of each recorded tick;
+- nothing lost of the recorded ticks: every prediction the reference made at those ticks is
+  there with the same mean, the scored ones with the same truth, and the same track rows.
+"""
+
+from __future__ import annotations
+
+import json
+import multiprocessing
+import os
+import signal
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+HORIZON = 12
+EXPECTED_EXIT = {signal.SIGINT: 130, signal.SIGTERM: 143, signal.SIGKILL: -signal.SIGKILL}
+
+
+@dataclass(frozen=True)
+class FaultConfig:
+    """One scenario to stop: ``sfem-sumo run SCENARIO --duration D --commit-ticks N ...``."""
+
+    scenario: str = "sumo_scenarios/crossroads/crossroads.sumocfg"
+    duration: float = 24.0
+    commit_ticks: int = 5
+    samples: int = 4
+    seed: int = 0
+    checkpoint: str | None = None
+
+    def argv(self, out: Path) -> list[str]:
+        args = ["run", self.scenario, "--out", str(out), "--duration", repr(self.duration), "--quiet",
+                "--commit-ticks", str(self.commit_ticks), "--samples", str(self.samples), "--seed", str(self.seed)]
+        return args + (["--checkpoint", self.checkpoint] if self.checkpoint else [])
+
+
+@dataclass
+class FaultResult:
+    """What one stopped run left and what the check found (``problems`` empty: all fine)."""
+
+    signal: str
+    exit_code: int | None
+    ticks_recorded: int
+    predictions: int
+    lost_predictions: int
+    status: str
+    problems: list[str] = field(default_factory=list)
+
+
+def _child(argv: list[str], log: str) -> None:
+    """Run the CLI in a child process, its output into ``log``."""
+    fd = os.open(log, os.O_WRONLY | os.O_CREAT | os.O_APPEND, 0o644)
+    os.dup2(fd, 1)
+    os.dup2(fd, 2)
+    from sfem_sumo.cli import main
+
+    sys.exit(main(argv))
+
+
+def _context():
+    ctx = multiprocessing.get_context("forkserver")
+    ctx.set_forkserver_preload(["sfem_sumo.cli", "sfem_sumo.closed_loop", "sfem_sumo.predict", "sfem_sumo.report"])
+    return ctx
+
+
+def start(cfg: FaultConfig, out: Path, ctx=None):
+    """Start ``sfem-sumo run`` into ``out`` in a child process; returns the process."""
+    ctx = ctx or _context()
+    proc = ctx.Process(target=_child, args=(cfg.argv(out), str(out) + ".log"), daemon=True)
+    proc.start()
+    return proc
+
+
+def _commit(out: Path) -> int:
+    try:
+        doc = json.loads((out / "metrics.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return 0
+    return int(doc.get("commit", {}).get("index", 0)) if doc.get("status") == "running" else 0
+
+
+def stop_at_random_tick(proc, out: Path, signum: int, rng: np.random.Generator, max_commit: int,
+                        timeout: float = 120.0) -> bool:
+    """Wait for a random commit (1..max_commit) plus up to 0.3 s, then send ``signum``.
+
+    Returns False when the run ended before the signal could be sent."""
+    target = int(rng.integers(1, max_commit + 1))
+    extra = float(rng.uniform(0.0, 0.3))
+    deadline = time.monotonic() + timeout
+    while _commit(out) < target:
+        if not proc.is_alive() or time.monotonic() > deadline:
+            return False
+        time.sleep(0.01)
+    time.sleep(extra)
+    if not proc.is_alive():
+        return False
+    os.kill(proc.pid, signum)
+    return True
+
+
+def _read(out: Path):
+    import pandas as pd
+
+    return pd.read_parquet(out / "predictions.parquet"), pd.read_parquet(out / "tracks.parquet")
+
+
+def check_stopped(out: Path, reference: Path, signum: int, exit_code: int | None) -> FaultResult:
+    """Check a stopped run folder against the reference run (see the module docstring)."""
+    from sfem_sumo.cli import main
+
+    problems = []
+    name = signal.Signals(signum).name
+    if exit_code != EXPECTED_EXIT[signum]:
+        problems.append(f"exit code {exit_code}, expected {EXPECTED_EXIT[signum]}")
+    if signum == signal.SIGKILL:
+        import contextlib
+        import io
+
+        with contextlib.redirect_stdout(io.StringIO()):
+            rc = main(["report", str(out)])
+        if rc != 0:
+            problems.append(f"sfem-sumo report exited {rc}")
+    try:
+        m = json.loads((out / "metrics.json").read_text(encoding="utf-8"))
+        preds, tracks = _read(out)
+    except Exception as exc:  # noqa: BLE001 - any failure to read is what this check reports
+        return FaultResult(name, exit_code, 0, 0, -1, "unreadable", problems + [f"unreadable: {exc}"])
+    if not (out / "report.html").is_file():
+        problems.append("no report.html")
+    c = m.get("counts", {})
+    ticks = m.get("ticks", [])
+    if len(preds) != HORIZON * c.get("predictions_made", -1):
+        problems.append(f"{len(preds)} prediction rows for {c.get('predictions_made')} predictions")
+    if int(preds["true_x"].notna().sum()) != HORIZON * c.get("scored", -1):
+        problems.append(f"{int(preds['true_x'].notna().sum())} scored rows for {c.get('scored')} scored")
+    if len(tracks) != sum(t["n_agents"] for t in ticks):
+        problems.append(f"{len(tracks)} track rows for {sum(t['n_agents'] for t in ticks)} agents in the ticks")
+    lost = 0
+    if ticks:
+        t_last = ticks[-1]["time"] + 1e-6
+        ref_p, ref_t = _read(reference)
+        ref_p, ref_t = ref_p[ref_p["time"] <= t_last], ref_t[ref_t["time"] <= t_last]
+        key = ["time", "track_id", "step"]
+        ours = preds.set_index(key).sort_index()
+        theirs = ref_p.set_index(key).sort_index()
+        lost = int(len(theirs.index.difference(ours.index)) // HORIZON)
+        extra = len(ours.index.difference(theirs.index))
+        if lost or extra:
+            problems.append(f"{lost} predictions of recorded ticks missing, {extra} rows not in the reference")
+        else:
+            if not np.allclose(ours["pred_x"], theirs["pred_x"]) or not np.allclose(ours["pred_y"], theirs["pred_y"]):
+                problems.append("predicted means differ from the reference")
+            scored = ours["true_x"].notna().to_numpy()
+            if not np.allclose(ours["true_x"].to_numpy()[scored], theirs["true_x"].to_numpy()[scored]):
+                problems.append("observed futures differ from the reference")
+        tk = ["time", "track_id"]
+        if not tracks.sort_values(tk).reset_index(drop=True)[tk].equals(ref_t.sort_values(tk).reset_index(drop=True)[tk]):
+            problems.append("track rows differ from the reference")
+    return FaultResult(name, exit_code, len(ticks), int(c.get("predictions_made", 0)), lost, m.get("status", ""), problems)
+
+
+def run_reference(cfg: FaultConfig, out: Path, ctx=None) -> Path:
+    """A completed run of ``cfg`` (what the stopped runs are compared with)."""
+    proc = start(cfg, out, ctx)
+    proc.join()
+    if proc.exitcode != 0:
+        raise RuntimeError(f"reference run failed (exit {proc.exitcode}); see {out}.log")
+    return out
+
+
+def inject(cfg: FaultConfig, work: Path, signals: list[int], runs_per_signal: int, seed: int = 0) -> list[FaultResult]:
+    """Reference run, then ``runs_per_signal`` runs stopped by each signal at random ticks."""
+    work = Path(work)
+    work.mkdir(parents=True, exist_ok=True)
+    ctx = _context()
+    reference = run_reference(cfg, work / "reference", ctx)
+    n_commits = int(cfg.duration / 0.4) // cfg.commit_ticks
+    rng = np.random.default_rng(seed)
+    results = []
+    for signum in signals:
+        for i in range(runs_per_signal):
+            out = work / f"{signal.Signals(signum).name.lower()}-{i}"
+            proc = start(cfg, out, ctx)
+            sent = stop_at_random_tick(proc, out, signum, rng, max(1, n_commits - 2))
+            proc.join(120)
+            if not sent:
+                results.append(FaultResult(signal.Signals(signum).name, proc.exitcode, 0, 0, 0, "not stopped",
+                                           ["the run ended before the signal"]))
+                continue
+            results.append(check_stopped(out, reference, signum, proc.exitcode))
+    return results
+
+
+def table(results: list[FaultResult]) -> str:
+    """Markdown table: per signal, runs, recovered (no problem), predictions lost from recorded ticks."""
+    lines = ["| signal | runs | recovered | ticks recorded (min-max) | predictions lost from recorded ticks |",
+             "|---|---|---|---|---|"]
+    for name in dict.fromkeys(r.signal for r in results):
+        rs = [r for r in results if r.signal == name]
+        ok = sum(not r.problems for r in rs)
+        ticks = [r.ticks_recorded for r in rs]
+        lines.append(f"| {name} | {len(rs)} | {ok} | {min(ticks)}-{max(ticks)} | {sum(max(r.lost_predictions, 0) for r in rs)} |")
+    return "\n".join(lines)
+
+
+# ============================================================================ bad input
+
+
+@dataclass(frozen=True)
+class ErrorCase:
+    """A user mistake and what ``sfem-sumo`` must answer: exit 2, one line containing ``expect``.
+
+    ``setup(tmp, checkpoint)`` writes the inputs into ``tmp`` and returns the command's argv.
+    """
+
+    name: str
+    setup: object
+    expect: str
+    kept: str
+
+
+def _scenario(tmp: Path) -> Path:
+    import shutil
+
+    src = Path(__file__).resolve().parents[1] / "sumo_scenarios" / "crossroads"
+    shutil.copytree(src, tmp / "scen", dirs_exist_ok=True)
+    return tmp / "scen" / "crossroads.sumocfg"
+
+
+def _with_config(text: str):
+    def setup(tmp: Path, ckpt: Path) -> list[str]:
+        cfg = _scenario(tmp)
+        cfg.write_text(text)
+        return ["run", str(cfg), "--checkpoint", str(ckpt), "--out", str(tmp / "run")]
+    return setup
+
+
+def _with_routes(text: str):
+    def setup(tmp: Path, ckpt: Path) -> list[str]:
+        cfg = _scenario(tmp)
+        cfg.with_name("crossroads.rou.xml").write_text(text)
+        return ["run", str(cfg), "--checkpoint", str(ckpt), "--out", str(tmp / "run"), "--quiet", "--duration", "10"]
+    return setup
+
+
+def _gz_config(tmp: Path, ckpt: Path) -> list[str]:
+    import gzip
+
+    cfg = _scenario(tmp)
+    cfg.write_bytes(gzip.compress(cfg.read_bytes())[:30])
+    return ["run", str(cfg), "--checkpoint", str(ckpt), "--out", str(tmp / "run")]
+
+
+def _generate_config(tmp: Path, ckpt: Path) -> list[str]:
+    cfg = _scenario(tmp)
+    cfg.write_text("<routes/>")
+    return ["generate", str(cfg), "--seeds", "0:1", "--out", str(tmp / "gen")]
+
+
+def _sdd(line: str, other_file: bool = False, out: str | None = None):
+    def setup(tmp: Path, ckpt: Path) -> list[str]:
+        video = tmp / "raw" / "quad" / "video0"
+        video.mkdir(parents=True, exist_ok=True)
+        (video / "annotations.txt").write_text(line + "\n")
+        if other_file:
+            (tmp / "out").mkdir(exist_ok=True)
+            (tmp / "out" / "old.txt").write_text("x")
+        return ["sdd", "convert", str(tmp / "raw"), out or str(tmp / "out")]
+    return setup
+
+
+def _checkpoint(change):
+    def setup(tmp: Path, ckpt: Path) -> list[str]:
+        import torch
+
+        payload = torch.load(ckpt, weights_only=True)
+        path = tmp / "bad.pt"
+        if change == "truncated":
+            path.write_bytes(Path(ckpt).read_bytes()[:200])
+        else:
+            torch.save(change(payload), path)
+        return ["run", str(_scenario(tmp)), "--checkpoint", str(path), "--out", str(tmp / "run")]
+    return setup
+
+
+def _nan_weights(payload: dict) -> dict:
+    sd = dict(payload["state_dict"])
+    name = next(k for k, v in sd.items() if v.is_floating_point())
+    sd[name] = sd[name].clone().fill_(float("nan"))
+    return payload | {"state_dict": sd}
+
+
+def _tiny_data(tmp: Path) -> Path:
+    """Two agents walking for 30 frames, SUMO format (metres, 0.4 s)."""
+    d = tmp / "data"
+    d.mkdir(exist_ok=True)
+    (d / "meta.json").write_text('{"units": "m", "time_step": 0.4}')
+    rows = [f"{f} {a}.0 {f * 0.5 + a} {a * 2.0} Pedestrian" for f in range(30) for a in (1, 2)]
+    (d / "seed_0000.txt").write_text("\n".join(rows) + "\n")
+    return d
+
+
+def _corrupt_state(tmp: Path, ckpt: Path) -> list[str]:
+    d = _tiny_data(tmp)
+    (tmp / "m.state.pt").write_bytes(b"PK\x03\x04 not a state")
+    return ["train", "--data", str(d), "--val", str(d), "--out", str(tmp / "m.pt"), "--epochs", "1", "--quiet",
+            "--cache-dir", str(tmp / "cache")]
+
+
+def _fixed(argv: list[str]):
+    def setup(tmp: Path, ckpt: Path) -> list[str]:
+        crossroads = str(_scenario(tmp))
+        return [a.replace("{ckpt}", str(ckpt)).replace("{cfg}", crossroads).replace("{tmp}", str(tmp)) for a in argv]
+    return setup
+
+
+#: every bad input of issue 10, each answered by exit 2 and one line (docs/reliability.md)
+ERROR_CASES = (
+    ErrorCase("run: config with another root element", _with_config("<routes/>"), "not a SUMO config",
+              "nothing written (checked before --out)"),
+    ErrorCase("run: config not XML", _with_config("<configuration><input>"), "malformed XML", "nothing written"),
+    ErrorCase("run: config without a net file", _with_config("<configuration><input/></configuration>"),
+              "no <net-file>", "nothing written"),
+    ErrorCase("run: config naming a missing file",
+              _with_config('<configuration><input><net-file value="gone.net.xml"/></input></configuration>'),
+              "does not exist", "nothing written"),
+    ErrorCase("run: end time not a number",
+              _with_config('<sumoConfiguration><input><net-file value="crossroads.net.xml"/></input>'
+                           '<time><end value="soon"/></time></sumoConfiguration>'), "is not a number", "nothing written"),
+    ErrorCase("run: truncated gzipped config", _gz_config, "cannot be read", "nothing written"),
+    ErrorCase("generate: not a SUMO config", _generate_config, "not a SUMO config", "nothing written"),
+    ErrorCase("run: route to an unknown edge (SUMO's message)",
+              _with_routes("<routes><vehicle id='a' depart='0'><route edges='nowhere'/></vehicle></routes>"),
+              "nowhere", "run folder: config.json, run.log, metrics.json (status error: ...), report.html"),
+    ErrorCase("run: route file not XML", _with_routes("<routes><vehicle id='a' depart='0'"), "crossroads.rou.xml",
+              "run folder with status error: ..."),
+    ErrorCase("run: checkpoint without model_config", _checkpoint(lambda p: {k: v for k, v in p.items() if k != "model_config"}),
+              "'model_config' is missing", "nothing written"),
+    ErrorCase("run: checkpoint field of the wrong type", _checkpoint(lambda p: p | {"time_step": "fast"}),
+              "'time_step' is a str", "nothing written"),
+    ErrorCase("run: checkpoint with NaN weights", _checkpoint(_nan_weights), "not finite", "nothing written"),
+    ErrorCase("run: checkpoint config the model rejects",
+              _checkpoint(lambda p: p | {"model_config": p["model_config"] | {"hidden": "wide"}}),
+              "does not match its model", "nothing written"),
+    ErrorCase("run: truncated checkpoint", _checkpoint("truncated"), "not a readable sfem-sumo checkpoint", "nothing written"),
+    ErrorCase("run: unbalanced quote in --sumo-args", _fixed(["run", "{cfg}", "--sumo-args", "'--scale 4"]),
+              "No closing quotation", "nothing written"),
+    ErrorCase("run: --samples beyond memory", _fixed(["run", "{cfg}", "--samples", "10000000"]),
+              "GiB of memory", "nothing written"),
+    ErrorCase("run: unwritable --out", _fixed(["run", "{cfg}", "--checkpoint", "{ckpt}", "--out", "/proc/no/run"]),
+              "cannot write there", "nothing written"),
+    ErrorCase("run: TraCI start error (SUMO's message)",
+              _fixed(["run", "{cfg}", "--checkpoint", "{ckpt}", "--backend", "traci", "--out", "{tmp}/run", "--quiet",
+                      "--sumo-args", "--no-such-option 1"]),
+              "Could not parse commandline options", "run folder with status error: ..."),
+    ErrorCase("generate: unwritable --out", _fixed(["generate", "{cfg}", "--seeds", "0:1", "--out", "/proc/no/gen"]),
+              "cannot write there", "nothing written (checked before any seed runs)"),
+    ErrorCase("train: --lr nan", _fixed(["train", "--data", "x", "--val", "x", "--out", "{tmp}/m.pt", "--lr", "nan"]),
+              "--lr nan", "nothing written"),
+    ErrorCase("train: --momentum out of range",
+              _fixed(["train", "--data", "x", "--val", "x", "--out", "{tmp}/m.pt", "--momentum", "1.5"]),
+              "--momentum", "nothing written"),
+    ErrorCase("train: unwritable --out", _fixed(["train", "--data", "x", "--val", "x", "--out", "/proc/no/m.pt"]),
+              "cannot write there", "nothing written (checked before the first epoch)"),
+    ErrorCase("train: corrupt training state file", _corrupt_state, "training state file is corrupt",
+              "the state file and the best checkpoint are left as they are"),
+    ErrorCase("evaluate: unwritable --json",
+              _fixed(["evaluate", "--checkpoint", "{ckpt}", "--data", "x", "--json", "/proc/no/e.json"]),
+              "cannot write there", "nothing written (checked before evaluating)"),
+    ErrorCase("evaluate: --samples 0", _fixed(["evaluate", "--checkpoint", "{ckpt}", "--data", "x", "--samples", "0"]),
+              "must be at least 1", "nothing written"),
+    ErrorCase("sdd convert: a NaN value", _sdd('1 10 nan 20 20 30 0 0 0 "Pedestrian"'), "non-finite",
+              "nothing written (every file checked first)"),
+    ErrorCase("sdd convert: no frame divisible by 10", _sdd('1 10 10 20 20 31 0 0 0 "Pedestrian"'),
+              "no frame number is divisible by 10", "nothing written"),
+    ErrorCase("sdd convert: wrong column count", _sdd('1 10 10 20 20 30 0 0 0 "Pedestrian" extra'),
+              "expected 10 columns", "nothing written"),
+    ErrorCase("sdd convert: unknown label", _sdd('1 10 10 20 20 30 0 0 0 "Dragon"'), "unknown label", "nothing written"),
+    ErrorCase("sdd convert: OUT_DIR holds other files", _sdd('1 10 10 20 20 30 0 0 0 "Pedestrian"', other_file=True),
+              "holds other files", "the folder as it was"),
+    ErrorCase("sdd convert: unwritable OUT_DIR", _sdd('1 10 10 20 20 30 0 0 0 "Pedestrian"', out="/proc/no/sdd"),
+              "cannot write there", "nothing written"),
+)
+
+
+def run_error_case(case: ErrorCase, tmp: Path, checkpoint: Path) -> tuple[int, list[str]]:
+    """Run one case in this process; returns (exit code, the non-warning lines on stderr)."""
+    import contextlib
+    import io
+
+    from sfem_sumo.cli import main
+
+    argv = case.setup(Path(tmp), Path(checkpoint))
+    err = io.StringIO()
+    with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
+        rc = main(argv)
+    lines = [ln for ln in err.getvalue().splitlines() if ln.strip() and not ln.startswith(("Warning", "pj_obj"))]
+    return rc, lines

@@ -1,0 +1,107 @@
+"""Fault injection: real runs stopped by SIGINT, SIGTERM and SIGKILL at random (seeded) ticks, and
+malformed inputs, each ending in a one-line error (exit 2) and never a traceback."""
+
+from __future__ import annotations
+
+import json
+import signal
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from sfem_sumo.cli import main
+from sfem_sumo.fault_injection import (
+    ERROR_CASES,
+    FaultConfig,
+    check_stopped,
+    run_error_case,
+    run_reference,
+    start,
+    stop_at_random_tick,
+)
+
+REPO = Path(__file__).resolve().parents[1]
+CROSSROADS = REPO / "sumo_scenarios" / "crossroads"
+
+pytestmark = pytest.mark.sumo
+
+
+@pytest.fixture(scope="module")
+def fault_setup(tmp_path_factory, random_sumo_checkpoint):
+    from sfem_sumo.fault_injection import _context
+
+    work = tmp_path_factory.mktemp("faults")
+    cfg = FaultConfig(scenario=str(CROSSROADS / "crossroads.sumocfg"), duration=12.0, commit_ticks=3,
+                      samples=2, checkpoint=str(random_sumo_checkpoint))
+    ctx = _context()
+    return cfg, work, ctx, run_reference(cfg, work / "reference", ctx)
+
+
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM, signal.SIGKILL])
+def test_run_stopped_by_a_signal_at_a_random_tick_loses_nothing(fault_setup, signum):
+    cfg, work, ctx, reference = fault_setup
+    out = work / signal.Signals(signum).name
+    proc = start(cfg, out, ctx)
+    rng = np.random.default_rng(int(signum))  # seeded: the same ticks every time
+    assert stop_at_random_tick(proc, out, signum, rng, max_commit=5)
+    proc.join(120)
+    result = check_stopped(out, reference, signum, proc.exitcode)
+    assert result.problems == []
+    assert result.ticks_recorded >= 3 and result.predictions > 0 and result.lost_predictions == 0
+    assert result.status == {signal.SIGINT: "interrupted", signal.SIGTERM: "interrupted (SIGTERM)"}.get(
+        signum, "killed (recovered by sfem-sumo report)")
+
+
+# ----------------------------------------------------------------------------- bad input
+
+
+@pytest.mark.parametrize("case", ERROR_CASES, ids=[c.name for c in ERROR_CASES])
+def test_bad_input_ends_in_one_line_error(tmp_path, random_sumo_checkpoint, case):
+    rc, lines = run_error_case(case, tmp_path, random_sumo_checkpoint)
+    text = "\n".join(lines)
+    assert rc == 2, text
+    assert "Traceback" not in text
+    assert [line for line in lines if line.startswith("sfem-sumo: error:")] == lines[-1:], text
+    assert case.expect in lines[-1]
+
+
+def test_nothing_half_written_by_a_failed_sdd_convert(tmp_path, random_sumo_checkpoint):
+    case = next(c for c in ERROR_CASES if c.name == "sdd convert: a NaN value")
+    run_error_case(case, tmp_path, random_sumo_checkpoint)
+    assert not (tmp_path / "out").exists() or not any((tmp_path / "out").iterdir())
+    ok = next(c for c in ERROR_CASES if c.name == "sdd convert: OUT_DIR holds other files")
+    run_error_case(ok, tmp_path / "again", random_sumo_checkpoint)
+    assert sorted(p.name for p in (tmp_path / "again" / "out").iterdir()) == ["old.txt"]  # left as it was
+    assert main(["sdd", "convert", str(tmp_path / "again" / "raw"), str(tmp_path / "new")]) == 0
+    assert main(["sdd", "convert", str(tmp_path / "again" / "raw"), str(tmp_path / "new")]) == 0  # its own files
+
+
+def test_failed_run_still_leaves_its_folder(tmp_path, random_sumo_checkpoint):
+    case = next(c for c in ERROR_CASES if c.name.startswith("run: route to an unknown edge"))
+    run_error_case(case, tmp_path, random_sumo_checkpoint)
+    m = json.loads((tmp_path / "run" / "metrics.json").read_text())
+    assert m["status"].startswith("error:") and "nowhere" in m["status"]
+
+
+def test_corrupt_window_cache_is_rebuilt_with_a_warning(tmp_path, caplog):
+    from sfem_sumo.data.windows import load_windows
+    from sfem_sumo.fault_injection import _tiny_data
+
+    data = _tiny_data(tmp_path)
+    first = load_windows(data, cache_dir=tmp_path / "cache")
+    (entry,) = (tmp_path / "cache" / "windows").glob("*.npz")
+    entry.write_bytes(entry.read_bytes()[:100])  # a torn write
+    again = load_windows(data, cache_dir=tmp_path / "cache")
+    assert "corrupt" in caplog.text and np.array_equal(first.traj, again.traj)
+    assert np.array_equal(load_windows(data, cache_dir=tmp_path / "cache").traj, first.traj)  # rebuilt entry
+
+
+def test_evaluate_json_is_strict(tmp_path, random_sumo_checkpoint):
+    from sfem_sumo.fault_injection import _tiny_data
+
+    data = _tiny_data(tmp_path)
+    out = tmp_path / "e.json"
+    assert main(["evaluate", "--checkpoint", str(random_sumo_checkpoint), "--data", str(data), "--seeds", "1",
+                 "--samples", "2", "--json", str(out), "--cache-dir", str(tmp_path / "cache")]) == 0
+    json.loads(out.read_text(), parse_constant=lambda c: pytest.fail(f"{c} in strict JSON"))

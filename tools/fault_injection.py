@@ -1,0 +1,44 @@
+"""Stop ``sfem-sumo run`` by SIGINT, SIGTERM and SIGKILL at random ticks and print what survived.
+
+    .venv/bin/python tools/fault_injection.py --runs 5 --seed 0 [--work /tmp/faults]
+
+Prints a markdown table (runs per signal, runs whose folder passed every check, predictions of
+the recorded ticks lost) and one line per run with a problem. The checks are those of
+:mod:`sfem_sumo.fault_injection` (docs/reliability.md).
+"""
+
+from __future__ import annotations
+
+import argparse
+import signal
+import sys
+import tempfile
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from sfem_sumo.fault_injection import FaultConfig, inject, table  # noqa: E402
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--runs", type=int, default=5, help="runs stopped by each signal (default 5)")
+    ap.add_argument("--seed", type=int, default=0, help="seed of the random stop ticks (default 0)")
+    ap.add_argument("--duration", type=float, default=24.0, help="simulated seconds per run (default 24)")
+    ap.add_argument("--commit-ticks", type=int, default=5, help="--commit-ticks of the runs (default 5)")
+    ap.add_argument("--work", type=Path, default=None, help="folder for the runs (default: a temporary one)")
+    args = ap.parse_args()
+    work = args.work or Path(tempfile.mkdtemp(prefix="sfem_faults_"))
+    cfg = FaultConfig(duration=args.duration, commit_ticks=args.commit_ticks)
+    results = inject(cfg, work, [signal.SIGINT, signal.SIGTERM, signal.SIGKILL], args.runs, args.seed)
+    print(f"scenario {cfg.scenario}, {cfg.duration:g} s simulated, commit every {cfg.commit_ticks} ticks, "
+          f"{args.runs} runs per signal, seed {args.seed}; runs in {work}")
+    print(table(results))
+    for r in results:
+        if r.problems:
+            print(f"{r.signal}: {'; '.join(r.problems)}")
+    return 0 if all(not r.problems for r in results) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
