@@ -1,10 +1,12 @@
 """Stop ``sfem-sumo run`` by SIGINT, SIGTERM and SIGKILL at random ticks and print what survived.
 
     .venv/bin/python tools/fault_injection.py --runs 5 --seed 0 [--work /tmp/faults]
+    .venv/bin/python tools/fault_injection.py --errors
 
 Prints a markdown table (runs per signal, runs whose folder passed every check, predictions of
 the recorded ticks lost) and one line per run with a problem. The checks are those of
-:mod:`sfem_sumo.fault_injection` (docs/reliability.md).
+:mod:`sfem_sumo.fault_injection` (docs/reliability.md). ``--errors`` instead runs every bad-input
+case (``ERROR_CASES``) and prints command, exit code, the one-line message and what is kept.
 """
 
 from __future__ import annotations
@@ -17,7 +19,23 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from sfem_sumo.fault_injection import FaultConfig, inject, table  # noqa: E402
+from sfem_sumo.fault_injection import ERROR_CASES, FaultConfig, inject, run_error_case, table  # noqa: E402
+
+
+def error_table(checkpoint: Path) -> int:
+    """Run every bad-input case; print a markdown table; 0 when all answered exit 2 in one line."""
+    print("| case | exit | message (stderr, one line) | what is kept |")
+    print("|---|---|---|---|")
+    bad = 0
+    for case in ERROR_CASES:
+        with tempfile.TemporaryDirectory() as tmp:
+            rc, lines = run_error_case(case, Path(tmp), checkpoint)
+        msg = lines[-1] if lines else ""
+        ok = rc == 2 and case.expect in msg and sum(ln.startswith("sfem-sumo: error:") for ln in lines) == 1
+        bad += not ok
+        msg = msg.replace(tmp, "$TMP").replace("|", "\\|")
+        print(f"| {case.name} | {rc} | `{msg}` | {case.kept} |" + ("" if ok else " **FAILED**"))
+    return 1 if bad else 0
 
 
 def main() -> int:
@@ -27,7 +45,12 @@ def main() -> int:
     ap.add_argument("--duration", type=float, default=24.0, help="simulated seconds per run (default 24)")
     ap.add_argument("--commit-ticks", type=int, default=5, help="--commit-ticks of the runs (default 5)")
     ap.add_argument("--work", type=Path, default=None, help="folder for the runs (default: a temporary one)")
+    ap.add_argument("--errors", action="store_true", help="print the bad-input table instead")
     args = ap.parse_args()
+    if args.errors:
+        from sfem_sumo.closed_loop import default_checkpoint
+
+        return error_table(default_checkpoint())
     work = args.work or Path(tempfile.mkdtemp(prefix="sfem_faults_"))
     cfg = FaultConfig(duration=args.duration, commit_ticks=args.commit_ticks)
     results = inject(cfg, work, [signal.SIGINT, signal.SIGTERM, signal.SIGKILL], args.runs, args.seed)
