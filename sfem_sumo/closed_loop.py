@@ -734,6 +734,8 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
                 writer.close()
             doc = state.doc()
             write_json(out / "metrics.json", doc)
+            for skip in doc.get("skipped", []):
+                logger.info("skipped %d agents of vClass %s: %s", skip["agents"], skip["vclass"], skip["reason"])
             logger.info("status %s; %s", state.status, json.dumps(doc.get("counts", {})))
         finally:
             stop.__exit__(None, None, None)

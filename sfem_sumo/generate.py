@@ -177,6 +177,7 @@ def simulate_seed(job: SeedJob) -> dict:
                 classes.append(snap.class_id)
         simulated = (sim.tick + 1) * TICK_SECONDS
         skipped = sim.skipped_by_vclass
+        skipped_why = sim.skipped
         teleports = sim.teleport_count
     if not frames:
         raise UserError(
@@ -201,6 +202,7 @@ def simulate_seed(job: SeedJob) -> dict:
         "simulated_s": simulated,
         "teleports": teleports,
         "skipped_by_vclass": skipped,
+        "skipped": skipped_why,  # [{vclass, agents, reason}]
         "wall_s": round(time.perf_counter() - start, 3),
     }
     _write_json(Path(job.stats_file), stats)  # first the stats: a file without stats is rerun

@@ -232,3 +232,33 @@ def test_error_during_a_step_is_a_user_error(net_dir):
             sim.step()
     assert "\n" not in str(info.value)
     assert 150 <= sim.tick * 0.4 <= 240 and not sim.running  # closed after the failure
+
+
+def test_skipped_agents_are_listed_with_a_reason(net_dir):
+    cfg = write_cfg(net_dir, step_length=0.2, name="skipped")
+    with Simulator(SimConfig(cfg)) as sim:
+        for _ in range(20):
+            sim.step()
+        assert sim.skipped == [{"vclass": "truck", "agents": 1, "reason": "heavy goods vehicle: no SDD counterpart"}]
+
+
+def test_attach_reads_a_simulation_stepped_by_its_owner(net_dir):
+    import libsumo
+
+    cfg = write_cfg(net_dir, step_length=0.2, name="attached")
+    with Simulator(SimConfig(cfg)) as own:
+        reference = [own.step() for _ in range(10)]
+    libsumo.start(["sumo", "-c", str(cfg), "--no-step-log", "true"])
+    try:
+        handle = Simulator.attach(libsumo)
+        snaps = []
+        for tick in range(10):
+            libsumo.simulationStep((tick + 1) * 0.4)  # the owner steps
+            snaps.append(handle.observe())
+        handle.close()  # detaches only
+        assert libsumo.simulation.getTime() == pytest.approx(4.0)
+    finally:
+        libsumo.close()
+    for a, b in zip(snaps, reference, strict=True):
+        assert a.time == pytest.approx(b.time) and list(a.agent_ids) == list(b.agent_ids)
+        assert np.allclose(a.xy, b.xy) and list(a.track_ids) == list(b.track_ids)
