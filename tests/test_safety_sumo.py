@@ -148,3 +148,14 @@ def test_plugin_step_returns_pair_probabilities(crossing):
         assert pred.step().conflicts is None
     finally:
         libsumo.close()
+
+
+def test_run_safety_options_are_checked(crossing, tmp_path, capsys):
+    from sfem_sumo.cli import main
+
+    for bad in (["--careless", "2"], ["--careless", "x"], ["--control", "brake"], ["--control-threshold", "-0.1"]):
+        with pytest.raises(SystemExit) as e:
+            main(["run", str(crossing), "--out", str(tmp_path / "x"), *bad])
+        assert e.value.code == 2
+    code = main(["run", str(crossing), "--out", str(tmp_path / "y"), "--no-conflicts", "--control", "slow", "--quiet"])
+    assert code == 2 and "--control and --ab need conflict scoring" in capsys.readouterr().err
