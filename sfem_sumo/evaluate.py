@@ -14,6 +14,7 @@ import torch
 from sfem_sumo.data.batching import bucketed_batches, collate_windows
 from sfem_sumo.data.windows import WindowSet
 from sfem_sumo.metrics import agent_metrics, mean_and_spread, summarise
+from sfem_sumo.nets.gaussian import DEFAULT_SAMPLING
 from sfem_sumo.predict import batch_nll, predict_batch
 
 
@@ -37,8 +38,11 @@ def predict_windows(
     seed: int,
     batch_size: int = 1024,
     device: str | torch.device = "cpu",
+    sampling: str = DEFAULT_SAMPLING,
 ) -> WindowPredictions:
-    """Predict every window of ``ws``; seeded so the same call gives the same samples."""
+    """Predict every window of ``ws``; seeded so the same call gives the same samples.
+
+    ``sampling``: one of :data:`sfem_sumo.nets.gaussian.SAMPLING_SCHEMES`."""
     model.eval()
     T = ws.config.pred_len
     A = ws.n_agents
@@ -50,7 +54,7 @@ def predict_windows(
     scale = model.cfg.coord_scale
     for idx in bucketed_batches(ws.window_sizes, batch_size):
         batch = collate_windows(ws, idx).to(device)
-        pred = predict_batch(model, batch, n_samples, gen)
+        pred = predict_batch(model, batch, n_samples, gen, sampling)
         m = batch.mask.cpu().numpy()  # (B, N)
         flat = batch.agent_index.cpu().numpy()[m]  # (a,)
         mean[flat] = pred.mean.permute(0, 2, 1, 3).cpu().numpy()[m]
@@ -74,6 +78,7 @@ def evaluate_model(
     seeds: int = 5,
     batch_size: int = 1024,
     device: str | torch.device = "cpu",
+    sampling: str = DEFAULT_SAMPLING,
 ) -> tuple[dict, WindowPredictions]:
     """Metrics over ``seeds`` evaluation seeds (0..seeds-1) as mean and spread.
 
@@ -81,7 +86,7 @@ def evaluate_model(
     """
     runs, first = [], None
     for seed in range(seeds):
-        pred = predict_windows(model, ws, n_samples, seed, batch_size, device)
+        pred = predict_windows(model, ws, n_samples, seed, batch_size, device, sampling)
         runs.append(evaluate_predictions(ws, pred))
         if first is None:
             first = pred

@@ -93,6 +93,7 @@ class SFEMPredictor:
         max_scene: int | None = 64,
         seed: int = 0,
         predictor=None,
+        sampling: str | None = None,
     ) -> SFEMPredictor:
         """Attach to a started ``traci``/``libsumo`` module (or a TraCI connection object).
 
@@ -103,15 +104,22 @@ class SFEMPredictor:
             samples: K samples per agent.
             radius, max_scene: neighbourhood partition (see :mod:`sfem_sumo.partition`).
             seed: sampling seed.
+            sampling: how the K paths' normals are tied over time (one of
+                :data:`sfem_sumo.nets.gaussian.SAMPLING_SCHEMES`; default: the product default,
+                :data:`~sfem_sumo.nets.gaussian.DEFAULT_SAMPLING`).
             predictor: a ready :class:`~sfem_sumo.predict.Predictor` (then ``checkpoint``,
-                ``samples``, ``radius``, ``max_scene`` and ``seed`` are ignored).
+                ``samples``, ``radius``, ``max_scene``, ``seed`` and ``sampling`` are ignored).
         """
         if predictor is None:
             from sfem_sumo.predict import Predictor
             from sfem_sumo.resources import default_checkpoint
 
             path = Path(checkpoint) if checkpoint is not None else default_checkpoint()
-            predictor = Predictor.from_checkpoint(path, samples=samples, radius=radius, max_scene=max_scene, seed=seed)
+            from sfem_sumo.nets.gaussian import DEFAULT_SAMPLING
+
+            predictor = Predictor.from_checkpoint(
+                path, samples=samples, radius=radius, max_scene=max_scene, seed=seed, sampling=sampling or DEFAULT_SAMPLING
+            )
         return cls(Simulator.attach(module), predictor)
 
     def step(self) -> PluginPrediction:

@@ -16,7 +16,13 @@ import torch
 
 from sfem_sumo.data.batching import Batch, batch_from_arrays
 from sfem_sumo.errors import UserError
-from sfem_sumo.nets.gaussian import gaussian_nll, sample_displacements, sample_paths
+from sfem_sumo.nets.gaussian import (
+    DEFAULT_SAMPLING,
+    check_sampling,
+    gaussian_nll,
+    sample_displacements,
+    sample_paths,
+)
 from sfem_sumo.rng import NormalStream
 
 
@@ -36,16 +42,23 @@ class Prediction:
 
 
 def predict_batch(
-    model: torch.nn.Module, batch: Batch, n_samples: int, generator: torch.Generator | None = None
+    model: torch.nn.Module,
+    batch: Batch,
+    n_samples: int,
+    generator: torch.Generator | None = None,
+    sampling: str = DEFAULT_SAMPLING,
 ) -> Prediction:
-    """Run the model on a batch (no grad) and integrate displacements from the last observation."""
+    """Run the model on a batch (no grad) and integrate displacements from the last observation.
+
+    ``sampling``: how the K paths' normals are tied over time (see
+    :data:`sfem_sumo.nets.gaussian.SAMPLING_SCHEMES`)."""
     scale = model.cfg.coord_scale
     with torch.no_grad():
         raw = model(batch.obs, batch.class_id, batch.mask)  # (B, T, N, 5)
         last = batch.obs[:, -1:]  # (B, 1, N, 2)
         mean = last + torch.cumsum(raw[..., :2], dim=1) * scale
         if n_samples > 0:
-            disp = sample_displacements(raw, n_samples, generator)  # (K, B, T, N, 2)
+            disp = sample_displacements(raw, n_samples, generator, sampling)  # (K, B, T, N, 2)
             samples = last[None] + torch.cumsum(disp, dim=2) * scale
         else:
             samples = mean.new_zeros((0, *mean.shape))
@@ -144,9 +157,15 @@ class Predictor:
         fold: bool = True,
         flat: bool = True,
         prefetch_normals: bool = True,
+        sampling: str = DEFAULT_SAMPLING,
     ):
         if samples < 0:
             raise UserError("the number of samples must be >= 0")
+        try:
+            #: how the K paths' normals are tied over time (:data:`~sfem_sumo.nets.gaussian.SAMPLING_SCHEMES`)
+            self.sampling = check_sampling(sampling)
+        except ValueError as exc:
+            raise UserError(str(exc)) from None
         if radius is not None and not radius > 0:
             raise UserError(f"radius must be positive, got {radius}")
         if data.units not in ("m", "px"):
@@ -363,7 +382,7 @@ class Predictor:
             # metres models on the tick grid: paths start straight at SUMO coordinates
             start = cur + torch.from_numpy(origin[scene].astype(np.float32)) if identity and same_grid else cur
             samp_m = sample_paths(
-                raw[:, :T] if same_grid else raw, K, self.generator, coord_scale, start, self.normals
+                raw[:, :T] if same_grid else raw, K, self.generator, coord_scale, start, self.normals, self.sampling
             ).numpy()
         else:
             samp_m = np.zeros((0, A, self.pred_len, 2), dtype=np.float32)

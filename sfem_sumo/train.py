@@ -128,7 +128,8 @@ def train_one_epoch(
 
 def validate(model: torch.nn.Module, ws: WindowSet, cfg: TrainConfig) -> dict:
     """Val metrics with a fixed sampling seed: NLL, ADE/FDE of the mean, mADE/mFDE at K samples."""
-    pred = predict_windows(model, ws, cfg.val_samples, seed=12345, device=cfg.device)
+    # the paper's independent sampling, so val mADE stays comparable across checkpoints' logs
+    pred = predict_windows(model, ws, cfg.val_samples, seed=12345, device=cfg.device, sampling="independent")
     return evaluate_predictions(ws, pred)["overall"]
 
 

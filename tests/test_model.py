@@ -179,3 +179,38 @@ def test_normal_stream_is_the_generator_stream_cut_anywhere():
         stream.close()
         assert [t.shape for t in takes] == [(3, 5), (100,), (2, 0), (885,)]
         assert torch.equal(torch.cat([t.reshape(-1) for t in takes]), expected)
+
+
+def test_masked_batch_norm_in_training_uses_real_agents_only():
+    """Training-mode MaskedBatchNorm2d = nn.BatchNorm2d over the real agents alone (output and
+    running statistics); padded values, however large, change nothing."""
+    from sfem_sumo.nets.layers import MaskedBatchNorm2d
+
+    torch.manual_seed(2)
+    real = torch.randn(1, 5, 8, 6) * 3 + 1  # (B, C, T, N) six real agents
+    padded = torch.cat([real, torch.randn(1, 5, 8, 3) * 1e3], dim=3)  # three padded agents
+    mask = torch.tensor([True] * 6 + [False] * 3)[None, None, None, :].float()
+    ours, ref = MaskedBatchNorm2d(5).train(), torch.nn.BatchNorm2d(5).train()
+    out = ours(padded, mask)
+    expected = ref(real)
+    assert torch.allclose(out[..., :6], expected, atol=1e-5)
+    assert torch.equal(out[..., 6:], torch.zeros_like(out[..., 6:]))
+    assert torch.allclose(ours.running_mean, ref.running_mean, atol=1e-6)
+    assert torch.allclose(ours.running_var, ref.running_var, atol=1e-5)
+    assert int(ours.num_batches_tracked) == 1
+
+
+def test_improved_configuration_is_agent_order_independent():
+    """1-wide TXP agent kernel (the product model): permuting a scene's agents permutes the
+    outputs, to 1e-5; the paper's 3-wide kernel does not."""
+    torch.manual_seed(6)
+    obs = torch.randn(2, 8, 7, 2).cumsum(1) * 15
+    cls = torch.randint(0, 6, (2, 7))
+    mask = torch.ones(2, 7, dtype=torch.bool)
+    perm = torch.randperm(7)
+    for k, invariant in ((1, True), (3, False)):
+        model = SFEMGCN(SFEMGCNConfig(txp_agent_kernel=k, velocity_residual=k == 1)).eval()
+        with torch.no_grad():
+            a = model(obs, cls, mask)[:, :, perm]
+            b = model(obs[:, :, perm], cls[:, perm], mask)
+        assert torch.allclose(a, b, atol=1e-5) == invariant

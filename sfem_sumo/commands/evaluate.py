@@ -21,6 +21,7 @@ from sfem_sumo.data.windows import (
 from sfem_sumo.errors import UserError
 from sfem_sumo.evaluate import evaluate_model
 from sfem_sumo.metrics import METRIC_KEYS
+from sfem_sumo.nets.gaussian import DEFAULT_SAMPLING, SAMPLING_SCHEMES
 from sfem_sumo.nets.sfem_gcn import count_parameters
 
 
@@ -30,6 +31,9 @@ def add_parser(sub) -> None:
     p.add_argument("--data", required=True, type=Path, nargs="+", metavar="DIR", help="folder(s) of trajectory files (e.g. the test split)")
     p.add_argument("--samples", type=int, default=20, help="K samples per agent (default 20)")
     p.add_argument("--seeds", type=int, default=5, help="evaluation seeds 0..N-1 (default 5)")
+    p.add_argument("--sampling", choices=SAMPLING_SCHEMES, default=DEFAULT_SAMPLING,
+                   help="how the K paths' normals are tied over time: independent per step (the paper), "
+                        f"correlated (one draw per path), sobol (correlated, quasi-random); default {DEFAULT_SAMPLING}")
     p.add_argument("--json", type=Path, default=None, help="write the metrics as JSON here")
     p.add_argument("--save-samples", type=Path, default=None, metavar="OUT.npz", help="write arrays to recompute every metric")
     p.add_argument("--batch-size", type=int, default=1024, help="windows per forward pass")
@@ -87,7 +91,7 @@ def run(args: argparse.Namespace) -> int:
     check_memory(2 * args.samples * ws.n_agents * ws.config.pred_len * 2 * 4,
                  f"--samples {args.samples} for {ws.n_agents:,} agents")
     t0 = time.perf_counter()
-    summary, first = evaluate_model(model, ws, args.samples, args.seeds, args.batch_size, args.device)
+    summary, first = evaluate_model(model, ws, args.samples, args.seeds, args.batch_size, args.device, args.sampling)
     seconds = time.perf_counter() - t0
     result = {
         **summary,
@@ -96,6 +100,7 @@ def run(args: argparse.Namespace) -> int:
         "params": count_parameters(model),
         "samples": args.samples,
         "seeds": args.seeds,
+        "sampling": args.sampling,
         "units": ckpt.data.units,
         "meters_per_unit": ckpt.data.meters_per_unit,
         "time_step": ckpt.data.time_step,
@@ -107,7 +112,7 @@ def run(args: argparse.Namespace) -> int:
     }
     print(
         f"{args.checkpoint}: {result['params']:,} parameters, {ws.n_windows:,} windows, {ws.n_agents:,} agents, "
-        f"K={args.samples}, {args.seeds} seeds, units {ckpt.data.units}, {seconds:.1f} s"
+        f"K={args.samples} ({args.sampling} sampling), {args.seeds} seeds, units {ckpt.data.units}, {seconds:.1f} s"
     )
     print(units_note)
     print(format_table(result))

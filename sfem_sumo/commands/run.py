@@ -8,6 +8,7 @@ import shlex
 from pathlib import Path
 
 from sfem_sumo.errors import UserError
+from sfem_sumo.nets.gaussian import DEFAULT_SAMPLING, SAMPLING_SCHEMES
 
 
 def _radius(text: str) -> float | None:
@@ -52,6 +53,9 @@ def add_parser(sub) -> None:
     p.add_argument("--duration", type=float, default=None, metavar="SECONDS",
                    help="simulated seconds from the config's begin (default: as the config says)")
     p.add_argument("--samples", type=int, default=20, metavar="K", help="samples per agent (default 20)")
+    p.add_argument("--sampling", choices=SAMPLING_SCHEMES, default=DEFAULT_SAMPLING,
+                   help="how the K paths' normals are tied over time: independent per step (the paper), "
+                        f"correlated (one draw per path), sobol (correlated, quasi-random); default {DEFAULT_SAMPLING}")
     p.add_argument("--backend", choices=("libsumo", "traci"), default=None,
                    help="SUMO interface (default libsumo; traci with --gui)")
     p.add_argument("--gui", action="store_true", help="run sumo-gui and draw predicted trajectories")
@@ -120,7 +124,8 @@ def run(args: argparse.Namespace) -> int:
         if not checkpoint.is_file():
             raise UserError(f"default checkpoint {checkpoint} not found; train one or pass --checkpoint")
     predictor = Predictor.from_checkpoint(
-        checkpoint, samples=args.samples, radius=args.radius, max_scene=args.max_scene, seed=args.seed
+        checkpoint, samples=args.samples, radius=args.radius, max_scene=args.max_scene, seed=args.seed,
+        sampling=args.sampling
     )
     cv_noise = args.cv_noise
     if cv_noise is None:  # validation-chosen noise stored with the checkpoint, if any
@@ -131,14 +136,15 @@ def run(args: argparse.Namespace) -> int:
     prepare_out(out, args.force)
     cfg = RunConfig(
         scenario=str(args.scenario), checkpoint=str(checkpoint), out=str(out), duration=args.duration,
-        samples=args.samples, backend=backend, gui=args.gui, region=region, radius=args.radius,
+        samples=args.samples, sampling=args.sampling, backend=backend, gui=args.gui, region=region, radius=args.radius,
         max_scene=args.max_scene, seed=args.seed, max_gui_agents=args.max_gui_agents, quiet=args.quiet,
         cv_noise=cv_noise, threads=args.threads, sumo_args=sumo_args, commit_ticks=args.commit_ticks,
     )
     from sfem_sumo.safety.cli import run_with_safety  # --careless, --control, --ab
 
     doc = run_with_safety(cfg, args, predictor, lambda: Predictor.from_checkpoint(
-        checkpoint, samples=args.samples, radius=args.radius, max_scene=args.max_scene, seed=args.seed))
+        checkpoint, samples=args.samples, radius=args.radius, max_scene=args.max_scene, seed=args.seed,
+        sampling=args.sampling))
     if not args.quiet:
         o, b, c = doc.get("overall", {}), doc.get("baseline_cv", {}).get("overall", {}), doc.get("counts", {})
 

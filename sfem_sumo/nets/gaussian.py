@@ -3,6 +3,22 @@
 The network emits 5 raw numbers per agent per future step: ``μx, μy, s_x, s_y, r`` with
 ``σ = exp(s)`` and ``ρ = tanh(r)`` (Social-STGCNN's parameterisation), describing that step's
 displacement. Positions follow by cumulative sum from the last observed position.
+
+Sampling schemes (:data:`SAMPLING_SCHEMES`), all from the same per-step Gaussians
+``N(μ_t, Σ_t)``, differing in how the K paths' standard normals are tied over time:
+
+- ``independent`` (the paper and its lineage): a fresh ``ε_t`` per step, displacement
+  ``μ_t + L_t ε_t`` (``L_t`` the Cholesky factor of ``Σ_t``), summed: each path is a random walk
+  around the mean. Position ``t`` is ``N(Σ_{s≤t} μ_s, Σ_{s≤t} Σ_s)``.
+- ``shared``: one ``ε`` per path for all steps (``μ_t + L_t ε``): paths keep their deviation,
+  but the position spread grows like ``Σ_s L_s``, wider than the model's own marginals.
+- ``correlated``: one ``ε`` per path, position ``t`` = ``Σ_{s≤t} μ_s + C_t ε`` with ``C_t`` the
+  Cholesky factor of ``Σ_{s≤t} Σ_s``: every position has exactly the ``independent`` scheme's
+  distribution (so aADE/aFDE and any per-step statistic are unchanged in expectation), while
+  each path is smooth (a deviation in speed or heading persists, as for real road users).
+- ``sobol``: ``correlated`` with the K pairs of each agent a scrambled Sobol set
+  (``torch.quasirandom.SobolEngine``), shifted modulo 1 per agent (Cranley-Patterson rotation)
+  and mapped through the inverse normal CDF: the K samples cover the distribution evenly.
 """
 
 from __future__ import annotations
@@ -38,13 +54,92 @@ def gaussian_nll(raw: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
     )
 
 
-def sample_displacements(raw: torch.Tensor, n_samples: int, generator: torch.Generator | None) -> torch.Tensor:
-    """K samples of each step's displacement. raw (B, T, N, 5) -> (K, B, T, N, 2)."""
+#: Names of the sampling schemes, the paper's first.
+SAMPLING_SCHEMES = ("independent", "shared", "correlated", "sobol")
+#: The product default (``evaluate``, ``run``, the plugin), chosen on SDD val (docs/results.md).
+DEFAULT_SAMPLING = "sobol"
+
+
+def check_sampling(scheme: str) -> str:
+    """``scheme`` if it is one of :data:`SAMPLING_SCHEMES`, else ``ValueError`` naming them."""
+    if scheme not in SAMPLING_SCHEMES:
+        raise ValueError(f"unknown sampling scheme {scheme!r}; choose one of {', '.join(SAMPLING_SCHEMES)}")
+    return scheme
+
+
+def _sobol_normals(n_samples: int, n_agents: int, generator: torch.Generator | None) -> torch.Tensor:
+    """(2, K, n_agents) standard normals: one scrambled 2-D Sobol set of K points, shifted
+    modulo 1 by a uniform offset per agent, through the inverse normal CDF."""
+    seed = int(torch.randint(0, 2**31 - 1, (1,), generator=generator))
+    points = torch.quasirandom.SobolEngine(2, scramble=True, seed=seed).draw(n_samples, dtype=torch.float64)  # (K, 2)
+    shift = torch.rand((n_agents, 2), generator=generator, dtype=torch.float64)  # (A, 2)
+    u = torch.remainder(points[:, None, :] + shift[None], 1.0).clamp(1e-7, 1.0 - 1e-7)  # (K, A, 2)
+    return torch.special.ndtri(u).float().permute(2, 0, 1)  # (2, K, A)
+
+
+def standard_normals(
+    scheme: str, n_samples: int, n_agents: int, n_steps: int, generator: torch.Generator | None, normals=None
+) -> torch.Tensor:
+    """The standard normals of K paths of ``n_agents`` agents over ``n_steps`` steps.
+
+    Args:
+        scheme: one of :data:`SAMPLING_SCHEMES`.
+        generator: torch generator; ``normals``: a :class:`~sfem_sumo.rng.NormalStream` to take
+            the pseudo-random draws from instead (the live loop's prefetched stream).
+
+    Returns:
+        (2, K, A, T) float32 for ``independent``; (2, K, A, 1) for the others (one per path).
+    """
+    if check_sampling(scheme) == "sobol":
+        return _sobol_normals(n_samples, n_agents, generator)[..., None]
+    shape = (2, n_samples, n_agents, n_steps if scheme == "independent" else 1)
+    return normals.take(shape) if normals is not None else torch.randn(shape, generator=generator)
+
+
+def path_factors(sigma: torch.Tensor, rho: torch.Tensor, scheme: str) -> tuple[torch.Tensor, ...]:
+    """Lower-triangular factors ``(f11, f21, f22)`` mapping a path's one normal pair to its offset
+    from the mean path at each step (every scheme but ``independent``).
+
+    sigma: (..., T, 2); rho: (..., T). Returns three (..., T) tensors: offset ``(f11 ε0,
+    f21 ε0 + f22 ε1)``.
+    """
+    sx, sy = sigma[..., 0], sigma[..., 1]
+    if scheme == "shared":  # Σ_s L_s
+        return sx.cumsum(-1), (rho * sy).cumsum(-1), (torch.sqrt(1.0 - rho * rho) * sy).cumsum(-1)
+    # Cholesky factor of Σ_{s<=t} Σ_s
+    cxx = (sx * sx).cumsum(-1)
+    cxy = (rho * sx * sy).cumsum(-1)
+    cyy = (sy * sy).cumsum(-1)
+    f11 = torch.sqrt(cxx)
+    f21 = cxy / f11
+    f22 = torch.sqrt((cyy - f21 * f21).clamp(min=0.0))
+    return f11, f21, f22
+
+
+def sample_displacements(
+    raw: torch.Tensor, n_samples: int, generator: torch.Generator | None, scheme: str = "independent"
+) -> torch.Tensor:
+    """K samples of each step's displacement. raw (B, T, N, 5) -> (K, B, T, N, 2).
+
+    ``independent`` draws exactly ``torch.randn((K, B, T, N, 2))`` (the earlier stream); the
+    other schemes draw one normal pair per path (see :data:`SAMPLING_SCHEMES`) and return the
+    differences of consecutive sampled positions, so a cumulative sum gives the paths.
+    """
     mu, sigma, rho = split_params(raw)
-    eps = torch.randn((n_samples, *mu.shape), generator=generator, dtype=mu.dtype, device=mu.device)
-    dx = mu[..., 0] + sigma[..., 0] * eps[..., 0]
-    dy = mu[..., 1] + sigma[..., 1] * (rho * eps[..., 0] + torch.sqrt(1.0 - rho * rho) * eps[..., 1])
-    return torch.stack((dx, dy), dim=-1)
+    if check_sampling(scheme) == "independent":
+        eps = torch.randn((n_samples, *mu.shape), generator=generator, dtype=mu.dtype, device=mu.device)
+        dx = mu[..., 0] + sigma[..., 0] * eps[..., 0]
+        dy = mu[..., 1] + sigma[..., 1] * (rho * eps[..., 0] + torch.sqrt(1.0 - rho * rho) * eps[..., 1])
+        return torch.stack((dx, dy), dim=-1)
+    B, T, N, _ = mu.shape
+    e = standard_normals(scheme, n_samples, B * N, 1, generator)[..., 0]  # (2, K, B·N)
+    e = e.reshape(2, n_samples, B, 1, N).to(dtype=mu.dtype, device=mu.device)  # (2, K, B, 1, N)
+    f11, f21, f22 = path_factors(sigma.transpose(1, 2), rho.transpose(1, 2), scheme)  # (B, N, T) each
+    f11, f21, f22 = (f.transpose(1, 2) for f in (f11, f21, f22))  # (B, T, N)
+    off_x = f11 * e[0]  # (K, B, T, N)
+    off_y = f21 * e[0] + f22 * e[1]
+    pos = torch.stack((off_x, off_y), dim=-1) + mu.cumsum(1)  # (K, B, T, N, 2) relative positions
+    return torch.diff(pos, dim=2, prepend=torch.zeros_like(pos[:, :, :1]))
 
 
 def sample_paths(
@@ -54,13 +149,15 @@ def sample_paths(
     scale: float = 1.0,
     start: torch.Tensor | None = None,
     normals=None,
+    scheme: str = "independent",
 ) -> torch.Tensor:
-    """K sampled paths of A agents: cumulative sums of sampled per-step displacements.
+    """K sampled paths of A agents (the live loop's layout).
 
     The same distribution as :func:`sample_displacements` followed by a cumulative sum, in the
-    (K, A, T) layout of the live loop and with fewer passes over the K-sized arrays: each step's
-    displacement is ``μ + L ε`` with ``L`` the Cholesky factor ``[[σx, 0], [ρσy, σy√(1-ρ²)]]``,
-    computed one coordinate plane at a time.
+    (K, A, T) layout of the live loop and with fewer passes over the K-sized arrays. For
+    ``independent``, each step's displacement is ``μ + L ε`` with ``L`` the Cholesky factor
+    ``[[σx, 0], [ρσy, σy√(1-ρ²)]]``, computed one coordinate plane at a time and summed; for the
+    other schemes the position is the mean path plus :func:`path_factors` times one normal pair.
 
     Args:
         raw: (A, T, 5) raw parameters.
@@ -70,6 +167,7 @@ def sample_paths(
         start: (A, 2) positions the paths start from (default: 0, i.e. relative paths).
         normals: a :class:`~sfem_sumo.rng.NormalStream` to take the standard normals from
             (default: ``torch.randn`` with ``generator``).
+        scheme: how the paths' normals are tied over time (:data:`SAMPLING_SCHEMES`).
 
     Returns:
         (K, A, T, 2) positions, data units.
@@ -79,18 +177,22 @@ def sample_paths(
     if start is not None:
         base = base.clone()
         base[:, 0] += start  # the first step starts from ``start``: the cumulative sum carries it
-    sx, sy = sigma[..., 0] * scale, sigma[..., 1] * scale  # (A, T)
     K = int(n_samples)
-    shape = (2, K, *rho.shape)
-    if normals is not None:
-        eps = normals.take(shape).to(dtype=mu.dtype, device=mu.device)  # (2, K, A, T)
-    else:
-        eps = torch.randn(shape, generator=generator, dtype=mu.dtype, device=mu.device)
-    # one contiguous plane per coordinate: dx = μx + σx ε0, dy = μy + σy (ρ ε0 + √(1-ρ²) ε1)
-    dx = torch.addcmul(base[..., 0], eps[0], sx)  # (K, A, T)
-    dy = torch.addcmul(base[..., 1], eps[0], rho * sy)
-    dy.addcmul_(eps[1], torch.sqrt(1.0 - rho * rho) * sy)
+    A, T = rho.shape
+    eps = standard_normals(scheme, K, A, T, generator, normals).to(dtype=mu.dtype, device=mu.device)  # (2, K, A, T|1)
     out = torch.empty((K, *mu.shape), dtype=mu.dtype, device=mu.device)  # (K, A, T, 2)
-    torch.cumsum(dx, dim=2, out=out[..., 0])
-    torch.cumsum(dy, dim=2, out=out[..., 1])
+    if scheme == "independent":
+        sx, sy = sigma[..., 0] * scale, sigma[..., 1] * scale  # (A, T)
+        # one contiguous plane per coordinate: dx = μx + σx ε0, dy = μy + σy (ρ ε0 + √(1-ρ²) ε1)
+        dx = torch.addcmul(base[..., 0], eps[0], sx)  # (K, A, T)
+        dy = torch.addcmul(base[..., 1], eps[0], rho * sy)
+        dy.addcmul_(eps[1], torch.sqrt(1.0 - rho * rho) * sy)
+        torch.cumsum(dx, dim=2, out=out[..., 0])
+        torch.cumsum(dy, dim=2, out=out[..., 1])
+        return out
+    f11, f21, f22 = (f * scale for f in path_factors(sigma, rho, scheme))  # (A, T) each
+    mean = base.cumsum(1)  # (A, T, 2)
+    torch.addcmul(mean[..., 0], eps[0], f11, out=out[..., 0])
+    oy = torch.addcmul(mean[..., 1], eps[0], f21)
+    torch.addcmul(oy, eps[1], f22, out=out[..., 1])
     return out
