@@ -41,7 +41,8 @@ class TrainConfig:
 
     SGD (no momentum, as the lineage), ``lr`` until ``lr_decay_epoch`` then ``lr_after``,
     ``epochs`` in all, ``batch_size`` scenes per step, gradient norm clipped at ``clip_grad``.
-    Selection: the epoch with the lowest val ``select_on`` ("NLL" or "mADE") is kept.
+    Selection: the epoch with the lowest val ``select_on`` ("NLL", "mADE", or "ADE" of the mean
+    prediction) is kept.
     """
 
     epochs: int = 250
@@ -66,8 +67,8 @@ class TrainConfig:
                                 + (" > 0" if low is not None else " in [0, 1)" if high is not None else ""))
         if self.momentum < 0 or self.clip_grad < 0:
             raise UserError("--momentum and --clip-grad must be >= 0")
-        if self.select_on not in ("NLL", "mADE"):
-            raise UserError(f"select_on must be NLL or mADE, not {self.select_on!r}")
+        if self.select_on not in ("NLL", "mADE", "ADE"):
+            raise UserError(f"select_on must be NLL, mADE or ADE, not {self.select_on!r}")
 
 
 def _lr_at(cfg: TrainConfig, epoch: int) -> float:
@@ -197,7 +198,7 @@ def train(
             "epoch_seconds": time.perf_counter() - t0,
         }
         history.append(row)
-        score = val["NLL"] if cfg.select_on == "NLL" else val["mADE"]
+        score = val[cfg.select_on]
         improved = bool(np.isfinite(score) and score < best)
         if improved:
             best = float(score)

@@ -24,6 +24,7 @@ def random_model(**kw) -> SFEMGCN:
                 m.running_var.uniform_(0.5, 2)
                 m.weight.uniform_(0.5, 2)
                 m.bias.uniform_(-1, 1)
+        model.txp.out.reset_parameters()  # a velocity-residual model starts at zero otherwise
     return model.eval()
 
 

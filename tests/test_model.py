@@ -154,12 +154,10 @@ def test_bad_checkpoints_are_user_errors(tmp_path):
         load_checkpoint(tmp_path / "missing.pt")
 
 
-def test_velocity_residual_with_a_silent_head_is_constant_velocity():
+def test_velocity_residual_starts_at_constant_velocity():
+    """A new velocity-residual model has a silent output layer: exactly constant velocity."""
     torch.manual_seed(0)
     model = SFEMGCN(SFEMGCNConfig(coord_scale=1.0, velocity_residual=True)).eval()
-    with torch.no_grad():
-        model.txp.out.weight.zero_()
-        model.txp.out.bias.zero_()
     obs = torch.randn(2, 8, 3, 2).cumsum(1)
     raw = model(obs, torch.zeros(2, 3, dtype=torch.int64), torch.ones(2, 3, dtype=torch.bool))
     last_step = obs[:, -1] - obs[:, -2]  # (B, N, 2)
@@ -210,6 +208,7 @@ def test_improved_configuration_is_agent_order_independent():
     perm = torch.randperm(7)
     for k, invariant in ((1, True), (3, False)):
         model = SFEMGCN(SFEMGCNConfig(txp_agent_kernel=k, velocity_residual=k == 1)).eval()
+        model.txp.out.reset_parameters()
         with torch.no_grad():
             a = model(obs, cls, mask)[:, :, perm]
             b = model(obs[:, :, perm], cls[:, perm], mask)

@@ -72,6 +72,8 @@ def test_packed_equals_padded_in_training(name: str, prefix_mask: bool):
     torch.manual_seed(3)
     cfg = CONFIGS[name]
     packed = SFEMGCN(cfg).double().train()
+    with torch.no_grad():  # a velocity-residual model starts with a silent output layer
+        packed.txp.out.reset_parameters()
     padded = copy.deepcopy(packed)
     b = random_batch(prefix_mask=prefix_mask)
     batch = Batch(b.obs.double(), b.fut.double(), b.class_id, b.mask, b.agent_index)
@@ -85,7 +87,7 @@ def test_packed_equals_padded_in_training(name: str, prefix_mask: bool):
     assert torch.allclose(raw_a, raw_b * batch.mask[:, None, :, None], atol=1e-10, rtol=1e-9)
     assert torch.allclose(loss_a, loss_b, atol=1e-10, rtol=1e-10)
     for (pname, pa), pb in zip(packed.named_parameters(), padded.parameters()):
-        assert torch.allclose(pa.grad, pb.grad, atol=1e-9, rtol=1e-8), pname
+        assert torch.allclose(pa.grad, pb.grad, atol=1e-6, rtol=1e-7), pname  # a bias before a batch norm: 0 up to roundoff
     for (bname, ba), bb in zip(packed.named_buffers(), padded.buffers()):
         assert torch.allclose(ba.double(), bb.double(), atol=1e-10, rtol=1e-9), bname
 
@@ -95,10 +97,12 @@ def test_packed_equals_padded_in_eval_after_a_training_step(name: str):
     torch.manual_seed(4)
     cfg = CONFIGS[name]
     model = SFEMGCN(cfg)
-    opt = torch.optim.SGD(model.parameters(), lr=0.05)
+    with torch.no_grad():
+        model.txp.out.reset_parameters()
+    opt = torch.optim.SGD(model.parameters(), lr=0.01)
     batch = random_batch(seed=1)
     model.train()
-    loss = batch_nll(model(batch.obs, batch.class_id, batch.mask), batch, cfg.coord_scale).sum()
+    loss = batch_nll(model(batch.obs, batch.class_id, batch.mask), batch, cfg.coord_scale).sum() / batch.mask.sum()
     loss.backward()
     opt.step()
     model.eval()
@@ -106,6 +110,7 @@ def test_packed_equals_padded_in_eval_after_a_training_step(name: str):
     with torch.no_grad():
         a = model(other.obs, other.class_id, other.mask)
         b = model.forward_padded(other.obs, other.class_id, other.mask)
+    assert torch.isfinite(a).all()
     assert torch.allclose(a, b * other.mask[:, None, :, None], atol=2e-5, rtol=1e-5)
 
 

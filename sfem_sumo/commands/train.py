@@ -37,7 +37,8 @@ def add_parser(sub) -> None:
     p.add_argument("--momentum", type=float, default=d.momentum)
     p.add_argument("--clip-grad", type=float, default=d.clip_grad, help="gradient norm clip (0 = off)")
     p.add_argument("--seed", type=int, default=d.seed)
-    p.add_argument("--select-on", choices=("NLL", "mADE"), default=d.select_on)
+    p.add_argument("--select-on", choices=("NLL", "mADE", "ADE"), default=d.select_on,
+                   help="val metric that picks the saved epoch (ADE: of the mean prediction); default NLL")
     p.add_argument("--device", default=d.device, help="cpu (default) or cuda")
     p.add_argument("--model", default="SFEMGCN", choices=sorted(MODELS), help="model to train")
     p.add_argument(

@@ -57,8 +57,9 @@ class SFEMGCNConfig:
             (see ``docs/run.md``).
         velocity_residual: ``False`` (the paper): the network outputs each future step's
             displacement. ``True``: it outputs the difference from the last observed
-            displacement (constant velocity), which is added back, so an untrained network
-            starts from the constant-velocity prediction.
+            displacement (constant velocity), which is added back; the output layer then starts
+            at zero, so an untrained network predicts exactly constant velocity (with unit
+            Gaussians) and training moves away from it only where the data say so.
     """
 
     obs_len: int = 8
@@ -158,6 +159,9 @@ class SFEMGCN(nn.Module):
         ]
         self.stgcn = nn.ModuleList(blocks)
         self.txp = TXPCNN(cfg.obs_len, cfg.pred_len, cfg.n_txpcnn, cfg.txp_agent_kernel)
+        if cfg.velocity_residual:  # start exactly at constant velocity (unit Gaussians around it)
+            nn.init.zeros_(self.txp.out.weight)
+            nn.init.zeros_(self.txp.out.bias)
 
     def forward(self, obs: torch.Tensor, class_id: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
         """Gaussian parameters of future displacements.
