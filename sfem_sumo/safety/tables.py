@@ -1,0 +1,97 @@
+"""Markdown tables of a run's conflict scores and A/B comparison (for docs/safety.md).
+
+    python -m sfem_sumo.safety.tables RUN_DIR [--threshold 0.5]
+
+``RUN_DIR`` is a run folder, or an ``--ab`` folder (then both runs' scores and the A/B table).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from pathlib import Path
+
+from sfem_sumo.safety.scoring import PREDICTORS
+
+_LABEL = {"model": "SFEM-GCN", "cv": "CV", "cv_noisy": "noisy CV"}
+
+
+def _f(v, digits=3) -> str:
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return "n/a"
+    return f"{v:.{digits}f}" if isinstance(v, float) else str(v)
+
+
+def scores(block: dict, threshold: str = "0.5") -> str:
+    """Per pair kind: events, PR-AUC, Brier, precision/recall, false alarms/h, lead time."""
+    names = [n for n in PREDICTORS if isinstance(block.get(n), dict)]
+    lines = [f"Precision, recall, false alarms and lead times at p >= {threshold}.", "",
+             "| pairs | true conflicts (severe) | predictor | PR-AUC | severe PR-AUC | Brier | precision | recall | "
+             "false alarms/h | lead time median / mean (s) |", "|---|---|---|---|---|---|---|---|---|---|"]
+    tc = block.get("true_conflicts", {})
+    kinds = ["overall"] + list(tc.get("per_kind", {}))
+    for kind in kinds:
+        ev = tc if kind == "overall" else tc["per_kind"][kind]
+        count = f"{ev.get('overall', ev.get('events'))} ({ev.get('severe')})"
+        for n in names:
+            b = block[n]["overall"] if kind == "overall" else block[n]["per_kind"].get(kind)
+            if b is None:
+                continue
+            a = b["at"].get(threshold, {})
+            lt = a.get("lead_time_s", {})
+            lines.append(f"| {kind} | {count} | {_LABEL[n]} | {_f(b['pr_auc'])} | {_f(b['severe_pr_auc'])} | {_f(b['brier'], 4)} | "
+                         f"{_f(a.get('precision'))} | {_f(a.get('recall'))} | {_f(a.get('false_alarms_per_hour'), 0)} | "
+                         f"{_f(lt.get('median'), 1)} / {_f(lt.get('mean'), 1)} |")
+    mv = block.get("model_vs_cv")
+    if mv:
+        m = mv.get("model_at_equal_false_alarms") or {}
+        lines.append("")
+        lines.append(f"At CV's false-alarm count ({mv['reference_false_alarms']} episodes, "
+                     f"{_f(mv['reference_false_alarms_per_hour'], 0)}/h) CV's recall is {_f(mv['reference_recall'])}; SFEM-GCN at "
+                     f"p >= {m.get('threshold')} has {m.get('false_alarms')} false alarms and recall {_f(m.get('recall'))}.")
+    extra = []
+    for key in ("ssm", "collisions"):
+        if isinstance(block.get(key), dict):
+            extra.append(f"{key}: " + ", ".join(f"{k} {v}" for k, v in block[key].items() if k != "file"))
+    cost = block.get("cost_ms", {})
+    extra.append(f"safety cost per tick (wall): mean {_f(cost.get('mean'), 1)} ms, p50 {_f(cost.get('p50'), 1)} ms")
+    return "\n".join(lines + [""] + [f"- {e}" for e in extra])
+
+
+def ab(table: dict) -> str:
+    """The A/B table of ``ab.json`` as markdown."""
+    lines = ["| | control off | control on | change |", "|---|---|---|---|"]
+    for name, r in table["rows"].items():
+        ch = r.get("change")
+        lines.append(f"| {name} | {_f(r.get('off'))} | {_f(r.get('on'))} | {'n/a' if ch is None else f'{ch:+.1%}'} |")
+    for cls, r in table["travel_time"].items():
+        ch = r.get("change")
+        lines.append(f"| travel time {cls} ({r['trips']} trips in both), s | {r['off_s']:.1f} | {r['on_s']:.1f} | "
+                     f"{'n/a' if ch is None else f'{ch:+.1%}'} |")
+    c = table.get("control") or {}
+    lines.append("")
+    lines.append("Control: " + ", ".join(f"{k} {v}" for k, v in c.items()))
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("run_dir", type=Path)
+    p.add_argument("--threshold", default="0.5")
+    a = p.parse_args(argv)
+    dirs = [a.run_dir / "control_off", a.run_dir / "control_on"] if (a.run_dir / "control_off").is_dir() else [a.run_dir]
+    for d in dirs:
+        block = json.loads((d / "metrics.json").read_text()).get("conflicts")
+        print(f"### {d.name}\n")
+        print(scores(block, a.threshold) if block else "no conflicts block")
+        print()
+    if (a.run_dir / "ab.json").is_file():
+        print("### A/B\n")
+        print(ab(json.loads((a.run_dir / "ab.json").read_text())))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
