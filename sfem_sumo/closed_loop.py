@@ -570,6 +570,7 @@ class _RunState:
             "graph_note": getattr(predictor, "graph_note", None),
             "model_time_step": None if predictor is None else float(predictor.data.time_step),
             "samples": cfg.samples,
+            "sampling": getattr(predictor, "sampling", cfg.sampling),
             "radius": cfg.radius,
             "max_scene": cfg.max_scene,
             "region": cfg.region,
