@@ -43,6 +43,10 @@ class TrainConfig:
     ``epochs`` in all, ``batch_size`` scenes per step, gradient norm clipped at ``clip_grad``.
     Selection: the epoch with the lowest val ``select_on`` ("NLL", "mADE", or "ADE" of the mean
     prediction) is kept.
+
+    Loss: the mean NLL per agent-step (the paper), plus ``mean_loss_weight`` times the ADE of the
+    mean path in model units (0 = the paper's loss; ours, for models whose users read the mean
+    prediction: under the NLL alone, agents with small σ dominate how the mean is fitted).
     """
 
     epochs: int = 250
@@ -56,6 +60,7 @@ class TrainConfig:
     select_on: str = "NLL"
     val_samples: int = 20
     device: str = "cpu"
+    mean_loss_weight: float = 0.0
 
     def __post_init__(self) -> None:
         if self.epochs < 1 or self.batch_size < 1 or self.lr_decay_epoch < 0 or self.val_samples < 1:
@@ -65,6 +70,8 @@ class TrainConfig:
             if not math.isfinite(value) or (low is not None and value <= low) or (high is not None and value >= high):
                 raise UserError(f"--{name.replace('_', '-')} {value!r}: must be a finite number"
                                 + (" > 0" if low is not None else " in [0, 1)" if high is not None else ""))
+        if not (math.isfinite(self.mean_loss_weight) and self.mean_loss_weight >= 0):
+            raise UserError(f"--mean-loss-weight {self.mean_loss_weight!r}: must be a finite number >= 0")
         if self.momentum < 0 or self.clip_grad < 0:
             raise UserError("--momentum and --clip-grad must be >= 0")
         if self.select_on not in ("NLL", "mADE", "ADE"):
@@ -94,6 +101,14 @@ def _write_logs(out: Path, history: list[dict]) -> None:
     write_json(out.with_name(out.stem + ".log.json"), history)
 
 
+def mean_path_ade(raw: torch.Tensor, batch, scale: float) -> torch.Tensor:
+    """(B, N) ADE of the mean path (cumulated ``μ``) against the true future, model units, 0 at padding."""
+    from sfem_sumo.predict import future_displacements
+
+    err = torch.cumsum(raw[..., :2] - future_displacements(batch, scale), dim=1)  # (B, T, N, 2)
+    return torch.sqrt((err * err).sum(-1) + 1e-12).mean(1) * batch.mask
+
+
 def train_one_epoch(
     model: torch.nn.Module,
     optimizer: torch.optim.Optimizer,
@@ -116,6 +131,8 @@ def train_one_epoch(
         per_agent = batch_nll(raw, batch, scale)  # (B, N)
         n = batch.mask.sum()
         loss = per_agent.sum() / n
+        if cfg.mean_loss_weight > 0:
+            loss = loss + cfg.mean_loss_weight * (mean_path_ade(raw, batch, scale).sum() / n)
         optimizer.zero_grad(set_to_none=True)
         loss.backward()
         if cfg.clip_grad > 0:
@@ -157,7 +174,10 @@ def train(
     best = float("inf")
     start_epoch = 0
     sp = state_path(out)
-    run_id = {"train": asdict(cfg) | {"device": None}, "model": model.cfg.to_dict(), "model_name": type(model).__name__}
+    train_id = asdict(cfg) | {"device": None}
+    if cfg.mean_loss_weight == 0.0:  # added later: in the id only when used, so older states resume
+        del train_id["mean_loss_weight"]
+    run_id = {"train": train_id, "model": model.cfg.to_dict(), "model_name": type(model).__name__}
     if sp.is_file():
         try:
             state = torch.load(sp, map_location=cfg.device, weights_only=True)

@@ -36,6 +36,8 @@ def add_parser(sub) -> None:
     p.add_argument("--batch-size", type=int, default=d.batch_size)
     p.add_argument("--momentum", type=float, default=d.momentum)
     p.add_argument("--clip-grad", type=float, default=d.clip_grad, help="gradient norm clip (0 = off)")
+    p.add_argument("--mean-loss-weight", type=float, default=d.mean_loss_weight, metavar="W",
+                   help="add W x the ADE of the mean path (model units) to the NLL loss (default 0 = the paper)")
     p.add_argument("--seed", type=int, default=d.seed)
     p.add_argument("--select-on", choices=("NLL", "mADE", "ADE"), default=d.select_on,
                    help="val metric that picks the saved epoch (ADE: of the mean prediction); default NLL")
@@ -118,6 +120,7 @@ def run(args: argparse.Namespace) -> int:
         clip_grad=args.clip_grad,
         seed=args.seed,
         select_on=args.select_on,
+        mean_loss_weight=args.mean_loss_weight,
         device=args.device,
     )
     train_ws = prepare_windows(args.data, args)
