@@ -1,19 +1,22 @@
 #!/usr/bin/env python
-"""Closed-loop table: ``sfem-sumo run`` on every bundled scenario, SFEM-GCN vs constant velocity.
+"""Closed-loop table for docs/results.md: ``sfem-sumo sweep`` over the bundled scenarios, as Markdown.
 
     OMP_NUM_THREADS=1 .venv/bin/python tools/closed_loop_table.py                 # seed 9, 300 s
     OMP_NUM_THREADS=1 .venv/bin/python tools/closed_loop_table.py --seeds 9,0     # + a seed-0 check
     .venv/bin/python tools/closed_loop_table.py --render-only --seeds 9,0         # re-render, no runs
 
-For each scenario and seed it runs (as a subprocess, so the printed command is exactly what ran)
+A thin wrapper: the runs are one ``sfem-sumo sweep`` (as a subprocess, so the printed command is
+exactly what ran; resumable, finished cells are kept)
 
-    sfem-sumo run sumo_scenarios/<s>/<s>.sumocfg --duration D --seed N --samples K \
-        --out runs/closed_loop/<s>/ --force --quiet
+    sfem-sumo sweep sumo_scenarios/<s>/<s>.sumocfg ... --seeds 9,0 --duration D --samples K \
+        --out runs/closed_loop/sweep --jobs N
 
-(the first seed of ``--seeds`` goes into ``runs/closed_loop/<s>/``, any further seed into
-``runs/closed_loop/<s>-seed<N>/``), reads each ``metrics.json`` and writes a Markdown section into
-``docs/results.md`` between ``<!-- closed-loop:begin -->`` and ``<!-- closed-loop:end -->`` (the
-markers are appended at the end of the file when absent; text outside them is never touched).
+and each cell equals ``sfem-sumo run sumo_scenarios/<s>/<s>.sumocfg --duration D --seed N
+--samples K`` (``tests/test_sweep.py`` checks it). This script reads the cells' results
+(``runs/closed_loop/sweep/results/*.json``) and writes a Markdown section into ``docs/results.md``
+between ``<!-- closed-loop:begin -->`` and ``<!-- closed-loop:end -->`` (the markers are
+appended at the end of the file when absent; text outside them is never touched). The sweep's
+own report (``runs/closed_loop/sweep/report.html``) has the same numbers with 95 % intervals.
 
 Default seed 9: the shipped ``model/sfem_gcn_sumo.pt`` was trained on data generated from these
 same four scenarios with SUMO seeds 0-7 (8 = val, 9 = test), so a seed-0 run overlaps the
@@ -39,19 +42,24 @@ BEGIN, END = "<!-- closed-loop:begin -->", "<!-- closed-loop:end -->"
 TRAIN_SEEDS, VAL_SEED, TEST_SEED = range(0, 8), 8, 9
 
 
-def out_dir(root: Path, scenario: str, seed: int, primary: bool) -> Path:
-    return root / scenario if primary else root / f"{scenario}-seed{seed}"
-
-
-def command(scenario: str, seed: int, duration: float, samples: int, out: Path, checkpoint: str | None) -> list[str]:
+def command(scenario: str, seed: int, duration: float, samples: int, checkpoint: str | None) -> list[str]:
+    """The ``sfem-sumo run`` command that one sweep cell equals."""
     cmd = [".venv/bin/sfem-sumo", "run", f"sumo_scenarios/{scenario}/{scenario}.sumocfg",
            "--duration", f"{duration:g}", "--seed", str(seed), "--samples", str(samples)]
     if checkpoint:
         cmd += ["--checkpoint", checkpoint]
-    return cmd + ["--out", os.path.relpath(out, REPO) if out.is_absolute() else str(out), "--force", "--quiet"]
+    return cmd + ["--quiet"]
 
 
-def run_one(cmd: list[str]) -> None:
+def sweep_command(scenarios: list[str], seeds: list[int], args, out: Path) -> list[str]:
+    cmd = [".venv/bin/sfem-sumo", "sweep", *(f"sumo_scenarios/{s}/{s}.sumocfg" for s in scenarios),
+           "--seeds", ",".join(map(str, seeds)), "--duration", f"{args.duration:g}", "--samples", str(args.samples)]
+    if args.checkpoint:
+        cmd += ["--checkpoint", args.checkpoint]
+    return cmd + ["--out", os.path.relpath(out, REPO) if out.is_absolute() else str(out), "--jobs", str(args.jobs)]
+
+
+def run_sweep(cmd: list[str]) -> None:
     env = dict(os.environ, OMP_NUM_THREADS=os.environ.get("OMP_NUM_THREADS", "1"))
     print("$ OMP_NUM_THREADS=1 " + shlex.join(cmd), flush=True)
     t = time.perf_counter()
@@ -59,6 +67,14 @@ def run_one(cmd: list[str]) -> None:
     if proc.returncode != 0:
         raise SystemExit(f"command failed with exit code {proc.returncode}: {shlex.join(cmd)}")
     print(f"  done in {time.perf_counter() - t:.0f} s", flush=True)
+
+
+def cell_result(out: Path, scenario: str, seed: int) -> dict:
+    """The result of one sweep cell (any checkpoint label: the sweep has one checkpoint)."""
+    found = sorted((out / "results").glob(f"{scenario}__*__seed{seed}.json"))
+    if len(found) != 1:
+        raise SystemExit(f"{out}/results: {len(found)} results for {scenario} seed {seed} (run without --render-only)")
+    return json.loads(found[0].read_text())
 
 
 def fmt(v, nd=2) -> str:
@@ -173,12 +189,12 @@ def verdict(docs: dict[str, dict]) -> str:
 
 
 def run_line(doc: dict) -> str:
-    n = [t["n_agents"] for t in doc.get("ticks", [])] or [0]
+    agents = doc.get("agents_per_tick") or {}
     lat, cpu = doc["latency_ms"], doc.get("cpu_ms", {})
     return (f"{doc['duration']:.0f} s simulated in {doc['wall_seconds']:.1f} s wall: real-time factor "
             f"**{doc['real_time_factor']:.1f}x**; tick latency p50 / p99 **{fmt(lat['p50'])} / {fmt(lat['p99'])} ms** "
-            f"(CPU time {fmt(cpu.get('p50'))} / {fmt(cpu.get('p99'))} ms); agents per tick mean {sum(n) / len(n):.0f}, "
-            f"max {max(n)}; {doc['counts']['predictions_made']:,} predictions made, {doc['counts']['scored']:,} scored, "
+            f"(CPU time {fmt(cpu.get('p50'))} / {fmt(cpu.get('p99'))} ms); agents per tick mean {agents.get('mean', 0):.0f}, "
+            f"max {agents.get('max', 0)}; {doc['counts']['predictions_made']:,} predictions made, {doc['counts']['scored']:,} scored, "
             f"{doc['counts']['unscored']:,} unscored; status `{doc['status']}`")
 
 
@@ -200,7 +216,7 @@ def render(results: dict[int, dict[str, tuple[list[str], dict]]], args, tool_cmd
     s.append(
         f"Generated by `tools/closed_loop_table.py` (last run: `{tool_cmd}`, {env['date']}; machine: "
         f"{env['cpus']} CPUs" + ("" if env["load"] != env["load"] else f", load average {env['load']:.1f} at the start") + "). Each scenario is run with "
-        f"`sfem-sumo run` (command printed with each table) for {args.duration:g} s simulated from the "
+        f"`sfem-sumo run` (one cell of a `sfem-sumo sweep`; the equivalent `run` command is printed with each table) for {args.duration:g} s simulated from the "
         f"config's begin, K = {args.samples} samples, checkpoint {ck}, default scene options "
         "(a checkpoint with an interaction radius predicts on the exact components of its own graph; one "
         "without uses `--radius 20 --max-scene 64`; each run's `metrics.json` says which in `graph_note`), "
@@ -232,7 +248,7 @@ def render(results: dict[int, dict[str, tuple[list[str], dict]]], args, tool_cmd
               f"scored predictions; Δ = SFEM-GCN − CV, negative = SFEM-GCN better):", ""]
         s.append(pooled_table(pooled(list(docs.values()))))
         for scen, (cmd, doc) in runs.items():
-            s += [f"#### {scen} (seed {seed})", "", f"`OMP_NUM_THREADS=1 {shlex.join(cmd)}`", "", run_line(doc) + ".", ""]
+            s += [f"#### {scen} (seed {seed})", "", f"`{shlex.join(cmd)}`", "", run_line(doc) + ".", ""]
             s.append(scenario_table(doc))
         s += [f"**Where SFEM-GCN beats CV and where it loses, seed {seed}** (mean prediction; differences "
               "SFEM-GCN − CV, negative = SFEM-GCN better).", "", verdict(docs), ""]
@@ -254,47 +270,39 @@ def write_section(doc_path: Path, section: str) -> None:
 
 
 def main() -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[1])
     ap.add_argument("--duration", type=float, default=300.0, help="simulated seconds per run (default 300)")
     ap.add_argument("--seeds", default=str(TEST_SEED),
                     help="comma-separated SUMO seeds; the first is the headline (default 9 = held-out test seed)")
     ap.add_argument("--samples", type=int, default=20, help="K (default 20)")
     ap.add_argument("--scenarios", default=",".join(SCENARIOS))
     ap.add_argument("--checkpoint", default=None, help="default: sfem-sumo run's default (model/sfem_gcn_sumo.pt)")
-    ap.add_argument("--out-root", type=Path, default=Path("runs/closed_loop"))
+    ap.add_argument("--out-root", type=Path, default=Path("runs/closed_loop"), help="the sweep goes into OUT_ROOT/sweep")
+    ap.add_argument("--jobs", type=int, default=1, help="parallel runs of the sweep (default 1: timings as one run alone)")
     ap.add_argument("--doc", type=Path, default=REPO / "docs" / "results.md")
-    ap.add_argument("--render-only", action="store_true", help="read existing run folders, run nothing")
+    ap.add_argument("--render-only", action="store_true", help="read the existing sweep results, run nothing")
     ap.add_argument("--json", type=Path, default=None, help="also write the collected numbers here")
     args = ap.parse_args()
     seeds = [int(v) for v in args.seeds.split(",")]
     scenarios = args.scenarios.split(",")
     root = args.out_root if args.out_root.is_absolute() else REPO / args.out_root
+    out = root / "sweep"
     env = {"date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), "cpus": os.cpu_count(), "load": os.getloadavg()[0]}
+    if not args.render_only:
+        run_sweep(sweep_command(scenarios, seeds, args, out))
     results: dict[int, dict[str, tuple[list[str], dict]]] = {}
-    for si, seed in enumerate(seeds):
+    made = []
+    for seed in seeds:
         results[seed] = {}
         for scen in scenarios:
-            out = out_dir(root, scen, seed, si == 0)
-            cmd = command(scen, seed, args.duration, args.samples, out, args.checkpoint)
-            if not args.render_only:
-                run_one(cmd)
-            mpath = out / "metrics.json"
-            if not mpath.is_file():
-                raise SystemExit(f"{mpath} missing (run without --render-only)")
-            doc = json.loads(mpath.read_text())
-            if doc.get("status") != "completed":
-                raise SystemExit(f"{mpath}: status {doc.get('status')!r}")
-            results[seed][scen] = (cmd, doc)
+            res = cell_result(out, scen, seed)
+            if res.get("status") != "completed":
+                raise SystemExit(f"{scen} seed {seed}: status {res.get('status')!r}: {res.get('error')}")
+            results[seed][scen] = (command(scen, seed, args.duration, args.samples, args.checkpoint), res["metrics"])
+            made.append(res.get("finished", ""))
     argv = [a for a in sys.argv[1:] if a != "--render-only"]
     tool_cmd = "OMP_NUM_THREADS=1 .venv/bin/python " + shlex.join(["tools/closed_loop_table.py", *argv])
-    if args.render_only:  # the numbers come from the runs already in the folders: say when they were made
-        made = []
-        for runs in results.values():
-            for cmd, _doc in runs.values():
-                cfg = Path(cmd[cmd.index("--out") + 1])
-                cfg = (cfg if cfg.is_absolute() else REPO / cfg) / "config.json"
-                if cfg.is_file():
-                    made.append(json.loads(cfg.read_text()).get("created", ""))
+    if args.render_only:  # the numbers come from the runs already in the folder: say when they were made
         made = sorted(m for m in made if m)
         env["date"] = (f"runs made {made[0]} .. {made[-1]}, " if made else "") + f"re-rendered {env['date']} with --render-only"
         env["load"] = float("nan")
@@ -302,8 +310,8 @@ def main() -> int:
     write_section(args.doc, section)
     print(f"wrote the closed-loop section of {args.doc}")
     if args.json:
-        slim = {str(seed): {scen: {"command": shlex.join(cmd), **{k: v for k, v in doc.items() if k != "ticks"}}
-                            for scen, (cmd, doc) in runs.items()} for seed, runs in results.items()}
+        slim = {str(seed): {scen: {"command": shlex.join(cmd), **doc} for scen, (cmd, doc) in runs.items()}
+                for seed, runs in results.items()}
         args.json.write_text(json.dumps(slim, indent=1))
     return 0
 
