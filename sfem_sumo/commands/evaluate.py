@@ -78,7 +78,7 @@ def run(args: argparse.Namespace) -> int:
         if path is not None:  # fail before the evaluation, not after it
             if path.is_dir():
                 raise UserError(f"{option} {path}: is a folder; give a file name")
-            check_writable(path.parent if str(path.parent) else Path("."), option)
+            check_writable(path.parent if str(path.parent) else Path("."), f"{option} folder")
     ckpt = load_checkpoint(args.checkpoint, args.device)
     model = ckpt.model
     ws, units_note = windows_in_model_units(args.data, ckpt.data, args.cache_dir)

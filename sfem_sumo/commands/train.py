@@ -107,7 +107,7 @@ def run(args: argparse.Namespace) -> int:
         raise UserError("--device cuda: no CUDA device is available on this machine")
     if args.out.is_dir():
         raise UserError(f"--out {args.out}: is a folder; give the checkpoint's file name (e.g. model.pt)")
-    check_writable(args.out.parent if str(args.out.parent) else Path("."))  # fail now, not after an epoch
+    check_writable(args.out.parent if str(args.out.parent) else Path("."), "--out folder")  # now, not after an epoch
     if args.scene_radius is not None and not math.isfinite(args.scene_radius):
         raise UserError(f"--scene-radius {args.scene_radius!r}: must be a finite number")
     cfg = TrainConfig(
