@@ -515,11 +515,16 @@ def _group(checkpoint: str, scenario: str, per_seed: dict[int, dict | list[dict]
         rows = {name: _row_stats([_pooled(ds, name) for ds in docs]) for name in names}
         flat = [d for ds in docs for d in ds]
         rtf = interval([_pooled_rtf(ds) for ds in docs])
+        # per seed the mean over the scenarios, then the interval over seeds (not over scenarios)
+        wall = interval([_mean([d.get("wall_seconds") for d in ds]) for ds in docs])
+        agents = interval([_mean([(d.get("agents_per_tick") or {}).get("mean") for d in ds]) for ds in docs])
     else:
         names = row_names([list(d.get("per_class") or {}) for d in docs])
         rows = {name: _row_stats([_blocks(d, name) for d in docs]) for name in names}
         flat = docs
         rtf = interval([d.get("real_time_factor") for d in docs])
+        wall = interval([d.get("wall_seconds") for d in docs])
+        agents = interval([(d.get("agents_per_tick") or {}).get("mean") for d in docs])
     aucs = [auc_values(d.get("conflicts")) for d in flat]
     conflict_keys = sorted({k for a in aucs for k in a})
     horizon = {}
@@ -532,11 +537,15 @@ def _group(checkpoint: str, scenario: str, per_seed: dict[int, dict | list[dict]
         "checkpoint": checkpoint, "scenario": scenario, "seeds": seeds, "pooled": pooled,
         "rows": [{"row": name, **stats} for name, stats in rows.items()],
         "real_time_factor": rtf,
-        "wall_seconds": interval([d.get("wall_seconds") for d in flat]),
-        "agents_per_tick": interval([(d.get("agents_per_tick") or {}).get("mean") for d in flat]),
+        "wall_seconds": wall,
+        "agents_per_tick": agents,
         "conflicts": {k: interval([a.get(k) for a in aucs]) for k in conflict_keys},
         "per_horizon": horizon,
     }
+
+
+def _mean(values: list) -> float | None:
+    return interval(values)["mean"]
 
 
 def _pooled_rtf(docs: list[dict]) -> float | None:
