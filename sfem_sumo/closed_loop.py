@@ -314,7 +314,7 @@ class ClosedLoop:
         self.ticks: list[dict] = []
         self._unwritten: list[FinalBlock] = []  # final blocks of the current tick, not written yet
         #: objects with ``on_tick(snap, hist, slot, done) -> dict`` (fields of the tick's timing
-        #: row) and ``metrics() -> dict`` (merged into metrics.json), e.g.
+        #: row), ``finish()`` (end of run) and ``metrics() -> dict`` (merged into metrics.json), e.g.
         #: :class:`sfem_sumo.safety.scoring.SafetyMonitor`; their time counts in the tick's latency
         self.observers: list = []
 
@@ -364,6 +364,8 @@ class ClosedLoop:
         for block in self._unwritten + self.scorer.finish():
             if self.writer is not None:
                 self.writer.add_final(block)
+        for observer in self.observers:
+            observer.finish()
 
     def metrics(self) -> dict:
         """The scoring part of ``metrics.json``."""

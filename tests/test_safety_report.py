@@ -17,6 +17,7 @@ def test_safety_section_renders_and_escapes(tmp_path):
     loop.observers.append(SafetyMonitor())
     for snap in _snapshots(40):
         loop.process(snap)
+    loop.finish()
     block = loop.metrics()["conflicts"]
     block["events"]["kind"][0] = "<script>alert(1)</script>"
     ab = {"rows": {"<b>x</b>": {"off": 3, "on": 1, "change": -2 / 3}},

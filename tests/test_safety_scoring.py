@@ -92,6 +92,8 @@ def test_monitor_finds_the_crossing_and_warns_ahead():
     loop.observers.append(monitor)
     for snap in _snapshots(40):
         loop.process(snap)
+    assert "partial" in loop.metrics()["conflicts"]  # scores only once the run ends
+    loop.finish()
     m = loop.metrics()["conflicts"]
     assert m["true_conflicts"]["overall"] == 1 and m["true_conflicts"]["per_kind"]["vehicle-pedestrian"]["events"] == 1
     at = m["model"]["overall"]["at"]["0.5"]

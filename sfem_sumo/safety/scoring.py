@@ -101,6 +101,7 @@ class SafetyMonitor:
         self._sep_vals: list[np.ndarray] = []
         self._sep_kind: list[np.ndarray] = []
         self.has_cv_noisy = False
+        self.finished = False
 
     # ----------------------------------------------------------------- per tick
 
@@ -190,6 +191,11 @@ class SafetyMonitor:
             row[f"ttc_{n}"] = rec.ttc[n][idx][k].astype(np.float32)
         self._rows.append(row)
 
+    def finish(self) -> None:
+        """End of run: :meth:`metrics` computes the scores from now on (before, while the run
+        goes on, it gives counts only: the scores take time over many rows)."""
+        self.finished = True
+
     # ----------------------------------------------------------------- results
 
     def rows(self) -> dict[str, np.ndarray]:
@@ -223,6 +229,9 @@ class SafetyMonitor:
             "careless": self.careless.summary() if self.careless is not None else None,
             "control": self.controller.summary() if self.controller is not None else {"policy": "none"},
         }
+        if not self.finished:
+            block["partial"] = "scores are computed when the run ends"
+            return {"conflicts": block}
         if not rows:
             block["true_conflicts"] = {"overall": 0, "severe": 0, "per_kind": {}}
             return {"conflicts": block}
