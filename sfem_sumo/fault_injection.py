@@ -1,9 +1,8 @@
 """Fault injection for ``sfem-sumo run``: stop real runs by SIGINT, SIGTERM or SIGKILL at random
 ticks and check what they leave (used by ``tests/test_faults.py`` and ``tools/fault_injection.py``).
 
-Each run is a child process started by a ``forkserver`` (the project is imported once, so a
-child costs no interpreter start-up); it runs ``sfem-sumo run`` exactly as the command line
-does. The parent waits until the run folder's ``metrics.json`` reports a randomly chosen commit
+Each run is a child process forked from the caller (the project is imported once, so a child
+costs no interpreter start-up); it runs ``sfem-sumo run`` exactly as the command line does. The parent waits until the run folder's ``metrics.json`` reports a randomly chosen commit
 (so the stop lands at a random tick), waits a random fraction of a second more, and sends the
 signal. :func:`check_stopped` then verifies the folder against a completed reference run of the
 same scenario and seed:
@@ -67,6 +66,7 @@ class FaultResult:
 
 def _child(argv: list[str], log: str) -> None:
     """Run the CLI in a child process, its output into ``log``."""
+    signal.signal(signal.SIGINT, signal.default_int_handler)  # as in a fresh interpreter
     fd = os.open(log, os.O_WRONLY | os.O_CREAT | os.O_APPEND, 0o644)
     os.dup2(fd, 1)
     os.dup2(fd, 2)
@@ -76,6 +76,11 @@ def _child(argv: list[str], log: str) -> None:
 
 
 def _context():
+    """``fork`` where there is one (the children start with everything imported), else
+    ``forkserver`` with the project preloaded. A child runs one thread for torch (``--threads 1``),
+    so no OpenMP pool is needed after the fork."""
+    if "fork" in multiprocessing.get_all_start_methods():
+        return multiprocessing.get_context("fork")
     ctx = multiprocessing.get_context("forkserver")
     ctx.set_forkserver_preload(["sfem_sumo.cli", "sfem_sumo.closed_loop", "sfem_sumo.predict", "sfem_sumo.report"])
     return ctx
@@ -108,7 +113,7 @@ def stop_at_random_tick(proc, out: Path, signum: int, rng: np.random.Generator, 
     while _commit(out) < target:
         if not proc.is_alive() or time.monotonic() > deadline:
             return False
-        time.sleep(0.01)
+        time.sleep(0.05)
     time.sleep(extra)
     if not proc.is_alive():
         return False
