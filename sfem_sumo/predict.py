@@ -180,8 +180,11 @@ class Predictor:
         self.horizon = int(horizon)
         self.tick_seconds = float(tick_seconds)
         self.generator = torch.Generator().manual_seed(int(seed))
-        #: the samples' standard normals, drawn one chunk ahead on a helper thread (``prefetch_normals``)
-        self.normals = NormalStream(self.generator, background=prefetch_normals) if samples > 0 else None
+        #: the samples' standard normals, drawn one chunk ahead on a helper thread (``prefetch_normals``);
+        #: none for ``sobol``, whose points come from ``generator`` on the calling thread (sharing
+        #: one generator between two threads would make the draws depend on timing)
+        pseudo_random = samples > 0 and self.sampling != "sobol"
+        self.normals = NormalStream(self.generator, background=prefetch_normals) if pseudo_random else None
         cfg = model.cfg
         self.obs_len, self.pred_len = int(cfg.obs_len), int(cfg.pred_len)
         dt = float(data.time_step)

@@ -156,3 +156,27 @@ def test_predictor_refuses_an_unknown_scheme_with_a_user_error():
     data = DataSpec(units="m", time_step=0.4, meters_per_unit=1.0)
     with pytest.raises(UserError, match="sampling scheme"):
         Predictor(SFEMGCN(SFEMGCNConfig(coord_scale=1.0)), data, sampling="nope")
+
+
+@pytest.mark.parametrize("scheme", SAMPLING_SCHEMES)
+def test_live_predictor_is_reproducible_for_every_scheme(scheme: str):
+    """Same seed, same samples, with the prefetching helper thread on (sobol draws on the calling
+    thread only, so nothing races for the generator)."""
+    import numpy as np
+
+    from sfem_sumo.checkpoint import DataSpec
+    from sfem_sumo.nets.sfem_gcn import SFEMGCN
+    from sfem_sumo.predict import Predictor
+
+    torch.manual_seed(0)
+    model = SFEMGCN(SFEMGCNConfig(coord_scale=1.0, txp_agent_kernel=1, interaction_radius=20.0))
+    data = DataSpec(units="m", time_step=0.4, meters_per_unit=1.0)
+    rng = np.random.default_rng(0)
+    hist = np.cumsum(rng.normal(size=(30, 8, 2)), axis=1) + rng.uniform(0, 60, size=(30, 1, 2))
+    cls = rng.integers(0, 4, 30)
+    runs = []
+    for _ in range(2):
+        p = Predictor(model, data, samples=6, seed=3, sampling=scheme)
+        runs.append([p.predict(hist, cls).samples for _ in range(3)])
+    for a, b in zip(*runs):
+        assert np.array_equal(a, b)
