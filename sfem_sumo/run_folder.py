@@ -306,7 +306,7 @@ class RunWriter:
             _write_parquet(folder / f"_pending-{k:05d}.parquet", _table(self.predictions.schema, blocks))
         commit = {"index": k, "prediction_rows": self.predictions.rows_committed,
                   "track_rows": self.tracks.rows_committed, "pending_predictions":
-                  int(sum(len(s.track_ids) for s in pending))}
+                  int(sum(len(s.track_ids) for s in pending)), "pid": os.getpid()}
         if state is not None:
             write_json(folder / f"_state-{k:05d}.json", state | {"commit": commit})
         for old in folder.glob("_*-*"):  # the previous commit's side files
@@ -328,13 +328,26 @@ class RunWriter:
 # ============================================================================ recovery
 
 
-def recover(run_dir: Path) -> dict:
+def _alive(pid) -> bool:
+    if not isinstance(pid, int) or pid <= 0 or pid == os.getpid():
+        return False
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # another user's process of that number
+        return True
+    return True
+
+
+def recover(run_dir: Path, force: bool = False) -> dict:
     """Complete a run folder left by ``kill -9`` (or any stop); returns its ``metrics.json``.
 
     The last commit whose parts and state all exist is kept; later, incomplete parts are removed
     (they were never counted); the commit's pending predictions become unscored rows; parts are
     merged. A finished folder is left as it is. Raises :class:`UserError` for a folder that is
-    not a run folder.
+    not a run folder, or whose run is still going (its process is alive; ``force`` recovers
+    anyway, for a process number that was reused).
     """
     run_dir = Path(run_dir)
     if not run_dir.is_dir():
@@ -362,6 +375,12 @@ def recover(run_dir: Path) -> dict:
         state = json.loads((preds / f"_state-{k:05d}.json").read_text(encoding="utf-8"))
     except (OSError, ValueError) as exc:
         raise UserError(f"{run_dir}: state of commit {k} unreadable ({exc})") from None
+    pid = state.get("commit", {}).get("pid")
+    if not force and _alive(pid):
+        raise UserError(
+            f"{run_dir}: the run is still going (process {pid}); wait for it or stop it first "
+            "(--force if that process is not the run)"
+        )
     for folder in (preds, tracks):
         for p in list(folder.iterdir()):
             m = _PART.match(p.name)

@@ -196,3 +196,16 @@ def test_unwritable_out_is_a_user_error(tmp_path):
         prepare_out(blocker, force=True)
     with pytest.raises(UserError, match="cannot write there"):
         prepare_out(blocker / "sub", force=False)
+
+
+def test_recover_refuses_a_run_that_is_still_going(tmp_path):
+    _killed_run(tmp_path, stop_after=12)
+    state = tmp_path / "predictions.parquet" / "_state-00002.json"
+    doc = json.loads(state.read_text())
+    assert doc["commit"]["pid"] == os.getpid()
+    doc["commit"]["pid"] = os.getppid()  # a live process: the run's, as far as recover can tell
+    state.write_text(json.dumps(doc))
+    with pytest.raises(UserError, match="still going"):
+        recover(tmp_path)
+    assert (tmp_path / "predictions.parquet").is_dir()  # untouched
+    assert recover(tmp_path, force=True)["status"] == STATUS_RECOVERED

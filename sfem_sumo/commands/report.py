@@ -19,6 +19,8 @@ def add_parser(sub) -> None:
         ),
     )
     p.add_argument("run_dir", type=Path, metavar="RUN_DIR", help="a folder written by `sfem-sumo run`")
+    p.add_argument("--force", action="store_true",
+                   help="recover even though the run's process number is in use (reused by another process)")
     p.add_argument("--net", type=Path, default=None, metavar="NET_FILE",
                    help="SUMO network for the map (default: metrics.json's net_file)")
     p.set_defaults(func=run)
@@ -35,7 +37,7 @@ def run(args: argparse.Namespace) -> int:
     from sfem_sumo.report import write_report
     from sfem_sumo.run_folder import recover
 
-    doc = recover(args.run_dir)
+    doc = recover(args.run_dir, force=args.force)
     try:
         path = write_report(args.run_dir, args.net)
     except OSError as exc:
