@@ -143,7 +143,7 @@ def draw_spec(
         ped_density=_r(demand * rng.uniform(120, 480)),
         bike_density=_r(demand * rng.uniform(30, 120)),
         car_density=_r(demand * rng.uniform(60, 240)),
-        bus_period=_r(rng.uniform(30, 90)),
+        bus_period=_r(rng.uniform(10, 40)),
         scale=_r(rng.uniform(0.7, 1.4), 2),
         step_length=float(step_length),
         time_to_teleport=float(rng.choice([90.0, 300.0])),
