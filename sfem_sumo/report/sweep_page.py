@@ -20,6 +20,7 @@ EXTRA_CSS = """
 td.ci{color:#666;font-size:12px;text-align:left;padding-left:0}
 th.grp{border-left:2px solid #ccc}td.grp{border-left:2px solid #ccc}
 tr.failed td{background:#fdecec}
+.wide{overflow-x:auto}.wide table{font-size:13px}.wide th,.wide td{padding:3px 5px}.wide td.ci{font-size:11.5px}
 td.err{text-align:left;white-space:normal;max-width:560px;overflow-wrap:anywhere}
 """
 
@@ -54,7 +55,7 @@ def _pair_cells(model: dict, cv: dict, rel: Any) -> str:
 def group_table(group: dict) -> str:
     """Rows overall + classes: scored, ADE and FDE vs CV (with Δ), mADE, mFDE; 95 % intervals."""
     head = (
-        '<table><thead><tr><th class="name" rowspan="2">class</th><th rowspan="2">scored</th>'
+        '<div class="wide"><table><thead><tr><th class="name" rowspan="2">class</th><th rowspan="2">scored</th>'
         f'<th class="grp" colspan="5">ADE (m): {MODEL} | {BASE} | Δ</th>'
         f'<th class="grp" colspan="5">FDE (m): {MODEL} | {BASE} | Δ</th>'
         '<th class="grp" colspan="2">mADE (m)</th><th colspan="2">mFDE (m)</th></tr>'
@@ -72,7 +73,7 @@ def group_table(group: dict) -> str:
             + _pair_cells(r.get("FDE"), r.get("cv_FDE"), r.get("rel_FDE"))
             + f'<td class="grp">{m_ade}</td><td class="ci">{m_ci}</td><td>{f_ade}</td><td class="ci">{f_ci}</td></tr>'
         )
-    return head + "".join(body) + "</tbody></table>"
+    return head + "".join(body) + "</tbody></table></div>"
 
 
 def _bars(groups: list[dict], key: str, title: str, width: int = 760, height: int = 260) -> str:
