@@ -5,10 +5,9 @@
   each vehicle as it departs through TraCI (``junctionModel.ignoreTypes``, speed mode); the
   scenario's files are never touched.
 - :class:`SlowDownPolicy` - ``--control slow``/``stop``: a vehicle whose predicted path
-  conflicts with a pedestrian's or cyclist's with probability >= ``threshold`` within ``max_ttc``
-  seconds (3 s, SSM's TTC threshold) is slowed through TraCI (``vehicle.slowDown`` to ``speed`` at
-  a comfortable ``decel``) and released (``setSpeed(-1)``) once no warning has concerned it for
-  ``release_ticks`` ticks.
+  conflicts with a pedestrian's or cyclist's with probability >= ``threshold`` (within the
+  horizon) is slowed through TraCI (``vehicle.slowDown`` to ``speed`` within ``slow_time``, 1 s)
+  and released (``setSpeed(-1)``) once no warning has concerned it for ``release_ticks`` ticks.
 - :class:`TrafficStats` - hard-braking events and travel times per class, from the snapshots.
 - :func:`sumo_safety_args` - SUMO options of a safety run: SSM device (vehicle-vehicle
   TTC/PET into ``ssm.xml``), junction collision checks with intermodal collisions reported
@@ -95,9 +94,10 @@ class SlowDownPolicy:
     name: str = "slow"
     threshold: float = 0.3
     speed: float = 2.0  # m/s target ("stop": 0)
-    decel: float = 3.0  # m/s², comfortable: slowDown takes (v - speed) / decel seconds
+    slow_time: float = 1.0  # s: slowDown reaches the target this fast (from 14 m/s: firm braking)
+    decel: float | None = None  # m/s²: instead, slowDown takes (v - speed) / decel seconds
     release_ticks: int = 3
-    max_ttc: float = 3.0  # act only on conflicts expected this soon (SSM's TTC threshold, s)
+    max_ttc: float = 4.8  # act only on conflicts expected this soon (s; the whole horizon)
     held: dict = field(default_factory=dict)  # vehicle id -> ticks since its last warning
     actions: int = 0
     held_ticks: int = 0
@@ -111,7 +111,8 @@ class SlowDownPolicy:
         warned = dict(zip((str(v) for v in ids), speeds.tolist(), strict=True))
         for vid, v in warned.items():
             if vid not in self.held:
-                if self.sim.slow_down(vid, self.speed, max(0.4, (v - self.speed) / self.decel)):
+                span = self.slow_time if self.decel is None else max(0.4, (v - self.speed) / self.decel)
+                if self.sim.slow_down(vid, self.speed, span):
                     self.actions += 1
                 else:
                     continue
@@ -126,7 +127,7 @@ class SlowDownPolicy:
         self.held_ticks += len(self.held)
 
     def summary(self) -> dict:
-        return {"policy": self.name, "threshold": self.threshold, "speed": self.speed, "decel": self.decel,
+        return {"policy": self.name, "threshold": self.threshold, "speed": self.speed, "slow_time": self.slow_time, "decel": self.decel,
                 "max_ttc": self.max_ttc, "release_ticks": self.release_ticks,
                 "slowdowns": self.actions, "vehicle_seconds_held": self.held_ticks * 0.4}
 
