@@ -457,7 +457,7 @@ class RunConfig:
     threads: int = 1
     sumo_args: tuple[str, ...] = ()  # further SUMO options, e.g. ("--scale", "4")
     commit_ticks: int = 50  # ticks between two commits of the run folder (parts + metrics.json)
-    conflicts: bool = True  # score predicted conflicts (sfem_sumo.safety; "conflicts" in metrics.json)
+    conflicts: bool = False  # score predicted conflicts (sfem_sumo.safety; "conflicts" in metrics.json)
     careless: float = 0.0  # share of careless drivers (sfem_sumo.safety.control.Careless)
     control: str = "none"  # prediction-aware control policy (sfem_sumo.safety.control.POLICIES)
     control_threshold: float = 0.3  # conflict probability at which the policy acts

@@ -50,8 +50,8 @@ class PluginPrediction:
         mean: (A, 12, 2) mean prediction for the next 12 ticks (0.4 ... 4.8 s).
         samples: (K, A, 12, 2) samples.
         conflicts: nearby pairs' predicted conflict probabilities
-            (:class:`sfem_sumo.safety.conflicts.ConflictPairs`; ``None`` when switched off with
-            ``predictor.conflicts = False``).
+            (:class:`sfem_sumo.safety.conflicts.ConflictPairs`) when switched on with
+            ``predictor.conflicts = True``, else ``None``.
     """
 
     time: float
@@ -81,7 +81,7 @@ class SFEMPredictor:
         self.history = HistoryBuffer(max(predictor.history_ticks, 8))
         self.last: Snapshot | None = None
         self._last_pred: PluginPrediction | None = None
-        self.conflicts = True  # pair conflict probabilities in every step() (docs/safety.md)
+        self.conflicts = False  # True: pair conflict probabilities in every step() (docs/safety.md)
 
     @classmethod
     def attach(

@@ -95,7 +95,7 @@ def _run(scenario: Path, out: Path, careless: float, control: str) -> dict:
     from sfem_sumo.safety.cli import add_sumo_outputs
 
     prepare_out(out, True)
-    cfg = RunConfig(scenario=str(scenario), checkpoint="-", out=str(out), samples=2, quiet=True, careless=careless,
+    cfg = RunConfig(scenario=str(scenario), checkpoint="-", out=str(out), samples=2, quiet=True, conflicts=True, careless=careless,
                     control=control, control_threshold=0.5, safety_outputs=True)
     run_closed_loop(cfg, predictor=LinePredictor())
     add_sumo_outputs(out)
@@ -131,6 +131,7 @@ def test_plugin_step_returns_pair_probabilities(crossing):
     libsumo.start(["sumo", "-c", str(crossing), "--step-length", "0.4", "--no-step-log", "true"])
     try:
         pred = SFEMPredictor.attach(libsumo, predictor=LinePredictor())
+        pred.conflicts = True
         pairs = 0
         for _ in range(75):  # 30 s
             libsumo.simulationStep()
@@ -157,5 +158,6 @@ def test_run_safety_options_are_checked(crossing, tmp_path, capsys):
         with pytest.raises(SystemExit) as e:
             main(["run", str(crossing), "--out", str(tmp_path / "x"), *bad])
         assert e.value.code == 2
-    code = main(["run", str(crossing), "--out", str(tmp_path / "y"), "--no-conflicts", "--control", "slow", "--quiet"])
-    assert code == 2 and "--control and --ab need conflict scoring" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as e:
+        main(["run", str(crossing), "--out", str(tmp_path / "y"), "--no-conflicts"])
+    assert e.value.code == 2 and "unrecognized arguments" in capsys.readouterr().err

@@ -47,7 +47,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    "into OUT/control_off and OUT/control_on, and compare them in OUT/ab.json")
     g.add_argument("--ssm", action="store_true",
                    help="SUMO's SSM device and junction collision checks on (implied by --careless, --control, --ab)")
-    g.add_argument("--no-conflicts", action="store_true", help="do not score predicted conflicts")
+    g.add_argument("--conflicts", action="store_true",
+                   help="score predicted conflicts as warnings (implied by --careless, --control, --ab, --ssm; "
+                   "costs about as much per tick as the prediction itself, see docs/safety.md)")
 
 
 def run_with_safety(cfg, args: argparse.Namespace, predictor, make_predictor) -> dict:
@@ -56,12 +58,10 @@ def run_with_safety(cfg, args: argparse.Namespace, predictor, make_predictor) ->
 
     careless, control = float(getattr(args, "careless", 0.0)), getattr(args, "control", "none")
     ab = bool(getattr(args, "ab", False))
-    if getattr(args, "no_conflicts", False) and (control != "none" or ab):
-        raise UserError("--control and --ab need conflict scoring (drop --no-conflicts)")
+    outputs = bool(careless > 0 or control != "none" or ab or getattr(args, "ssm", False))
     cfg = dataclasses.replace(
-        cfg, conflicts=not getattr(args, "no_conflicts", False), careless=careless, control=control,
-        control_threshold=float(getattr(args, "control_threshold", 0.3)),
-        safety_outputs=bool(careless > 0 or control != "none" or ab or getattr(args, "ssm", False)),
+        cfg, conflicts=outputs or bool(getattr(args, "conflicts", False)), careless=careless, control=control,
+        control_threshold=float(getattr(args, "control_threshold", 0.3)), safety_outputs=outputs,
     )
     if not ab:
         doc = run_closed_loop(cfg, predictor=predictor)
