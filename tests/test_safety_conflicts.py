@@ -181,3 +181,24 @@ def test_probabilities_count_samples_and_pruning_is_exact():
     i2, j2, k2 = np.array([0]), np.array([2]), np.array([VEH_VEH])
     assert pair_probabilities(samples, last, i2, j2, k2, CFG)["prob"][0] == 0.0
     assert not detect(samples[:, [0]], samples[:, [2]], k2, CFG).conflict.any()
+
+
+def test_pruned_probabilities_equal_the_detector_on_every_sample_and_pair():
+    rng = np.random.default_rng(5)
+    A, K = 40, 8
+    last = rng.uniform(0, 60, (A, 2))
+    v = rng.normal(0, 4, (A, 2))
+    steps = np.arange(1, T + 1)[None, None, :, None] * 0.4
+    samples = last[None, :, None] + steps * (v[None, :, None] + rng.normal(0, 1.0, (K, A, 1, 2)))  # (K, A, T, 2)
+    cls = rng.choice([CAR, BUS, PEDESTRIAN, BIKER], A)
+    i, j, kind = candidate_pairs(last, cls, CFG)
+    out = pair_probabilities(samples, last, i, j, kind, CFG)
+    paths = np.concatenate([np.broadcast_to(last[None, :, None], (K, A, 1, 2)), samples], axis=2).astype(np.float32)
+    full = detect(paths[:, i], paths[:, j], kind, CFG)  # (K, P), no pruning
+    n = full.conflict.sum(0)
+    assert 0 < (n > 0).sum() < len(i)
+    assert np.array_equal(out["prob"], n / K)
+    assert np.array_equal(out["severe"], full.severe.sum(0) / K)
+    with np.errstate(invalid="ignore"):
+        ttc = np.where(n > 0, np.where(full.conflict, full.ttc, 0.0).sum(0) / np.maximum(n, 1), np.nan)
+    np.testing.assert_allclose(out["ttc"], ttc, rtol=1e-6, equal_nan=True)

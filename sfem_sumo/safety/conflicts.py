@@ -246,27 +246,34 @@ def pair_probabilities(
 
     Returns:
         ``prob`` (P,) share of samples with a conflict, ``severe`` (P,) share with a severe
-        one, ``ttc`` (P,) mean time to conflict over the conflicting samples (NaN when none),
-        ``min_sep`` (P,) median minimum separation over samples.
+        one, ``ttc`` (P,) mean time to conflict over the conflicting samples (NaN when none).
+
+    Two exact bounds skip work: pairs whose paths' bounding boxes (all samples, grown by the
+    largest conflict distance) do not overlap, then sample-pairs whose own paths' boxes do not.
     """
     K, P = samples.shape[0], len(i)
     prob, sev, ttc = np.zeros(P), np.zeros(P), np.full(P, np.nan)
-    min_sep = np.full(P, np.inf)
     if P == 0 or samples.shape[1] == 0:
-        return {"prob": prob, "severe": sev, "ttc": ttc, "min_sep": min_sep}
-    # float32 (the model's samples are): half the memory traffic of the (K, P, S-1, S-1) grids
+        return {"prob": prob, "severe": sev, "ttc": ttc}
+    # float32 (the model's samples are): half the memory traffic of the segment grids
     paths = with_start(np.asarray(last_xy, dtype=np.float32), np.asarray(samples, dtype=np.float32))  # (K, A, S, 2)
-    ok = prune(paths, i, j, cfg)
-    idx = np.flatnonzero(ok)
-    if len(idx):
-        r = detect(paths[:, i[idx]], paths[:, j[idx]], kind[idx], cfg)  # (K, P') each
-        n = r.conflict.sum(0)
+    idx = np.flatnonzero(prune(paths, i, j, cfg))
+    if len(idx) == 0:
+        return {"prob": prob, "severe": sev, "ttc": ttc}
+    a, b = i[idx], j[idx]
+    lo, hi = paths.min(-2), paths.max(-2)  # (K, A, 2) per sample path
+    m = cfg.reach_margin()
+    ov = ((lo[:, a] <= hi[:, b] + m) & (lo[:, b] <= hi[:, a] + m)).all(-1)  # (K, P')
+    kk, pp = np.nonzero(ov)  # sample-pairs that can conflict
+    if len(pp):
+        r = detect(paths[kk, a[pp]], paths[kk, b[pp]], kind[idx][pp], cfg)  # (C,) each
+        n = np.bincount(pp, weights=r.conflict, minlength=len(idx))
         prob[idx] = n / K
-        sev[idx] = r.severe.sum(0) / K
-        with np.errstate(invalid="ignore"):
-            ttc[idx] = np.where(n > 0, np.nansum(np.where(r.conflict, r.ttc, 0.0), 0) / np.maximum(n, 1), np.nan)
-        min_sep[idx] = np.median(r.min_sep, axis=0)
-    return {"prob": prob, "severe": sev, "ttc": ttc, "min_sep": min_sep}
+        sev[idx] = np.bincount(pp, weights=r.severe, minlength=len(idx)) / K
+        t_sum = np.bincount(pp, weights=np.where(r.conflict, r.ttc, 0.0), minlength=len(idx))
+        with np.errstate(invalid="ignore", divide="ignore"):
+            ttc[idx] = np.where(n > 0, t_sum / np.maximum(n, 1), np.nan)
+    return {"prob": prob, "severe": sev, "ttc": ttc}
 
 
 def truth_conflicts(
