@@ -190,3 +190,19 @@ def test_ray_missing_is_a_user_error(monkeypatch):
         list(run_tasks(square_or_fail, [1], EngineConfig("ray")))
 
 
+
+
+@pytest.mark.slow
+@pytest.mark.sumo
+def test_generate_on_ray_writes_the_local_files(tmp_path):
+    pytest.importorskip("ray", reason="the ray extra is not installed (pip install 'sfem-sumo[ray]')")
+    from sfem_sumo.generate import GenerateConfig, generate
+
+    cfg = Path(__file__).resolve().parents[1] / "sumo_scenarios" / "crossroads" / "crossroads.sumocfg"
+    files = {}
+    for engine in ("local", "ray"):
+        out = tmp_path / engine
+        generate(GenerateConfig(cfg, seeds=(0, 1), out=out, duration=8.0, jobs=2, progress=False, engine=engine))
+        files[engine] = {p.name: p.read_bytes() for p in sorted(out.glob("seed_*.txt"))}
+    assert list(files["local"]) == ["seed_0000.txt", "seed_0001.txt"]
+    assert files["ray"] == files["local"]

@@ -19,7 +19,7 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
             "Run 'sfem-sumo run' for every SCENARIO x seed x checkpoint (one SUMO per process, each "
             "cell in DIR/runs/<cell>/), on this machine (--engine local) or a Ray cluster (--engine "
             "ray), and write DIR/report.html, DIR/sweep.json, DIR/sweep.csv and DIR/cells.csv: per "
-            "scenario x class ADE/FDE and mADE with 95 %% intervals over seeds, constant velocity "
+            "scenario x class ADE/FDE and mADE with 95 % intervals over seeds, constant velocity "
             "side by side, real-time factor. Resumable: finished cells are skipped; a failed cell "
             "is recorded and retried once."
         ),
