@@ -3,14 +3,19 @@
 from __future__ import annotations
 
 import gzip
-import os
 import hashlib
+import os
 import shutil
 from pathlib import Path
 
 import pytest
 
-from sfem_sumo.classes import SUMO_VCLASS_SKIPPED, SUMO_VCLASS_TO_ID, sumo_class_id, sumo_skip_reason
+from sfem_sumo.classes import (
+    SUMO_VCLASS_SKIPPED,
+    SUMO_VCLASS_TO_ID,
+    sumo_class_id,
+    sumo_skip_reason,
+)
 from sfem_sumo.errors import UserError
 from sfem_sumo.sim.config import (
     command_line_options,
