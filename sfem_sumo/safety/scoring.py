@@ -97,6 +97,7 @@ class SafetyMonitor:
         self._candidates = 0
         self._ticks = 0
         self._cost_ms: list[float] = []
+        self._cost_cpu_ms: list[float] = []
         self._sep_keys: list[np.ndarray] = []
         self._sep_vals: list[np.ndarray] = []
         self._sep_kind: list[np.ndarray] = []
@@ -111,7 +112,7 @@ class SafetyMonitor:
         ``hist`` is the tick's :class:`~sfem_sumo.sim.history.History` (agents of ``slot``);
         returns fields for the tick's timing row (``conflict_ms``).
         """
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         self.traffic.on_snapshot(snap)
         if self.careless is not None:
             self.careless.on_snapshot(snap)
@@ -144,8 +145,10 @@ class SafetyMonitor:
         if self.controller is not None:
             self.controller.act(self.latest)
         ms = (time.perf_counter() - t0) * 1000.0
+        cpu = (time.process_time() - c0) * 1000.0
         self._cost_ms.append(ms)
-        return {"safety_ms": round(ms, 4), "n_pairs": int(len(i))}
+        self._cost_cpu_ms.append(cpu)
+        return {"safety_ms": round(ms, 4), "safety_cpu_ms": round(cpu, 4), "n_pairs": int(len(i))}
 
     def _resolve(self, block) -> None:
         rec = self.pending.pop(block.slot.tick, None)
@@ -223,6 +226,7 @@ class SafetyMonitor:
                 "mean": float(cost.mean()) if len(cost) else None,
                 "p50": float(np.percentile(cost, 50)) if len(cost) else None,
                 "p99": float(np.percentile(cost, 99)) if len(cost) else None,
+                "cpu_mean": float(np.mean(self._cost_cpu_ms)) if self._cost_cpu_ms else None,
             },
             "min_separation": self._separation(),
             "traffic": self.traffic.summary(),
