@@ -10,8 +10,8 @@ is either mapped (:data:`SUMO_VCLASS_TO_ID`) or skipped with a reason
 - walking persons -> Pedestrian (a person riding a vehicle is not an agent; the vehicle is);
   ``pedestrian`` and ``wheelchair`` vehicles -> Pedestrian (sidewalk, walking speed);
 - ``bicycle`` -> Biker;
-- ``passenger``, ``ignoring`` (SUMO's default for a vType without a class: a car-like vehicle that
-  may use every lane; published scenarios use it for cars), ``taxi``, ``private``, ``evehicle``,
+- ``passenger``, ``ignoring`` (a vehicle that ignores lane access restrictions; published
+  scenarios such as Bologna's use it for cars), ``taxi``, ``private``, ``evehicle``,
   ``emergency``, ``authority``, ``hov``, ``army``, ``vip`` -> Car;
 - ``bus``, ``coach``, ``trolleybus`` -> Bus;
 - ``scooter`` -> Skater (small, fast, kerb-agnostic like SDD's skateboarders);
