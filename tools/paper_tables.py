@@ -772,7 +772,7 @@ def write_results(path: Path, block: str) -> None:
 def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--sdd", type=Path, default=Path("../shared/sdd"), help="SDD split folder (train/ val/ test/)")
-    p.add_argument("--sfem", default="model/sfem_gcn_sdd.pt", help="SFEM-GCN main checkpoint (never trained here)")
+    p.add_argument("--sfem", default="model/sfem_gcn_sdd_paper.pt", help="SFEM-GCN main (paper) checkpoint (never trained here)")
     p.add_argument("--sfem-epochs", type=int, default=60, help="planned epochs of the main run (for the tables)")
     p.add_argument("--sfem-decay", type=int, default=40, help="lr decay epoch of the main run")
     p.add_argument(
