@@ -218,11 +218,19 @@ def _run_ray(fn, items: list, config: EngineConfig) -> Iterator[TaskOutcome]:
             kwargs["runtime_env"] = {"env_vars": {"PYTHONPATH": os.pathsep.join(p for p in sys.path if p)}}
         else:
             kwargs["address"] = config.address
-        try:
-            ray.init(**kwargs)
-        except (ConnectionError, RuntimeError, ValueError) as exc:
-            where = config.address or "a local instance"
-            raise UserError(f"--engine ray: could not connect to {where}: {describe_error(exc)}") from None
+        # Ray gives a starting node a fixed 30 s; on a busy machine a local instance can miss it
+        # (plain ``Exception``): try a local start twice
+        tries = 2 if config.address is None else 1
+        for attempt in range(tries):
+            try:
+                ray.init(**kwargs)
+                break
+            except Exception as exc:
+                ray.shutdown()
+                if attempt + 1 < tries:
+                    continue
+                where = config.address or "a local instance"
+                raise UserError(f"--engine ray: could not start or reach {where}: {describe_error(exc)}") from None
         started_here = True
     remote = ray.remote(num_cpus=1, max_retries=0)(_ray_call)
     pending: dict[Any, int] = {}
