@@ -103,12 +103,12 @@ def _commit(out: Path) -> int:
 
 
 def stop_at_random_tick(proc, out: Path, signum: int, rng: np.random.Generator, max_commit: int,
-                        timeout: float = 120.0) -> bool:
-    """Wait for a random commit (1..max_commit) plus up to 0.3 s, then send ``signum``.
+                        timeout: float = 120.0, max_extra: float = 0.3) -> bool:
+    """Wait for a random commit (1..max_commit) plus up to ``max_extra`` seconds, then send ``signum``.
 
     Returns False when the run ended before the signal could be sent."""
     target = int(rng.integers(1, max_commit + 1))
-    extra = float(rng.uniform(0.0, 0.3))
+    extra = float(rng.uniform(0.0, max_extra))
     deadline = time.monotonic() + timeout
     while _commit(out) < target:
         if not proc.is_alive() or time.monotonic() > deadline:

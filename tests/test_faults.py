@@ -32,7 +32,9 @@ def fault_setup(tmp_path_factory, random_sumo_checkpoint):
     from sfem_sumo.fault_injection import _context
 
     work = tmp_path_factory.mktemp("faults")
-    cfg = FaultConfig(scenario=str(CROSSROADS / "crossroads.sumocfg"), duration=12.0, commit_ticks=3,
+    # 120 s = 300 ticks: the signal (at most 5 commits = 15 ticks in, plus up to 0.05 s) lands while
+    # the loop runs also on a quiet machine, where the loop runs at 100x real time or more
+    cfg = FaultConfig(scenario=str(CROSSROADS / "crossroads.sumocfg"), duration=120.0, commit_ticks=3,
                       samples=2, checkpoint=str(random_sumo_checkpoint))
     ctx = _context()
     return cfg, work, ctx, run_reference(cfg, work / "reference", ctx)
@@ -44,7 +46,7 @@ def test_run_stopped_by_a_signal_at_a_random_tick_loses_nothing(fault_setup, sig
     out = work / signal.Signals(signum).name
     proc = start(cfg, out, ctx)
     rng = np.random.default_rng(int(signum))  # seeded: the same ticks every time
-    assert stop_at_random_tick(proc, out, signum, rng, max_commit=5)
+    assert stop_at_random_tick(proc, out, signum, rng, max_commit=5, max_extra=0.05)
     proc.join(120)
     result = check_stopped(out, reference, signum, proc.exitcode)
     assert result.problems == []
