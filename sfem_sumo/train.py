@@ -32,7 +32,7 @@ from sfem_sumo.data.batching import bucketed_batches, collate_windows
 from sfem_sumo.data.windows import WindowSet
 from sfem_sumo.errors import UserError
 from sfem_sumo.evaluate import evaluate_predictions, predict_windows
-from sfem_sumo.predict import batch_nll
+from sfem_sumo.predict import batch_nll, future_displacements
 
 
 @dataclass(frozen=True)
@@ -103,8 +103,6 @@ def _write_logs(out: Path, history: list[dict]) -> None:
 
 def mean_path_ade(raw: torch.Tensor, batch, scale: float) -> torch.Tensor:
     """(B, N) ADE of the mean path (cumulated ``μ``) against the true future, model units, 0 at padding."""
-    from sfem_sumo.predict import future_displacements
-
     err = torch.cumsum(raw[..., :2] - future_displacements(batch, scale), dim=1)  # (B, T, N, 2)
     return torch.sqrt((err * err).sum(-1) + 1e-12).mean(1) * batch.mask
 

@@ -56,7 +56,9 @@ def measure(checkpoint: Path, spec: dict, shared: Path = SHARED) -> dict:
                "--seeds", "1", "--json", str(out), "--cache-dir", str(work / "cache"), *spec.get("args", [])]
         subprocess.run(cmd, check=True, cwd=REPO, capture_output=True)
         doc = json.loads(out.read_text())
-    pick = lambda block: {k: round(float(block[k]["mean"]), 4) for k in KEYS}  # noqa: E731
+    def pick(block: dict) -> dict:
+        return {k: round(float(block[k]["mean"]), 4) for k in KEYS}
+
     return {
         "overall": pick(doc["overall"]),
         "per_class": {name: pick(b) for name, b in sorted(doc["per_class"].items())},
