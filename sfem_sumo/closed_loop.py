@@ -37,6 +37,7 @@ from sfem_sumo.run_folder import RunWriter, StopSignals, prepare_out, write_json
 __all__ = ["ClosedLoop", "GuiView", "OnlineScorer", "RunConfig", "RunWriter", "prepare_out", "run_closed_loop"]
 from sfem_sumo.sim.history import HistoryBuffer
 from sfem_sumo.sim.snapshot import Snapshot
+from sfem_sumo.stages import StageClock, StageStats
 
 logger = logging.getLogger("sfem_sumo.run")
 
@@ -317,20 +318,37 @@ class ClosedLoop:
         #: row), ``finish()`` (end of run) and ``metrics() -> dict`` (merged into metrics.json), e.g.
         #: :class:`sfem_sumo.safety.scoring.SafetyMonitor`; their time counts in the tick's latency
         self.observers: list = []
+        self.stage_clock = StageClock()
+        #: milliseconds per stage and tick (:mod:`sfem_sumo.stages`), summarised in ``metrics.json``
+        self.stages = StageStats()
 
-    def process(self, snap: Snapshot) -> TickResult:
-        """One tick: update history, score what became final, predict the agents with history."""
+    def process(self, snap: Snapshot, stages: dict[str, float] | None = None) -> TickResult:
+        """One tick: update history, score what became final, predict the agents with history.
+
+        ``stages``: milliseconds of stages done before this call for the same tick (the
+        simulator's ``sumo``, ``read``, ``snapshot``), recorded with this tick's own in
+        :attr:`stages` (:mod:`sfem_sumo.stages`)."""
         from sfem_sumo.kinematic import constant_velocity
 
         snap = filter_region(snap, self.region)
+        clock = self.stage_clock
+        clock.start()
         t0 = time.perf_counter()
         c0 = time.process_time()  # all threads of the process (the normals helper included)
         done = self.scorer.observe(snap)
         self._unwritten = done  # counted as final: written even if this tick fails (finish())
+        clock.mark("scoring")
         self.history.update(snap)
         hist = self.history.get(self.predictor.history_ticks)
         A = len(hist)
+        clock.mark("history")
         pred = self.predictor.predict(hist.xy, hist.class_id)
+        predictor_clock = getattr(self.predictor, "stage_clock", None)
+        predictor_stages = predictor_clock.take() if predictor_clock is not None else {}
+        if predictor_stages:  # the predictor timed its own stages
+            clock.start()
+        else:
+            clock.mark("model")
         obs8 = hist.xy[:, -8:]  # CV on the 0.4 s ticks themselves
         if self.cv_noise is not None and self.predictor.samples > 0:
             cv_mean, cv_samples = constant_velocity(
@@ -339,12 +357,15 @@ class ClosedLoop:
         else:
             cv_mean, _ = constant_velocity(obs8, self.predictor.horizon, 0)
             cv_samples = None
+        clock.mark("cv")
         slot = _Slot(snap.tick, snap.time, hist.track_ids, hist.agent_ids, hist.class_id, pred.mean,
                      pred.samples if self.predictor.samples > 0 else None, cv_mean, cv_samples)
         self.scorer.add(slot)
+        clock.mark("scoring")
         extra = {}
         for observer in self.observers:
             extra |= observer.on_tick(snap, hist, slot, done) or {}
+        clock.mark("observers")
         latency = (time.perf_counter() - t0) * 1000.0
         cpu = (time.process_time() - c0) * 1000.0
         if self.writer is not None:
@@ -352,6 +373,12 @@ class ClosedLoop:
             for block in done:
                 self.writer.add_final(block)
         self._unwritten = []
+        clock.mark("rows")
+        tick_stages = dict(stages or {})
+        for part in (predictor_stages, clock.take()):
+            for name, ms in part.items():
+                tick_stages[name] = tick_stages.get(name, 0.0) + ms
+        self.stages.add(tick_stages)
         self.ticks.append({
             "time": round(float(snap.time), 6), "n_agents": len(snap), "n_predicted": A,
             "n_scenes": int(pred.n_scenes), "latency_ms": round(latency, 4), "cpu_ms": round(cpu, 4), **extra,
@@ -367,6 +394,15 @@ class ClosedLoop:
         for observer in self.observers:
             observer.finish()
 
+    def _busiest_stages(self) -> dict:
+        """Stage times over the busiest ticks (at least 90 % of the run's most agents)."""
+        n = np.array([t["n_agents"] for t in self.ticks[: self.stages.ticks]], dtype=np.int64)
+        if not len(n) or len(n) != self.stages.ticks:
+            return {}
+        busy = n >= 0.9 * n.max()
+        return {"ticks": int(busy.sum()), "min_agents": int(n[busy].min()), "max_agents": int(n.max()),
+                "stages": self.stages.summary(busy)}
+
     def metrics(self) -> dict:
         """The scoring part of ``metrics.json``."""
         m = self.scorer.model_acc.summary()
@@ -381,6 +417,8 @@ class ClosedLoop:
                     if self.cv_noise is not None else ", deterministic (no samples)"),
             },
             "scored_steps": int(self.scorer.valid),
+            "stages_ms": self.stages.summary(),
+            "stages_ms_busiest": self._busiest_stages(),
             "counts": self.scorer.counts(),
             "latency_ms": {
                 "p50": float(np.percentile(lat, 50)) if len(lat) else None,
@@ -683,15 +721,19 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
             if sim.is_over:
                 break
             snap = sim.step()
-            result = loop.process(snap)
+            sim_clock = getattr(sim, "stage_clock", None)
+            result = loop.process(snap, sim_clock.take() if sim_clock is not None else None)
             tick_results += 1
             state.sim_seconds = sim_seconds = float(snap.time) - begin
             if gui is not None:
                 gui.draw(result)
             if tick_results % max(1, int(cfg.commit_ticks)) == 0:  # a consistent point: between ticks
+                t_commit = time.perf_counter()
                 doc = state.doc()
-                commit = writer.commit(doc, loop.scorer.pending)
-                write_json(out / "metrics.json", doc | {"commit": commit})  # the same counts as the parts
+                # parts, state and metrics.json (the same counts as the parts) written on the
+                # writer's helper thread, in that order, while the next ticks run
+                writer.commit(doc, loop.scorer.pending, metrics_path=out / "metrics.json")
+                loop.stages.add_to_last("commit", (time.perf_counter() - t_commit) * 1000.0)
             if bar is not None and not cfg.quiet:
                 # Set n to the clamped target rather than accumulating rounded increments: float sums
                 # drift a hair past total and tqdm then warns "clamping frac to range [0, 1]".

@@ -24,6 +24,7 @@ from sfem_sumo.nets.gaussian import (
     sample_paths,
 )
 from sfem_sumo.rng import NormalStream
+from sfem_sumo.stages import StageClock
 
 
 @dataclass(frozen=True)
@@ -210,6 +211,8 @@ class Predictor:
         self.always_partition = False
         #: the checkpoint's free-form ``info`` (training data, validation metrics, ...)
         self.info: dict = {}
+        #: time of the last :meth:`predict`'s stages: ``graph``, ``model``, ``sampling`` (:mod:`sfem_sumo.stages`)
+        self.stage_clock = StageClock()
         self._net = None  # the module called: TorchScript-frozen (jit) or the model itself
         self._flat_net = None  # FlatSFEMGCN, prepared on first use
 
@@ -341,6 +344,8 @@ class Predictor:
             class_id: (A,) int class ids.
             scene: (A,) scene labels, or ``None`` to partition with :meth:`scenes`.
         """
+        clock = self.stage_clock
+        clock.start()
         history_xy = np.asarray(history_xy, dtype=np.float64)
         A = history_xy.shape[0]
         K, T = self.samples, self.horizon
@@ -374,7 +379,9 @@ class Predictor:
             raw = self._raw_flat(obs32, class_id, scene, last, pairs)  # (A, P, 5)
             n_passes = 1
         else:
+            clock.mark("graph")
             raw, n_passes = self._raw_padded(obs32, class_id, scene, counts)  # (A, P, 5)
+        clock.mark("model")
         # model units -> data units, integrated from the last observation
         coord_scale = self.model.cfg.coord_scale
         cur = torch.from_numpy(obs32[:, -1])  # (A, 2)
@@ -404,6 +411,7 @@ class Predictor:
             samp_full = np.concatenate([np.broadcast_to(cur[None, :, None], (K, A, 1, 2)), samp_m], axis=2)
             w = self._w_out.astype(np.float32)
             samp_out = np.matmul(w, samp_full) * factor.astype(np.float32) + shift.astype(np.float32)[None, :, None, :]
+        clock.mark("sampling")
         return LivePrediction(mean_out, samp_out, scene, n_scenes, n_passes)
 
     def _components(self, last_xy: np.ndarray) -> tuple[np.ndarray, tuple[np.ndarray, np.ndarray]]:
@@ -455,6 +463,7 @@ class Predictor:
         if self._flat_net is None:
             self._flat_net = FlatSFEMGCN(self.model)
         graph = FlatGraph.build(src, dst, len(obs), self.obs_len)
+        self.stage_clock.mark("graph")
         return self._flat_net(torch.from_numpy(obs), torch.from_numpy(class_id), graph)
 
     def _raw_padded(

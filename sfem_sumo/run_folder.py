@@ -142,24 +142,60 @@ def _schema(fields):
     return pa.schema([(n, getattr(pa, t)()) for n, t in fields])
 
 
+class Coded:
+    """A string column as codes into labels (row ``i`` is ``labels[codes[i]]``): the rows of a tick
+    repeat each agent's id ``T`` times, so the strings are converted once per agent, not per row.
+
+    Attributes:
+        labels: (U,) object array of str.
+        codes: (n,) integer array into ``labels``.
+    """
+
+    __slots__ = ("labels", "codes")
+
+    def __init__(self, labels: np.ndarray, codes: np.ndarray):
+        self.labels = labels
+        self.codes = codes
+
+    def __len__(self) -> int:
+        return len(self.codes)
+
+
+def _string_column(parts: list):
+    """One dictionary-encoded arrow column from blocks' :class:`Coded` (or plain string) arrays.
+
+    Written with ``store_schema=False`` it reads back as a plain string column."""
+    import pyarrow as pa
+
+    coded = [c if isinstance(c, Coded) else Coded(np.asarray(c, dtype=object), np.arange(len(c))) for c in parts]
+    if not coded:
+        return pa.array([], type=pa.string())
+    labels = np.concatenate([c.labels for c in coded]).astype(str)  # (ΣU,)
+    uniq, inverse = np.unique(labels, return_inverse=True)
+    offsets = np.cumsum([0] + [len(c.labels) for c in coded[:-1]])
+    codes = np.concatenate([inverse.reshape(-1)[o + c.codes] for o, c in zip(offsets, coded)]).astype(np.int32)
+    return pa.DictionaryArray.from_arrays(pa.array(codes), pa.array(uniq, type=pa.string()))
+
+
 def _table(schema, blocks: list[dict[str, np.ndarray]]):
     import pyarrow as pa
 
     cols = {}
     for f in schema:
-        col = np.concatenate([b[f.name] for b in blocks]) if blocks else np.zeros(0)
         if f.type == pa.string():
-            cols[f.name] = pa.array(col.astype(object) if len(col) else [], type=f.type)
+            cols[f.name] = _string_column([b[f.name] for b in blocks])
         else:
-            cols[f.name] = pa.array(col.astype(f.type.to_pandas_dtype()), type=f.type)
-    return pa.table(cols, schema=schema)
+            col = np.concatenate([b[f.name] for b in blocks]) if blocks else np.zeros(0)
+            cols[f.name] = pa.array(col.astype(f.type.to_pandas_dtype(), copy=False), type=f.type)
+    return pa.table(cols)
 
 
 def _write_parquet(path: Path, table) -> None:
     import pyarrow.parquet as pq
 
     tmp = path.with_name(f".{path.name}.tmp")
-    pq.write_table(table, tmp)
+    # no arrow schema stored: dictionary-encoded string columns read back as plain strings
+    pq.write_table(table, tmp, store_schema=False)
     os.replace(tmp, path)
 
 
@@ -179,12 +215,13 @@ class PartSink:
             self._blocks.append(block)
             self.rows_buffered += n
 
-    def commit(self, index: int) -> None:
-        """Write the buffered rows as part ``index`` (also when empty: every commit has its part)."""
-        self.folder.mkdir(parents=True, exist_ok=True)
-        _write_parquet(self.folder / f"part-{index:05d}.parquet", _table(self.schema, self._blocks))
+    def take(self, index: int):
+        """The buffered rows as part ``index``: ``(path, table)`` to write (also when empty: every
+        commit has its part); the buffer is emptied and the rows counted as committed."""
+        part = (self.folder / f"part-{index:05d}.parquet", _table(self.schema, self._blocks))
         self.rows_committed += self.rows_buffered
         self._blocks, self.rows_buffered = [], 0
+        return part
 
 
 def merge_parts(path: Path, flush_rows: int = 200_000) -> int:
@@ -243,12 +280,16 @@ def _undo_half_merge(path: Path) -> None:
 # ============================================================================ rows
 
 
+def _ids(ids) -> np.ndarray:
+    return np.asarray(ids, dtype=object)
+
+
 def track_rows(snap) -> dict[str, np.ndarray]:
     """``tracks.parquet`` rows of one snapshot."""
     n = len(snap)
     return {
-        "time": np.full(n, snap.time), "agent_id": np.asarray(snap.agent_ids, dtype=object).astype(str),
-        "track_id": np.asarray(snap.track_ids, dtype=np.int64), "class": _CLASS_NAME_ARRAY[snap.class_id],
+        "time": np.full(n, snap.time), "agent_id": Coded(_ids(snap.agent_ids), np.arange(n)),
+        "track_id": np.asarray(snap.track_ids, dtype=np.int64), "class": Coded(_CLASS_NAME_ARRAY, np.asarray(snap.class_id)),
         "x": snap.xy[:, 0], "y": snap.xy[:, 1],
     }
 
@@ -257,10 +298,11 @@ def prediction_rows(slot, truth: np.ndarray | None = None) -> dict[str, np.ndarr
     """``predictions.parquet`` rows of one tick's predictions (``truth`` (A, T, 2) default the slot's)."""
     A, T = slot.mean.shape[:2]
     truth = slot.truth if truth is None else truth
-    rep = lambda a: np.repeat(a, T)  # noqa: E731
+    agent = np.repeat(np.arange(A), T)  # (A·T,) row -> agent
     return {
-        "time": np.full(A * T, slot.time), "agent_id": rep(np.asarray(slot.agent_ids, dtype=object).astype(str)),
-        "track_id": rep(np.asarray(slot.track_ids, dtype=np.int64)), "class": rep(_CLASS_NAME_ARRAY[slot.class_id]),
+        "time": np.full(A * T, slot.time), "agent_id": Coded(_ids(slot.agent_ids), agent),
+        "track_id": np.asarray(slot.track_ids, dtype=np.int64)[agent],
+        "class": Coded(_CLASS_NAME_ARRAY, np.asarray(slot.class_id)[agent]),
         "step": np.tile(np.arange(1, T + 1), A),
         "pred_x": slot.mean[..., 0].ravel(), "pred_y": slot.mean[..., 1].ravel(),
         "true_x": truth[..., 0].ravel(), "true_y": truth[..., 1].ravel(),
@@ -271,16 +313,22 @@ def prediction_rows(slot, truth: np.ndarray | None = None) -> dict[str, np.ndarr
 class RunWriter:
     """``predictions.parquet`` and ``tracks.parquet`` of a run folder, as parts (see above).
 
-    Rows are buffered; :meth:`commit` writes them as part ``k`` of both tables, with the run's
-    state and its pending predictions beside them; :meth:`close` commits what is left and merges
-    the parts into one file per table.
+    Rows are buffered; :meth:`commit` turns them into part ``k`` of both tables and hands the
+    files (parts, the run's state, its pending predictions, ``metrics.json``) to one helper
+    thread, which writes them in that order while the loop goes on; at most one commit is in
+    flight (the next :meth:`commit` waits for it, and re-raises its error, e.g. a full disk).
+    :meth:`close` commits what is left, waits, and merges the parts into one file per table.
+    ``background=False`` writes in the calling thread.
     """
 
-    def __init__(self, out: Path):
+    def __init__(self, out: Path, background: bool = True):
         self.out = Path(out)
         self.predictions = PartSink(self.out / "predictions.parquet", PRED_SCHEMA)
         self.tracks = PartSink(self.out / "tracks.parquet", TRACK_SCHEMA)
         self.commits = 0
+        self.background = background
+        self._thread: threading.Thread | None = None
+        self._error: BaseException | None = None
 
     def add_tracks(self, snap) -> None:
         self.tracks.add(track_rows(snap))
@@ -289,36 +337,78 @@ class RunWriter:
         """Rows of a final block (scored rows have their truth, unscored ones NaN)."""
         self.predictions.add(prediction_rows(block.slot))
 
-    def commit(self, state: dict | None = None, pending=()) -> dict:
+    def wait(self) -> None:
+        """Wait until the commit in flight is on disk; re-raise its error."""
+        if self._thread is not None:
+            self._thread.join()
+            self._thread = None
+        if self._error is not None:
+            error, self._error = self._error, None
+            raise error
+
+    def commit(self, state: dict | None = None, pending=(), metrics_path: Path | None = None) -> dict:
         """Commit the buffered rows as one part per table; returns the commit's ``commit`` block
         (index, rows committed, pending predictions) as stored in its state.
 
-        ``state``: the run's ``metrics.json`` as of now (stored as ``_state-k.json``);
+        ``state``: the run's ``metrics.json`` as of now (stored as ``_state-k.json``, and at
+        ``metrics_path`` when given, after the parts);
         ``pending``: slots whose future is incomplete, stored as unscored rows in
         ``_pending-k.parquet`` so that :func:`recover` loses none of them.
         """
+        self.wait()
         k = self.commits + 1
-        self.tracks.commit(k)
-        self.predictions.commit(k)
         folder = self.predictions.folder
+        files = [self.tracks.take(k), self.predictions.take(k)]
         if pending:
             blocks = [prediction_rows(s, np.full_like(s.mean, np.nan, dtype=np.float64)) for s in pending]
-            _write_parquet(folder / f"_pending-{k:05d}.parquet", _table(self.predictions.schema, blocks))
+            files.append((folder / f"_pending-{k:05d}.parquet", _table(self.predictions.schema, blocks)))
         commit = {"index": k, "prediction_rows": self.predictions.rows_committed,
                   "track_rows": self.tracks.rows_committed, "pending_predictions":
                   int(sum(len(s.track_ids) for s in pending)), "pid": os.getpid()}
+        docs = []
         if state is not None:
-            write_json(folder / f"_state-{k:05d}.json", state | {"commit": commit})
-        for old in folder.glob("_*-*"):  # the previous commit's side files
+            doc = json.dumps(_finite(state | {"commit": commit}), allow_nan=False, default=_json_default)
+            docs.append((folder / f"_state-{k:05d}.json", doc))
+            if metrics_path is not None:
+                docs.append((Path(metrics_path), doc))
+        self.commits = k
+        if self.background:
+            self._thread = threading.Thread(target=self._write_guarded, args=(k, files, docs),
+                                            name="sfem-sumo-writer", daemon=True)
+            self._thread.start()
+        else:
+            self._write(k, files, docs)
+        return commit
+
+    def _write_guarded(self, k: int, files, docs) -> None:
+        try:
+            self._write(k, files, docs)
+        except BaseException as exc:  # noqa: BLE001 - handed to the loop's thread by wait()
+            self._error = exc
+
+    def _write(self, k: int, files, docs) -> None:
+        """Parts first, then the state (a state is only there when its parts are complete)."""
+        try:
+            for folder in (self.tracks.folder, self.predictions.folder):
+                folder.mkdir(parents=True, exist_ok=True)
+            for path, table in files:
+                _write_parquet(path, table)
+        except OSError as exc:
+            raise UserError(f"cannot write {self.out}: {exc.strerror or exc}") from None
+        for path, text in docs:
+            write_text(path, text)
+        for old in self.predictions.folder.glob("_*-*"):  # the previous commit's side files
             m = re.search(r"-(\d+)\.", old.name)
             if m and int(m.group(1)) < k:
                 old.unlink(missing_ok=True)
-        self.commits = k
-        return commit
 
     def close(self) -> None:
         """Commit what is buffered and merge the parts (one file per table)."""
-        self.commit()
+        try:
+            self.wait()
+        finally:
+            self.commit()
+            self.wait()
         for sink in (self.predictions, self.tracks):
             for side in sink.folder.glob("_*"):
                 side.unlink()

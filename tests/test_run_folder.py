@@ -44,6 +44,7 @@ def _killed_run(out: Path, stop_after: int, every: int = 5) -> tuple[ClosedLoop,
         loop.process(s)
         if i % every == 0:
             writer.commit(_commit_state(loop), loop.scorer.pending)
+    writer.wait()  # the last commit landed (it is written on a helper thread) before the "kill"
     return loop, writer  # never closed: buffered rows since the last commit are lost
 
 
@@ -112,6 +113,17 @@ def test_recover_repairs_a_half_merge_and_refuses_non_run_folders(tmp_path):
         recover(tmp_path / "missing")
 
 
+def test_a_failed_background_commit_is_raised_by_the_next_call(tmp_path):
+    w = RunWriter(tmp_path)
+    w.add_tracks(scripted_snapshots()[0])
+    (tmp_path / "predictions.parquet").write_text("in the way")  # the parts folder cannot be made
+    w.commit({"status": "running"}, metrics_path=tmp_path / "metrics.json")
+    with pytest.raises(UserError, match="cannot write"):
+        w.wait()
+    assert not (tmp_path / "metrics.json").exists()  # no state without its parts
+    w.wait()  # the error is raised once
+
+
 def test_merge_parts_streams_into_one_file(tmp_path):
     w = RunWriter(tmp_path)
     for s in scripted_snapshots()[:7]:
@@ -138,7 +150,11 @@ class WatchingSim(FakeSim):
         m = self.out / "metrics.json"
         if m.is_file():
             doc = json.loads(m.read_text())
-            rows = len(pd.read_parquet(self.out / "predictions.parquet"))
+            # parts are written on the writer's thread, a commit's part before its metrics.json:
+            # parts 1..k of the commit metrics.json names hold exactly the rows it counts
+            k = doc["commit"]["index"]
+            parts = sorted((self.out / "predictions.parquet").glob("part-*.parquet"))[:k]
+            rows = sum(len(pd.read_parquet(p)) for p in parts)
             self.seen.append((doc["status"], rows, _rows_of(doc["counts"])))
         if self.signal_at is not None and self.i + 1 == self.signal_at:
             os.kill(os.getpid(), self.signum)  # arrives during this tick; the run stops after it

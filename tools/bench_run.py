@@ -163,6 +163,118 @@ def bench_sumo(checkpoint, scenarios, seconds, radius, samples, threads=1, sumo_
     return rows
 
 
+# ============================================================================ city scale
+
+
+class RssSampler:
+    """Resident memory of this process, sampled every ``every`` seconds on a helper thread."""
+
+    def __init__(self, every: float = 0.5):
+        import threading
+
+        self.every = every
+        self.samples: list[tuple[float, float]] = []  # (perf_counter, MB)
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, daemon=True)
+
+    @staticmethod
+    def rss_mb() -> float:
+        with open("/proc/self/statm") as f:
+            return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2**20
+
+    def _run(self):
+        while not self._stop.is_set():
+            self.samples.append((time.perf_counter(), self.rss_mb()))
+            self._stop.wait(self.every)
+
+    def __enter__(self):
+        self._thread.start()
+        return self
+
+    def __exit__(self, *exc):
+        self._stop.set()
+        self._thread.join()
+
+
+def sumo_alone(cfg_path: Path, seconds: float, seed: int, sumo_args=()) -> dict:
+    """SUMO by itself in this process: the same command line ``run`` starts (outputs switched
+    off), a plain ``simulationStep`` loop to each 0.4 s tick; ms per tick and agents per tick."""
+    from sfem_sumo.sim import SimConfig, Simulator
+    from sfem_sumo.sim.config import plan_outputs
+
+    import libsumo
+
+    sim = Simulator(SimConfig(str(cfg_path), seed=seed, extra_args=tuple(sumo_args)))
+    with tempfile.TemporaryDirectory() as tmp:
+        libsumo.start(sim.command() + list(plan_outputs(sim.info, Path(tmp)).args))
+        try:
+            t0 = libsumo.simulation.getTime()
+            ms, agents = [], []
+            for k in range(int(round(seconds / 0.4))):
+                t = time.perf_counter()
+                libsumo.simulationStep(round(t0 + (k + 1) * 0.4, 6))
+                ms.append((time.perf_counter() - t) * 1000.0)
+                agents.append(libsumo.vehicle.getIDCount() + libsumo.person.getIDCount())
+        finally:
+            libsumo.close()
+    return {"ms": np.array(ms), "agents": np.array(agents)}
+
+
+def bench_city(cfg_path: Path, checkpoint: Path, scales, seconds: float, samples: int, threads: int = 1,
+               seed: int = 0) -> list[dict]:
+    """A real city config at each SUMO ``--scale``: SUMO alone, then ``sfem-sumo run`` (prediction,
+    scoring, writing) on the same seed and seconds, in this process; per stage p50/p99 ms per tick
+    over the busiest ticks (>= 90 % of the run's most agents), real-time factors, close pairs per
+    agent and resident memory."""
+    rows = []
+    for scale in scales:
+        extra = () if float(scale) == 1 else ("--scale", str(scale))
+        alone = sumo_alone(cfg_path, seconds, seed, extra)
+        with tempfile.TemporaryDirectory() as tmp:
+            out = Path(tmp) / "run"
+            prepare_out(out, force=False)
+            rss_before = RssSampler.rss_mb()
+            cfg = RunConfig(scenario=str(cfg_path), checkpoint=str(checkpoint), out=str(out), duration=seconds,
+                            samples=samples, quiet=True, threads=threads, seed=seed, sumo_args=extra)
+            with RssSampler() as rss:
+                doc = run_closed_loop(cfg)
+            pairs = close_pairs_per_agent(out / "tracks.parquet", 20.0)
+        agents = np.array([t["n_agents"] for t in doc["ticks"]])
+        busiest = doc["stages_ms_busiest"]
+        stages = busiest["stages"]
+        busy_alone = alone["agents"] >= 0.9 * alone["agents"].max()
+        sumo_ms = float(np.mean(alone["ms"][busy_alone]))
+        tick_ms = sum(v["mean"] for v in stages.values())
+        outside = sum(v["mean"] for k, v in stages.items() if k not in ("sumo", "model"))
+        mem = np.array([m for _, m in rss.samples])
+        third = max(1, len(mem) // 3)
+        rows.append({
+            "scale": scale, "sim_s": seconds, "max_agents": int(agents.max()), "mean_agents": float(agents.mean()),
+            "busiest_ticks": busiest["ticks"], "busiest_min_agents": busiest["min_agents"],
+            "close_pairs_per_agent": pairs,
+            "sumo_alone_ms": sumo_ms, "sumo_alone_rtf_busiest": 400.0 / sumo_ms,
+            "sumo_alone_rtf_run": seconds / (alone["ms"].sum() / 1000.0),
+            "tick_ms": tick_ms, "rtf_busiest": 400.0 / tick_ms, "rtf_run": doc["real_time_factor"],
+            "ratio_to_sumo_alone": tick_ms / sumo_ms, "outside_model_and_sumo_share": outside / tick_ms,
+            "stages": stages, "stages_all_ticks": doc["stages_ms"],
+            "rss_before_mb": rss_before, "rss_peak_mb": float(mem.max()),
+            "rss_per_1000_agents_mb": (float(mem.max()) - rss_before) / agents.max() * 1000.0,
+            "rss_first_third_mb": float(mem[:third].max()), "rss_last_third_mb": float(mem[-third:].max()),
+            "ADE": doc["overall"]["ADE"], "cv_ADE": doc["baseline_cv"]["overall"]["ADE"],
+        })
+        r = rows[-1]
+        print(f"  scale {scale}: {seconds:.0f} s, agents max {r['max_agents']} (busiest {r['busiest_ticks']} ticks "
+              f">= {r['busiest_min_agents']}), {pairs:.1f} neighbours within 20 m per agent", flush=True)
+        print(f"    SUMO alone {sumo_ms:.2f} ms/tick = {r['sumo_alone_rtf_busiest']:.0f}x | full loop {tick_ms:.2f} ms/tick "
+              f"= {r['rtf_busiest']:.1f}x (whole run {r['rtf_run']:.1f}x), {r['ratio_to_sumo_alone']:.1f}x SUMO alone; "
+              f"outside model and SUMO {100 * r['outside_model_and_sumo_share']:.0f} %", flush=True)
+        print("    " + " | ".join(f"{k} {v['p50']:.2f}/{v['p99']:.2f}" for k, v in stages.items()) + "  (p50/p99 ms)")
+        print(f"    RSS {r['rss_before_mb']:.0f} MB before, peak {r['rss_peak_mb']:.0f} MB "
+              f"({r['rss_per_1000_agents_mb']:.0f} MB per 1,000 agents above the start); "
+              f"first/last third of the run {r['rss_first_third_mb']:.0f}/{r['rss_last_third_mb']:.0f} MB", flush=True)
+    return rows
+
+
 def exactness(predictor, n_agents: int = 300, density: float = 25.0):
     """Max/mean abs differences (metres) of mean predictions on one synthetic tick of
     ``n_agents`` agents: the edge-list forward vs the padded one on the same neighbourhoods, and
@@ -210,6 +322,10 @@ def main() -> int:
                     help="also run SCENARIO with SUMO's --scale SCALE (a dense crowd; default campus:8; 'none' to skip)")
     ap.add_argument("--threads", type=int, default=1, help="torch threads (default 1, as sfem-sumo run)")
     ap.add_argument("--skip-exactness", action="store_true")
+    ap.add_argument("--city", type=Path, default=None, metavar="CFG.sumocfg",
+                    help="only the city-scale benchmark on this config (run it from a copy of the scenario folder)")
+    ap.add_argument("--scale", default="1,2,4", help="SUMO demand scales for --city (default 1,2,4)")
+    ap.add_argument("--city-seconds", type=float, default=300.0, help="simulated seconds per --city run (default 300)")
     ap.add_argument("--json", type=Path, default=None)
     args = ap.parse_args()
     import torch
@@ -225,6 +341,13 @@ def main() -> int:
     print(f"machine: {env['cpus']} cpus, load average {env['load_average'][0]:.1f}, "
           f"reference workload {env['reference_ms']:.1f} ms", flush=True)
     result = {"env": env}
+    if args.city is not None:
+        print(f"city scale ({args.city}):", flush=True)
+        result["city"] = bench_city(args.city, args.checkpoint, args.scale.split(","), args.city_seconds,
+                                    args.samples, args.threads)
+        if args.json:
+            args.json.write_text(json.dumps(result, indent=1))
+        return 0
     if not args.skip_exactness:
         print("exactness:", flush=True)
         result["exactness"] = exactness(predictor)

@@ -192,7 +192,7 @@ def sample_paths(
         return out
     f11, f21, f22 = (f * scale for f in path_factors(sigma, rho, scheme))  # (A, T) each
     mean = base.cumsum(1)  # (A, T, 2)
-    torch.addcmul(mean[..., 0], eps[0], f11, out=out[..., 0])
-    oy = torch.addcmul(mean[..., 1], eps[0], f21)
-    torch.addcmul(oy, eps[1], f22, out=out[..., 1])
+    # two contiguous passes over (K, A, T, 2): position = mean + ε0 (f11, f21) + ε1 (0, f22)
+    torch.addcmul(mean, eps[0][..., None], torch.stack([f11, f21], dim=-1), out=out)  # eps[0][..., None]: (K, A, 1, 1)
+    out.addcmul_(eps[1][..., None], torch.stack([torch.zeros_like(f22), f22], dim=-1))
     return out

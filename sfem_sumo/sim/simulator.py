@@ -32,6 +32,7 @@ from sfem_sumo.sim.config import (
 )
 from sfem_sumo.sim.environment import sumo_binary
 from sfem_sumo.sim.snapshot import Snapshot
+from sfem_sumo.stages import StageClock
 
 logger = logging.getLogger(__name__)
 
@@ -144,6 +145,8 @@ class Simulator:
         self._tracks: dict[tuple[bool, str], tuple[int, float, float]] = {}
         self._next_track = 0
         self.teleport_count = 0
+        #: time of the last :meth:`step`'s stages: ``sumo``, ``read``, ``snapshot`` (:mod:`sfem_sumo.stages`)
+        self.stage_clock = StageClock()
 
     @classmethod
     def attach(cls, module: Any, jump_limit_m: float = 25.0, person_jump_limit_m: float = 3.0) -> Simulator:
@@ -379,11 +382,14 @@ class Simulator:
         module = self._require()
         tc = self._tc
         teleported: set[str] = set()
+        clock = self.stage_clock
+        clock.start()
         try:
             # One call runs all SUMO steps of the tick; SUMO collects the departed/arrived/
             # teleport lists over the whole call and updates subscriptions once at its end.
             target = self._t0 + (self._tick + 2) * TICK_SECONDS
             module.simulationStep(round(target, 6) if self.substeps > 1 else 0.0)
+            clock.mark("sumo")
             events = module.simulation.getSubscriptionResults()
             for vid in events.get(tc.VAR_DEPARTED_VEHICLES_IDS, ()):
                 self._subscribe_vehicle(vid)
@@ -400,7 +406,10 @@ class Simulator:
             raise self._error("SUMO failed during the simulation", exc) from None
         self._tick += 1
         self.teleport_count += len(teleported)
-        return self._snapshot(now, vehicles, persons, teleported)
+        clock.mark("read")
+        snap = self._snapshot(now, vehicles, persons, teleported)
+        clock.mark("snapshot")
+        return snap
 
     def _snapshot(self, now: float, vehicles: dict, persons: dict, teleported: set[str]) -> Snapshot:
         tc = self._tc
