@@ -7,6 +7,7 @@ lazily in :meth:`Simulator.start`. Everything it hands out is plain Python/numpy
 
 from __future__ import annotations
 
+import itertools
 import logging
 import os
 import shutil
@@ -142,7 +143,9 @@ class Simulator:
         self._vclass: dict[str, int] = {}  # subscribed vehicle id -> class id
         self._skipped_ids: set[str] = set()
         self._skipped: dict[str, int] = {}  # vClass -> distinct agents skipped
-        self._tracks: dict[tuple[bool, str], tuple[int, float, float]] = {}
+        # the last snapshot's agents: (is_person, id) -> row of the arrays below
+        self._tracks: dict[tuple[bool, str], int] = {}
+        self._track_rows = np.empty((0, 3))  # (N, 3) track id, x, y of the last snapshot
         self._next_track = 0
         self.teleport_count = 0
         #: time of the last :meth:`step`'s stages: ``sumo``, ``read``, ``snapshot`` (:mod:`sfem_sumo.stages`)
@@ -289,7 +292,8 @@ class Simulator:
             captured = self._error_log + ".stderr"  # the SUMO process keeps this as its stderr
             try:
                 with _stderr_to(captured):
-                    traci.start(cmd, numRetries=1, label=label)
+                    # SUMO may take many seconds to load a big network; a SUMO that exits fails at once
+                    traci.start(cmd, numRetries=60, label=label)
             except self._exceptions as exc:
                 error = self._error("SUMO could not start", exc, _read(captured))
                 self.close()
@@ -418,21 +422,23 @@ class Simulator:
         # sorted ids: track ids do not depend on the backend's result order
         vids = [v for v in sorted(vehicles) if v in vclass]
         pids = [p for p in sorted(persons) if not persons[p].get(tc.VAR_VEHICLE)]  # not riding
-        rows = [(*vehicles[v][pos][:2], vehicles[v][spd], vehicles[v][ang], vclass[v]) for v in vids]
-        rows += [(*persons[p][pos][:2], persons[p][spd], persons[p][ang], PEDESTRIAN) for p in pids]
-        table = np.array(rows, dtype=np.float64).reshape(-1, 5)  # (N, 5) x, y, speed, angle, class
+        rows = [(*(r := vehicles[v])[pos][:2], r[spd], r[ang]) for v in vids]
+        rows += [(*(r := persons[p])[pos][:2], r[spd], r[ang]) for p in pids]
+        table = np.array(rows, dtype=np.float64).reshape(-1, 4)  # (N, 4) x, y, speed, angle
+        class_id = np.full(len(rows), PEDESTRIAN, dtype=np.int64)
+        class_id[: len(vids)] = np.fromiter(map(vclass.__getitem__, vids), np.int64, len(vids))
         is_person = np.zeros(len(rows), dtype=bool)
         is_person[len(vids) :] = True
         ids = np.asarray(vids + pids, dtype=object)
         valid = table[:, 0] > _INVALID_COORD  # teleporting / off the network: left out
         if not valid.all():
-            table, is_person, ids = table[valid], is_person[valid], ids[valid]
+            table, class_id, is_person, ids = table[valid], class_id[valid], is_person[valid], ids[valid]
         keys = list(zip(is_person.tolist(), ids.tolist(), strict=True))
         n = len(keys)
         # continue a track when the agent was there last tick, did not teleport and did not jump
-        previous = [self._tracks.get(k) for k in keys]
-        prev = np.array([p if p is not None else (-1, np.nan, np.nan) for p in previous])
-        prev = prev.reshape(n, 3)  # (N, 3) track id, x, y
+        row = np.fromiter(map(self._tracks.get, keys, itertools.repeat(-1)), np.int64, n)  # (N,) -1: new
+        prev = np.where((row >= 0)[:, None], self._track_rows[np.maximum(row, 0)] if len(self._track_rows)
+                        else np.nan, np.array([-1.0, np.nan, np.nan]))  # (N, 3) track id, x, y
         d2 = ((table[:, :2] - prev[:, 1:3]) ** 2).sum(axis=1)  # NaN (no previous) compares False
         limit = np.where(is_person, self.config.person_jump_limit_m, self.config.jump_limit_m)
         keep = d2 <= limit**2  # (N,)
@@ -442,9 +448,8 @@ class Simulator:
         fresh = np.flatnonzero(~keep)
         track_ids[fresh] = np.arange(self._next_track, self._next_track + len(fresh))
         self._next_track += len(fresh)
-        self._tracks = dict(
-            zip(keys, zip(track_ids.tolist(), table[:, 0].tolist(), table[:, 1].tolist(), strict=True), strict=True)
-        )
+        self._tracks = dict(zip(keys, range(n)))
+        self._track_rows = np.column_stack([track_ids, table[:, :2]])  # (N, 3)
         order = np.argsort(track_ids, kind="stable")
         return Snapshot(
             time=now,
@@ -452,10 +457,10 @@ class Simulator:
             agent_ids=ids[order],
             is_person=is_person[order],
             track_ids=track_ids[order],
-            xy=table[order, 0:2].copy(),
-            speed=table[order, 2].copy(),
-            heading=table[order, 3].copy(),
-            class_id=table[order, 4].astype(np.int64),
+            xy=table[order, 0:2],
+            speed=table[order, 2],
+            heading=table[order, 3],
+            class_id=class_id[order],
             teleported=tuple(sorted(teleported)),
             skipped_by_vclass=dict(self._skipped),
         )
