@@ -275,6 +275,27 @@ def bench_city(cfg_path: Path, checkpoint: Path, scales, seconds: float, samples
     return rows
 
 
+def bench_memory(predictor, agents: int, ticks: int, density: float, every: int = 500) -> list[dict]:
+    """Resident memory over a long run without SUMO: ``agents`` synthetic agents for ``ticks``
+    ticks through :class:`ClosedLoop` and a :class:`RunWriter` committing every 50 ticks, as
+    ``run`` does; RSS every ``every`` ticks."""
+    from sfem_sumo.run_folder import RunWriter
+
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        loop = ClosedLoop(predictor, RunWriter(Path(tmp)))
+        t0 = time.perf_counter()
+        for k, snap in enumerate(synthetic_snapshots(agents, ticks, density), start=1):
+            loop.process(snap)
+            if k % 50 == 0:
+                loop.writer.commit({"ticks": loop.ticks}, loop.scorer.pending)
+            if k % every == 0:
+                rows.append({"tick": k, "sim_s": 0.4 * k, "rss_mb": RssSampler.rss_mb(), "wall_s": time.perf_counter() - t0})
+                print(f"  tick {k:6d} ({0.4 * k / 60:5.1f} min simulated): RSS {rows[-1]['rss_mb']:7.1f} MB", flush=True)
+        loop.writer.wait()
+    return rows
+
+
 def exactness(predictor, n_agents: int = 300, density: float = 25.0):
     """Max/mean abs differences (metres) of mean predictions on one synthetic tick of
     ``n_agents`` agents: the edge-list forward vs the padded one on the same neighbourhoods, and
@@ -326,6 +347,8 @@ def main() -> int:
                     help="only the city-scale benchmark on this config (run it from a copy of the scenario folder)")
     ap.add_argument("--scale", default="1,2,4", help="SUMO demand scales for --city (default 1,2,4)")
     ap.add_argument("--city-seconds", type=float, default=300.0, help="simulated seconds per --city run (default 300)")
+    ap.add_argument("--memory", type=int, default=0, metavar="TICKS",
+                    help="only the memory benchmark: 900 synthetic agents for TICKS ticks (9000 = 1 h simulated)")
     ap.add_argument("--json", type=Path, default=None)
     args = ap.parse_args()
     import torch
@@ -341,6 +364,12 @@ def main() -> int:
     print(f"machine: {env['cpus']} cpus, load average {env['load_average'][0]:.1f}, "
           f"reference workload {env['reference_ms']:.1f} ms", flush=True)
     result = {"env": env}
+    if args.memory:
+        print(f"memory (900 synthetic agents, {args.memory} ticks):", flush=True)
+        result["memory"] = bench_memory(predictor, 900, args.memory, args.density)
+        if args.json:
+            args.json.write_text(json.dumps(result, indent=1))
+        return 0
     if args.city is not None:
         print(f"city scale ({args.city}):", flush=True)
         result["city"] = bench_city(args.city, args.checkpoint, args.scale.split(","), args.city_seconds,
