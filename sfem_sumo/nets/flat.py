@@ -104,9 +104,10 @@ class FlatGraph:
     def build(cls, src: np.ndarray, dst: np.ndarray, n_agents: int, n_steps: int) -> FlatGraph:
         """From ordered edges (every self pair included) over ``n_agents`` agents."""
         src, dst = np.asarray(src, np.int64), np.asarray(dst, np.int64)
-        perm = np.lexsort((src, dst))
+        A = int(n_agents)
+        perm = np.argsort(dst * A + src)  # sorted by (dst, src): one int64 key (pairs are unique)
         src, dst = src[perm], dst[perm]
-        A, E, T = int(n_agents), len(src), int(n_steps)
+        E, T = len(src), int(n_steps)
         first = np.concatenate([[0], np.cumsum(np.bincount(dst, minlength=A))])  # (A + 1,) row starts at t = 0
         step = np.arange(T)[:, None]
         crow = np.concatenate([(step * E + first[None, :-1]).reshape(-1), [T * E]])  # (T·A + 1,)
@@ -246,7 +247,8 @@ class FlatSFEMGCN:
         diff = (table.index_select(0, src) - table.index_select(0, dst)).reshape(-1, 4, T)  # (E, 4, T)
         sq = diff * diff
         dist = torch.sqrt(sq[:, 0::2] + sq[:, 1::2]).permute(1, 2, 0).contiguous()  # (2, T, E): position, velocity
-        kern = torch.where(dist > 0, 1.0 / dist.clamp(min=self.cfg.kernel_eps), torch.zeros_like(dist))
+        positive = dist > 0
+        kern = dist.clamp_(min=self.cfg.kernel_eps).reciprocal_().mul_(positive)  # 1/d, 0 where d = 0
         fused = self.fusion_bias  # (T, 1), broadcast over edges
         if self.pos is not None:
             w, b, a = self.pos
