@@ -73,8 +73,11 @@ def _sobol_normals(n_samples: int, n_agents: int, generator: torch.Generator | N
     seed = int(torch.randint(0, 2**31 - 1, (1,), generator=generator))
     points = torch.quasirandom.SobolEngine(2, scramble=True, seed=seed).draw(n_samples, dtype=torch.float64)  # (K, 2)
     shift = torch.rand((n_agents, 2), generator=generator, dtype=torch.float64)  # (A, 2)
-    u = torch.remainder(points[:, None, :] + shift[None], 1.0).clamp(1e-7, 1.0 - 1e-7)  # (K, A, 2)
-    return torch.special.ndtri(u).float().permute(2, 0, 1)  # (2, K, A)
+    u = points[:, None, :] + shift[None]  # (K, A, 2) in [0, 2)
+    u -= (u >= 1.0).to(u.dtype)  # modulo 1
+    u.clamp_(1e-7, 1.0 - 1e-7).mul_(2.0).sub_(1.0)
+    # the inverse normal CDF as √2 erfinv(2u - 1): the same values in float64, several times faster than ndtri
+    return u.erfinv_().mul_(math.sqrt(2.0)).float().permute(2, 0, 1)  # (2, K, A)
 
 
 def standard_normals(
