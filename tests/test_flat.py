@@ -77,7 +77,8 @@ def test_flat_graph_matrix_is_the_transposed_block_adjacency():
 @pytest.mark.parametrize(
     "kw",
     [{}, {"use_semantic_graph": False}, {"use_position_graph": False, "n_stgcn": 2},
-     {"use_velocity_graph": False}, {"temporal_kernel": 5, "n_txpcnn": 3}, {"velocity_residual": True}],
+     {"use_velocity_graph": False}, {"temporal_kernel": 5, "n_txpcnn": 3}, {"velocity_residual": True},
+     {"velocity_residual": True, "residual_steps": 4}],
 )
 def test_flat_forward_equals_padded_model(radius, kw):
     model = random_model(interaction_radius=radius, **kw)

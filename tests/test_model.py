@@ -165,6 +165,20 @@ def test_velocity_residual_starts_at_constant_velocity():
     assert torch.equal(raw[..., 2:], torch.zeros_like(raw[..., 2:]))
 
 
+def test_velocity_residual_over_4_steps_starts_at_the_sdd_cv_baseline():
+    """residual_steps=4: the untrained model is CV over the last 4 steps, (x_7 - x_3) / 4 per step."""
+    torch.manual_seed(0)
+    model = SFEMGCN(SFEMGCNConfig(coord_scale=1.0, velocity_residual=True, residual_steps=4)).eval()
+    obs = torch.randn(2, 8, 3, 2).cumsum(1)
+    mask = torch.ones(2, 3, dtype=torch.bool)
+    raw = model(obs, torch.zeros(2, 3, dtype=torch.int64), mask)
+    cv4 = (obs[:, -1] - obs[:, -5]) / 4  # (B, N, 2)
+    assert torch.allclose(raw[..., :2], cv4[:, None].expand(-1, 12, -1, -1), atol=1e-6)
+    assert torch.allclose(model.forward_padded(obs, torch.zeros(2, 3, dtype=torch.int64), mask), raw, atol=1e-6)
+    with pytest.raises(ValueError, match="residual_steps"):
+        SFEMGCNConfig(velocity_residual=True, residual_steps=8)
+
+
 def test_normal_stream_is_the_generator_stream_cut_anywhere():
     """Takes of any sizes return the generator's chunks in order, with or without the helper thread."""
     from sfem_sumo.rng import NormalStream

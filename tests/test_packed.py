@@ -20,6 +20,7 @@ CONFIGS = {
     "w/o VG": SFEMGCNConfig(use_velocity_graph=False),
     "w/o SG": SFEMGCNConfig(use_semantic_graph=False),
     "agent kernel 1, residual, radius": SFEMGCNConfig(txp_agent_kernel=1, velocity_residual=True, interaction_radius=12.0),
+    "agent kernel 1, residual over 4 steps": SFEMGCNConfig(txp_agent_kernel=1, velocity_residual=True, residual_steps=4),
     "agent kernel 5, 3 TXP layers, temporal 5": SFEMGCNConfig(txp_agent_kernel=5, n_txpcnn=3, temporal_kernel=5),
 }
 

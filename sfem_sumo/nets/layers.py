@@ -113,3 +113,11 @@ class TXPCNN(nn.Module):
         for conv, prelu in zip(self.convs[1:], self.prelus[1:]):
             v = (prelu(conv(v)) + v) * mask
         return self.out(v) * mask
+
+
+def residual_velocity(vel: torch.Tensor, steps: int, dim: int) -> torch.Tensor:
+    """The constant velocity of the velocity residual: the mean of the last ``steps`` observed
+    displacements along the time axis ``dim`` of ``vel`` (that axis removed)."""
+    if steps == 1:
+        return vel.select(dim, -1)
+    return vel.narrow(dim, vel.shape[dim] - steps, steps).mean(dim)

@@ -30,7 +30,7 @@ import torch.nn.functional as F
 from torch import nn
 
 from sfem_sumo.nets.graphs import inverse_distance_kernel, nonnegative_normalized, within_radius
-from sfem_sumo.nets.layers import TXPCNN, STGCNBlock
+from sfem_sumo.nets.layers import TXPCNN, STGCNBlock, residual_velocity
 
 OUTPUT_CHANNELS = 5
 
@@ -60,6 +60,9 @@ class SFEMGCNConfig:
             displacement (constant velocity), which is added back; the output layer then starts
             at zero, so an untrained network predicts exactly constant velocity (with unit
             Gaussians) and training moves away from it only where the data say so.
+        residual_steps: with ``velocity_residual``, the constant velocity added back is the mean
+            of the last ``residual_steps`` observed displacements (1: the last one; 4: the SDD
+            baseline "CV over the last 4 steps", less noisy). At most ``obs_len - 1``.
     """
 
     obs_len: int = 8
@@ -76,6 +79,7 @@ class SFEMGCNConfig:
     coord_scale: float = 10.0
     interaction_radius: float | None = None
     velocity_residual: bool = False
+    residual_steps: int = 1
 
     def __post_init__(self) -> None:
         if not (self.use_position_graph or self.use_velocity_graph or self.use_semantic_graph):
@@ -88,6 +92,8 @@ class SFEMGCNConfig:
             raise ValueError("txp_agent_kernel must be odd")
         if self.interaction_radius is not None and not self.interaction_radius > 0:
             raise ValueError("interaction_radius must be positive or None")
+        if not 1 <= self.residual_steps <= self.obs_len - 1:
+            raise ValueError(f"residual_steps must be in 1..{self.obs_len - 1} (observed displacements)")
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -194,8 +200,8 @@ class SFEMGCN(nn.Module):
         for block in self.stgcn:
             x = block(x, adj, m)  # (B, 5, T, N)
         v = self.txp(x.permute(0, 2, 1, 3), m).permute(0, 1, 3, 2)  # (B, T_pred, N, 5)
-        if self.cfg.velocity_residual:  # + the last observed displacement, every future step
-            last = F.pad(vel[:, -1], (0, 3))  # (B, N, 5): (vx, vy, 0, 0, 0)
+        if self.cfg.velocity_residual:  # + the constant velocity, every future step
+            last = F.pad(residual_velocity(vel, self.cfg.residual_steps, dim=1), (0, 3))  # (B, N, 5): (vx, vy, 0, 0, 0)
             v = v + last[:, None]
         return v
 
