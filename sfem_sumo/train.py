@@ -10,6 +10,13 @@ Files, for ``out = model.pt``:
   the epoch in progress;
 - ``model.log.csv`` and ``model.log.json``: one row per epoch.
 
+Batches: the training windows are cut into batches of similar scene size once per run (the
+composition drawn from ``seed``), and everything about them that depends only on the data (the
+collated arrays; for SFEM-GCN the ``1/d`` kernels, masks, index maps and targets) is built then
+and reused every epoch (:class:`TrainBatches`); each epoch visits them in an order drawn from
+``(seed, epoch)``. State files of runs started before this (batches redrawn every epoch) resume
+with that scheme, so they too stay on their path.
+
 Reproducibility: epoch ``e``'s batch order and every random draw derive from ``(seed, e)``, so a
 resumed run follows the same path as an uninterrupted one.
 """
@@ -28,10 +35,17 @@ import torch
 from tqdm import tqdm
 
 from sfem_sumo.checkpoint import DataSpec, save_checkpoint
-from sfem_sumo.data.batching import bucketed_batches, collate_windows
+from sfem_sumo.data.batching import (
+    Batch,
+    bucketed_batches,
+    collate_windows,
+    epoch_order,
+    pinned_batches,
+)
 from sfem_sumo.data.windows import WindowSet
 from sfem_sumo.errors import UserError
 from sfem_sumo.evaluate import evaluate_predictions, predict_windows
+from sfem_sumo.nets.gaussian import gaussian_nll
 from sfem_sumo.predict import batch_nll, future_displacements
 
 
@@ -107,6 +121,60 @@ def mean_path_ade(raw: torch.Tensor, batch, scale: float) -> torch.Tensor:
     return torch.sqrt((err * err).sum(-1) + 1e-12).mean(1) * batch.mask
 
 
+def _packed_mean_path_ade(raw: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+    """:func:`mean_path_ade` on packed agents: raw (A, T, 5), target (A, T, 2) -> (A,)."""
+    err = torch.cumsum(raw[..., :2] - target, dim=1)  # (A, T, 2)
+    return torch.sqrt((err * err).sum(-1) + 1e-12).mean(1)
+
+
+class TrainBatches:
+    """The training windows cut into batches once (composition fixed by the seed, see
+    :func:`~sfem_sumo.data.batching.pinned_batches`), each kept ready for the step: for a model
+    with ``prepare``/``forward_prepared`` (SFEM-GCN) its prepared batch (kernels, masks, index
+    maps and the packed target, computed once), else the collated :class:`Batch`. Every epoch
+    visits them in the order :func:`~sfem_sumo.data.batching.epoch_order` draws.
+
+    Attributes:
+        windows: the window indices of each batch.
+        items: per batch, what the step consumes, on ``cfg.device``.
+    """
+
+    def __init__(self, model: torch.nn.Module, ws: WindowSet, cfg: TrainConfig) -> None:
+        self.windows = pinned_batches(ws.window_sizes, cfg.batch_size, cfg.seed)
+        self.items = [_step_input(model, ws, idx, cfg.device) for idx in self.windows]
+
+    def __len__(self) -> int:
+        return len(self.items)
+
+
+def _step_input(model: torch.nn.Module, ws: WindowSet, idx: np.ndarray, device: str):
+    """What one step consumes for windows ``idx``: a prepared batch (models with ``prepare``)
+    or the collated :class:`Batch`."""
+    batch = collate_windows(ws, idx)
+    if hasattr(model, "prepare"):
+        return model.prepare(batch.obs, batch.class_id, batch.mask, batch.fut).to(device)
+    return batch.to(device)
+
+
+def _step_loss(model: torch.nn.Module, item, cfg: TrainConfig) -> tuple[torch.Tensor, int]:
+    """Training loss of one batch and its number of agents: the mean NLL per agent-step, plus
+    ``cfg.mean_loss_weight`` times the mean-path ADE (model units)."""
+    if isinstance(item, Batch):
+        scale = model.cfg.coord_scale
+        raw = model(item.obs, item.class_id, item.mask)  # (B, T, N, 5)
+        n = item.mask.sum()
+        loss = batch_nll(raw, item, scale).sum() / n
+        if cfg.mean_loss_weight > 0:
+            loss = loss + cfg.mean_loss_weight * (mean_path_ade(raw, item, scale).sum() / n)
+        return loss, int(n)
+    raw = model.forward_prepared(item)  # (A, T, 5) packed real agents
+    n = item.n_agents
+    loss = gaussian_nll(raw, item.target).mean(1).sum() / n
+    if cfg.mean_loss_weight > 0:
+        loss = loss + cfg.mean_loss_weight * (_packed_mean_path_ade(raw, item.target).sum() / n)
+    return loss, n
+
+
 def train_one_epoch(
     model: torch.nn.Module,
     optimizer: torch.optim.Optimizer,
@@ -114,30 +182,37 @@ def train_one_epoch(
     cfg: TrainConfig,
     epoch: int,
     progress: bool = True,
+    batches: TrainBatches | None = None,
+    per_epoch_batches: bool = False,
 ) -> float:
-    """One pass over the training windows. Returns the mean training NLL (per agent-step)."""
+    """One pass over the training windows. Returns the mean training NLL (per agent-step).
+
+    ``batches``: the run's :class:`TrainBatches` (built here when None). ``per_epoch_batches``:
+    the scheme of runs started before batches were pinned (composition redrawn every epoch from
+    ``(seed, epoch)``, each batch built at its step); :func:`train` uses it to resume them.
+    """
     model.train()
-    rng = np.random.default_rng([cfg.seed, epoch])
     torch.manual_seed(cfg.seed * 100003 + epoch)
-    batches = list(bucketed_batches(ws.window_sizes, cfg.batch_size, rng))
-    scale = model.cfg.coord_scale
+    if per_epoch_batches:
+        rng = np.random.default_rng([cfg.seed, epoch])
+        steps = (_step_input(model, ws, idx, cfg.device) for idx in bucketed_batches(ws.window_sizes, cfg.batch_size, rng))
+        n_steps = -(-ws.n_windows // cfg.batch_size)
+    else:
+        batches = TrainBatches(model, ws, cfg) if batches is None else batches
+        steps = (batches.items[i] for i in epoch_order(len(batches), cfg.seed, epoch))
+        n_steps = len(batches)
     total, count = 0.0, 0
-    bar = tqdm(batches, desc=f"epoch {epoch + 1}/{cfg.epochs}", leave=False, disable=not progress, unit="batch")
-    for idx in bar:
-        batch = collate_windows(ws, idx).to(cfg.device)
-        raw = model(batch.obs, batch.class_id, batch.mask)  # (B, T, N, 5)
-        per_agent = batch_nll(raw, batch, scale)  # (B, N)
-        n = batch.mask.sum()
-        loss = per_agent.sum() / n
-        if cfg.mean_loss_weight > 0:
-            loss = loss + cfg.mean_loss_weight * (mean_path_ade(raw, batch, scale).sum() / n)
+    bar = tqdm(steps, total=n_steps, desc=f"epoch {epoch + 1}/{cfg.epochs}", leave=False, disable=not progress,
+               unit="batch")
+    for item in bar:
+        loss, n = _step_loss(model, item, cfg)
         optimizer.zero_grad(set_to_none=True)
         loss.backward()
         if cfg.clip_grad > 0:
             torch.nn.utils.clip_grad_norm_(model.parameters(), cfg.clip_grad)
         optimizer.step()
-        total += loss.item() * int(n)
-        count += int(n)
+        total += loss.item() * n
+        count += n
         bar.set_postfix(nll=f"{total / count:.3f}")
     return total / max(count, 1)
 
@@ -175,7 +250,9 @@ def train(
     train_id = asdict(cfg) | {"device": None}
     if cfg.mean_loss_weight == 0.0:  # added later: in the id only when used, so older states resume
         del train_id["mean_loss_weight"]
-    run_id = {"train": train_id, "model": model.cfg.to_dict(), "model_name": type(model).__name__}
+    run_id = {"train": train_id, "model": model.cfg.to_dict(), "model_name": type(model).__name__,
+              "batches": "pinned"}
+    per_epoch_batches = False  # True only to resume a run started before batches were pinned
     if sp.is_file():
         try:
             state = torch.load(sp, map_location=cfg.device, weights_only=True)
@@ -186,7 +263,9 @@ def train(
                 f"{sp}: training state file is corrupt ({type(exc).__name__}); delete it to start over "
                 f"(the best checkpoint {out.name}, if any, is kept)"
             ) from None
-        if state.get("run_id") != json.loads(json.dumps(run_id)):
+        legacy_id = {k: v for k, v in run_id.items() if k != "batches"}
+        per_epoch_batches = state.get("run_id") == json.loads(json.dumps(legacy_id))
+        if not per_epoch_batches and state.get("run_id") != json.loads(json.dumps(run_id)):
             raise UserError(
                 f"{sp} holds a run with other settings; delete it (and {out.name}) to start over, "
                 "or choose another --out"
@@ -194,13 +273,15 @@ def train(
         model.load_state_dict(state["model"])
         optimizer.load_state_dict(state["optimizer"])
         history, best, start_epoch = state["history"], state["best"], state["epoch"]
-        log(f"resuming from {sp} after epoch {start_epoch}")
+        log(f"resuming from {sp} after epoch {start_epoch}"
+            + (" (a run started with batches redrawn every epoch: it keeps them)" if per_epoch_batches else ""))
+    batches = None if per_epoch_batches else TrainBatches(model, train_ws, cfg)  # built once, reused every epoch
     info_base = {"train_config": asdict(cfg), "data": data_info or {}}
     for epoch in range(start_epoch, cfg.epochs):
         for group in optimizer.param_groups:
             group["lr"] = _lr_at(cfg, epoch)
         t0 = time.perf_counter()
-        train_nll = train_one_epoch(model, optimizer, train_ws, cfg, epoch, progress)
+        train_nll = train_one_epoch(model, optimizer, train_ws, cfg, epoch, progress, batches, per_epoch_batches)
         t_train = time.perf_counter() - t0
         val = validate(model, val_ws, cfg)
         row = {

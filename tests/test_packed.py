@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import copy
 
+import numpy as np
 import pytest
 import torch
 
@@ -127,3 +128,44 @@ def test_packed_agent_kernel_3_depends_on_agent_order_and_kernel_1_does_not():
             a = model(batch.obs, batch.class_id, batch.mask)[:, :, perm]
             b = model(batch.obs[:, :, perm], batch.class_id[:, perm], batch.mask[:, perm])
         assert torch.allclose(a, b, atol=1e-5) == order_free
+
+
+@pytest.mark.parametrize("name", ["paper", "agent kernel 1, residual, radius", "agent kernel 1, residual over 4 steps", "w/o PG"])
+@pytest.mark.parametrize("mean_loss_weight", [0.0, 0.5])
+def test_training_step_on_a_prepared_batch_equals_the_padded_loss(name: str, mean_loss_weight: float):
+    """The training step's loss on a prepared batch (packed NLL and mean-path ADE, see
+    ``sfem_sumo.train._step_loss``) and its gradients equal the padded pass's (float64)."""
+    from sfem_sumo.train import TrainConfig, _step_loss, mean_path_ade
+
+    torch.manual_seed(6)
+    cfg = CONFIGS[name]
+    model = SFEMGCN(cfg).double().train()
+    with torch.no_grad():
+        model.txp.out.reset_parameters()
+    padded = copy.deepcopy(model)
+    b = random_batch(seed=3)
+    batch = Batch(b.obs.double(), b.fut.double(), b.class_id, b.mask, b.agent_index)
+    prep = model.prepare(batch.obs, batch.class_id, batch.mask, batch.fut).to("cpu")
+    loss_a, n = _step_loss(model, prep, TrainConfig(mean_loss_weight=mean_loss_weight))
+    loss_a.backward()
+    raw = padded.forward_padded(batch.obs, batch.class_id, batch.mask)
+    m = batch.mask.sum()
+    loss_b = batch_nll(raw, batch, cfg.coord_scale).sum() / m
+    loss_b = loss_b + mean_loss_weight * mean_path_ade(raw, batch, cfg.coord_scale).sum() / m
+    loss_b.backward()
+    assert n == int(m)
+    assert torch.allclose(loss_a, loss_b, atol=1e-10, rtol=1e-10)
+    for (pname, pa), pb in zip(model.named_parameters(), padded.parameters()):
+        assert torch.allclose(pa.grad, pb.grad, atol=1e-6, rtol=1e-7), pname
+
+
+def test_pinned_batches_cover_every_window_once_and_epochs_reorder_them():
+    from sfem_sumo.data.batching import epoch_order, pinned_batches
+
+    sizes = np.random.default_rng(0).integers(2, 30, 1000)
+    batches = pinned_batches(sizes, 128, seed=4)
+    assert sorted(np.concatenate(batches).tolist()) == list(range(1000))
+    assert all(sizes[a].max() <= sizes[b].min() for a, b in zip(batches, batches[1:]))  # size buckets
+    assert all(np.array_equal(x, y) for x, y in zip(batches, pinned_batches(sizes, 128, seed=4)))
+    assert np.array_equal(epoch_order(8, 4, 3), epoch_order(8, 4, 3))
+    assert not np.array_equal(epoch_order(8, 4, 3), epoch_order(8, 4, 2))

@@ -2,22 +2,34 @@
 """Benchmark the SDD pipeline on this machine and print tables.
 
 Measures, in one process (so the ratios are fair on a noisy machine):
-  1. one training epoch of SFEM-GCN on SDD train (batch 128, the paper's optimiser), through the
-     padded reference pass (``SFEMGCN.forward_padded``) and the packed pass (``SFEMGCN.forward``,
-     the one training uses), at each ``--threads`` count, alternating the two paths, with the
-     machine's load average before each epoch;
+  1. one training epoch of SFEM-GCN (paper model) on SDD train (batch 128, the paper's optimiser)
+     through three paths, alternating them, at each ``--threads`` count, from the same initial
+     weights, with the machine's load average before each epoch:
+     - ``padded``: the padded reference pass (``SFEMGCN.forward_padded``), batches collated at
+       each step (the training loop before pinned batches);
+     - ``previous``: the packed pass of ``--previous-rev`` (loaded from git), batches collated
+       at each step: training as it was at that revision;
+     - ``new``: training as it is (``sfem_sumo.train``): batches built once per run
+       (``TrainBatches``: kernels, masks, index maps, targets) and the packed pass on them;
+       the one-off build is timed apart (``build``) and is not part of the epoch.
+     Each epoch is reported in wall seconds and in CPU seconds of this process (which a loaded
+     machine inflates much less; with one thread it estimates the epoch on a quiet machine).
   2. a full evaluation of the test split at K=20 (prediction + all metrics, one seed);
   3. per-scene inference latency (one window per forward pass, median and p90 over scenes).
 
 Usage: .venv/bin/python tools/bench_sdd.py [--sdd ../shared/sdd] [--checkpoint model/sfem_gcn_sdd.pt]
                                            [--threads 1,2] [--rounds 1] [--scenes 300] [--skip-eval]
+                                           [--max-batches K] [--previous-rev 54b7b86]
 """
 
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import os
 import platform
+import subprocess
+import tempfile
 import time
 from pathlib import Path
 
@@ -25,37 +37,63 @@ import numpy as np
 import torch
 
 from sfem_sumo.checkpoint import load_checkpoint
-from sfem_sumo.data.batching import collate_windows
+from sfem_sumo.data.batching import collate_windows, pinned_batches
 from sfem_sumo.data.windows import load_windows
 from sfem_sumo.evaluate import evaluate_predictions, predict_windows
 from sfem_sumo.nets.sfem_gcn import SFEMGCN
 from sfem_sumo.predict import predict_batch
-from sfem_sumo.train import TrainConfig, train_one_epoch
+from sfem_sumo.train import TrainBatches, TrainConfig, train_one_epoch
 
 REPO = Path(__file__).resolve().parents[1]
+PATHS = ("padded", "previous", "new")
 
 
-class PaddedPass(torch.nn.Module):
-    """An SFEM-GCN whose ``forward`` is the padded reference pass (same parameters, same cfg)."""
+class OtherPass(torch.nn.Module):
+    """An SFEM-GCN whose ``forward`` is another pass (same parameters, same cfg): ``fn(model,
+    obs, class_id, mask)``. It has no ``prepare``, so training collates its batches per step."""
 
-    def __init__(self, model: SFEMGCN) -> None:
+    def __init__(self, model: SFEMGCN, fn) -> None:
         super().__init__()
         self.inner = model
         self.cfg = model.cfg
+        self.fn = fn
 
     def forward(self, obs, class_id, mask):
-        return self.inner.forward_padded(obs, class_id, mask)
+        return self.fn(self.inner, obs, class_id, mask)
 
 
-def epoch_seconds(path: str, train_ws, seed: int = 0) -> float:
-    """Seconds of one training epoch from the same initial weights and batch order."""
+def previous_packed_forward(rev: str):
+    """``packed_forward`` of ``sfem_sumo/nets/packed.py`` at git revision ``rev``."""
+    source = subprocess.run(["git", "-C", str(REPO), "show", f"{rev}:sfem_sumo/nets/packed.py"],
+                            check=True, capture_output=True, text=True).stdout
+    with tempfile.NamedTemporaryFile("w", suffix=".py", delete=False) as fh:
+        fh.write(source)
+    spec = importlib.util.spec_from_file_location(f"packed_{rev}", fh.name)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    os.unlink(fh.name)
+    return module.packed_forward
+
+
+def epoch_seconds(path: str, train_ws, previous, seed: int = 0) -> tuple[float, float, float]:
+    """(wall s, CPU s, build wall s) of one training epoch from the same initial weights."""
     torch.manual_seed(seed)
     model = SFEMGCN()
-    net = model if path == "packed" else PaddedPass(model)
+    cfg = TrainConfig(epochs=1)
+    if path == "new":
+        net, build, per_epoch = model, None, False
+    else:
+        fn = previous if path == "previous" else (lambda m, *a: m.forward_padded(*a))
+        net, build, per_epoch = OtherPass(model, fn), 0.0, True
     opt = torch.optim.SGD(net.parameters(), lr=0.01)
-    t0 = time.perf_counter()
-    train_one_epoch(net, opt, train_ws, TrainConfig(epochs=1), 0, progress=False)
-    return time.perf_counter() - t0
+    batches = None
+    if path == "new":
+        t0 = time.perf_counter()
+        batches = TrainBatches(net, train_ws, cfg)
+        build = time.perf_counter() - t0
+    t0, c0 = time.perf_counter(), time.process_time()
+    train_one_epoch(net, opt, train_ws, cfg, 0, progress=False, batches=batches, per_epoch_batches=per_epoch)
+    return time.perf_counter() - t0, time.process_time() - c0, build
 
 
 def main() -> None:
@@ -66,22 +104,37 @@ def main() -> None:
     ap.add_argument("--rounds", type=int, default=1, help="epochs per path and thread count")
     ap.add_argument("--scenes", type=int, default=300)
     ap.add_argument("--skip-eval", action="store_true", help="training epochs only")
+    ap.add_argument("--max-batches", type=int, default=0,
+                    help="train on this many of the 128-window batches only (spread over scene sizes); 0 = all")
+    ap.add_argument("--previous-rev", default="54b7b86",
+                    help="git revision whose sfem_sumo/nets/packed.py is the 'previous' path")
     args = ap.parse_args()
     print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} CPUs, torch {torch.__version__}")
     train_ws = load_windows(args.sdd / "train")
+    if args.max_batches:  # a spread of whole batches across scene sizes, the same for every path
+        all_batches = pinned_batches(train_ws.window_sizes, 128, seed=0)
+        picks = np.linspace(0, len(all_batches) - 1, min(args.max_batches, len(all_batches))).round().astype(int)
+        train_ws = train_ws.subset(np.concatenate([all_batches[i] for i in picks]))
+    print(f"training windows: {train_ws.n_windows:,} ({train_ws.n_agents:,} agents); previous = {args.previous_rev}")
+    previous = previous_packed_forward(args.previous_rev)
 
-    print("\n| threads | path | epoch (s) | load avg (1 min) before | ratio padded / packed |\n|---|---|---|---|---|")
+    print("\n| threads | path | epoch wall (s) | epoch CPU (s) | batch build, once (s) | load avg (1 min) before |"
+          "\n|---|---|---|---|---|---|")
     for threads in (int(t) for t in args.threads.split(",")):
         torch.set_num_threads(threads)
-        times: dict[str, list[float]] = {"padded": [], "packed": []}
+        wall: dict[str, list[float]] = {p: [] for p in PATHS}
+        cpu: dict[str, list[float]] = {p: [] for p in PATHS}
         for _ in range(args.rounds):
-            for path in ("padded", "packed"):  # alternating, so drift hits both
+            for path in PATHS:  # alternating, so drift hits every path
                 load = os.getloadavg()[0]
-                times[path].append(epoch_seconds(path, train_ws))
-                print(f"| {threads} | {path} | {times[path][-1]:.2f} | {load:.2f} | |", flush=True)
-        ratio = np.median(times["padded"]) / np.median(times["packed"])
-        print(f"| {threads} | median of {args.rounds} | padded {np.median(times['padded']):.2f}, packed "
-              f"{np.median(times['packed']):.2f} | | **{ratio:.2f}x** |", flush=True)
+                w, c, build = epoch_seconds(path, train_ws, previous)
+                wall[path].append(w)
+                cpu[path].append(c)
+                print(f"| {threads} | {path} | {w:.2f} | {c:.2f} | {build:.2f} | {load:.2f} |", flush=True)
+        med = {p: (float(np.median(wall[p])), float(np.median(cpu[p]))) for p in PATHS}
+        print(f"| {threads} | median of {args.rounds}: ratio to new (wall; CPU) | "
+              + ", ".join(f"{p} {med[p][0] / med['new'][0]:.2f}x; {med[p][1] / med['new'][1]:.2f}x" for p in PATHS[:2])
+              + " | | | |", flush=True)
     if args.skip_eval:
         return
 

@@ -108,3 +108,21 @@ def bucketed_batches(
     if rng is not None:
         batches = [batches[i] for i in rng.permutation(len(batches))]
     yield from batches
+
+
+def pinned_batches(sizes: np.ndarray, batch_size: int, seed: int) -> list[np.ndarray]:
+    """Training batches built once per seed: windows sorted by size with ties broken by
+    ``default_rng([seed])``, cut into batches of ``batch_size`` (in size order).
+
+    Training reuses them every epoch in the order :func:`epoch_order` gives, so everything that
+    depends only on the data can be computed once per dataset.
+    """
+    rng = np.random.default_rng([seed])
+    order = np.lexsort((rng.random(len(sizes)), sizes))
+    return [order[i : i + batch_size] for i in range(0, len(sizes), batch_size)]
+
+
+def epoch_order(n_batches: int, seed: int, epoch: int) -> np.ndarray:
+    """(n_batches,) the batch order of epoch ``epoch``: a permutation drawn from
+    ``default_rng([seed, epoch])``, so a resumed run visits the batches as an uninterrupted one."""
+    return np.random.default_rng([seed, epoch]).permutation(n_batches)

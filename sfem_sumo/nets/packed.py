@@ -4,25 +4,31 @@
 per-agent layer (1×1 and temporal convolutions, masked batch norms, PReLUs, the TXP-CNN) then
 runs as many small convolutions and mask multiplications. This module computes *the same
 function with the same parameters*, in training (batch statistics, running-stat updates) and in
-eval mode, with autograd, on the real agents only:
+eval mode, with autograd, on the real agents only. It has two halves:
 
-- per-agent tensors are packed ``(A, T, C)`` (A = real agents of the batch, time-major);
-- the 1×1 convolutions are one matrix product over ``(A·T, C)``; the temporal convolution
-  (kernel ``k_t`` along time) is one product with a banded ``(T·C_out, T·C_in)`` matrix built
-  from the conv weight (``Σ_k shift_k ⊗ W_k``), so gradients reach the same weight;
-- masked batch norm over real agents is plain ``F.batch_norm`` on ``(A·T, C)`` (same batch
-  statistics, same unbiased running-variance update, ``num_batches_tracked`` incremented);
-- the fused adjacency ``Â`` is built with the parameters of the model's
-  :class:`~sfem_sumo.nets.sfem_gcn.FusedGraph` in one pair layout ``(B, N, N, T)`` throughout
-  (no ``(B, T, N, N, 2)`` difference tensor, no permuted copies before the linear layers, the
-  fusion as one product per graph instead of a concatenation, and the semantic graph, constant
-  over time, as one outer product), then transposed once for the aggregation;
-- the graph aggregation scatters the packed features into ``(B·T, N, C)`` and uses one batched
-  product with ``Â``;
-- the TXP-CNN's ``(3, k_a)`` kernels over (channels, agents) become one product with
-  ``[x_{a-k}, ..., x_{a+k}]`` (the agents beside ``a`` in its scene's slot order, zero beyond
-  the scene, as the padded model's zero padding), each against a banded ``(T_out·C, T_in·C)``
-  matrix.
+- :func:`prepare_batch` computes everything that depends only on the data and the model's
+  configuration (a :class:`PreparedBatch`): the packed displacements, the position and velocity
+  ``1/d`` kernels, the pair mask, the index maps between packed agents and padded scenes.
+  Training builds these once per dataset and reuses them every epoch (``sfem_sumo.train``);
+- :func:`prepared_forward` runs the network on a :class:`PreparedBatch`:
+
+  - per-agent tensors are packed ``(A, T, C)`` (A = real agents of the batch, time-major);
+  - the 1×1 convolutions are one matrix product over ``(A·T, C)``; the temporal convolution
+    (kernel ``k_t`` along time) is one product with a banded ``(T·C_out, T·C_in)`` matrix built
+    from the conv weight (``Σ_k shift_k ⊗ W_k``, itself one small matrix product), so gradients
+    reach the same weight;
+  - masked batch norm over real agents is plain ``F.batch_norm`` on ``(A·T, C)`` (same batch
+    statistics, same unbiased running-variance update, ``num_batches_tracked`` incremented);
+  - the fused adjacency ``Â`` is one autograd function (:class:`_FusedAdjacency`) in the layout
+    ``(B, T, N, N)`` that the aggregation reads, with its backward written out (the chain of the
+    linear layers over time, PReLU, fusion, softplus and the symmetric normalisation), so no
+    permuted copies and few saved intermediates;
+  - the graph aggregation scatters the packed features straight into ``(B·T, C, N)`` and uses
+    one batched product ``H^T Â`` per step and scene;
+  - the TXP-CNN's ``(3, k_a)`` kernels over (channels, agents) become one product with
+    ``[x_{a-k}, ..., x_{a+k}]`` (the agents beside ``a`` in its scene's slot order, zero beyond
+    the scene, as the padded model's zero padding), each against a banded ``(T_out·C, T_in·C)``
+    matrix.
 
 The padded pass (:meth:`SFEMGCN.forward_padded`) stays the reference: ``tests/test_packed.py``
 checks outputs, loss and gradients of both to float tolerance for every ablation switch and
@@ -31,11 +37,13 @@ agent kernel, and the running statistics after a training step.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import torch
 import torch.nn.functional as F
 
 from sfem_sumo.nets.graphs import within_radius
-from sfem_sumo.nets.layers import TXPCNN, MaskedBatchNorm2d, STGCNBlock
+from sfem_sumo.nets.layers import TXPCNN, MaskedBatchNorm2d, STGCNBlock, residual_velocity
 
 
 def _shift_matrices(n: int, width: int, dtype: torch.dtype, device: torch.device) -> torch.Tensor:
@@ -46,19 +54,24 @@ def _shift_matrices(n: int, width: int, dtype: torch.dtype, device: torch.device
     return torch.stack([eye[k : k + n, half : half + n] for k in range(width)])
 
 
+def _banded(W: torch.Tensor, n: int) -> torch.Tensor:
+    """``Σ_k S_k ⊗ W_k`` for a kernel ``W: (C_out, C_in, k)`` along an axis of length ``n``:
+    ``(n·C_out, n·C_in)`` with ``M[(i, o), (j, c)] = W[o, c, j - i + k//2]`` (zero outside the band)."""
+    c_out, c_in, k = W.shape
+    S = _shift_matrices(n, k, W.dtype, W.device).reshape(k, n * n)  # (k, n·n)
+    M = (S.t() @ W.permute(2, 0, 1).reshape(k, c_out * c_in)).view(n, n, c_out, c_in)  # (i, j, o, c)
+    return M.permute(0, 2, 1, 3).reshape(n * c_out, n * c_in)
+
+
 def _temporal_apply(x: torch.Tensor, conv: torch.nn.Conv2d) -> torch.Tensor:
     """``conv`` (kernel ``(k_t, 1)``, padding ``k_t // 2``) along time on packed features.
 
     x: (A, T, C_in) -> (A, T, C_out).
     """
     A, T, C_in = x.shape
-    W = conv.weight[..., 0]  # (C_out, C_in, k_t)
-    k_t = W.shape[-1]
-    S = _shift_matrices(T, k_t, W.dtype, W.device)  # (k_t, T, T)
-    # M[(t, o), (s, c)] = Σ_k S[k, t, s] W[o, c, k]
-    M = torch.einsum("kts,ock->tosc", S, W).reshape(T * W.shape[0], T * C_in)
-    out = x.reshape(A, T * C_in) @ M.t()  # (A, T·C_out)
-    return out.view(A, T, -1) + conv.bias
+    M = _banded(conv.weight[..., 0], T)  # (T·C_out, T·C_in)
+    out = torch.addmm(conv.bias.repeat(T), x.reshape(A, T * C_in), M.t())  # (A, T·C_out)
+    return out.view(A, T, -1)
 
 
 def _pointwise(x: torch.Tensor, conv: torch.nn.Conv2d) -> torch.Tensor:
@@ -84,7 +97,7 @@ class PackedScenes:
 
     Attributes:
         flat: (A,) int64 index of each real agent in the flattened ``(B·N)`` agent axis.
-        B, N: batch size and padded scene size.
+        B, N, A: batch size, padded scene size, number of real agents.
         neighbour: (2h+1, A) int64 packed index of the agent ``d - h`` slots away in the same
             scene (``d = 0..2h``), or A (a zero row) where that slot is padding or outside.
     """
@@ -105,6 +118,20 @@ class PackedScenes:
             idx = torch.where(ok, self.flat + d, torch.zeros_like(self.flat))
             rows.append(torch.where(ok, where[idx], torch.full_like(idx, A)))
         self.neighbour = torch.stack(rows)  # (2h+1, A)
+        self.neighbour_t = self.neighbour.t().contiguous()  # (A, 2h+1)
+        self._spread: dict[tuple[int, int], torch.Tensor] = {}
+
+    def spread_index(self, T: int, C: int) -> torch.Tensor:
+        """(A·T·C,) int64: where packed ``(A, T, C)`` element ``[a, t, c]`` sits in a flattened
+        ``(B, T, C, N)`` tensor (the layout of the graph aggregation). Cached per ``(T, C)``."""
+        key = (T, C)
+        if key not in self._spread:
+            b, n = self.flat // self.N, self.flat % self.N  # (A,)
+            t = torch.arange(T, device=self.flat.device)
+            c = torch.arange(C, device=self.flat.device)
+            idx = ((b[:, None, None] * T + t[None, :, None]) * C + c[None, None, :]) * self.N + n[:, None, None]
+            self._spread[key] = idx.reshape(-1)  # (A·T·C,)
+        return self._spread[key]
 
     def pack(self, padded: torch.Tensor) -> torch.Tensor:
         """(B, N, ...) -> (A, ...)."""
@@ -117,106 +144,237 @@ class PackedScenes:
         return out.view(self.B, self.N, *packed.shape[1:])
 
 
-def _pair_kernel(x: torch.Tensor, pair: torch.Tensor, eps: float) -> torch.Tensor:
-    """:func:`~sfem_sumo.nets.graphs.inverse_distance_kernel` in pair layout.
+@dataclass
+class PreparedBatch:
+    """What the network needs of a batch that depends only on the data and the model config.
 
-    x: (B, T, N, 2) coordinates; pair: (B, N, N) bool. Returns (B, N, N, T) with
+    Attributes:
+        scenes: the packed-agent index maps.
+        vel: (A, T_obs, 2) packed per-step displacements, model units (first step 0).
+        kernels: (B, G, T_obs, N, N) the ``1/d`` kernels of the G distance graphs in use
+            (position, velocity; masked to real pairs within the radius), or None when G = 0.
+        pair: (B, 1, N, N) float, 1 for real pairs (within the radius when one is set).
+        class_id, mask: (B, N) the batch's class ids and agent mask.
+        target: (A, T_pred, 2) packed true future displacements, model units, or None
+            (prediction only).
+    """
+
+    scenes: PackedScenes
+    vel: torch.Tensor
+    kernels: torch.Tensor | None
+    pair: torch.Tensor
+    class_id: torch.Tensor
+    mask: torch.Tensor
+    target: torch.Tensor | None = None
+
+    @property
+    def n_agents(self) -> int:
+        return self.scenes.A
+
+    def to(self, device: torch.device | str) -> PreparedBatch:
+        """This batch on ``device`` (the index maps move with it)."""
+        scenes = self.scenes
+        if scenes.flat.device != torch.device(device):
+            moved = object.__new__(PackedScenes)
+            moved.B, moved.N, moved.A = scenes.B, scenes.N, scenes.A
+            moved.flat, moved.neighbour = scenes.flat.to(device), scenes.neighbour.to(device)
+            moved.neighbour_t, moved._spread = scenes.neighbour_t.to(device), {}
+            scenes = moved
+
+        def move(t):
+            return None if t is None else t.to(device)
+
+        return PreparedBatch(scenes, move(self.vel), move(self.kernels), move(self.pair), move(self.class_id),
+                             move(self.mask), move(self.target))
+
+
+def _pair_kernel(x: torch.Tensor, pair: torch.Tensor, eps: float) -> torch.Tensor:
+    """:func:`~sfem_sumo.nets.graphs.inverse_distance_kernel` (same numbers).
+
+    x: (B, T, N, 2) coordinates; pair: (B, 1, N, N) bool. Returns (B, T, N, N) with
     ``1/max(||x_i - x_j||, eps)``, 0 where the points are equal or the pair is masked.
     """
-    xs = x.permute(0, 2, 3, 1)  # (B, N, 2, T)
-    dx = xs[:, :, None, 0] - xs[:, None, :, 0]  # (B, N, N, T)
-    dy = xs[:, :, None, 1] - xs[:, None, :, 1]
-    dist = dx.mul_(dx).addcmul_(dy, dy).sqrt_()  # (B, N, N, T)
+    dx = x[..., 0][:, :, :, None] - x[..., 0][:, :, None, :]  # (B, T, N, N)
+    dy = x[..., 1][:, :, :, None] - x[..., 1][:, :, None, :]
+    dist = dx.mul_(dx).addcmul_(dy, dy).sqrt_()  # (B, T, N, N)
     kernel = dist.clamp(min=eps).reciprocal_()
-    return kernel.masked_fill_((dist == 0) | ~pair[..., None], 0.0)
+    return kernel.masked_fill_((dist == 0) | ~pair, 0.0)
 
 
-def fused_adjacency_t(graph, pos: torch.Tensor, vel: torch.Tensor, class_id: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
-    """``graph(pos, vel, class_id, mask)`` (a :class:`FusedGraph`), transposed for aggregation.
+@torch.no_grad()
+def prepare_batch(
+    cfg, obs: torch.Tensor, class_id: torch.Tensor, mask: torch.Tensor, fut: torch.Tensor | None = None
+) -> PreparedBatch:
+    """The data-only part of the forward pass (no parameters, no gradient).
 
-    pos, vel: (B, T, N, 2) model units; class_id, mask: (B, N).
-    Returns (B·T, N, N) with ``[b·T + t, w, v] = Â[b, t, v, w]``.
+    Args:
+        cfg: the model's :class:`~sfem_sumo.nets.sfem_gcn.SFEMGCNConfig`.
+        obs: (B, T_obs, N, 2) observed positions, data units; class_id, mask: (B, N).
+        fut: (B, T_pred, N, 2) future positions, data units (training), or None.
     """
-    cfg = graph.cfg
-    B, T, N, _ = pos.shape
+    B, T, N, _ = obs.shape
+    pos = obs / cfg.coord_scale  # (B, T, N, 2)
+    vel = torch.cat([torch.zeros_like(pos[:, :1]), pos[:, 1:] - pos[:, :-1]], dim=1)  # (B, T, N, 2)
+    vel = vel * mask[:, None, :, None].to(pos.dtype)
     pair = mask[:, :, None] & mask[:, None, :]  # (B, N, N)
     if cfg.interaction_radius is not None:
         pair = pair & within_radius(pos[:, -1], cfg.interaction_radius / cfg.coord_scale)
-    W = graph.fusion.weight  # (T, n_graphs·T), column blocks in the order position, velocity, semantic
-    fused = graph.fusion.bias  # broadcasts to (B, N, N, T)
-    block = 0
-    with torch.no_grad():  # the kernels have no parameters (and their inputs need no gradient)
-        kernels = []
-        if cfg.use_position_graph:
-            kernels.append(_pair_kernel(pos, pair, cfg.kernel_eps))
-        if cfg.use_velocity_graph:
-            kernels.append(_pair_kernel(vel, pair, cfg.kernel_eps))
-    norms = []
+    pair = pair[:, None]  # (B, 1, N, N)
+    kernels = []
     if cfg.use_position_graph:
-        norms.append((graph.pos_norm, graph.pos_act))
+        kernels.append(_pair_kernel(pos, pair, cfg.kernel_eps))
     if cfg.use_velocity_graph:
-        norms.append((graph.vel_norm, graph.vel_act))
-    for kernel, (norm, act) in zip(kernels, norms):
-        feat = act(F.linear(kernel, norm.weight, norm.bias))  # (B, N, N, T)
-        fused = F.linear(feat, W[:, block * T : (block + 1) * T]) + fused
-        block += 1
+        kernels.append(_pair_kernel(vel, pair, cfg.kernel_eps))
+    scenes = PackedScenes(mask, int(cfg.txp_agent_kernel) // 2)
+    target = None
+    if fut is not None:
+        full = torch.cat([obs[:, -1:], fut], dim=1)  # (B, 1 + T_pred, N, 2)
+        target = scenes.pack(((full[:, 1:] - full[:, :-1]) / cfg.coord_scale).permute(0, 2, 1, 3))
+    return PreparedBatch(
+        scenes=scenes,
+        vel=scenes.pack(vel.permute(0, 2, 1, 3)),  # (A, T, 2)
+        kernels=torch.stack(kernels, dim=1) if kernels else None,  # (B, G, T, N, N)
+        pair=pair.to(pos.dtype),
+        class_id=class_id,
+        mask=mask,
+        target=None if target is None else target.contiguous(),
+    )
+
+
+class _FusedAdjacency(torch.autograd.Function):
+    """``Â = Λ^{-1/2}(softplus(f)·pair + I)Λ^{-1/2}`` with the fusion
+    ``f = Σ_g Wf_g PReLU_g(W_g k_g + b_g) + c·A^s + bf`` (all linear maps over the time axis),
+    forward and analytic backward in the layout ``(B, T, N, N)``.
+
+    Inputs: kernels (B, G, T, N, N) data or None; pair (B, 1, N, N) float; a_s (B, N, N) or None;
+    W (G, T, T), b (G, T), alpha (G,) the distance graphs' linear layers and PReLU slopes;
+    Wf (T, G·T) their fusion columns; c (T,) the semantic column sums (``A^s`` is the same at
+    every step) or None; bf (T,). Output (B, T, N, N), ``[b, t, v, w] = Â_t[v, w]``.
+
+    Backward, with ``g = ∂L/∂Â``, ``d = Λ^{-1/2}``, ``u_i = Σ_k (g∘Â)_{ik} + Σ_k (g∘Â)_{ki}``:
+    ``∂L/∂a_{ij} = d_i (g_{ij} d_j - ½ d_i u_i)``; ``∂L/∂f = ∂L/∂a · σ(f) · pair``; then the
+    linear layers and PReLUs as usual.
+    """
+
+    @staticmethod
+    def forward(ctx, kernels, pair, a_s, W, b, alpha, Wf, c, bf):
+        B, _, N, _ = pair.shape
+        T = bf.shape[0]
+        NN = N * N
+        f = bf[None, :, None].expand(B, T, NN).clone()  # (B, T, N·N)
+        z = h = K = None
+        if kernels is not None:
+            G = kernels.shape[1]
+            K = kernels.view(B, G, T, NN)
+            z = torch.matmul(W, K).add_(b[..., None])  # (B, G, T, N·N)
+            h = torch.where(z > 0, z, z * alpha[:, None, None])
+            f.baddbmm_(Wf.expand(B, T, G * T), h.view(B, G * T, NN))
+        if a_s is not None:
+            f.addcmul_(c[:, None], a_s.view(B, 1, NN))
+        f = f.view(B, T, N, N)
+        sig = torch.sigmoid(f)
+        a = F.softplus(f).mul_(pair)  # (B, T, N, N) >= 0
+        a.diagonal(dim1=-2, dim2=-1).add_(1.0)
+        d = a.sum(-1).rsqrt_()  # (B, T, N)
+        adj = a.mul_(d[..., :, None]).mul_(d[..., None, :])
+        ctx.save_for_backward(K, z, h, sig, pair, a_s, adj, d, W, alpha, Wf, c)
+        return adj
+
+    @staticmethod
+    def backward(ctx, g):
+        K, z, h, sig, pair, a_s, adj, d, W, alpha, Wf, c = ctx.saved_tensors
+        B, T, N, _ = adj.shape
+        NN = N * N
+        Gm = g * adj
+        u = Gm.sum(-1).add_(Gm.sum(-2))  # (B, T, N)
+        ga = (g * d[..., None, :]).sub_((0.5 * d * u)[..., :, None]).mul_(d[..., :, None])
+        gf = ga.mul_(sig).mul_(pair).view(B, T, NN)  # ∂L/∂f
+        gbf = gf.sum((0, 2))
+        ga_s = gc = gK = gW = gb = galpha = gWf = None
+        if a_s is not None:
+            gc = (gf * a_s.view(B, 1, NN)).sum((0, 2))
+            ga_s = torch.matmul(c, gf).view(B, N, N)
+        if K is not None:
+            G = K.shape[1]
+            gWf = torch.bmm(gf, h.view(B, G * T, NN).transpose(1, 2)).sum(0)  # (T, G·T)
+            gh = torch.matmul(Wf.t(), gf).view(B, G, T, NN)
+            neg = z <= 0
+            galpha = (gh * z).masked_fill_(~neg, 0.0).sum((0, 2, 3))  # (G,)
+            gz = torch.where(neg, gh * alpha[:, None, None], gh)
+            gW = torch.matmul(gz, K.transpose(-1, -2)).sum(0)  # (G, T, T)
+            gb = gz.sum((0, 3))  # (G, T)
+        return gK, None, ga_s, gW, gb, galpha, gWf, gc, gbf
+
+
+def fused_adjacency(graph, prep: PreparedBatch) -> torch.Tensor:
+    """``graph`` (a :class:`~sfem_sumo.nets.sfem_gcn.FusedGraph`) on a prepared batch:
+    (B, T, N, N) ``Â`` with ``[b, t, v, w] = Â_t[v, w]``, differentiable in the graph's parameters."""
+    cfg = graph.cfg
+    T = cfg.obs_len
+    layers = []
+    if cfg.use_position_graph:
+        layers.append((graph.pos_norm, graph.pos_act))
+    if cfg.use_velocity_graph:
+        layers.append((graph.vel_norm, graph.vel_act))
+    G = len(layers)
+    Wf = graph.fusion.weight  # (T, n_graphs·T), column blocks position, velocity, semantic
+    if G:
+        W = torch.stack([norm.weight for norm, _ in layers])  # (G, T, T)
+        b = torch.stack([norm.bias for norm, _ in layers])  # (G, T)
+        alpha = torch.cat([act.weight for _, act in layers])  # (G,): one slope each
+        Wf_d = Wf[:, : G * T]
+    else:
+        W = b = alpha = Wf_d = None
+    a_s = c = None
     if cfg.use_semantic_graph:
-        a_s = graph.semantic_graph(class_id)  # (B, N, N), the same at every step
-        fused = fused + a_s[..., None] * W[:, block * T : (block + 1) * T].sum(1)
-    a = F.softplus(fused) * pair[..., None]  # (B, N, N, T), >= 0
-    a = a + torch.eye(N, dtype=a.dtype, device=a.device)[None, :, :, None]
-    deg_inv_sqrt = a.sum(2).rsqrt()  # (B, N, T): row sums
-    adj = deg_inv_sqrt[:, :, None, :] * a * deg_inv_sqrt[:, None, :, :]  # (B, v, w, T)
-    return adj.permute(0, 3, 2, 1).reshape(B * T, N, N)
+        a_s = graph.semantic_graph(prep.class_id)  # (B, N, N), the same at every step
+        c = Wf[:, G * T :].sum(1)  # (T,)
+    return _FusedAdjacency.apply(prep.kernels, prep.pair, a_s, W, b, alpha, Wf_d, c, graph.fusion.bias)
 
 
-def _graph_conv(h: torch.Tensor, adj_t: torch.Tensor, scenes: PackedScenes) -> torch.Tensor:
+def _graph_conv(h: torch.Tensor, adj: torch.Tensor, scenes: PackedScenes) -> torch.Tensor:
     """``out[w] = Σ_v Â[v, w] h[v]`` per scene and step.
 
-    h: (A, T, C) packed; adj_t: (B·T, N, N) with ``adj_t[bt, w, v] = Â[b, t, v, w]``.
-    Returns (A, T, C).
+    h: (A, T, C) packed; adj: (B, T, N, N) with ``[b, t, v, w] = Â_t[v, w]``. Returns (A, T, C).
     """
     A, T, C = h.shape
-    H = scenes.unpack(h)  # (B, N, T, C)
-    H = H.permute(0, 2, 1, 3).reshape(scenes.B * T, scenes.N, C)  # (B·T, N, C)
-    out = torch.bmm(adj_t, H).view(scenes.B, T, scenes.N, C).permute(0, 2, 1, 3)  # (B, N, T, C)
-    return scenes.pack(out)
+    B, N = scenes.B, scenes.N
+    idx = scenes.spread_index(T, C)  # (A·T·C,)
+    H = h.new_zeros(B * T * C * N).index_copy(0, idx, h.reshape(-1)).view(B * T, C, N)  # (B·T, C, N)
+    out = torch.bmm(H, adj.view(B * T, N, N))  # (B·T, C, N)
+    return out.view(-1).index_select(0, idx).view(A, T, C)
 
 
-def _stgcn_block(block: STGCNBlock, x: torch.Tensor, adj_t: torch.Tensor, scenes: PackedScenes) -> torch.Tensor:
+def _stgcn_block(block: STGCNBlock, x: torch.Tensor, adj: torch.Tensor, scenes: PackedScenes) -> torch.Tensor:
     """:class:`STGCNBlock` on packed features. x: (A, T, C_in) -> (A, T, C_out)."""
     res = x if block.res_conv is None else _batch_norm(_pointwise(x, block.res_conv), block.res_bn)
-    h = _graph_conv(_pointwise(x, block.gcn), adj_t, scenes)  # (A, T, C_out)
+    h = _graph_conv(_pointwise(x, block.gcn), adj, scenes)  # (A, T, C_out)
     h = block.prelu1(_batch_norm(h, block.bn1))
     h = _batch_norm(_temporal_apply(h, block.tconv), block.bn2)
     return block.prelu_out(h + res)
 
 
-def _txp_matrix(conv: torch.nn.Conv2d, C: int) -> torch.Tensor:
-    """TXP conv weight ``(T_out, T_in, 3, k_a)`` -> ``(k_a, T_out·C, T_in·C)``: for each agent
-    offset, the banded map over (time channel, feature) of time-major packed features."""
-    W = conv.weight  # (T_out, T_in, k_c, k_a)
-    T_out, T_in, k_c, _ = W.shape
-    S = _shift_matrices(C, k_c, W.dtype, W.device)  # (k_c, C, C)
-    # M[d, (o, c), (i, c')] = Σ_k W[o, i, k, d] S[k, c, c']
-    M = torch.einsum("oikd,kcs->docis", W, S)
-    return M.reshape(W.shape[-1], T_out * C, T_in * C)
-
-
 def _txp_conv(conv: torch.nn.Conv2d, x: torch.Tensor, scenes: PackedScenes) -> torch.Tensor:
-    """One TXP-CNN convolution on packed features. x: (A, T_in, C) -> (A, T_out, C)."""
+    """One TXP-CNN convolution on packed features. x: (A, T_in, C) -> (A, T_out, C).
+
+    The weight ``(T_out, T_in, 3, k_a)`` becomes, per agent offset, a banded map over
+    (time channel, feature): ``(T_out·C, k_a·T_in·C)`` against ``[x_{a-h}, ..., x_{a+h}]``.
+    """
     A, T_in, C = x.shape
-    M = _txp_matrix(conv, C)  # (k_a, T_out·C, T_in·C)
-    k_a = M.shape[0]
+    W = conv.weight  # (T_out, T_in, k_c, k_a)
+    T_out, _, k_c, k_a = W.shape
+    # banded over the feature axis, one block per agent offset: (C·(k_a·T_out), C·T_in)
+    Wk = W.permute(3, 0, 1, 2).reshape(k_a * T_out, T_in, k_c)  # ((d, o), i, k)
+    M = _banded(Wk, C).view(C, k_a, T_out, C, T_in)  # (c, d, o, c', i)
+    M = M.permute(2, 0, 1, 4, 3).reshape(T_out * C, k_a * T_in * C)  # ((o, c), (d, i, c'))
     flat = x.reshape(A, T_in * C)
     if k_a == 1:
-        out = flat @ M[0].t()
+        stacked = flat
     else:
         ext = torch.cat([flat, flat.new_zeros((1, T_in * C))])  # (A + 1, T_in·C): row A is zero
-        stacked = torch.cat([ext[scenes.neighbour[d]] for d in range(k_a)], dim=1)  # (A, k_a·T_in·C)
-        out = stacked @ M.permute(1, 0, 2).reshape(M.shape[1], -1).t()
-    T_out = conv.weight.shape[0]
-    return out.view(A, T_out, C) + conv.bias[:, None]
+        stacked = ext[scenes.neighbour_t].view(A, k_a * T_in * C)  # (A, k_a·T_in·C)
+    out = torch.addmm(conv.bias.repeat_interleave(C), stacked, M.t())  # (A, T_out·C)
+    return out.view(A, T_out, C)
 
 
 def _txpcnn(txp: TXPCNN, x: torch.Tensor, scenes: PackedScenes) -> torch.Tensor:
@@ -225,6 +383,20 @@ def _txpcnn(txp: TXPCNN, x: torch.Tensor, scenes: PackedScenes) -> torch.Tensor:
     for conv, prelu in zip(txp.convs[1:], txp.prelus[1:]):
         v = prelu(_txp_conv(conv, v, scenes)) + v
     return _txp_conv(txp.out, v, scenes)
+
+
+def prepared_forward(model, prep: PreparedBatch) -> torch.Tensor:
+    """The network on a :class:`PreparedBatch`. Returns (A, T_pred, 5) packed raw Gaussian
+    parameters (the rows of :meth:`SFEMGCN.forward_padded`'s real agents)."""
+    adj = fused_adjacency(model.graph, prep)  # (B, T, N, N)
+    x = prep.vel  # (A, T, 2)
+    for block in model.stgcn:
+        x = _stgcn_block(block, x, adj, prep.scenes)  # (A, T, 5)
+    v = _txpcnn(model.txp, x, prep.scenes)  # (A, T_pred, 5)
+    if model.cfg.velocity_residual:  # + the constant velocity, every future step
+        last = residual_velocity(prep.vel, model.cfg.residual_steps, dim=1)  # (A, 2)
+        v = v + F.pad(last, (0, 3))[:, None]  # (A, 1, 5): (vx, vy, 0, 0, 0)
+    return v
 
 
 def packed_forward(model, obs: torch.Tensor, class_id: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
@@ -237,17 +409,5 @@ def packed_forward(model, obs: torch.Tensor, class_id: torch.Tensor, mask: torch
     Returns:
         (B, T_pred, N, 5) raw Gaussian parameters, zero at padded agents.
     """
-    cfg = model.cfg
-    B, T, N, _ = obs.shape
-    pos = obs / cfg.coord_scale  # (B, T, N, 2)
-    vel = torch.cat([torch.zeros_like(pos[:, :1]), pos[:, 1:] - pos[:, :-1]], dim=1)  # (B, T, N, 2)
-    vel = vel * mask[:, None, :, None].to(pos.dtype)
-    adj_t = fused_adjacency_t(model.graph, pos, vel, class_id, mask)  # (B·T, N, N): [bt, w, v] = Â[b, t, v, w]
-    scenes = PackedScenes(mask, int(cfg.txp_agent_kernel) // 2)
-    x = scenes.pack(vel.permute(0, 2, 1, 3))  # (A, T, 2)
-    for block in model.stgcn:
-        x = _stgcn_block(block, x, adj_t, scenes)  # (A, T, 5)
-    v = _txpcnn(model.txp, x, scenes)  # (A, T_pred, 5)
-    if cfg.velocity_residual:  # + the last observed displacement, every future step
-        v = v + F.pad(scenes.pack(vel[:, -1]), (0, 3))[:, None]  # (A, 1, 5): (vx, vy, 0, 0, 0)
-    return scenes.unpack(v).permute(0, 2, 1, 3)  # (B, T_pred, N, 5)
+    prep = prepare_batch(model.cfg, obs, class_id, mask)
+    return prep.scenes.unpack(prepared_forward(model, prep)).permute(0, 2, 1, 3)  # (B, T_pred, N, 5)

@@ -188,6 +188,20 @@ class SFEMGCN(nn.Module):
 
         return packed_forward(self, obs, class_id, mask)
 
+    def prepare(self, obs: torch.Tensor, class_id: torch.Tensor, mask: torch.Tensor, fut: torch.Tensor | None = None):
+        """The data-only part of :meth:`forward` (kernels, masks, index maps), reusable across
+        steps: a :class:`~sfem_sumo.nets.packed.PreparedBatch`. ``fut`` (B, T_pred, N, 2),
+        data units, adds the packed training target."""
+        from sfem_sumo.nets.packed import prepare_batch
+
+        return prepare_batch(self.cfg, obs, class_id, mask, fut)
+
+    def forward_prepared(self, prep) -> torch.Tensor:
+        """:meth:`forward` on a prepared batch; returns (A, T_pred, 5) packed real agents."""
+        from sfem_sumo.nets.packed import prepared_forward
+
+        return prepared_forward(self, prep)
+
     def forward_padded(self, obs: torch.Tensor, class_id: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
         """:meth:`forward` on padded ``(B, C, T, N)`` tensors layer by layer: the reference
         implementation the packed and edge-list passes are tested against."""
