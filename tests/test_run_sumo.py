@@ -63,6 +63,10 @@ def test_run_end_to_end_writes_all_outputs(tmp_path, checkpoint, repo_cwd, monke
         assert block["overall"]["n"] == c["scored"]
     assert m["overall"]["mADE"] <= m["overall"]["aADE"]
     assert m["real_time_factor"] > 0 and m["latency_ms"]["p50"] > 0
+    # every stage of the tick is timed, SUMO's own step included
+    assert {"sumo", "read", "snapshot", "scoring", "history", "graph", "model", "sampling", "cv", "rows"} <= set(m["stages_ms"])
+    busiest = m["stages_ms_busiest"]
+    assert busiest["min_agents"] >= 0.9 * busiest["max_agents"] and busiest["stages"]["sumo"]["mean"] > 0
     preds = pd.read_parquet(out / "predictions.parquet")
     assert len(preds) == 12 * c["predictions_made"]
     scored = preds.dropna(subset=["true_x"])
