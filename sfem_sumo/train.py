@@ -224,6 +224,18 @@ def validate(model: torch.nn.Module, ws: WindowSet, cfg: TrainConfig) -> dict:
     return evaluate_predictions(ws, pred)["overall"]
 
 
+def _with_config_defaults(stored_id, model_cfg):
+    """A stored run id with the model config options added since it was written set to their
+    defaults (a run started before an option existed resumes: it ran with the default)."""
+    if not isinstance(stored_id, dict) or not isinstance(stored_id.get("model"), dict):
+        return stored_id
+    try:
+        full = json.loads(json.dumps(type(model_cfg)(**stored_id["model"]).to_dict()))
+    except (TypeError, ValueError):  # options this version does not know: a different run
+        return stored_id
+    return stored_id | {"model": full}
+
+
 def train(
     model: torch.nn.Module,
     train_ws: WindowSet,
@@ -263,9 +275,10 @@ def train(
                 f"{sp}: training state file is corrupt ({type(exc).__name__}); delete it to start over "
                 f"(the best checkpoint {out.name}, if any, is kept)"
             ) from None
+        stored_id = _with_config_defaults(state.get("run_id"), model.cfg)
         legacy_id = {k: v for k, v in run_id.items() if k != "batches"}
-        per_epoch_batches = state.get("run_id") == json.loads(json.dumps(legacy_id))
-        if not per_epoch_batches and state.get("run_id") != json.loads(json.dumps(run_id)):
+        per_epoch_batches = stored_id == json.loads(json.dumps(legacy_id))
+        if not per_epoch_batches and stored_id != json.loads(json.dumps(run_id)):
             raise UserError(
                 f"{sp} holds a run with other settings; delete it (and {out.name}) to start over, "
                 "or choose another --out"

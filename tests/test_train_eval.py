@@ -88,3 +88,17 @@ def test_evaluate_rejects_a_file_that_is_not_a_checkpoint(tmp_path, sdd_slice, c
     bad.write_bytes(b"\x00garbage")
     assert main(["evaluate", "--checkpoint", str(bad), "--data", str(sdd_slice[1])]) == 2
     assert "not a readable sfem-sumo checkpoint" in capsys.readouterr().err
+
+
+def test_a_state_from_before_a_new_model_option_resumes_with_its_default():
+    """Run ids stored before an option existed (e.g. residual_steps) match the default config."""
+    from sfem_sumo.nets.sfem_gcn import SFEMGCNConfig
+    from sfem_sumo.train import _with_config_defaults
+
+    cfg = SFEMGCNConfig(velocity_residual=True)
+    old = {"train": {"epochs": 3}, "model": {k: v for k, v in cfg.to_dict().items() if k != "residual_steps"}}
+    assert _with_config_defaults(old, cfg)["model"] == json.loads(json.dumps(cfg.to_dict()))
+    assert _with_config_defaults(old, SFEMGCNConfig(velocity_residual=True, residual_steps=4))["model"] != \
+        SFEMGCNConfig(velocity_residual=True, residual_steps=4).to_dict()  # a real difference stays one
+    foreign = {"model": {"no_such_option": 1}}
+    assert _with_config_defaults(foreign, cfg) == foreign
