@@ -129,6 +129,7 @@ def test_merge_parts_streams_into_one_file(tmp_path):
     for s in scripted_snapshots()[:7]:
         w.add_tracks(s)
         w.commit()
+    w.wait()  # the last commit is written on the writer's thread
     assert merge_parts(w.tracks.folder, flush_rows=3) == sum(len(s) for s in scripted_snapshots()[:7])
     assert w.tracks.folder.is_file()
 

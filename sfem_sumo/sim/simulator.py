@@ -11,6 +11,7 @@ import itertools
 import logging
 import os
 import shutil
+import subprocess
 import sys
 import tempfile
 import time
@@ -290,11 +291,21 @@ class Simulator:
             self._exceptions = (traci.TraCIException, traci.FatalTraCIError)
             label = f"sfem_sumo_{id(self)}"
             captured = self._error_log + ".stderr"  # the SUMO process keeps this as its stderr
+            proc = None
             try:
                 with _stderr_to(captured):
-                    # SUMO may take many seconds to load a big network; a SUMO that exits fails at once
-                    traci.start(cmd, numRetries=60, label=label)
+                    # SUMO started here and connected to with its process known: a SUMO that exits
+                    # (bad input) fails at once, one still loading a big network is waited for
+                    # (up to a minute); traci.start would relaunch a failing SUMO on every retry
+                    from sumolib.miscutils import getFreeSocketPort
+
+                    port = getFreeSocketPort()
+                    proc = subprocess.Popen(cmd + ["--remote-port", str(port)])
+                    traci.init(port, numRetries=60, label=label, proc=proc, doSwitch=False)
             except self._exceptions as exc:
+                if proc is not None and proc.poll() is None:  # never answered: do not leave it running
+                    proc.kill()
+                    proc.wait()
                 error = self._error("SUMO could not start", exc, _read(captured))
                 self.close()
                 raise error from None
