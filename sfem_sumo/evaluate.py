@@ -17,6 +17,10 @@ from sfem_sumo.metrics import agent_metrics, mean_and_spread, summarise
 from sfem_sumo.nets.gaussian import DEFAULT_SAMPLING
 from sfem_sumo.predict import batch_nll, predict_batch
 
+MAX_PAIRS_PER_WINDOW = 128 * 128
+"""Padded agent pairs per window of a full batch: a batch of windows larger than 128 agents is
+cut shorter (the SDD splits' windows stay below it, so their batches are unchanged)."""
+
 
 @dataclass(frozen=True)
 class WindowPredictions:
@@ -42,7 +46,9 @@ def predict_windows(
 ) -> WindowPredictions:
     """Predict every window of ``ws``; seeded so the same call gives the same samples.
 
-    ``sampling``: one of :data:`sfem_sumo.nets.gaussian.SAMPLING_SCHEMES`."""
+    ``sampling``: one of :data:`sfem_sumo.nets.gaussian.SAMPLING_SCHEMES`. Batches hold at most
+    ``batch_size`` windows and at most :data:`MAX_PAIRS_PER_WINDOW` ``* batch_size`` padded agent
+    pairs, so large scenes (hundreds of agents) are predicted in shorter batches."""
     model.eval()
     T = ws.config.pred_len
     A = ws.n_agents
@@ -52,7 +58,7 @@ def predict_windows(
     gen = torch.Generator(device=device)
     gen.manual_seed(seed)
     scale = model.cfg.coord_scale
-    for idx in bucketed_batches(ws.window_sizes, batch_size):
+    for idx in bucketed_batches(ws.window_sizes, batch_size, max_pairs=batch_size * MAX_PAIRS_PER_WINDOW):
         batch = collate_windows(ws, idx).to(device)
         pred = predict_batch(model, batch, n_samples, gen, sampling)
         m = batch.mask.cpu().numpy()  # (B, N)

@@ -156,6 +156,18 @@ def test_collate_pads_and_masks(tmp_path):
     assert sorted(np.concatenate(shuffled).tolist()) == [0, 1, 2, 3, 4]
 
 
+def test_bucketed_batches_bound_padded_pairs():
+    """max_pairs cuts batches of large scenes short: B * N_max^2 <= max_pairs, at least one window,
+    every window once, small scenes batched as without the bound."""
+    sizes = np.array([2, 2, 2, 2, 10, 10, 10, 30])
+    batches = [b.tolist() for b in bucketed_batches(sizes, 4, max_pairs=250)]
+    assert batches == [[0, 1, 2, 3], [4, 5], [6], [7]]  # 4*4 = 16; 2*100 = 200; 30^2 > 250: alone
+    for b in batches:
+        assert len(b) == 1 or len(b) * sizes[b].max() ** 2 <= 250
+    assert [b.tolist() for b in bucketed_batches(sizes[:4], 4, max_pairs=250)] == \
+        [b.tolist() for b in bucketed_batches(sizes[:4], 4)]
+
+
 def test_resample_units_and_time_step_by_hand():
     from sfem_sumo.data.resample import resample_trajectories
 

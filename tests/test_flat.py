@@ -78,7 +78,9 @@ def test_flat_graph_matrix_is_the_transposed_block_adjacency():
     "kw",
     [{}, {"use_semantic_graph": False}, {"use_position_graph": False, "n_stgcn": 2},
      {"use_velocity_graph": False}, {"temporal_kernel": 5, "n_txpcnn": 3}, {"velocity_residual": True},
-     {"velocity_residual": True, "residual_steps": 4}],
+     {"velocity_residual": True, "residual_steps": 4},
+     {"velocity_residual": True, "prior_mean_steps": (4, 1, 2, 1, 1, 1),
+      "prior_accel_damping": (0.0, 0.5, 0.5, 0.75, 1.0, 0.0)}],
 )
 def test_flat_forward_equals_padded_model(radius, kw):
     model = random_model(interaction_radius=radius, **kw)

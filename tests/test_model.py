@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 import pytest
 import torch
 
@@ -177,6 +179,77 @@ def test_velocity_residual_over_4_steps_starts_at_the_sdd_cv_baseline():
     assert torch.allclose(model.forward_padded(obs, torch.zeros(2, 3, dtype=torch.int64), mask), raw, atol=1e-6)
     with pytest.raises(ValueError, match="residual_steps"):
         SFEMGCNConfig(velocity_residual=True, residual_steps=8)
+
+
+def _kinematic_prior_loop(obs: np.ndarray, cls: np.ndarray, mean_steps, damping, lag: int) -> np.ndarray:
+    """Loop oracle of the kinematic prior: (N, 8, 2) positions -> (N, 12, 2) displacements."""
+    out = np.zeros((len(obs), 12, 2))
+    for i, (track, c) in enumerate(zip(obs, cls)):
+        steps = np.diff(track, axis=0)  # (7, 2)
+        v = steps[-mean_steps[c]:].mean(axis=0)
+        speed = float(np.hypot(*v))
+        heading = v / speed if speed > 0 else np.zeros(2)
+        accel = (np.hypot(*steps[-1]) - np.hypot(*steps[-1 - lag])) / lag
+        for t in range(1, 13):
+            out[i, t - 1] = heading * max(speed + damping[c] * accel * t, 0.0)
+    return out
+
+
+def test_kinematic_prior_by_hand():
+    """A car speeding up 1 -> 2 -> 3 m per step with damping 0.5 and lag 1 moves 3.5, 4, 4.5, ...
+    per step; a walker (mean over 4 steps) of steps 1, 1, 3, 3 moves 2 per step; a braking car
+    stops and stays stopped (speed floored at 0)."""
+    from sfem_sumo.nets.layers import kinematic_prior
+
+    car = np.zeros((8, 2))
+    car[5:, 0] = [1.0, 3.0, 6.0]  # steps ..., 1, 2, 3 along x (x_4 = 0)
+    car[:5, 0] = [-4.0, -3.0, -2.0, -1.0, 0.0]
+    walker = np.zeros((8, 2))
+    walker[:, 1] = np.cumsum([0, 1, 1, 1, 1, 1, 3, 3]) * 1.0
+    braker = np.zeros((8, 2))
+    braker[:, 0] = np.cumsum([0, 5, 5, 5, 5, 5, 4, 3])
+    obs = np.stack([car, walker, braker])  # (3, 8, 2)
+    cls = np.array([2, 0, 2])
+    mean_steps, damping = (4, 1, 1, 1, 1, 1), (0.0, 0.5, 0.5, 0.5, 0.5, 0.5)
+    vel = torch.from_numpy(np.concatenate([np.zeros((3, 1, 2)), np.diff(obs, axis=1)], axis=1))
+    got = kinematic_prior(vel, torch.from_numpy(cls), mean_steps, damping, 1, 12).numpy()
+    assert np.allclose(got[0, :, 0], 3.0 + 0.5 * np.arange(1, 13)) and np.allclose(got[0, :, 1], 0)
+    assert np.allclose(got[1], [[0.0, 2.0]] * 12)
+    assert np.allclose(got[2, :, 0], np.maximum(3.0 - 0.5 * np.arange(1, 13), 0)) and got[2, -1, 0] == 0
+    assert np.allclose(got, _kinematic_prior_loop(obs, cls, mean_steps, damping, 1))
+
+
+def test_untrained_model_with_kinematic_prior_is_the_prior():
+    """A new velocity-residual model with the kinematic prior predicts exactly the prior (random
+    tracks and classes, against the loop oracle), in the packed and the padded pass."""
+    rng = np.random.default_rng(3)
+    cfg = SFEMGCNConfig(coord_scale=1.0, velocity_residual=True, prior_mean_steps=(4, 1, 2, 1, 3, 1),
+                        prior_accel_damping=(0.0, 0.5, 0.5, 0.75, 0.25, 1.0), prior_accel_lag=2)
+    model = SFEMGCN(cfg).eval()
+    obs = rng.normal(size=(2, 8, 6, 2)).cumsum(1) * 2  # (B, T, N, 2)
+    cls = np.tile(np.arange(6), (2, 1))
+    mask = torch.ones(2, 6, dtype=torch.bool)
+    with torch.no_grad():
+        raw = model(torch.from_numpy(obs).float(), torch.from_numpy(cls), mask)  # (B, 12, N, 5)
+        padded = model.forward_padded(torch.from_numpy(obs).float(), torch.from_numpy(cls), mask)
+    for b in range(2):
+        expected = _kinematic_prior_loop(obs[b].transpose(1, 0, 2), cls[b], cfg.prior_mean_steps,
+                                         cfg.prior_accel_damping, cfg.prior_accel_lag)  # (N, 12, 2)
+        assert np.allclose(raw[b, :, :, :2].numpy().transpose(1, 0, 2), expected, atol=1e-5)
+    assert torch.allclose(padded, raw, atol=1e-5)
+
+
+def test_kinematic_prior_config_is_checked():
+    with pytest.raises(ValueError, match="needs velocity_residual"):
+        SFEMGCNConfig(prior_mean_steps=(1,) * 6)
+    with pytest.raises(ValueError, match="one value per class"):
+        SFEMGCNConfig(velocity_residual=True, prior_accel_damping=(0.5, 0.5))
+    with pytest.raises(ValueError, match="prior_mean_steps"):
+        SFEMGCNConfig(velocity_residual=True, prior_mean_steps=(8, 1, 1, 1, 1, 1))
+    with pytest.raises(ValueError, match="prior_accel_lag"):
+        SFEMGCNConfig(velocity_residual=True, prior_accel_lag=7)
+    cfg = SFEMGCNConfig(velocity_residual=True, prior_mean_steps=[4, 1, 1, 1, 1, 1])  # JSON gives lists
+    assert cfg.prior_mean_steps == (4, 1, 1, 1, 1, 1) and SFEMGCNConfig(**cfg.to_dict()) == cfg
 
 
 def test_normal_stream_is_the_generator_stream_cut_anywhere():

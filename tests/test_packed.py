@@ -22,6 +22,9 @@ CONFIGS = {
     "w/o SG": SFEMGCNConfig(use_semantic_graph=False),
     "agent kernel 1, residual, radius": SFEMGCNConfig(txp_agent_kernel=1, velocity_residual=True, interaction_radius=12.0),
     "agent kernel 1, residual over 4 steps": SFEMGCNConfig(txp_agent_kernel=1, velocity_residual=True, residual_steps=4),
+    "agent kernel 1, kinematic prior": SFEMGCNConfig(
+        txp_agent_kernel=1, velocity_residual=True, prior_mean_steps=(4, 1, 2, 1, 1, 1),
+        prior_accel_damping=(0.0, 0.5, 0.5, 0.75, 1.0, 0.0), prior_accel_lag=3),
     "agent kernel 5, 3 TXP layers, temporal 5": SFEMGCNConfig(txp_agent_kernel=5, n_txpcnn=3, temporal_kernel=5),
 }
 

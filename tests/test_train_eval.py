@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from sfem_sumo.cli import main
+from sfem_sumo.errors import UserError
 from sfem_sumo.metrics import METRIC_KEYS, agent_metrics
 
 pytestmark = pytest.mark.slow
@@ -81,6 +82,20 @@ def test_train_resume_evaluate(tmp_path, sdd_slice, capsys):
     m = agent_metrics(z["samples"], z["mean"], z["truth"], z["window_id"], z["nll"])
     assert m["mADE"].mean() == pytest.approx(result["overall"]["mADE"]["values"][0], rel=1e-5)
     assert m["joint_mFDE"].mean() == pytest.approx(result["overall"]["joint_mFDE"]["values"][0], rel=1e-5)
+    # Deterministic CV on the same windows, recomputed from the saved observations.
+    obs, truth = z["observed"], z["truth"]
+    for n in (1, 4):
+        step = (obs[:, -1] - obs[:, -1 - n]) / n  # (A, 2)
+        cv = obs[:, -1:] + step[:, None] * np.arange(1, 13)[None, :, None]
+        ade = np.linalg.norm(cv - truth, axis=-1).mean()
+        assert result["constant_velocity"][f"last_{n}"]["overall"]["ADE"] == pytest.approx(ade, rel=1e-4)
+    assert "mean vs CV" in capsys.readouterr().out
+    # --window-stride keeps every N-th window start
+    js2 = tmp_path / "thin.json"
+    assert main(["evaluate", "--checkpoint", str(out), "--data", str(va), "--samples", "2", "--seeds", "1",
+                 "--window-stride", "3", "--json", str(js2), "--cache-dir", str(tmp_path / "c")]) == 0
+    thin = json.loads(js2.read_text())
+    assert thin["window_stride"] == 3 and 0 < thin["n_windows"] < result["n_windows"]
 
 
 def test_evaluate_rejects_a_file_that_is_not_a_checkpoint(tmp_path, sdd_slice, capsys):
@@ -102,3 +117,19 @@ def test_a_state_from_before_a_new_model_option_resumes_with_its_default():
         SFEMGCNConfig(velocity_residual=True, residual_steps=4).to_dict()  # a real difference stays one
     foreign = {"model": {"no_such_option": 1}}
     assert _with_config_defaults(foreign, cfg) == foreign
+
+
+def test_set_overrides_are_typed_by_the_config():
+    """--set values take the config field's type; lists for the per-class tuples; bad values are
+    a UserError naming the option."""
+    from sfem_sumo.commands.train import parse_overrides
+    from sfem_sumo.nets.sfem_gcn import SFEMGCNConfig
+
+    got = parse_overrides(SFEMGCNConfig, ["velocity_residual=true", "residual_steps=4", "interaction_radius=none",
+                                          "prior_accel_damping=[0, 0.5, 0.5, 0.75, 0.25, 0]"])
+    assert got == {"velocity_residual": True, "residual_steps": 4, "interaction_radius": None,
+                   "prior_accel_damping": (0, 0.5, 0.5, 0.75, 0.25, 0)}
+    assert SFEMGCNConfig(**got).prior_accel_damping == (0.0, 0.5, 0.5, 0.75, 0.25, 0.0)
+    for bad in ("prior_mean_steps=4", "prior_mean_steps=[4,", "residual_steps=x", "nope=1"):
+        with pytest.raises(UserError, match="--set"):
+            parse_overrides(SFEMGCNConfig, [bad])

@@ -17,9 +17,11 @@ from sfem_sumo.data.windows import (
     concat_windows,
     load_window_dirs,
     split_windows_by_radius,
+    thin_windows,
 )
 from sfem_sumo.errors import UserError
-from sfem_sumo.evaluate import evaluate_model
+from sfem_sumo.evaluate import evaluate_model, evaluate_predictions
+from sfem_sumo.kinematic import predict_constant_velocity
 from sfem_sumo.metrics import METRIC_KEYS
 from sfem_sumo.nets.gaussian import DEFAULT_SAMPLING, SAMPLING_SCHEMES
 from sfem_sumo.nets.sfem_gcn import count_parameters
@@ -41,6 +43,9 @@ def add_parser(sub) -> None:
     p.add_argument("--scene-radius", type=float, default=None, metavar="R",
                    help="split windows into neighbourhoods closer than R (model units) as 'run' does")
     p.add_argument("--max-scene", type=int, default=64)
+    p.add_argument("--window-stride", type=int, default=1, metavar="N",
+                   help="keep every N-th window start (as train's option): long generated SUMO runs have "
+                        "windows overlapping in 19 of 20 frames; default 1 keeps all")
     p.add_argument("--cache-dir", type=Path, default=None)
     p.set_defaults(func=run)
 
@@ -53,6 +58,42 @@ def format_table(result: dict) -> str:
     for name, block in blocks:
         cells = "".join(f"{block[k]['mean']:9.2f} ±{block[k]['std']:5.2f}" for k in METRIC_KEYS)
         lines.append(f"{name:12s}{block['n_agents']:8d}{cells}")
+    return "\n".join(lines)
+
+
+CV_STEPS = (1, 4)
+"""Deterministic constant-velocity baselines evaluate reports beside the model: over the last
+observed displacement (the SUMO loop's CV) and over the mean of the last 4 (the SDD baseline)."""
+
+
+def constant_velocity_baselines(ws: WindowSet) -> dict[str, dict]:
+    """Deterministic CV on the same windows: ``{"last_1": summary, "last_4": summary}``, each
+    with the ``overall`` and ``per_class`` blocks of :func:`sfem_sumo.evaluate.evaluate_predictions`
+    (K = 1, so best-of-K equals the mean)."""
+    return {
+        f"last_{n}": evaluate_predictions(ws, predict_constant_velocity(ws, n_last=n))
+        for n in CV_STEPS
+    }
+
+
+def format_cv_comparison(result: dict) -> str:
+    """ADE/FDE of the model's mean against each deterministic CV, overall and per class, with the
+    relative difference (negative: the model is better)."""
+    lines = [f"{'mean vs CV':12s}{'agents':>8s}{'ADE':>9s}" + "".join(f"{'CV' + str(n) + ' ADE':>11s}{'':>8s}" for n in CV_STEPS)
+             + f"{'FDE':>9s}" + "".join(f"{'CV' + str(n) + ' FDE':>11s}{'':>8s}" for n in CV_STEPS)]
+    names = ["overall"] + [n for n in CLASS_NAMES if n in result["per_class"]]
+    for name in names:
+        ours = result["overall"] if name == "overall" else result["per_class"][name]
+        cells = ""
+        for metric in ("ADE", "FDE"):
+            mine = ours[metric]["mean"]
+            cells += f"{mine:9.2f}"
+            for n in CV_STEPS:
+                cv_block = result["constant_velocity"][f"last_{n}"]
+                cv = (cv_block["overall"] if name == "overall" else cv_block["per_class"][name])[metric]
+                change = 100.0 * (mine - cv) / cv if cv > 0 else float("nan")
+                cells += f"{cv:11.2f}{change:+7.1f}%"
+        lines.append(f"{name:12s}{ours['n_agents']:8d}{cells}")
     return "\n".join(lines)
 
 
@@ -70,8 +111,8 @@ def run(args: argparse.Namespace) -> int:
     from sfem_sumo.closed_loop import check_memory
     from sfem_sumo.run_folder import check_writable, write_json
 
-    if args.samples < 1 or args.seeds < 1 or args.batch_size < 1 or args.max_scene < 1:
-        raise UserError("--samples, --seeds, --batch-size and --max-scene must be at least 1")
+    if args.samples < 1 or args.seeds < 1 or args.batch_size < 1 or args.max_scene < 1 or args.window_stride < 1:
+        raise UserError("--samples, --seeds, --batch-size, --max-scene and --window-stride must be at least 1")
     if args.scene_radius is not None and not (args.scene_radius > 0 and np.isfinite(args.scene_radius)):
         raise UserError(f"--scene-radius {args.scene_radius!r}: must be a positive finite number")
     for option, path in (("--json", args.json), ("--save-samples", args.save_samples)):
@@ -82,6 +123,9 @@ def run(args: argparse.Namespace) -> int:
     ckpt = load_checkpoint(args.checkpoint, args.device)
     model = ckpt.model
     ws, units_note = windows_in_model_units(args.data, ckpt.data, args.cache_dir)
+    if args.window_stride > 1:
+        ws = thin_windows(ws, args.window_stride)
+        units_note += f"; every {args.window_stride}th window start"
     if args.scene_radius is not None:
         ws = split_windows_by_radius(ws, args.scene_radius, args.max_scene)
         units_note += f"; windows split into neighbourhoods of radius {args.scene_radius:g} {ckpt.data.units}"
@@ -101,6 +145,7 @@ def run(args: argparse.Namespace) -> int:
         "samples": args.samples,
         "seeds": args.seeds,
         "sampling": args.sampling,
+        "window_stride": args.window_stride,
         "units": ckpt.data.units,
         "meters_per_unit": ckpt.data.meters_per_unit,
         "time_step": ckpt.data.time_step,
@@ -109,6 +154,7 @@ def run(args: argparse.Namespace) -> int:
         "data": [str(d) for d in args.data],
         "seconds": seconds,
         "note": "mean and std over evaluation seeds; NLL is per future step in model units",
+        "constant_velocity": constant_velocity_baselines(ws),
     }
     print(
         f"{args.checkpoint}: {result['params']:,} parameters, {ws.n_windows:,} windows, {ws.n_agents:,} agents, "
@@ -116,6 +162,7 @@ def run(args: argparse.Namespace) -> int:
     )
     print(units_note)
     print(format_table(result))
+    print(format_cv_comparison(result))
     if args.json:
         write_json(args.json, result)  # strict JSON: a non-finite number is written as null
     if args.save_samples:

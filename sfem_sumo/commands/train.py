@@ -57,6 +57,10 @@ def add_parser(sub) -> None:
                         "last observed frame, as 'run' does; default: no split (the SDD protocol)")
     p.add_argument("--max-scene", type=int, default=64, help="largest neighbourhood with --scene-radius")
     p.add_argument("--cache-dir", type=Path, default=None, help="window cache (default ~/.cache/sfem-sumo)")
+    p.add_argument("--threads", type=int, default=None, metavar="N",
+                   help="CPU threads for PyTorch (default: PyTorch's, one per core). Give 1 to each of "
+                        "two trainings sharing a 2-core machine: with more threads than cores they "
+                        "wait on each other and can run 10-20x slower")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=run)
 
@@ -73,6 +77,11 @@ def parse_overrides(cfg_cls, items: list[str], base: dict | None = None) -> dict
         try:
             if "None" in t and value.lower() == "none":
                 out[key] = None
+            elif "tuple" in t:  # a JSON list, e.g. prior_mean_steps=[4,1,1,1,1,1]
+                parsed = json.loads(value)
+                if not isinstance(parsed, list):
+                    raise ValueError
+                out[key] = tuple(parsed)
             elif "bool" in t:
                 if value.lower() not in ("true", "false", "1", "0"):
                     raise ValueError
@@ -83,7 +92,7 @@ def parse_overrides(cfg_cls, items: list[str], base: dict | None = None) -> dict
                 out[key] = float(value)
             else:
                 out[key] = json.loads(value) if value[:1] in "[{" else value
-        except ValueError:
+        except ValueError:  # json.JSONDecodeError is a ValueError
             raise UserError(f"--set {item!r}: {value!r} is not a valid {t}") from None
     return out
 
@@ -110,6 +119,10 @@ def run(args: argparse.Namespace) -> int:
     check_writable(args.out.parent if str(args.out.parent) else Path("."), "--out folder")  # now, not after an epoch
     if args.scene_radius is not None and not math.isfinite(args.scene_radius):
         raise UserError(f"--scene-radius {args.scene_radius!r}: must be a finite number")
+    if args.threads is not None:
+        if args.threads < 1:
+            raise UserError(f"--threads {args.threads}: must be at least 1")
+        torch.set_num_threads(args.threads)  # does not change the results, only the speed
     cfg = TrainConfig(
         epochs=args.epochs,
         lr=args.lr,

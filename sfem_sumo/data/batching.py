@@ -92,19 +92,33 @@ def batch_from_arrays(obs: np.ndarray, class_id: np.ndarray, scene_of_agent: np.
 
 
 def bucketed_batches(
-    sizes: np.ndarray, batch_size: int, rng: np.random.Generator | None = None
+    sizes: np.ndarray, batch_size: int, rng: np.random.Generator | None = None, max_pairs: int | None = None
 ) -> Iterator[np.ndarray]:
     """Window indices grouped into batches of similar scene size.
 
     With ``rng`` (training): windows are sorted by size with random tie-breaking, cut into batches
     and the batch order shuffled. Without (evaluation): deterministic, by size.
+
+    ``max_pairs``: a batch of B windows padded to N agents holds B * N * N pair entries per step;
+    batches of large scenes are cut shorter than ``batch_size`` so that this stays at most
+    ``max_pairs`` (at least one window per batch), which bounds the memory of a forward pass.
     """
     n = len(sizes)
     if rng is None:
         order = np.argsort(sizes, kind="stable")
     else:
         order = np.lexsort((rng.random(n), sizes))
-    batches = [order[i : i + batch_size] for i in range(0, n, batch_size)]
+    if max_pairs is None:
+        batches = [order[i : i + batch_size] for i in range(0, n, batch_size)]
+    else:
+        sorted_sizes = np.asarray(sizes, dtype=np.int64)[order]
+        batches, i = [], 0
+        while i < n:  # sizes ascend along ``order``, so pairs of windows i..j grow with j
+            candidate = sorted_sizes[i : i + batch_size]
+            pairs = np.arange(1, len(candidate) + 1) * candidate**2  # (b,) of the batches i..i+b-1
+            stop = i + max(1, int(np.searchsorted(pairs, max_pairs, side="right")))
+            batches.append(order[i:stop])
+            i = stop
     if rng is not None:
         batches = [batches[i] for i in rng.permutation(len(batches))]
     yield from batches

@@ -26,7 +26,7 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from sfem_sumo.nets.layers import MaskedBatchNorm2d, residual_velocity
+from sfem_sumo.nets.layers import MaskedBatchNorm2d, residual_base
 from sfem_sumo.nets.sfem_gcn import SFEMGCN
 
 
@@ -298,9 +298,9 @@ class FlatSFEMGCN:
             for (w, bias), a in self.txp[1:]:
                 v = F.prelu(_linear(w, bias, v), a) + v
             out = _linear(*self.txp_out, v).reshape(self.channels, -1, A)  # (C, T_pred, A), C = the 5 outputs
-            if self.cfg.velocity_residual:  # + the constant velocity, every future step
-                cv = residual_velocity(vel, self.cfg.residual_steps, dim=1)[:, None, :]  # (2, 1, A)
-                out = torch.cat([out[:2] + cv, out[2:]], dim=0)
+            if self.cfg.velocity_residual:  # + constant velocity (or the kinematic prior), every future step
+                base = residual_base(vel.permute(2, 1, 0), class_id, self.cfg).permute(2, 1, 0)  # (2, T_pred or 1, A)
+                out = torch.cat([out[:2] + base, out[2:]], dim=0)
             return out.permute(2, 1, 0)  # (A, T_pred, 5)
 
 

@@ -115,6 +115,62 @@ class TXPCNN(nn.Module):
         return self.out(v) * mask
 
 
+def kinematic_prior(
+    vel: torch.Tensor,
+    class_id: torch.Tensor,
+    mean_steps: tuple[int, ...],
+    accel_damping: tuple[float, ...],
+    accel_lag: int,
+    pred_len: int,
+) -> torch.Tensor:
+    """The class-aware base of the velocity residual: each future step's displacement.
+
+    Per agent of class c: velocity ``v`` = mean of the last ``mean_steps[c]`` observed
+    displacements, speed ``s = |v|``, heading ``v / s``; acceleration ``a`` = (speed of the last
+    displacement - speed of the one ``accel_lag`` steps before) / ``accel_lag``. Future step
+    t = 1..pred_len moves along the heading at ``max(s + accel_damping[c] * a * t, 0)``. With
+    ``accel_damping[c] = 0`` this is constant velocity over the last ``mean_steps[c]`` steps.
+
+    Args:
+        vel: (A, T_obs, 2) observed displacements (first step 0), any units.
+        class_id: (A,) int64 class ids.
+
+    Returns:
+        (A, T_pred, 2) displacements, in ``vel``'s units and dtype.
+    """
+    A, T, _ = vel.shape
+    steps = torch.as_tensor(mean_steps, device=vel.device)[class_id]  # (A,)
+    damping = torch.as_tensor(accel_damping, dtype=vel.dtype, device=vel.device)[class_id]  # (A,)
+    recent_sums = vel.flip(1).cumsum(1)  # (A, T, 2): sum of the last 1, 2, ... displacements
+    v = recent_sums[torch.arange(A, device=vel.device), steps - 1] / steps[:, None].to(vel.dtype)  # (A, 2)
+    speed = v.norm(dim=-1)  # (A,)
+    heading = v / speed.clamp_min(torch.finfo(vel.dtype).tiny)[:, None]  # (A, 2), 0 where speed is 0
+    step_speed = vel.norm(dim=-1)  # (A, T)
+    accel = (step_speed[:, -1] - step_speed[:, -1 - accel_lag]) / accel_lag  # (A,)
+    t = torch.arange(1, pred_len + 1, dtype=vel.dtype, device=vel.device)  # (T_pred,)
+    future_speed = (speed[:, None] + (damping * accel)[:, None] * t).clamp_min(0.0)  # (A, T_pred)
+    return future_speed[..., None] * heading[:, None, :]  # (A, T_pred, 2)
+
+
+def residual_base(vel: torch.Tensor, class_id: torch.Tensor, cfg) -> torch.Tensor:
+    """What the velocity residual adds back to every future step, for an SFEM-GCN config
+    ``cfg``: constant velocity over the last ``cfg.residual_steps`` displacements, or, when
+    ``cfg.prior_mean_steps`` / ``cfg.prior_accel_damping`` are set, :func:`kinematic_prior`.
+
+    Args:
+        vel: (A, T_obs, 2) observed displacements; class_id: (A,).
+
+    Returns:
+        (A, T_pred, 2), or (A, 1, 2) for plain constant velocity (broadcast over the steps).
+    """
+    if cfg.prior_mean_steps is None and cfg.prior_accel_damping is None:
+        return residual_velocity(vel, cfg.residual_steps, dim=1)[:, None, :]
+    n = cfg.num_classes
+    mean_steps = cfg.prior_mean_steps if cfg.prior_mean_steps is not None else (cfg.residual_steps,) * n
+    damping = cfg.prior_accel_damping if cfg.prior_accel_damping is not None else (0.0,) * n
+    return kinematic_prior(vel, class_id, mean_steps, damping, cfg.prior_accel_lag, cfg.pred_len)
+
+
 def residual_velocity(vel: torch.Tensor, steps: int, dim: int) -> torch.Tensor:
     """The constant velocity of the velocity residual: the mean of the last ``steps`` observed
     displacements along the time axis ``dim`` of ``vel`` (that axis removed)."""

@@ -43,7 +43,7 @@ import torch
 import torch.nn.functional as F
 
 from sfem_sumo.nets.graphs import within_radius
-from sfem_sumo.nets.layers import TXPCNN, MaskedBatchNorm2d, STGCNBlock, residual_velocity
+from sfem_sumo.nets.layers import TXPCNN, MaskedBatchNorm2d, STGCNBlock, residual_base
 
 
 def _shift_matrices(n: int, width: int, dtype: torch.dtype, device: torch.device) -> torch.Tensor:
@@ -393,9 +393,9 @@ def prepared_forward(model, prep: PreparedBatch) -> torch.Tensor:
     for block in model.stgcn:
         x = _stgcn_block(block, x, adj, prep.scenes)  # (A, T, 5)
     v = _txpcnn(model.txp, x, prep.scenes)  # (A, T_pred, 5)
-    if model.cfg.velocity_residual:  # + the constant velocity, every future step
-        last = residual_velocity(prep.vel, model.cfg.residual_steps, dim=1)  # (A, 2)
-        v = v + F.pad(last, (0, 3))[:, None]  # (A, 1, 5): (vx, vy, 0, 0, 0)
+    if model.cfg.velocity_residual:  # + constant velocity (or the kinematic prior), every future step
+        base = residual_base(prep.vel, prep.scenes.pack(prep.class_id), model.cfg)  # (A, T_pred or 1, 2)
+        v = v + F.pad(base, (0, 3))  # (vx, vy, 0, 0, 0)
     return v
 
 

@@ -30,7 +30,7 @@ import torch.nn.functional as F
 from torch import nn
 
 from sfem_sumo.nets.graphs import inverse_distance_kernel, nonnegative_normalized, within_radius
-from sfem_sumo.nets.layers import TXPCNN, STGCNBlock, residual_velocity
+from sfem_sumo.nets.layers import TXPCNN, STGCNBlock, residual_base
 
 OUTPUT_CHANNELS = 5
 
@@ -63,6 +63,13 @@ class SFEMGCNConfig:
         residual_steps: with ``velocity_residual``, the constant velocity added back is the mean
             of the last ``residual_steps`` observed displacements (1: the last one; 4: the SDD
             baseline "CV over the last 4 steps", less noisy). At most ``obs_len - 1``.
+        prior_mean_steps, prior_accel_damping, prior_accel_lag: with ``velocity_residual``, a
+            class-aware kinematic base instead of constant velocity (``None``: not used; see
+            :func:`~sfem_sumo.nets.layers.kinematic_prior`): per class id, the observed
+            displacements averaged for the velocity, and the share of the recent acceleration
+            (speed change over ``prior_accel_lag`` steps) carried into the future, the speed
+            never below 0. Chosen per class on the SUMO val windows for the SUMO model
+            (``docs/sumo.md``).
     """
 
     obs_len: int = 8
@@ -80,8 +87,16 @@ class SFEMGCNConfig:
     interaction_radius: float | None = None
     velocity_residual: bool = False
     residual_steps: int = 1
+    prior_mean_steps: tuple[int, ...] | None = None
+    prior_accel_damping: tuple[float, ...] | None = None
+    prior_accel_lag: int = 2
 
     def __post_init__(self) -> None:
+        # JSON (checkpoints, --set) gives lists; the config keeps tuples so that it stays hashable
+        if self.prior_mean_steps is not None:
+            object.__setattr__(self, "prior_mean_steps", tuple(int(v) for v in self.prior_mean_steps))
+        if self.prior_accel_damping is not None:
+            object.__setattr__(self, "prior_accel_damping", tuple(float(v) for v in self.prior_accel_damping))
         if not (self.use_position_graph or self.use_velocity_graph or self.use_semantic_graph):
             raise ValueError("SFEM-GCN needs at least one of the position, velocity, semantic graphs")
         if self.n_stgcn < 1 or self.n_txpcnn < 1:
@@ -94,6 +109,20 @@ class SFEMGCNConfig:
             raise ValueError("interaction_radius must be positive or None")
         if not 1 <= self.residual_steps <= self.obs_len - 1:
             raise ValueError(f"residual_steps must be in 1..{self.obs_len - 1} (observed displacements)")
+        for name in ("prior_mean_steps", "prior_accel_damping"):
+            values = getattr(self, name)
+            if values is None:
+                continue
+            if not self.velocity_residual:
+                raise ValueError(f"{name} needs velocity_residual = true")
+            if len(values) != self.num_classes:
+                raise ValueError(f"{name} needs one value per class ({self.num_classes}), got {len(values)}")
+        if self.prior_mean_steps is not None and not all(1 <= v <= self.obs_len - 1 for v in self.prior_mean_steps):
+            raise ValueError(f"prior_mean_steps must be in 1..{self.obs_len - 1} (observed displacements)")
+        if self.prior_accel_damping is not None and not all(0.0 <= v <= 2.0 for v in self.prior_accel_damping):
+            raise ValueError("prior_accel_damping values must be in 0..2")
+        if not 1 <= self.prior_accel_lag <= self.obs_len - 2:
+            raise ValueError(f"prior_accel_lag must be in 1..{self.obs_len - 2}")
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -214,9 +243,11 @@ class SFEMGCN(nn.Module):
         for block in self.stgcn:
             x = block(x, adj, m)  # (B, 5, T, N)
         v = self.txp(x.permute(0, 2, 1, 3), m).permute(0, 1, 3, 2)  # (B, T_pred, N, 5)
-        if self.cfg.velocity_residual:  # + the constant velocity, every future step
-            last = F.pad(residual_velocity(vel, self.cfg.residual_steps, dim=1), (0, 3))  # (B, N, 5): (vx, vy, 0, 0, 0)
-            v = v + last[:, None]
+        if self.cfg.velocity_residual:  # + constant velocity (or the kinematic prior), every future step
+            B, T, N, _ = vel.shape
+            base = residual_base(vel.permute(0, 2, 1, 3).reshape(B * N, T, 2), class_id.reshape(B * N), self.cfg)
+            base = base.reshape(B, N, -1, 2).permute(0, 2, 1, 3)  # (B, T_pred or 1, N, 2); 0 at padding (vel is)
+            v = v + F.pad(base, (0, 3))  # (vx, vy, 0, 0, 0)
         return v
 
 
