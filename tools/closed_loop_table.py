@@ -19,7 +19,7 @@ appended at the end of the file when absent; text outside them is never touched)
 own report (``runs/closed_loop/sweep/report.html``) has the same numbers with 95 % intervals.
 
 Default seed 9: the shipped ``model/sfem_gcn_sumo.pt`` was trained on data generated from these
-same four scenarios with SUMO seeds 0-7 (8 = val, 9 = test), so a seed-0 run overlaps the
+same four scenarios with SUMO seeds 0-5 (6-7 = val, 9 = test), so a seed-0 run overlaps the
 training traffic; seed 9 is the held-out one. ``--seed`` of ``sfem-sumo run`` is also the
 sampling seed.
 """
@@ -39,7 +39,8 @@ REPO = Path(__file__).resolve().parents[1]
 SCENARIOS = ("crossroads", "roundabout", "campus", "bus_corridor")
 CLASS_ORDER = ("Pedestrian", "Biker", "Car", "Bus", "Skater", "Cart")
 BEGIN, END = "<!-- closed-loop:begin -->", "<!-- closed-loop:end -->"
-TRAIN_SEEDS, VAL_SEED, TEST_SEED = range(0, 8), 8, 9
+#: SUMO seeds of the bundled scenarios in the shipped checkpoint's data (model/sfem_gcn_sumo.md): train, val, test
+TRAIN_SEEDS, VAL_SEEDS, TEST_SEED = range(0, 6), range(6, 8), 9
 
 
 def command(scenario: str, seed: int, duration: float, samples: int, checkpoint: str | None) -> list[str]:
@@ -201,11 +202,11 @@ def run_line(doc: dict) -> str:
 def seed_note(seed: int) -> str:
     if seed == TEST_SEED:
         return "held-out SUMO seed 9 (the checkpoint's test seed: never seen in training or model selection)"
-    if seed == VAL_SEED:
-        return "SUMO seed 8 (the checkpoint's validation seed: used for model selection, not for training)"
+    if seed in VAL_SEEDS:
+        return f"SUMO seed {seed} (a validation seed of the checkpoint: used for model selection, not for training)"
     if seed in TRAIN_SEEDS:
-        return (f"SUMO seed {seed}: **overlaps the training seeds 0-7** (the checkpoint's training data was "
-                "generated from these same scenarios with seeds 0-7), so this is not held-out data")
+        return (f"SUMO seed {seed}: **overlaps the training seeds 0-5** (the checkpoint's training data was "
+                "generated from these same scenarios with seeds 0-5), so this is not held-out data")
     return f"SUMO seed {seed} (not one of the checkpoint's data seeds 0-9)"
 
 
@@ -231,7 +232,7 @@ def render(results: dict[int, dict[str, tuple[list[str], dict]]], args, tool_cmd
     s.append("")
     s.append(
         "Seeds: the shipped checkpoint was trained on windows generated from these four scenarios with SUMO "
-        "seeds 0-7 (seed 8 validation, seed 9 test). The headline tables use the **held-out seed 9**. "
+        "seeds 0-5 (seeds 6-7 validation; seed 9 is never used). The headline tables use the **held-out seed 9**. "
         + ("A seed-0 run (the `sfem-sumo run` default) overlaps the training seeds; it is shown after "
            "the seed-9 tables as an in-sample check only." if 0 in seeds[1:] else
            "A seed-0 run (the `sfem-sumo run` default) would overlap the training seeds.")
