@@ -138,7 +138,7 @@ def kinematic_prior(
     Returns:
         (A, T_pred, 2) displacements, in ``vel``'s units and dtype.
     """
-    A, T, _ = vel.shape
+    A = vel.shape[0]
     steps = torch.as_tensor(mean_steps, device=vel.device)[class_id]  # (A,)
     damping = torch.as_tensor(accel_damping, dtype=vel.dtype, device=vel.device)[class_id]  # (A,)
     recent_sums = vel.flip(1).cumsum(1)  # (A, T, 2): sum of the last 1, 2, ... displacements
