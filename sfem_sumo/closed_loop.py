@@ -33,6 +33,7 @@ from sfem_sumo.classes import CLASS_NAMES, NUM_CLASSES
 from sfem_sumo.errors import Terminated, UserError
 from sfem_sumo.nets.gaussian import DEFAULT_SAMPLING
 from sfem_sumo.run_folder import RunWriter, StopSignals, prepare_out, write_json
+from sfem_sumo.safety.control import ControlConfig
 
 __all__ = ["ClosedLoop", "GuiView", "OnlineScorer", "RunConfig", "RunWriter", "prepare_out", "run_closed_loop"]
 from sfem_sumo.sim.history import HistoryBuffer
@@ -499,8 +500,7 @@ class RunConfig:
     commit_ticks: int = 50  # ticks between two commits of the run folder (parts + metrics.json)
     conflicts: bool = False  # score predicted conflicts (sfem_sumo.safety; "conflicts" in metrics.json)
     careless: float = 0.0  # share of careless drivers (sfem_sumo.safety.control.Careless)
-    control: str = "none"  # prediction-aware control policy (sfem_sumo.safety.control.POLICIES)
-    control_threshold: float = 0.3  # conflict probability at which the policy acts
+    control: ControlConfig = field(default_factory=ControlConfig)  # prediction-aware control (policy "none": off)
     safety_outputs: bool = False  # SSM device and junction collision checks into <out>/sumo/
 
 
@@ -699,7 +699,7 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
         if cfg.conflicts:
             from sfem_sumo.safety.control import monitor_for_run
 
-            loop.observers.append(monitor_for_run(sim, cfg.careless, cfg.control, cfg.control_threshold, cfg.seed))
+            loop.observers.append(monitor_for_run(sim, cfg.careless, cfg.control, cfg.seed))
         info = getattr(sim, "info", None)
         state.begin = begin = float(sim.time)
         end = None if cfg.duration is None else begin + float(cfg.duration)

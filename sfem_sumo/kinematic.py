@@ -14,6 +14,7 @@ positions in data units:
 - :func:`predict_constant_velocity`, :func:`predict_linear`: the same on a
   :class:`~sfem_sumo.data.windows.WindowSet`, returning
   :class:`~sfem_sumo.evaluate.WindowPredictions` for :func:`~sfem_sumo.evaluate.evaluate_predictions`.
+- :func:`constant_velocity_baselines`: deterministic CV over the last 1 and 4 steps, scored.
 - :func:`search_noise`: the grid search of ``(sigma_heading, sigma_speed)`` on a (validation)
   window set, objective mADE at K samples.
 
@@ -153,6 +154,18 @@ def predict_constant_velocity(
     return WindowPredictions(
         samples=samples.astype(np.float32), mean=mean.astype(np.float32), nll=np.full(ws.n_agents, np.nan)
     )
+
+
+CV_STEPS = (1, 4)
+"""Deterministic constant-velocity baselines reported beside a model: over the last observed
+displacement (the SUMO loop's CV) and over the mean of the last 4 (the SDD baseline)."""
+
+
+def constant_velocity_baselines(ws: WindowSet, steps: tuple[int, ...] = CV_STEPS) -> dict[str, dict]:
+    """Deterministic CV on the windows of ``ws``: ``{"last_N": summary}`` for each N of ``steps``,
+    each summary the ``overall`` and ``per_class`` blocks of
+    :func:`~sfem_sumo.evaluate.evaluate_predictions` (K = 1, so best-of-K equals the mean)."""
+    return {f"last_{n}": evaluate_predictions(ws, predict_constant_velocity(ws, n_last=n)) for n in steps}
 
 
 def predict_linear(ws: WindowSet) -> WindowPredictions:

@@ -20,8 +20,8 @@ from sfem_sumo.data.windows import (
     thin_windows,
 )
 from sfem_sumo.errors import UserError
-from sfem_sumo.evaluate import evaluate_model, evaluate_predictions
-from sfem_sumo.kinematic import predict_constant_velocity
+from sfem_sumo.evaluate import evaluate_model
+from sfem_sumo.kinematic import CV_STEPS, constant_velocity_baselines
 from sfem_sumo.metrics import METRIC_KEYS
 from sfem_sumo.nets.gaussian import DEFAULT_SAMPLING, SAMPLING_SCHEMES
 from sfem_sumo.nets.sfem_gcn import count_parameters
@@ -59,21 +59,6 @@ def format_table(result: dict) -> str:
         cells = "".join(f"{block[k]['mean']:9.2f} ±{block[k]['std']:5.2f}" for k in METRIC_KEYS)
         lines.append(f"{name:12s}{block['n_agents']:8d}{cells}")
     return "\n".join(lines)
-
-
-CV_STEPS = (1, 4)
-"""Deterministic constant-velocity baselines evaluate reports beside the model: over the last
-observed displacement (the SUMO loop's CV) and over the mean of the last 4 (the SDD baseline)."""
-
-
-def constant_velocity_baselines(ws: WindowSet) -> dict[str, dict]:
-    """Deterministic CV on the same windows: ``{"last_1": summary, "last_4": summary}``, each
-    with the ``overall`` and ``per_class`` blocks of :func:`sfem_sumo.evaluate.evaluate_predictions`
-    (K = 1, so best-of-K equals the mean)."""
-    return {
-        f"last_{n}": evaluate_predictions(ws, predict_constant_velocity(ws, n_last=n))
-        for n in CV_STEPS
-    }
 
 
 def format_cv_comparison(result: dict) -> str:

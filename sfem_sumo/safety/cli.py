@@ -16,7 +16,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 from sfem_sumo.errors import UserError
-from sfem_sumo.safety.control import POLICIES
+from sfem_sumo.safety.control import POLICIES, TRIGGERS, ControlConfig
 
 logger = logging.getLogger("sfem_sumo.safety")
 
@@ -31,8 +31,44 @@ def _share(text: str) -> float:
     return v
 
 
+def _number(text: str, ok, what: str):
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}") from None
+    if not ok(v):
+        raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}")
+    return v
+
+
+def _positive(text: str) -> float:
+    return _number(text, lambda v: v > 0, "a number > 0")
+
+
+def _positive_or_zero(text: str) -> float:
+    return _number(text, lambda v: v >= 0, "a number >= 0")
+
+
+def _positive_int(text: str) -> int:
+    return int(_number(text, lambda v: v >= 1 and v == int(v), "a whole number >= 1"))
+
+
+def control_config(args: argparse.Namespace, policy: str | None = None) -> ControlConfig:
+    """The :class:`ControlConfig` of the ``--control*`` options (``policy`` overrides ``--control``)."""
+    d = ControlConfig()
+    return ControlConfig(
+        policy=policy if policy is not None else getattr(args, "control", "none"),
+        threshold=float(getattr(args, "control_threshold", d.threshold)),
+        trigger=getattr(args, "control_trigger", d.trigger), speed=getattr(args, "control_speed", d.speed),
+        decel=getattr(args, "control_decel", d.decel), max_ttc=float(getattr(args, "control_max_ttc", d.max_ttc)),
+        release_ticks=int(getattr(args, "control_release", d.release_ticks)),
+        approach_only=bool(getattr(args, "control_approach_only", d.approach_only)),
+    )
+
+
 def add_arguments(p: argparse.ArgumentParser) -> None:
     """The safety options of ``sfem-sumo run``."""
+    defaults = ControlConfig()
     g = p.add_argument_group("safety (docs/safety.md)")
     g.add_argument("--careless", type=_share, default=0.0, metavar="SHARE",
                    help="make this share of the motor vehicles careless: they ignore foes and pedestrians "
@@ -40,8 +76,21 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     g.add_argument("--control", choices=POLICIES, default="none",
                    help="prediction-aware control: 'slow' (to 2 m/s) or 'stop' a vehicle whose predicted "
                    "path conflicts with a pedestrian's or cyclist's (default none)")
-    g.add_argument("--control-threshold", type=_share, default=0.3, metavar="P",
-                   help="conflict probability at which --control acts (default 0.3)")
+    g.add_argument("--control-threshold", type=_share, default=defaults.threshold, metavar="P",
+                   help=f"conflict probability at which --control acts (default {defaults.threshold})")
+    g.add_argument("--control-trigger", choices=TRIGGERS, default=defaults.trigger,
+                   help="which probability --control-threshold applies to: of any conflict within the horizon, "
+                   f"or of a severe one (default {defaults.trigger})")
+    g.add_argument("--control-speed", type=_positive_or_zero, default=None, metavar="M_S",
+                   help="speed a warned vehicle is brought to (default 2 m/s for slow, 0 for stop)")
+    g.add_argument("--control-decel", type=_positive, default=defaults.decel, metavar="M_S2",
+                   help=f"brake at this deceleration (m/s²) instead of reaching the speed within {defaults.slow_time:g} s")
+    g.add_argument("--control-max-ttc", type=_positive, default=defaults.max_ttc, metavar="S",
+                   help=f"act only on conflicts expected within this many seconds (default {defaults.max_ttc:g}, the horizon)")
+    g.add_argument("--control-release", type=_positive_int, default=defaults.release_ticks, metavar="TICKS",
+                   help=f"ticks without a warning before a held vehicle is released (default {defaults.release_ticks})")
+    g.add_argument("--control-approach-only", action=argparse.BooleanOptionalAction, default=defaults.approach_only,
+                   help="slow a vehicle only for a pedestrian or cyclist in front of it")
     g.add_argument("--ab", action="store_true",
                    help="A/B: run twice with the same seed, control off then on (--control, default slow), "
                    "into OUT/control_off and OUT/control_on, and compare them in OUT/ab.json")
@@ -60,8 +109,8 @@ def run_with_safety(cfg, args: argparse.Namespace, predictor, make_predictor) ->
     ab = bool(getattr(args, "ab", False))
     outputs = bool(careless > 0 or control != "none" or ab or getattr(args, "ssm", False))
     cfg = dataclasses.replace(
-        cfg, conflicts=outputs or bool(getattr(args, "conflicts", False)), careless=careless, control=control,
-        control_threshold=float(getattr(args, "control_threshold", 0.3)), safety_outputs=outputs,
+        cfg, conflicts=outputs or bool(getattr(args, "conflicts", False)), careless=careless,
+        control=control_config(args), safety_outputs=outputs,
     )
     if not ab:
         doc = run_closed_loop(cfg, predictor=predictor)
@@ -73,7 +122,7 @@ def run_with_safety(cfg, args: argparse.Namespace, predictor, make_predictor) ->
     for name, pol, pred in (("control_off", "none", predictor), ("control_on", policy, None)):
         sub = out / name
         prepare_out(sub, True)
-        docs[name] = run_closed_loop(dataclasses.replace(cfg, out=str(sub), control=pol),
+        docs[name] = run_closed_loop(dataclasses.replace(cfg, out=str(sub), control=control_config(args, pol)),
                                      predictor=pred if pred is not None else make_predictor())
         add_sumo_outputs(sub)
     table = compare_ab(out / "control_off", out / "control_on")

@@ -86,33 +86,90 @@ class Careless:
                 "speed_mode": CARELESS_SPEED_MODE, "ignored_types": self.ignored_types}
 
 
+@dataclass(frozen=True)
+class ControlConfig:
+    """How ``--control`` acts on warnings (``run --control-*`` options; docs/safety.md).
+
+    ``trigger`` picks the probability compared with ``threshold``: ``"conflict"`` (any conflict
+    within the horizon) or ``"severe"`` (a severe one). ``speed`` is the target speed in m/s
+    (``None``: 2 m/s for ``slow``, 0 for ``stop``); ``decel`` (m/s², or ``None`` for a fixed
+    ``slow_time``) sets how fast the vehicle gets there; ``max_ttc`` ignores warnings whose
+    expected time to conflict is later (s); ``release_ticks`` is how many ticks without a warning
+    a held vehicle waits before SUMO's driver model takes over again.
+    """
+
+    policy: str = "none"
+    threshold: float = 0.3
+    trigger: str = "conflict"
+    speed: float | None = None
+    slow_time: float = 1.0
+    decel: float | None = None
+    max_ttc: float = 4.8
+    release_ticks: int = 3
+    approach_only: bool = False
+
+    def __post_init__(self) -> None:
+        if self.policy not in POLICIES:
+            raise ValueError(f"control policy must be one of {', '.join(POLICIES)}, got {self.policy!r}")
+        if self.trigger not in TRIGGERS:
+            raise ValueError(f"control trigger must be one of {', '.join(TRIGGERS)}, got {self.trigger!r}")
+        if not 0.0 <= self.threshold <= 1.0:
+            raise ValueError(f"control threshold must be in [0, 1], got {self.threshold}")
+        if self.speed is not None and self.speed < 0:
+            raise ValueError(f"control speed must be >= 0 m/s, got {self.speed}")
+        if self.decel is not None and self.decel <= 0:
+            raise ValueError(f"control deceleration must be > 0 m/s², got {self.decel}")
+        if self.slow_time <= 0 or self.max_ttc <= 0:
+            raise ValueError("control slow_time and max_ttc must be > 0 s")
+        if self.release_ticks < 1:
+            raise ValueError(f"control release_ticks must be >= 1, got {self.release_ticks}")
+
+    @property
+    def target_speed(self) -> float:
+        """The speed a held vehicle is brought to (m/s)."""
+        if self.speed is not None:
+            return self.speed
+        return 0.0 if self.policy == "stop" else 2.0
+
+
+#: Which predicted probability a policy compares with its threshold.
+TRIGGERS = ("conflict", "severe")
+
+
 @dataclass
 class SlowDownPolicy:
     """Slows vehicles with a predicted conflict with a VRU (see the module docstring)."""
 
     sim: object
-    name: str = "slow"
-    threshold: float = 0.3
-    speed: float = 2.0  # m/s target ("stop": 0)
-    slow_time: float = 1.0  # s: slowDown reaches the target this fast (from 14 m/s: firm braking)
-    decel: float | None = None  # m/s²: instead, slowDown takes (v - speed) / decel seconds
-    release_ticks: int = 3
-    max_ttc: float = 4.8  # act only on conflicts expected this soon (s; the whole horizon)
+    cfg: ControlConfig = field(default_factory=lambda: ControlConfig(policy="slow"))
     held: dict = field(default_factory=dict)  # vehicle id -> ticks since its last warning
     actions: int = 0
     held_ticks: int = 0
 
-    def act(self, latest: dict) -> None:
+    def warned_vehicles(self, latest: dict) -> dict[str, float]:
+        """Vehicle id -> its speed (m/s), for the vehicles of this tick's hot VRU pairs."""
+        cfg = self.cfg
         vru = np.isin(latest["kind"], [VEH_PED, VEH_CYC])
-        hot = vru & (latest["prob"] >= self.threshold) & (np.nan_to_num(latest["ttc"], nan=np.inf) <= self.max_ttc)
+        prob = latest["severe"] if cfg.trigger == "severe" else latest["prob"]
+        soon = np.nan_to_num(latest["ttc"], nan=np.inf) <= cfg.max_ttc
+        hot = vru & (prob >= cfg.threshold) & soon
         side = vehicle_side(latest["class_i"], latest["class_j"])
+        if cfg.approach_only and len(side):
+            veh_first = (side == 0)[:, None]
+            to_vru = np.where(veh_first, latest["xy_j"] - latest["xy_i"], latest["xy_i"] - latest["xy_j"])  # (P, 2)
+            heading = np.where(veh_first, latest["step_i"], latest["step_j"])  # (P, 2) vehicle's last step
+            hot &= (to_vru * heading).sum(axis=1) > 0.0
         ids = np.where(side == 0, latest["agent_i"], latest["agent_j"])[hot]
         speeds = np.where(side == 0, latest["speed_i"], latest["speed_j"])[hot]
-        warned = dict(zip((str(v) for v in ids), speeds.tolist(), strict=True))
+        return dict(zip((str(v) for v in ids), speeds.tolist(), strict=True))
+
+    def act(self, latest: dict) -> None:
+        cfg, target = self.cfg, self.cfg.target_speed
+        warned = self.warned_vehicles(latest)
         for vid, v in warned.items():
             if vid not in self.held:
-                span = self.slow_time if self.decel is None else max(0.4, (v - self.speed) / self.decel)
-                if self.sim.slow_down(vid, self.speed, span):
+                span = cfg.slow_time if cfg.decel is None else max(0.4, (v - target) / cfg.decel)
+                if self.sim.slow_down(vid, target, span):
                     self.actions += 1
                 else:
                     continue
@@ -121,15 +178,16 @@ class SlowDownPolicy:
             if vid in warned:
                 continue
             self.held[vid] += 1
-            if self.held[vid] >= self.release_ticks:
+            if self.held[vid] >= cfg.release_ticks:
                 self.sim.release(vid)
                 del self.held[vid]
         self.held_ticks += len(self.held)
 
     def summary(self) -> dict:
-        return {"policy": self.name, "threshold": self.threshold, "speed": self.speed, "slow_time": self.slow_time, "decel": self.decel,
-                "max_ttc": self.max_ttc, "release_ticks": self.release_ticks,
-                "slowdowns": self.actions, "vehicle_seconds_held": self.held_ticks * 0.4}
+        c = self.cfg
+        return {"policy": c.policy, "threshold": c.threshold, "trigger": c.trigger, "speed": c.target_speed,
+                "slow_time": c.slow_time, "decel": c.decel, "max_ttc": c.max_ttc, "release_ticks": c.release_ticks,
+                "approach_only": c.approach_only, "slowdowns": self.actions, "vehicle_seconds_held": self.held_ticks * 0.4}
 
 
 class TrafficStats:
@@ -203,13 +261,10 @@ class TrafficStats:
         }
 
 
-def monitor_for_run(sim, careless: float = 0.0, control: str = "none", threshold: float = 0.3, seed: int = 0):
+def monitor_for_run(sim, careless: float = 0.0, control: ControlConfig | None = None, seed: int = 0):
     """The :class:`~sfem_sumo.safety.scoring.SafetyMonitor` of a ``sfem-sumo run``."""
     from sfem_sumo.safety.scoring import SafetyMonitor
 
-    if control not in POLICIES:
-        raise ValueError(f"unknown control policy {control!r}")
-    policy = None
-    if control != "none":
-        policy = SlowDownPolicy(sim, name=control, threshold=threshold, speed=0.0 if control == "stop" else 2.0)
+    control = control if control is not None else ControlConfig()
+    policy = SlowDownPolicy(sim, control) if control.policy != "none" else None
     return SafetyMonitor(controller=policy, careless=Careless(sim, careless, seed) if careless > 0 else None)

@@ -136,11 +136,13 @@ class SafetyMonitor:
             self.pending[slot.tick] = _Pending(slot.tick, float(slot.time), i, j, kind, last.copy(), probs, severe, ttc)
         at = np.searchsorted(snap.track_ids, hist.track_ids)  # snapshot agents are sorted by track id
         speed = np.asarray(snap.speed, dtype=np.float64)[at] if A else np.empty(0)  # (A,) m/s
+        step = hist.xy[:, -1] - hist.xy[:, -2] if A and hist.xy.shape[1] > 1 else np.zeros((A, 2))  # (A, 2) last displacement
         self.latest = {
             "time": float(snap.time), "agent_i": hist.agent_ids[i], "agent_j": hist.agent_ids[j],
             "class_i": hist.class_id[i], "class_j": hist.class_id[j], "kind": kind,
             "prob": probs["model"], "severe": severe["model"], "ttc": ttc["model"],
             "prob_cv": probs["cv"], "i": i, "j": j, "speed_i": speed[i], "speed_j": speed[j],
+            "xy_i": last[i], "xy_j": last[j], "step_i": step[i], "step_j": step[j],  # (P, 2) m
         }
         if self.controller is not None:
             self.controller.act(self.latest)

@@ -1,0 +1,93 @@
+"""The control policy's choices on hand-built pairs (no SUMO: a recording stand-in)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from sfem_sumo.classes import BIKER, CAR, PEDESTRIAN
+from sfem_sumo.safety.conflicts import VEH_CYC, VEH_PED, VEH_VEH
+from sfem_sumo.safety.control import ControlConfig, SlowDownPolicy
+
+
+class RecordingSim:
+    def __init__(self):
+        self.slowed: list[tuple[str, float, float]] = []
+        self.released: list[str] = []
+
+    def slow_down(self, vid, speed, duration):
+        self.slowed.append((vid, speed, duration))
+        return True
+
+    def release(self, vid):
+        self.released.append(vid)
+        return True
+
+
+def _latest(prob, severe, ttc, kind, cls_i, cls_j, xy_i, xy_j, step_i, step_j, speed_i, speed_j):
+    n = len(prob)
+    return {"agent_i": np.array([f"i{k}" for k in range(n)], dtype=object),
+            "agent_j": np.array([f"j{k}" for k in range(n)], dtype=object),
+            "prob": np.asarray(prob, float), "severe": np.asarray(severe, float), "ttc": np.asarray(ttc, float),
+            "kind": np.asarray(kind), "class_i": np.asarray(cls_i), "class_j": np.asarray(cls_j),
+            "xy_i": np.asarray(xy_i, float), "xy_j": np.asarray(xy_j, float),
+            "step_i": np.asarray(step_i, float), "step_j": np.asarray(step_j, float),
+            "speed_i": np.asarray(speed_i, float), "speed_j": np.asarray(speed_j, float)}
+
+
+# pair 0: car i drives east at 10 m/s towards a walker j ahead; pair 1: a cyclist i rides behind
+# car j (both east); pair 2: car-car, above threshold (never acted on); pair 3: a car and a walker
+# with a low probability; pair 4: a car and a walker whose conflict is 4 s away.
+LATEST = _latest(
+    prob=[0.6, 0.7, 0.9, 0.1, 0.8], severe=[0.4, 0.1, 0.9, 0.0, 0.5], ttc=[1.5, 1.0, 1.0, 2.0, 4.0],
+    kind=[VEH_PED, VEH_CYC, VEH_VEH, VEH_PED, VEH_PED], cls_i=[CAR, BIKER, CAR, CAR, CAR],
+    cls_j=[PEDESTRIAN, CAR, CAR, PEDESTRIAN, PEDESTRIAN],
+    xy_i=[[0, 0], [0, 0], [0, 0], [0, 0], [0, 0]], xy_j=[[8, 1], [6, 0], [5, 0], [5, 0], [20, 0]],
+    step_i=[[4, 0], [2, 0], [4, 0], [4, 0], [4, 0]], step_j=[[0, 0.5], [4, 0], [4, 0], [0, 0], [0, 0.5]],
+    speed_i=[10, 5, 10, 10, 10], speed_j=[1.2, 10, 10, 1, 1.2],
+)
+
+
+def test_default_policy_slows_every_vehicle_of_a_hot_vru_pair():
+    sim = RecordingSim()
+    SlowDownPolicy(sim, ControlConfig(policy="slow", threshold=0.5)).act(LATEST)
+    assert sorted(v for v, _, _ in sim.slowed) == ["i0", "i4", "j1"]  # the vehicle side of each VRU pair
+    assert all(s == 2.0 and d == 1.0 for _, s, d in sim.slowed)
+
+
+def test_approach_only_max_ttc_severe_trigger_and_decel():
+    sim = RecordingSim()
+    cfg = ControlConfig(policy="slow", threshold=0.5, approach_only=True)
+    SlowDownPolicy(sim, cfg).act(LATEST)
+    assert sorted(v for v, _, _ in sim.slowed) == ["i0", "i4"]  # car j1 has the cyclist behind it
+
+    sim = RecordingSim()
+    SlowDownPolicy(sim, ControlConfig(policy="slow", threshold=0.5, max_ttc=3.0)).act(LATEST)
+    assert sorted(v for v, _, _ in sim.slowed) == ["i0", "j1"]
+
+    sim = RecordingSim()
+    SlowDownPolicy(sim, ControlConfig(policy="slow", threshold=0.45, trigger="severe")).act(LATEST)
+    assert [v for v, _, _ in sim.slowed] == ["i4"]
+
+    sim = RecordingSim()
+    SlowDownPolicy(sim, ControlConfig(policy="stop", threshold=0.5, decel=4.0, approach_only=True, max_ttc=3.0)).act(LATEST)
+    assert sim.slowed == [("i0", 0.0, pytest.approx(10 / 4.0))]  # (v - 0) / decel seconds
+
+
+def test_held_vehicle_is_released_after_release_ticks_without_a_warning():
+    sim = RecordingSim()
+    policy = SlowDownPolicy(sim, ControlConfig(policy="slow", threshold=0.5, max_ttc=3.0, approach_only=True, release_ticks=2))
+    policy.act(LATEST)
+    quiet = {k: v[:0] for k, v in LATEST.items()}
+    policy.act(quiet)
+    assert sim.released == []
+    policy.act(quiet)
+    assert sim.released == ["i0"] and policy.held == {}
+    assert policy.summary()["slowdowns"] == 1 and policy.summary()["vehicle_seconds_held"] == pytest.approx(0.8)
+
+
+@pytest.mark.parametrize("bad", [dict(policy="brake"), dict(trigger="any"), dict(threshold=1.5), dict(speed=-1.0),
+                                 dict(decel=0.0), dict(max_ttc=0.0), dict(release_ticks=0)])
+def test_control_config_rejects_bad_values(bad):
+    with pytest.raises(ValueError):
+        ControlConfig(**bad)
