@@ -34,8 +34,14 @@ def oracle(pi, pj, kind, cfg=CFG):
     S = len(pi)
     dist, sev_d = cfg.distance[kind], cfg.severe_distance[kind]
     seps = [math.dist(pi[s], pj[s]) for s in range(S)]
-    min_sep = min(seps[1:])
-    first = next((s for s in range(1, S) if seps[s] < dist), None)
+
+    def moves(path, s):
+        return math.dist(path[s], path[s - 1]) > cfg.moving_speed * cfg.dt
+
+    # separations count where the vehicle moves (i; for vehicle-vehicle either of them)
+    counted = [seps[s] if moves(pi, s) or (kind == VEH_VEH and moves(pj, s)) else math.inf for s in range(S)]
+    min_sep = min(counted[1:])
+    first = next((s for s in range(1, S) if counted[s] < dist), None)
     best = None  # (gap, later passage) in steps
     for s in range(S - 1):
         ax, ay = pi[s]
@@ -69,7 +75,7 @@ def check_against_oracle(pi, pj, kind):
     r = detect(pi[None], pj[None], np.array([kind]), CFG)
     c, s, ttc, ms, pet, ongoing = oracle(pi.tolist(), pj.tolist(), kind)
     assert bool(r.conflict[0]) == c and bool(r.severe[0]) == s and bool(r.ongoing[0]) == ongoing
-    assert r.min_sep[0] == pytest.approx(ms)
+    assert r.min_sep[0] == pytest.approx(ms) or r.min_sep[0] == ms == math.inf
     assert (np.isnan(r.ttc[0]) and ttc is None) or r.ttc[0] == pytest.approx(ttc)
     assert (np.isnan(r.pet[0]) and pet is None) or r.pet[0] == pytest.approx(pet)
     return r
@@ -135,6 +141,21 @@ def test_standing_pedestrian_beside_the_road_and_ongoing():
     assert r.ongoing[0]
 
 
+def test_a_standing_vehicle_is_no_conflict_and_the_vehicle_comes_first():
+    walker = line((-3.0, 0.5), (1.25, 0))  # walks past the car's front bumper, 0.5 m away
+    waiting = line((0.0, 0.0), (0, 0))
+    r = check_against_oracle(waiting, walker, VEH_PED)
+    assert not r.conflict[0] and not r.severe[0] and r.min_sep[0] == math.inf
+    creeping = line((0.0, -1.5), (0, 1.0))  # the same car edging forward at 1 m/s
+    assert check_against_oracle(creeping, walker, VEH_PED).severe[0]
+    # vehicle-vehicle: one of the two moving is enough (a car running into a standing one)
+    assert check_against_oracle(line((0.0, 4.0), (0, -5.0)), waiting, VEH_VEH).severe[0]
+    assert check_against_oracle(waiting, line((0.0, 4.0), (0, -5.0)), VEH_VEH).severe[0]
+    # candidate pairs put the vehicle first whatever the agents' order
+    i, j, kind = candidate_pairs(np.array([[0.0, 0.5], [0.0, 0.0], [3.0, 0.0]]), np.array([PEDESTRIAN, CAR, BIKER]), CFG)
+    assert sorted(zip(i.tolist(), j.tolist(), kind.tolist())) == [(1, 0, VEH_PED), (1, 2, VEH_CYC)]
+
+
 def test_vectorised_detector_matches_the_loop_oracle_on_random_pairs():
     rng = np.random.default_rng(3)
     P = 300
@@ -149,6 +170,9 @@ def test_vectorised_detector_matches_the_loop_oracle_on_random_pairs():
     step_j = np.stack([np.cos(ang), np.sin(ang)], -1) * np.linalg.norm(vel_j, axis=1)[:, None, None] * 0.4
     pj = start_j[:, None] + np.cumsum(step_j, axis=1) - step_j[:, :1]
     pj[rng.random(P) < 0.2] = start_j[rng.random(P) < 1.0][:1, None]  # some stand still
+    pi[rng.random(P) < 0.15] = start_i[:1, None]  # some vehicles stand still
+    stop = rng.random(P) < 0.15  # and some stop half way
+    pi[stop, 6:] = pi[stop, 6:7]
     kind = rng.integers(0, 3, P)
     small = ConflictConfig(chunk_elements=5000)  # several chunks
     r = detect(pi, pj, kind, small)
@@ -157,7 +181,7 @@ def test_vectorised_detector_matches_the_loop_oracle_on_random_pairs():
         c, s, ttc, ms, pet, ongoing = oracle(pi[p].tolist(), pj[p].tolist(), int(kind[p]))
         n_conf += c
         assert (bool(r.conflict[p]), bool(r.severe[p]), bool(r.ongoing[p])) == (c, s, ongoing), p
-        assert r.min_sep[p] == pytest.approx(ms)
+        assert r.min_sep[p] == pytest.approx(ms) or r.min_sep[p] == ms == math.inf
         assert (np.isnan(r.ttc[p]) and ttc is None) or r.ttc[p] == pytest.approx(ttc)
         assert (np.isnan(r.pet[p]) and pet is None) or r.pet[p] == pytest.approx(pet)
     assert 10 < n_conf < P - 10  # both outcomes are exercised

@@ -83,6 +83,7 @@ def test_held_vehicle_is_released_after_release_ticks_without_a_warning():
     assert sim.released == []
     policy.act(quiet)
     assert sim.released == ["i0"] and policy.held == {}
+    assert policy.summary()["slowdown_log"]["vehicle"] == ["i0"]
     assert policy.summary()["slowdowns"] == 1 and policy.summary()["vehicle_seconds_held"] == pytest.approx(0.8)
 
 

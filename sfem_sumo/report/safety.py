@@ -157,7 +157,7 @@ def ab_table(run: RunInputs) -> str:
             rows.append(f"<tr><td>travel time {esc(cls)} ({fint(r.get('trips'))} trips in both runs), s</td>"
                         f"<td>{fnum(r.get('off_s'), 1)}</td><td>{fnum(r.get('on_s'), 1)}</td><td>{_pct(r.get('change'))}</td></tr>")
     policy = ab.get("control") or {}
-    note = ", ".join(f"{esc(k)} {esc(v)}" for k, v in policy.items()) if isinstance(policy, dict) else ""
+    note = ", ".join(f"{esc(k)} {esc(v)}" for k, v in policy.items() if not isinstance(v, (dict, list))) if isinstance(policy, dict) else ""
     return f'<table class="metrics">{"".join(rows)}</table><p class="muted small">Control: {note}.</p>'
 
 
@@ -172,7 +172,7 @@ def safety_section(run: RunInputs) -> str:
     d = block.get("definition") or {}
     intro = (f"<p>True conflicts in this run: <b>{fint(tc.get('overall'))}</b> ({fint(tc.get('severe'))} severe){': ' + counts if counts else ''}. "
              f"A conflict: a vehicle and another road user closer than {esc(d.get('distance'))} m (vehicle-pedestrian, -cyclist, "
-             f"-vehicle) within 4.8 s, or crossing paths with a post-encroachment time under {fnum(d.get('pet'), 1)} s "
+             f"-vehicle) within 4.8 s while the vehicle moves, or crossing paths with a post-encroachment time under {fnum(d.get('pet'), 1)} s "
              f"(severe: under {esc(d.get('severe_distance'))} m or {fnum(d.get('severe_pet'), 1)} s); scored over "
              f"{fint(block.get('pair_ticks_scored'))} pair-ticks, {fnum(block.get('simulated_hours'), 3)} simulated hours. "
              f"Cost: {fnum(get(block, 'cost_ms', 'mean'), 1)} ms per tick on average.</p>")

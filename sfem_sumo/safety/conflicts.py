@@ -6,7 +6,12 @@ Definitions (documented with their reasons in ``docs/safety.md``), for a pair of
 - **pair kinds**: vehicle (car, bus, cart) with pedestrian, vehicle with cyclist (bicycle,
   scooter), vehicle with vehicle. Pairs of vulnerable road users are not considered.
 - **minimum separation** ``d_min``: the smallest distance between the two at the same step
-  1..T. SUMO positions are a vehicle's front-bumper centre and a person's centre.
+  1..T, over the steps at which the vehicle moves (for vehicle-vehicle pairs: either vehicle;
+  moving: at least ``moving_speed`` since the previous step). A standing vehicle threatens
+  nobody: a pedestrian walking past a car that waits at a crossing is no conflict (``+inf``
+  when the vehicle stands for the whole horizon). For vehicle-VRU pairs, agent ``i`` is the
+  vehicle (:func:`candidate_pairs` orders them so). SUMO positions are a vehicle's
+  front-bumper centre and a person's centre.
 - **post-encroachment time** (PET): where the two paths cross (paths are straight between
   steps; a segment of one intersects a segment of the other, both moving, their directions at
   least ``min_crossing_angle`` apart so that following and oncoming traffic is no crossing), the
@@ -103,7 +108,8 @@ def vehicle_side(class_i: np.ndarray, class_j: np.ndarray) -> np.ndarray:
 def candidate_pairs(last_xy: np.ndarray, class_id: np.ndarray, cfg: ConflictConfig) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Pairs ``(i, j, kind)`` closer than ``cfg.search_radius`` now, of a considered kind.
 
-    ``last_xy``: (A, 2) current positions; ``class_id``: (A,). Each unordered pair once, ``i < j``.
+    ``last_xy``: (A, 2) current positions; ``class_id``: (A,). Each unordered pair once, sorted
+    by the lower index; ``i`` is the vehicle of a vehicle-VRU pair, else ``i < j``.
     """
     i, j = close_pairs(last_xy, cfg.search_radius)
     lo, hi = np.minimum(i, j), np.maximum(i, j)
@@ -111,7 +117,9 @@ def candidate_pairs(last_xy: np.ndarray, class_id: np.ndarray, cfg: ConflictConf
     keep = kind >= 0
     lo, hi, kind = lo[keep], hi[keep], kind[keep]
     order = np.lexsort((hi, lo))
-    return lo[order], hi[order], kind[order]
+    lo, hi, kind = lo[order], hi[order], kind[order]
+    swap = vehicle_side(class_id[lo], class_id[hi]) == 1  # the vehicle first
+    return np.where(swap, hi, lo), np.where(swap, lo, hi), kind
 
 
 def with_start(last_xy: np.ndarray, future: np.ndarray) -> np.ndarray:
@@ -213,14 +221,26 @@ def _crossings(pi: np.ndarray, pj: np.ndarray, cfg: ConflictConfig) -> tuple[np.
     return best_gap, later
 
 
+def separations(pi: np.ndarray, pj: np.ndarray, kind: np.ndarray, cfg: ConflictConfig) -> tuple[np.ndarray, np.ndarray]:
+    """Distance now and at the steps ahead that count: (..., P, S, 2) paths -> (..., P) and
+    (..., P, S-1), the latter ``+inf`` at steps where the vehicle (for vehicle-vehicle pairs:
+    both vehicles) moved less than ``cfg.moving_speed`` since the previous step."""
+    d = pi - pj
+    sep = np.sqrt(d[..., 0] ** 2 + d[..., 1] ** 2)  # (..., P, S) synchronous distance
+    least = cfg.moving_speed * cfg.dt
+    step_i = np.linalg.norm(np.diff(pi, axis=-2), axis=-1)  # (..., P, S-1)
+    step_j = np.linalg.norm(np.diff(pj, axis=-2), axis=-1)
+    moving = (step_i > least) | ((np.asarray(kind) == VEH_VEH)[:, None] & (step_j > least))
+    return sep[..., 0], np.where(moving, sep[..., 1:], np.inf)
+
+
 def _detect_chunk(pi, pj, kind, cfg: ConflictConfig) -> dict[str, np.ndarray]:
     dist_thr = np.asarray(cfg.distance)[kind]  # (P,)
     severe_thr = np.asarray(cfg.severe_distance)[kind]
-    d = pi - pj
-    sep = np.sqrt(d[..., 0] ** 2 + d[..., 1] ** 2)  # (..., P, S) synchronous distance
-    min_sep = sep[..., 1:].min(-1)
-    ongoing = sep[..., 0] < dist_thr
-    close = sep[..., 1:] < dist_thr[:, None]  # (..., P, S-1)
+    sep_now, sep = separations(pi, pj, kind, cfg)  # (..., P), (..., P, S-1)
+    min_sep = sep.min(-1) if sep.shape[-1] else np.full(sep_now.shape, np.inf)
+    ongoing = sep_now < dist_thr
+    close = sep < dist_thr[:, None]  # (..., P, S-1)
     first_close = np.where(close.any(-1), np.argmax(close, axis=-1) + 1.0, np.inf)  # (..., P) steps
     best_gap, later = _crossings(pi, pj, cfg)  # (..., P) steps; inf/NaN without a crossing
     has_cross = np.isfinite(best_gap)
@@ -282,11 +302,10 @@ def truth_conflicts(
     """Ground truth: :func:`detect` on the observed futures ``truth`` (A, T, 2) of pairs (P,)."""
     paths = with_start(np.asarray(last_xy, dtype=np.float64), np.asarray(truth, dtype=np.float64))  # (A, S, 2)
     P, S = len(i), paths.shape[-2]
-    d = paths[i] - paths[j]
-    sep = np.sqrt((d * d).sum(-1))  # (P, S)
+    sep_now, sep = separations(paths[i], paths[j], kind, cfg)  # (P,), (P, S-1)
     out = PairConflicts(conflict=np.zeros(P, bool), severe=np.zeros(P, bool), ttc=np.full(P, np.nan),
-                        min_sep=sep[:, 1:].min(1) if S > 1 else np.full(P, np.inf), pet=np.full(P, np.nan),
-                        ongoing=sep[:, 0] < np.asarray(cfg.distance)[kind])
+                        min_sep=sep.min(1) if S > 1 else np.full(P, np.inf), pet=np.full(P, np.nan),
+                        ongoing=sep_now < np.asarray(cfg.distance)[kind])
     idx = np.flatnonzero(prune(paths, i, j, cfg))  # the others are far apart: no conflict, no crossing
     if len(idx):
         r = detect(paths[i[idx]], paths[j[idx]], kind[idx], cfg)

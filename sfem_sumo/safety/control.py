@@ -145,6 +145,8 @@ class SlowDownPolicy:
     held: dict = field(default_factory=dict)  # vehicle id -> ticks since its last warning
     actions: int = 0
     held_ticks: int = 0
+    log: list = field(default_factory=list)  # (time s, vehicle id, speed m/s) of the first slow-downs
+    max_log: int = 5000
 
     def warned_vehicles(self, latest: dict) -> dict[str, float]:
         """Vehicle id -> its speed (m/s), for the vehicles of this tick's hot VRU pairs."""
@@ -171,6 +173,8 @@ class SlowDownPolicy:
                 span = cfg.slow_time if cfg.decel is None else max(0.4, (v - target) / cfg.decel)
                 if self.sim.slow_down(vid, target, span):
                     self.actions += 1
+                    if len(self.log) < self.max_log:
+                        self.log.append((round(float(latest.get("time", float("nan"))), 2), vid, round(float(v), 2)))
                 else:
                     continue
             self.held[vid] = 0
@@ -187,7 +191,9 @@ class SlowDownPolicy:
         c = self.cfg
         return {"policy": c.policy, "threshold": c.threshold, "trigger": c.trigger, "speed": c.target_speed,
                 "slow_time": c.slow_time, "decel": c.decel, "max_ttc": c.max_ttc, "release_ticks": c.release_ticks,
-                "approach_only": c.approach_only, "slowdowns": self.actions, "vehicle_seconds_held": self.held_ticks * 0.4}
+                "approach_only": c.approach_only, "slowdowns": self.actions, "vehicle_seconds_held": self.held_ticks * 0.4,
+                "slowdown_log": {"time": [t for t, _, _ in self.log], "vehicle": [v for _, v, _ in self.log],
+                                 "speed": [x for _, _, x in self.log]}}
 
 
 class TrafficStats:

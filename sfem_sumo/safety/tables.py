@@ -72,7 +72,7 @@ def ab(table: dict) -> str:
                      f"{'n/a' if ch is None else f'{ch:+.1%}'} |")
     c = table.get("control") or {}
     lines.append("")
-    lines.append("Control: " + ", ".join(f"{k} {v}" for k, v in c.items()))
+    lines.append("Control: " + ", ".join(f"{k} {v}" for k, v in c.items() if not isinstance(v, (dict, list))))
     return "\n".join(lines)
 
 
