@@ -92,3 +92,25 @@ def test_held_vehicle_is_released_after_release_ticks_without_a_warning():
 def test_control_config_rejects_bad_values(bad):
     with pytest.raises(ValueError):
         ControlConfig(**bad)
+
+
+def test_ab_travel_time_counts_trips_the_control_left_unfinished(tmp_path):
+    import json
+
+    from sfem_sumo.safety.cli import compare_ab, format_ab
+
+    def write(name, trips, unfinished):
+        folder = tmp_path / name
+        folder.mkdir()
+        traffic = {"trips": {"agent_id": [t[0] for t in trips], "class": [t[1] for t in trips], "duration": [t[2] for t in trips]},
+                   "unfinished": {"agent_id": [u[0] for u in unfinished], "duration": [u[1] for u in unfinished]}}
+        (folder / "metrics.json").write_text(json.dumps({"conflicts": {"traffic": traffic}}))
+        return folder
+
+    off = write("off", [("a", "Car", 10.0), ("b", "Car", 20.0), ("c", "Car", 30.0)], [])
+    on = write("on", [("a", "Car", 12.0)], [("b", 50.0)])  # b held to the end; c never departed
+    t = compare_ab(off, on)
+    assert t["travel_time"]["Car"] == {"trips": 1, "off_s": 10.0, "on_s": 12.0, "change": pytest.approx(0.2)}
+    b = t["travel_time_with_unfinished"]["Car"]
+    assert (b["trips"], b["unfinished_on"], b["off_s"], b["on_s"]) == (2, 1, 15.0, 31.0)
+    assert "with unfinished" in format_ab(t)

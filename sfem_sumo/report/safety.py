@@ -156,6 +156,11 @@ def ab_table(run: RunInputs) -> str:
         if isinstance(r, dict):
             rows.append(f"<tr><td>travel time {esc(cls)} ({fint(r.get('trips'))} trips in both runs), s</td>"
                         f"<td>{fnum(r.get('off_s'), 1)}</td><td>{fnum(r.get('on_s'), 1)}</td><td>{_pct(r.get('change'))}</td></tr>")
+    for cls, r in (ab.get("travel_time_with_unfinished") or {}).items():
+        if isinstance(r, dict):
+            rows.append(f"<tr><td>travel time {esc(cls)}, trips completed with control off ({fint(r.get('trips'))}; "
+                        f"{fint(r.get('unfinished_on'))} unfinished with control on, at their time so far), s</td>"
+                        f"<td>{fnum(r.get('off_s'), 1)}</td><td>{fnum(r.get('on_s'), 1)}</td><td>{_pct(r.get('change'))}</td></tr>")
     policy = ab.get("control") or {}
     note = ", ".join(f"{esc(k)} {esc(v)}" for k, v in policy.items() if not isinstance(v, (dict, list))) if isinstance(policy, dict) else ""
     return f'<table class="metrics">{"".join(rows)}</table><p class="muted small">Control: {note}.</p>'

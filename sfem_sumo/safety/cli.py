@@ -240,7 +240,13 @@ def _get(d, *keys, default=None):
 
 
 def compare_ab(off_dir: Path, on_dir: Path) -> dict:
-    """The A/B table: conflicts by severity, min separation, collisions, hard braking, travel time."""
+    """The A/B table: conflicts by severity, min separation, collisions, hard braking, travel time.
+
+    ``travel_time``: trips completed in both runs (same agent id). ``travel_time_with_unfinished``:
+    the trips completed in the control-off run, counting in the control-on run those still under
+    way at its end at their time so far (a lower bound: a control that holds vehicles until the
+    run ends would otherwise look free); trips not yet begun in the control-on run are left out.
+    """
     import numpy as np
 
     a = json.loads((off_dir / "metrics.json").read_text()).get("conflicts", {})
@@ -279,7 +285,26 @@ def compare_ab(off_dir: Path, on_dir: Path) -> dict:
         off = float(np.mean([da[k][1] for k in common]))
         on = float(np.mean([db[k] for k in common]))
         travel["all"] = {"trips": len(common), "off_s": off, "on_s": on, "change": (on - off) / off if off else None}
+    # the same off-run trips, with the on-run's unfinished ones at their time so far (a lower bound)
+    ua = _get(b, "traffic", "unfinished", default={}) or {}
+    so_far = dict(zip(ua.get("agent_id", []), ua.get("duration", []), strict=True))
+    bounded = {}
+    for cls in sorted({c for c, _ in da.values()}):
+        ks = [k for k in da if da[k][0] == cls and (k in db or k in so_far)]
+        if not ks:
+            continue
+        off = float(np.mean([da[k][1] for k in ks]))
+        on = float(np.mean([db.get(k, so_far.get(k)) for k in ks]))
+        bounded[cls] = {"trips": len(ks), "unfinished_on": sum(k not in db for k in ks), "off_s": off, "on_s": on,
+                        "change": (on - off) / off if off else None}
+    ks = [k for k in da if k in db or k in so_far]
+    if ks:
+        off = float(np.mean([da[k][1] for k in ks]))
+        on = float(np.mean([db.get(k, so_far.get(k)) for k in ks]))
+        bounded["all"] = {"trips": len(ks), "unfinished_on": sum(k not in db for k in ks), "off_s": off, "on_s": on,
+                          "change": (on - off) / off if off else None}
     return {"off": str(off_dir), "on": str(on_dir), "rows": rows, "travel_time": travel,
+            "travel_time_with_unfinished": bounded,
             "control": _get(b, "control"), "careless": _get(b, "careless")}
 
 
@@ -295,4 +320,7 @@ def format_ab(table: dict) -> str:
         lines.append(f"{name:<48} {r['off'] if r['off'] is not None else 'n/a':>8} {r['on'] if r['on'] is not None else 'n/a':>8} {f(r['change']):>8}")
     for cls, r in table["travel_time"].items():
         lines.append(f"{'travel time ' + cls + ' (s, ' + str(r['trips']) + ' trips)':<48} {r['off_s']:>8.1f} {r['on_s']:>8.1f} {f(r['change']):>8}")
+    for cls, r in (table.get("travel_time_with_unfinished") or {}).items():
+        name = f"travel time {cls} with unfinished (s, {r['trips']}, {r['unfinished_on']} unf.)"
+        lines.append(f"{name:<48} {r['off_s']:>8.1f} {r['on_s']:>8.1f} {f(r['change']):>8}")
     return "\n".join(lines)

@@ -252,8 +252,18 @@ class TrafficStats:
         return {"agent_id": np.array([self.ids[int(k)] for k in t], dtype=object), "class": self.cls[t],
                 "duration": self.last[t] - self.first[t]}
 
+    def unfinished(self) -> dict[str, np.ndarray]:
+        """Trips under way at the end: tracks that appeared after the first tick and were still
+        there at the last; ``duration`` is the time so far (a lower bound of the trip's)."""
+        if self.t_begin is None or not len(self.first):
+            return {"agent_id": np.zeros(0, dtype=object), "duration": np.zeros(0)}
+        ok = np.isfinite(self.first) & (self.first > self.t_begin + 1e-6) & (self.last >= self.t_end - 1e-6)
+        t = np.flatnonzero(ok)
+        return {"agent_id": np.array([self.ids[int(k)] for k in t], dtype=object), "duration": self.t_end - self.first[t]}
+
     def summary(self) -> dict:
         tr = self.trips()
+        un = self.unfinished()
         per = {}
         for c in np.unique(tr["class"]):
             d = tr["duration"][tr["class"] == c]
@@ -264,6 +274,7 @@ class TrafficStats:
             "travel_time": per,
             "trips": {"agent_id": tr["agent_id"].tolist(), "class": [CLASS_NAMES[int(c)] for c in tr["class"]],
                       "duration": np.round(tr["duration"], 2).tolist()},
+            "unfinished": {"agent_id": un["agent_id"].tolist(), "duration": np.round(un["duration"], 2).tolist()},
         }
 
 

@@ -70,6 +70,11 @@ def ab(table: dict) -> str:
         ch = r.get("change")
         lines.append(f"| travel time {cls} ({r['trips']} trips in both), s | {r['off_s']:.1f} | {r['on_s']:.1f} | "
                      f"{'n/a' if ch is None else f'{ch:+.1%}'} |")
+    for cls, r in (table.get("travel_time_with_unfinished") or {}).items():
+        ch = r.get("change")
+        lines.append(f"| travel time {cls}, trips completed with control off ({r['trips']}; {r['unfinished_on']} unfinished "
+                     f"with control on, at their time so far), s | {r['off_s']:.1f} | {r['on_s']:.1f} | "
+                     f"{'n/a' if ch is None else f'{ch:+.1%}'} |")
     c = table.get("control") or {}
     lines.append("")
     lines.append("Control: " + ", ".join(f"{k} {v}" for k, v in c.items() if not isinstance(v, (dict, list))))
