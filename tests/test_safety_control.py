@@ -14,6 +14,7 @@ class RecordingSim:
     def __init__(self):
         self.slowed: list[tuple[str, float, float]] = []
         self.released: list[str] = []
+        self.in_junction: set[str] = set()
 
     def slow_down(self, vid, speed, duration):
         self.slowed.append((vid, speed, duration))
@@ -22,6 +23,9 @@ class RecordingSim:
     def release(self, vid):
         self.released.append(vid)
         return True
+
+    def vehicle_lane(self, vid):
+        return ":C_3_0" if vid in self.in_junction else "N2C_0"
 
 
 def _latest(prob, severe, ttc, kind, cls_i, cls_j, xy_i, xy_j, step_i, step_j, speed_i, speed_j):
@@ -114,3 +118,14 @@ def test_ab_travel_time_counts_trips_the_control_left_unfinished(tmp_path):
     b = t["travel_time_with_unfinished"]["Car"]
     assert (b["trips"], b["unfinished_on"], b["off_s"], b["on_s"]) == (2, 1, 15.0, 31.0)
     assert "with unfinished" in format_ab(t)
+
+
+def test_keep_junction_clear_skips_and_releases_vehicles_inside_a_junction():
+    sim = RecordingSim()
+    policy = SlowDownPolicy(sim, ControlConfig(policy="stop", threshold=0.5, keep_junction_clear=True))
+    policy.act(LATEST)
+    assert sorted(v for v, _, _ in sim.slowed) == ["i0", "i4", "j1"]
+    sim.in_junction = {"i0"}  # i0 rolled into the junction while held: released, not slowed again
+    sim.slowed.clear()
+    policy.act(LATEST)
+    assert sim.released == ["i0"] and sim.slowed == [] and set(policy.held) == {"i4", "j1"}

@@ -95,7 +95,12 @@ class ControlConfig:
     (``None``: 2 m/s for ``slow``, 0 for ``stop``); ``decel`` (m/s², or ``None`` for a fixed
     ``slow_time``) sets how fast the vehicle gets there; ``max_ttc`` ignores warnings whose
     expected time to conflict is later (s); ``release_ticks`` is how many ticks without a warning
-    a held vehicle waits before SUMO's driver model takes over again.
+    a held vehicle waits before SUMO's driver model takes over again. With ``approach_only`` a
+    vehicle is slowed only for a VRU in front of it (the VRU's position within 90° of the
+    vehicle's last displacement): slowing a vehicle that a cyclist follows makes the conflict.
+    With ``keep_junction_clear`` a vehicle already inside a junction (on one of its internal
+    lanes) is not slowed, and one held there is released: held in the junction it blocks the
+    cross traffic and the queues behind it, and it is past the stop line it could yield at.
     """
 
     policy: str = "none"
@@ -107,6 +112,7 @@ class ControlConfig:
     max_ttc: float = 4.8
     release_ticks: int = 3
     approach_only: bool = False
+    keep_junction_clear: bool = False
 
     def __post_init__(self) -> None:
         if self.policy not in POLICIES:
@@ -168,6 +174,12 @@ class SlowDownPolicy:
     def act(self, latest: dict) -> None:
         cfg, target = self.cfg, self.cfg.target_speed
         warned = self.warned_vehicles(latest)
+        if cfg.keep_junction_clear:
+            inside = {vid for vid in set(warned) | set(self.held) if (self.sim.vehicle_lane(vid) or "").startswith(":")}
+            for vid in inside & set(self.held):
+                self.sim.release(vid)
+                del self.held[vid]
+            warned = {vid: v for vid, v in warned.items() if vid not in inside}
         for vid, v in warned.items():
             if vid not in self.held:
                 span = cfg.slow_time if cfg.decel is None else max(0.4, (v - target) / cfg.decel)
@@ -191,7 +203,7 @@ class SlowDownPolicy:
         c = self.cfg
         return {"policy": c.policy, "threshold": c.threshold, "trigger": c.trigger, "speed": c.target_speed,
                 "slow_time": c.slow_time, "decel": c.decel, "max_ttc": c.max_ttc, "release_ticks": c.release_ticks,
-                "approach_only": c.approach_only, "slowdowns": self.actions, "vehicle_seconds_held": self.held_ticks * 0.4,
+                "approach_only": c.approach_only, "keep_junction_clear": c.keep_junction_clear, "slowdowns": self.actions, "vehicle_seconds_held": self.held_ticks * 0.4,
                 "slowdown_log": {"time": [t for t, _, _ in self.log], "vehicle": [v for _, v, _ in self.log],
                                  "speed": [x for _, _, x in self.log]}}
 

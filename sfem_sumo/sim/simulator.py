@@ -519,6 +519,15 @@ class Simulator:
         """End :meth:`slow_down` / :meth:`set_speed`: SUMO's driver model decides again."""
         return self.set_speed(vehicle_id, -1.0)
 
+    def vehicle_lane(self, vehicle_id: str) -> str | None:
+        """The lane a vehicle is on (TraCI ``vehicle.getLaneID``; ids of lanes inside a junction
+        start with ``:``), or ``None`` when it is gone."""
+        module = self._require()
+        try:
+            return str(module.vehicle.getLaneID(vehicle_id))
+        except self._exceptions:
+            return None
+
     def set_vehicle_parameter(self, vehicle_id: str, key: str, value: str) -> bool:
         """``vehicle.setParameter`` (e.g. ``junctionModel.jmIgnoreFoeProb``); False when gone."""
         return self._vehicle_call(lambda m: m.vehicle.setParameter(vehicle_id, key, str(value)))
