@@ -92,7 +92,8 @@ def test_held_vehicle_is_released_after_release_ticks_without_a_warning():
 
 
 @pytest.mark.parametrize("bad", [dict(policy="brake"), dict(trigger="any"), dict(threshold=1.5), dict(speed=-1.0),
-                                 dict(decel=0.0), dict(max_ttc=0.0), dict(release_ticks=0)])
+                                 dict(decel=0.0), dict(max_ttc=0.0), dict(release_ticks=0),
+                                 dict(junction_max_ttc=-1.0)])
 def test_control_config_rejects_bad_values(bad):
     with pytest.raises(ValueError):
         ControlConfig(**bad)
@@ -120,12 +121,16 @@ def test_ab_travel_time_counts_trips_the_control_left_unfinished(tmp_path):
     assert "with unfinished" in format_ab(t)
 
 
-def test_keep_junction_clear_skips_and_releases_vehicles_inside_a_junction():
+def test_junction_max_ttc_holds_vehicles_inside_a_junction_only_for_imminent_conflicts():
     sim = RecordingSim()
-    policy = SlowDownPolicy(sim, ControlConfig(policy="stop", threshold=0.5, keep_junction_clear=True))
+    policy = SlowDownPolicy(sim, ControlConfig(policy="stop", threshold=0.5, junction_max_ttc=2.0))
     policy.act(LATEST)
     assert sorted(v for v, _, _ in sim.slowed) == ["i0", "i4", "j1"]
-    sim.in_junction = {"i0"}  # i0 rolled into the junction while held: released, not slowed again
+    sim.in_junction = {"i0", "i4"}  # i0's conflict is 1.5 s ahead: kept; i4's 4 s: released at once
     sim.slowed.clear()
     policy.act(LATEST)
-    assert sim.released == ["i0"] and sim.slowed == [] and set(policy.held) == {"i4", "j1"}
+    assert sim.released == ["i4"] and sim.slowed == [] and set(policy.held) == {"i0", "j1"}
+    sim = RecordingSim()
+    sim.in_junction = {"i0", "i4", "j1"}
+    SlowDownPolicy(sim, ControlConfig(policy="stop", threshold=0.5, junction_max_ttc=0.0)).act(LATEST)
+    assert sim.slowed == []

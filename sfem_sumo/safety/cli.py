@@ -63,7 +63,7 @@ def control_config(args: argparse.Namespace, policy: str | None = None) -> Contr
         decel=getattr(args, "control_decel", d.decel), max_ttc=float(getattr(args, "control_max_ttc", d.max_ttc)),
         release_ticks=int(getattr(args, "control_release", d.release_ticks)),
         approach_only=bool(getattr(args, "control_approach_only", d.approach_only)),
-        keep_junction_clear=bool(getattr(args, "control_keep_junction_clear", d.keep_junction_clear)),
+        junction_max_ttc=getattr(args, "control_junction_max_ttc", d.junction_max_ttc),
     )
 
 
@@ -92,8 +92,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help=f"ticks without a warning before a held vehicle is released (default {defaults.release_ticks})")
     g.add_argument("--control-approach-only", action=argparse.BooleanOptionalAction, default=defaults.approach_only,
                    help="slow a vehicle only for a pedestrian or cyclist in front of it")
-    g.add_argument("--control-keep-junction-clear", action=argparse.BooleanOptionalAction, default=defaults.keep_junction_clear,
-                   help="never hold a vehicle that is already inside a junction (it would block the cross traffic)")
+    g.add_argument("--control-junction-max-ttc", type=_positive_or_zero, default=defaults.junction_max_ttc, metavar="S",
+                   help="hold a vehicle already inside a junction only for conflicts expected within S seconds "
+                   "(0: never; it blocks the cross traffic; default: as outside)")
     g.add_argument("--ab", action="store_true",
                    help="A/B: run twice with the same seed, control off then on (--control, default slow), "
                    "into OUT/control_off and OUT/control_on, and compare them in OUT/ab.json")

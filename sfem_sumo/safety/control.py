@@ -98,9 +98,10 @@ class ControlConfig:
     a held vehicle waits before SUMO's driver model takes over again. With ``approach_only`` a
     vehicle is slowed only for a VRU in front of it (the VRU's position within 90° of the
     vehicle's last displacement): slowing a vehicle that a cyclist follows makes the conflict.
-    With ``keep_junction_clear`` a vehicle already inside a junction (on one of its internal
-    lanes) is not slowed, and one held there is released: held in the junction it blocks the
-    cross traffic and the queues behind it, and it is past the stop line it could yield at.
+    ``junction_max_ttc`` (s, or ``None``: no difference) treats vehicles already inside a junction
+    (on one of its internal lanes) apart: they are held only for warnings expected within that
+    many seconds, and one held there without such a warning is released at once. Held in the
+    junction a vehicle blocks the cross traffic and the queues behind it; 0 never holds one there.
     """
 
     policy: str = "none"
@@ -112,7 +113,7 @@ class ControlConfig:
     max_ttc: float = 4.8
     release_ticks: int = 3
     approach_only: bool = False
-    keep_junction_clear: bool = False
+    junction_max_ttc: float | None = None
 
     def __post_init__(self) -> None:
         if self.policy not in POLICIES:
@@ -125,6 +126,8 @@ class ControlConfig:
             raise ValueError(f"control speed must be >= 0 m/s, got {self.speed}")
         if self.decel is not None and self.decel <= 0:
             raise ValueError(f"control deceleration must be > 0 m/s², got {self.decel}")
+        if self.junction_max_ttc is not None and self.junction_max_ttc < 0:
+            raise ValueError(f"control junction_max_ttc must be >= 0 s, got {self.junction_max_ttc}")
         if self.slow_time <= 0 or self.max_ttc <= 0:
             raise ValueError("control slow_time and max_ttc must be > 0 s")
         if self.release_ticks < 1:
@@ -154,8 +157,9 @@ class SlowDownPolicy:
     log: list = field(default_factory=list)  # (time s, vehicle id, speed m/s) of the first slow-downs
     max_log: int = 5000
 
-    def warned_vehicles(self, latest: dict) -> dict[str, float]:
-        """Vehicle id -> its speed (m/s), for the vehicles of this tick's hot VRU pairs."""
+    def warned_vehicles(self, latest: dict) -> dict[str, tuple[float, float]]:
+        """Vehicle id -> (its speed m/s, the soonest expected time to conflict s) for the
+        vehicles of this tick's hot VRU pairs."""
         cfg = self.cfg
         vru = np.isin(latest["kind"], [VEH_PED, VEH_CYC])
         prob = latest["severe"] if cfg.trigger == "severe" else latest["prob"]
@@ -169,18 +173,22 @@ class SlowDownPolicy:
             hot &= (to_vru * heading).sum(axis=1) > 0.0
         ids = np.where(side == 0, latest["agent_i"], latest["agent_j"])[hot]
         speeds = np.where(side == 0, latest["speed_i"], latest["speed_j"])[hot]
-        return dict(zip((str(v) for v in ids), speeds.tolist(), strict=True))
+        ttc = np.nan_to_num(latest["ttc"], nan=np.inf)[hot]
+        out: dict[str, tuple[float, float]] = {}
+        for vid, v, t in zip((str(v) for v in ids), speeds.tolist(), ttc.tolist(), strict=True):
+            out[vid] = (v, min(t, out[vid][1])) if vid in out else (v, t)
+        return out
 
     def act(self, latest: dict) -> None:
         cfg, target = self.cfg, self.cfg.target_speed
         warned = self.warned_vehicles(latest)
-        if cfg.keep_junction_clear:
+        if cfg.junction_max_ttc is not None:
             inside = {vid for vid in set(warned) | set(self.held) if (self.sim.vehicle_lane(vid) or "").startswith(":")}
-            for vid in inside & set(self.held):
+            warned = {vid: w for vid, w in warned.items() if vid not in inside or w[1] <= cfg.junction_max_ttc}
+            for vid in (inside & set(self.held)) - set(warned):
                 self.sim.release(vid)
                 del self.held[vid]
-            warned = {vid: v for vid, v in warned.items() if vid not in inside}
-        for vid, v in warned.items():
+        for vid, (v, _) in warned.items():
             if vid not in self.held:
                 span = cfg.slow_time if cfg.decel is None else max(0.4, (v - target) / cfg.decel)
                 if self.sim.slow_down(vid, target, span):
@@ -203,7 +211,7 @@ class SlowDownPolicy:
         c = self.cfg
         return {"policy": c.policy, "threshold": c.threshold, "trigger": c.trigger, "speed": c.target_speed,
                 "slow_time": c.slow_time, "decel": c.decel, "max_ttc": c.max_ttc, "release_ticks": c.release_ticks,
-                "approach_only": c.approach_only, "keep_junction_clear": c.keep_junction_clear, "slowdowns": self.actions, "vehicle_seconds_held": self.held_ticks * 0.4,
+                "approach_only": c.approach_only, "junction_max_ttc": c.junction_max_ttc, "slowdowns": self.actions, "vehicle_seconds_held": self.held_ticks * 0.4,
                 "slowdown_log": {"time": [t for t, _, _ in self.log], "vehicle": [v for _, v, _ in self.log],
                                  "speed": [x for _, _, x in self.log]}}
 
