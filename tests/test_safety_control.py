@@ -54,7 +54,7 @@ LATEST = _latest(
 
 def test_default_policy_slows_every_vehicle_of_a_hot_vru_pair():
     sim = RecordingSim()
-    SlowDownPolicy(sim, ControlConfig(policy="slow", threshold=0.5)).act(LATEST)
+    SlowDownPolicy(sim, ControlConfig(policy="slow", threshold=0.5, approach_only=False)).act(LATEST)
     assert sorted(v for v, _, _ in sim.slowed) == ["i0", "i4", "j1"]  # the vehicle side of each VRU pair
     assert all(s == 2.0 and d == 1.0 for _, s, d in sim.slowed)
 
@@ -66,11 +66,11 @@ def test_approach_only_max_ttc_severe_trigger_and_decel():
     assert sorted(v for v, _, _ in sim.slowed) == ["i0", "i4"]  # car j1 has the cyclist behind it
 
     sim = RecordingSim()
-    SlowDownPolicy(sim, ControlConfig(policy="slow", threshold=0.5, max_ttc=3.0)).act(LATEST)
+    SlowDownPolicy(sim, ControlConfig(policy="slow", threshold=0.5, max_ttc=3.0, approach_only=False)).act(LATEST)
     assert sorted(v for v, _, _ in sim.slowed) == ["i0", "j1"]
 
     sim = RecordingSim()
-    SlowDownPolicy(sim, ControlConfig(policy="slow", threshold=0.45, trigger="severe")).act(LATEST)
+    SlowDownPolicy(sim, ControlConfig(policy="slow", threshold=0.45, trigger="severe", approach_only=False)).act(LATEST)
     assert [v for v, _, _ in sim.slowed] == ["i4"]
 
     sim = RecordingSim()
@@ -123,7 +123,7 @@ def test_ab_travel_time_counts_trips_the_control_left_unfinished(tmp_path):
 
 def test_junction_max_ttc_holds_vehicles_inside_a_junction_only_for_imminent_conflicts():
     sim = RecordingSim()
-    policy = SlowDownPolicy(sim, ControlConfig(policy="stop", threshold=0.5, junction_max_ttc=2.0))
+    policy = SlowDownPolicy(sim, ControlConfig(policy="stop", threshold=0.5, junction_max_ttc=2.0, approach_only=False))
     policy.act(LATEST)
     assert sorted(v for v, _, _ in sim.slowed) == ["i0", "i4", "j1"]
     sim.in_junction = {"i0", "i4"}  # i0's conflict is 1.5 s ahead: kept; i4's 4 s: released at once
@@ -132,5 +132,5 @@ def test_junction_max_ttc_holds_vehicles_inside_a_junction_only_for_imminent_con
     assert sim.released == ["i4"] and sim.slowed == [] and set(policy.held) == {"i0", "j1"}
     sim = RecordingSim()
     sim.in_junction = {"i0", "i4", "j1"}
-    SlowDownPolicy(sim, ControlConfig(policy="stop", threshold=0.5, junction_max_ttc=0.0)).act(LATEST)
+    SlowDownPolicy(sim, ControlConfig(policy="stop", threshold=0.5, junction_max_ttc=0.0, approach_only=False)).act(LATEST)
     assert sim.slowed == []

@@ -40,7 +40,9 @@ def _run(cfg: str, out: Path, seed: int, careless: float, extra: list[str]) -> N
     cmd = [sys.executable, "-c", "import sys; from sfem_sumo.cli import main; sys.exit(main())", "run", cfg, "--out", str(out), "--careless", str(careless),
            "--seed", str(seed), "--quiet", "--ssm", *extra]
     print("$", shlex.join(cmd), file=sys.stderr, flush=True)
-    subprocess.run(cmd, check=True, env=os.environ | {"OMP_NUM_THREADS": "1"}, stdout=subprocess.DEVNULL)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    with open(out.parent / f"{out.name}.log", "w") as log:  # SUMO's warnings, one file per run
+        subprocess.run(cmd, check=True, env=os.environ | {"OMP_NUM_THREADS": "1"}, stdout=log, stderr=subprocess.STDOUT)
 
 
 def main() -> int:

@@ -75,8 +75,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="make this share of the motor vehicles careless: they ignore foes and pedestrians "
                    "(junction-model parameters set at run time; the scenario files are not changed)")
     g.add_argument("--control", choices=POLICIES, default="none",
-                   help="prediction-aware control: 'slow' (to 2 m/s) or 'stop' a vehicle whose predicted "
-                   "path conflicts with a pedestrian's or cyclist's (default none)")
+                   help="prediction-aware control: 'stop' (or 'slow' to 2 m/s) a vehicle whose predicted "
+                   "path conflicts with a pedestrian's or cyclist's ahead of it (default none; docs/safety.md "
+                   "has the trade-off of the --control-* options against travel time)")
     g.add_argument("--control-threshold", type=_share, default=defaults.threshold, metavar="P",
                    help=f"conflict probability at which --control acts (default {defaults.threshold})")
     g.add_argument("--control-trigger", choices=TRIGGERS, default=defaults.trigger,
@@ -96,7 +97,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="hold a vehicle already inside a junction only for conflicts expected within S seconds "
                    "(0: never; it blocks the cross traffic; default: as outside)")
     g.add_argument("--ab", action="store_true",
-                   help="A/B: run twice with the same seed, control off then on (--control, default slow), "
+                   help="A/B: run twice with the same seed, control off then on (--control, default stop), "
                    "into OUT/control_off and OUT/control_on, and compare them in OUT/ab.json")
     g.add_argument("--ssm", action="store_true",
                    help="SUMO's SSM device and junction collision checks on (implied by --careless, --control, --ab)")
@@ -121,7 +122,7 @@ def run_with_safety(cfg, args: argparse.Namespace, predictor, make_predictor) ->
         add_sumo_outputs(Path(cfg.out))
         return doc
     out = Path(cfg.out)
-    policy = control if control != "none" else "slow"
+    policy = control if control != "none" else "stop"
     docs = {}
     for name, pol, pred in (("control_off", "none", predictor), ("control_on", policy, None)):
         sub = out / name

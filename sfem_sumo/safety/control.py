@@ -112,7 +112,7 @@ class ControlConfig:
     decel: float | None = None
     max_ttc: float = 4.8
     release_ticks: int = 3
-    approach_only: bool = False
+    approach_only: bool = True
     junction_max_ttc: float | None = None
 
     def __post_init__(self) -> None:
