@@ -142,7 +142,7 @@ def test_plugin_step_returns_pair_probabilities(crossing):
             assert np.all(np.isin(c.prob, [0.0, 1.0]))  # identical samples: all or none conflict
             if len(c):
                 assert {c.agent_i[0], c.agent_j[0]} == {"car0", "walker"}
-                assert c.kind.tolist() == [VEH_PED] and c.i[0] < c.j[0]
+                assert c.kind.tolist() == [VEH_PED] and c.agent_i[0] == "car0"  # the vehicle first
                 pairs += 1
         assert pairs > 5
         pred.conflicts = False

@@ -319,7 +319,7 @@ class ConflictPairs:
     """Nearby pairs of one tick and their predicted conflicts (P pairs).
 
     Attributes:
-        i, j: (P,) indices of the two agents in the tick's prediction arrays, ``i < j``.
+        i, j: (P,) indices of the two agents in the tick's prediction arrays, ``i`` the vehicle of a vehicle-VRU pair, else ``i < j``.
         agent_i, agent_j: (P,) their SUMO ids.
         kind: (P,) pair kind ids (:data:`KIND_NAMES`).
         prob: (P,) probability of a conflict within the horizon (share of the K samples).

@@ -58,7 +58,7 @@ class WarningConfig:
 class _Pending:
     tick: int
     time: float
-    i: np.ndarray  # (P,) agent index of the slot, i < j
+    i: np.ndarray  # (P,) agent index of the slot, the vehicle first (see candidate_pairs)
     j: np.ndarray
     kind: np.ndarray
     last_xy: np.ndarray  # (A, 2)
