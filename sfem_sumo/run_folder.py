@@ -170,11 +170,16 @@ def _string_column(parts: list):
     coded = [c if isinstance(c, Coded) else Coded(np.asarray(c, dtype=object), np.arange(len(c))) for c in parts]
     if not coded:
         return pa.array([], type=pa.string())
-    labels = np.concatenate([c.labels for c in coded]).astype(str)  # (ΣU,)
-    uniq, inverse = np.unique(labels, return_inverse=True)
+    labels = np.concatenate([c.labels for c in coded])  # (ΣU,) object
+    try:
+        arrow_labels = pa.array(labels, type=pa.string())
+    except (pa.ArrowInvalid, pa.ArrowTypeError):  # labels that are not str (e.g. numbers)
+        arrow_labels = pa.array(labels.astype(str), type=pa.string())
+    enc = arrow_labels.dictionary_encode()  # hashing in arrow: no sort of the strings
+    inverse = enc.indices.to_numpy(zero_copy_only=False)  # (ΣU,) label -> its dictionary entry
     offsets = np.cumsum([0] + [len(c.labels) for c in coded[:-1]])
-    codes = np.concatenate([inverse.reshape(-1)[o + c.codes] for o, c in zip(offsets, coded)]).astype(np.int32)
-    return pa.DictionaryArray.from_arrays(pa.array(codes), pa.array(uniq, type=pa.string()))
+    codes = np.concatenate([inverse[o + c.codes] for o, c in zip(offsets, coded)]).astype(np.int32)
+    return pa.DictionaryArray.from_arrays(pa.array(codes), enc.dictionary)
 
 
 def _table(schema, blocks: list[dict[str, np.ndarray]]):

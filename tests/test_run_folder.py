@@ -226,3 +226,17 @@ def test_recover_refuses_a_run_that_is_still_going(tmp_path):
         recover(tmp_path)
     assert (tmp_path / "predictions.parquet").is_dir()  # untouched
     assert recover(tmp_path, force=True)["status"] == STATUS_RECOVERED
+
+
+def test_string_columns_from_coded_blocks_read_back_as_the_strings():
+    import pyarrow as pa
+
+    from sfem_sumo.run_folder import Coded, _string_column
+
+    parts = [Coded(np.array(["b", "a"], dtype=object), np.array([0, 0, 1, 0])),
+             np.array(["c", "a"], dtype=object),  # a plain block
+             Coded(np.array([7, "b"], dtype=object), np.array([1, 0]))]  # a label that is not a str
+    col = _string_column(parts)
+    assert pa.types.is_dictionary(col.type)
+    assert col.cast(pa.string()).to_pylist() == ["b", "b", "a", "b", "c", "a", "b", "7"]
+    assert _string_column([]).to_pylist() == []
