@@ -155,7 +155,9 @@ def test_plugin_step_returns_pair_probabilities(crossing):
 def test_run_safety_options_are_checked(crossing, tmp_path, capsys):
     from sfem_sumo.cli import main
 
-    for bad in (["--careless", "2"], ["--careless", "x"], ["--control", "brake"], ["--control-threshold", "-0.1"]):
+    for bad in (["--careless", "2"], ["--careless", "x"], ["--control", "brake"], ["--control-threshold", "-0.1"],
+                ["--control-release", "0"], ["--control-release", "1.5"], ["--control-decel", "0"],
+                ["--control-speed", "-1"], ["--control-trigger", "any"], ["--control-junction-max-ttc", "x"]):
         with pytest.raises(SystemExit) as e:
             main(["run", str(crossing), "--out", str(tmp_path / "x"), *bad])
         assert e.value.code == 2

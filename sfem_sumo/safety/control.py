@@ -4,10 +4,11 @@
   same vehicles in an A/B pair of runs) ignore pedestrians, cyclists and right of way: set on
   each vehicle as it departs through TraCI (``junctionModel.ignoreTypes``, speed mode); the
   scenario's files are never touched.
-- :class:`SlowDownPolicy` - ``--control slow``/``stop``: a vehicle whose predicted path
-  conflicts with a pedestrian's or cyclist's with probability >= ``threshold`` (within the
-  horizon) is slowed through TraCI (``vehicle.slowDown`` to ``speed`` within ``slow_time``, 1 s)
-  and released (``setSpeed(-1)``) once no warning has concerned it for ``release_ticks`` ticks.
+- :class:`SlowDownPolicy` - ``--control stop``/``slow`` with the settings of a
+  :class:`ControlConfig`: a vehicle whose predicted path conflicts with a pedestrian's or
+  cyclist's ahead of it with probability >= ``threshold`` (within ``max_ttc``) is brought
+  through TraCI (``vehicle.slowDown``) to 0 m/s (``slow``: 2 m/s) and released
+  (``setSpeed(-1)``) once no warning has concerned it for ``release_ticks`` ticks.
 - :class:`TrafficStats` - hard-braking events and travel times per class, from the snapshots.
 - :func:`sumo_safety_args` - SUMO options of a safety run: SSM device (vehicle-vehicle
   TTC/PET into ``ssm.xml``), junction collision checks with intermodal collisions reported
