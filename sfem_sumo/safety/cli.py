@@ -21,16 +21,6 @@ from sfem_sumo.safety.control import POLICIES, TRIGGERS, ControlConfig
 logger = logging.getLogger("sfem_sumo.safety")
 
 
-def _share(text: str) -> float:
-    try:
-        v = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a share in [0, 1], got {text!r}") from None
-    if not 0.0 <= v <= 1.0:
-        raise argparse.ArgumentTypeError(f"expected a share in [0, 1], got {text!r}")
-    return v
-
-
 def _number(text: str, ok, what: str):
     try:
         v = float(text)
@@ -39,6 +29,10 @@ def _number(text: str, ok, what: str):
     if not ok(v):
         raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}")
     return v
+
+
+def _share(text: str) -> float:
+    return _number(text, lambda v: 0.0 <= v <= 1.0, "a share in [0, 1]")
 
 
 def _positive(text: str) -> float:
@@ -244,6 +238,25 @@ def _get(d, *keys, default=None):
     return d
 
 
+def _travel_rows(off: dict, on: dict, keys: list, unfinished: set | None = None) -> dict:
+    """Mean travel time with control off and on over the trips ``keys``, per class and ``all``.
+
+    ``off``: agent id -> (class, seconds); ``on``: agent id -> seconds; ``unfinished``: the ids
+    whose control-on time is a time so far (counted per row as ``unfinished_on``)."""
+    import numpy as np
+
+    groups = [(cls, [k for k in keys if off[k][0] == cls]) for cls in sorted({off[k][0] for k in keys})]
+    out = {}
+    for name, ks in groups + ([("all", keys)] if keys else []):
+        mean_off = float(np.mean([off[k][1] for k in ks]))
+        mean_on = float(np.mean([on[k] for k in ks]))
+        row = {"trips": len(ks)}
+        if unfinished is not None:
+            row["unfinished_on"] = sum(k in unfinished for k in ks)
+        out[name] = row | {"off_s": mean_off, "on_s": mean_on, "change": (mean_on - mean_off) / mean_off if mean_off else None}
+    return out
+
+
 def compare_ab(off_dir: Path, on_dir: Path) -> dict:
     """The A/B table: conflicts by severity, min separation, collisions, hard braking, travel time.
 
@@ -252,7 +265,6 @@ def compare_ab(off_dir: Path, on_dir: Path) -> dict:
     way at its end at their time so far (a lower bound: a control that holds vehicles until the
     run ends would otherwise look free); trips not yet begun in the control-on run are left out.
     """
-    import numpy as np
 
     a = json.loads((off_dir / "metrics.json").read_text()).get("conflicts", {})
     b = json.loads((on_dir / "metrics.json").read_text()).get("conflicts", {})
@@ -279,35 +291,12 @@ def compare_ab(off_dir: Path, on_dir: Path) -> dict:
     ta, tb = _get(a, "traffic", "trips", default={}) or {}, _get(b, "traffic", "trips", default={}) or {}
     da = dict(zip(ta.get("agent_id", []), zip(ta.get("class", []), ta.get("duration", []), strict=True), strict=True))
     db = dict(zip(tb.get("agent_id", []), tb.get("duration", []), strict=True))
-    common = sorted(set(da) & set(db))
-    travel = {}
-    for cls in sorted({da[k][0] for k in common}):
-        ks = [k for k in common if da[k][0] == cls]
-        off = float(np.mean([da[k][1] for k in ks]))
-        on = float(np.mean([db[k] for k in ks]))
-        travel[cls] = {"trips": len(ks), "off_s": off, "on_s": on, "change": (on - off) / off if off else None}
-    if common:
-        off = float(np.mean([da[k][1] for k in common]))
-        on = float(np.mean([db[k] for k in common]))
-        travel["all"] = {"trips": len(common), "off_s": off, "on_s": on, "change": (on - off) / off if off else None}
+    travel = _travel_rows(da, db, sorted(set(da) & set(db)))
     # the same off-run trips, with the on-run's unfinished ones at their time so far (a lower bound)
     ua = _get(b, "traffic", "unfinished", default={}) or {}
     so_far = dict(zip(ua.get("agent_id", []), ua.get("duration", []), strict=True))
-    bounded = {}
-    for cls in sorted({c for c, _ in da.values()}):
-        ks = [k for k in da if da[k][0] == cls and (k in db or k in so_far)]
-        if not ks:
-            continue
-        off = float(np.mean([da[k][1] for k in ks]))
-        on = float(np.mean([db.get(k, so_far.get(k)) for k in ks]))
-        bounded[cls] = {"trips": len(ks), "unfinished_on": sum(k not in db for k in ks), "off_s": off, "on_s": on,
-                        "change": (on - off) / off if off else None}
-    ks = [k for k in da if k in db or k in so_far]
-    if ks:
-        off = float(np.mean([da[k][1] for k in ks]))
-        on = float(np.mean([db.get(k, so_far.get(k)) for k in ks]))
-        bounded["all"] = {"trips": len(ks), "unfinished_on": sum(k not in db for k in ks), "off_s": off, "on_s": on,
-                          "change": (on - off) / off if off else None}
+    on_bounded = so_far | db
+    bounded = _travel_rows(da, on_bounded, [k for k in da if k in on_bounded], unfinished=set(so_far) - set(db))
     return {"off": str(off_dir), "on": str(on_dir), "rows": rows, "travel_time": travel,
             "travel_time_with_unfinished": bounded,
             "control": _get(b, "control"), "careless": _get(b, "careless")}
