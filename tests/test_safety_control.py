@@ -134,3 +134,121 @@ def test_junction_max_ttc_holds_vehicles_inside_a_junction_only_for_imminent_con
     sim.in_junction = {"i0", "i4", "j1"}
     SlowDownPolicy(sim, ControlConfig(policy="stop", threshold=0.5, junction_max_ttc=0.0, approach_only=False)).act(LATEST)
     assert sim.slowed == []
+
+
+class LaneSim(RecordingSim):
+    """A stand-in that also knows each vehicle's lane and distance to the lane's end."""
+
+    def __init__(self, left: dict[str, float]):
+        super().__init__()
+        self.left = dict(left)
+        self.speeds: list[tuple[str, float]] = []
+
+    def set_speed(self, vid, speed):
+        self.speeds.append((vid, speed))
+        return True
+
+    def lane_end_distance(self, vid):
+        lane = ":C_3_0" if vid in self.in_junction else "N2C_0"
+        return lane, self.left[vid]
+
+
+def _one_pair(speed=10.0, prob=0.6, time=0.0):
+    latest = _latest(prob=[prob], severe=[0.4], ttc=[1.5], kind=[VEH_PED], cls_i=[CAR], cls_j=[PEDESTRIAN],
+                     xy_i=[[0, 0]], xy_j=[[8, 1]], step_i=[[4, 0]], step_j=[[0, 0.5]], speed_i=[speed], speed_j=[1.2])
+    latest["time"] = time
+    return latest
+
+
+def test_stop_at_line_caps_speed_on_the_braking_curve_and_waits_there():
+    sim = LaneSim({"i0": 25.0})
+    policy = SlowDownPolicy(sim, ControlConfig(policy="stop", threshold=0.5, stop_at="line", line_decel=3.0, line_margin=1.0))
+    policy.act(_one_pair(speed=10.0))
+    assert sim.slowed == []  # no slowDown: a speed cap
+    assert sim.speeds == [("i0", pytest.approx(np.sqrt(2 * 3.0 * 24.0)))]  # 12 m/s: no braking yet at 10 m/s
+    sim.left["i0"] = 6.0
+    policy.act(_one_pair(speed=8.0, time=0.4))
+    assert sim.speeds[-1] == ("i0", pytest.approx(np.sqrt(2 * 3.0 * 5.0)))
+    sim.left["i0"] = 0.5  # at the line: held at 0 while warned, and while the release ticks run
+    policy.act(_one_pair(speed=1.0, time=0.8))
+    policy.act(_one_pair(prob=0.0, time=1.2))
+    assert sim.speeds[-2:] == [("i0", 0.0), ("i0", 0.0)] and sim.released == []
+    policy.act(_one_pair(prob=0.0, time=1.6))
+    policy.act(_one_pair(prob=0.0, time=2.0))
+    assert sim.released == ["i0"] and policy.actions == 1 and not policy.held
+
+
+def test_stop_at_line_leaves_a_vehicle_too_close_to_stop_and_stops_one_inside_the_junction():
+    sim = LaneSim({"i0": 5.0})  # 10 m/s needs 10 m/s² to stop within 4 m: not held
+    policy = SlowDownPolicy(sim, ControlConfig(policy="stop", threshold=0.5, stop_at="line"))
+    policy.act(_one_pair(speed=10.0))
+    assert sim.speeds == [] and sim.slowed == [] and policy.actions == 0
+    sim.in_junction.add("i0")  # inside the junction: braked where it is, as with stop_at="here"
+    policy.act(_one_pair(speed=10.0, time=0.4))
+    assert sim.slowed == [("i0", 0.0, 1.0)] and policy.actions == 1
+
+
+def test_hold_keeps_the_target_speed_once_the_ramp_is_over():
+    sim = LaneSim({"i0": 50.0})
+    policy = SlowDownPolicy(sim, ControlConfig(policy="stop", threshold=0.5, hold=True, slow_time=1.0))
+    policy.act(_one_pair(time=0.0))
+    policy.act(_one_pair(time=0.4))
+    assert sim.slowed == [("i0", 0.0, 1.0)] and sim.speeds == []
+    policy.act(_one_pair(time=1.2))
+    assert sim.speeds == [("i0", 0.0)]
+    policy.act(_one_pair(time=1.6))
+    assert sim.speeds == [("i0", 0.0)]  # set once
+
+    sim = LaneSim({"i0": 50.0})  # without hold, SUMO takes over after the ramp (a braking pulse)
+    policy = SlowDownPolicy(sim, ControlConfig(policy="stop", threshold=0.5, hold=False))
+    for t in (0.0, 0.4, 1.2, 1.6):
+        policy.act(_one_pair(time=t))
+    assert sim.slowed == [("i0", 0.0, 1.0)] and sim.speeds == []
+
+
+def test_line_config_validation():
+    with pytest.raises(ValueError, match="stop_at"):
+        ControlConfig(policy="stop", stop_at="there")
+    with pytest.raises(ValueError, match="line decelerations"):
+        ControlConfig(policy="stop", line_decel=6.0, line_max_decel=4.5)
+
+
+class DriverSim(LaneSim):
+    """A stand-in that records speed modes and vehicle parameters."""
+
+    def __init__(self):
+        super().__init__({})
+        self.modes: list[tuple[str, int]] = []
+        self.params: list[tuple[str, str, str]] = []
+
+    def set_speed_mode(self, vid, mode):
+        self.modes.append((vid, mode))
+        return True
+
+    def set_vehicle_parameter(self, vid, key, value):
+        self.params.append((vid, key, value))
+        return True
+
+    def vehicle_types(self, vclasses):
+        return ["ped_t", "bike_t"]
+
+
+def test_alert_makes_a_careless_driver_attentive_until_released_and_leaves_others_alone():
+    from sfem_sumo.safety.control import CARELESS_SPEED_MODE, DEFAULT_SPEED_MODE, Careless
+
+    sim = DriverSim()
+    drivers = Careless(sim, share=1.0, seed=0)
+    drivers.ignored_types = "ped_t bike_t"
+    drivers.careless_ids.add("i0")
+    policy = SlowDownPolicy(sim, ControlConfig(policy="alert", threshold=0.5, release_ticks=2), careless=drivers)
+    policy.act(_one_pair(time=0.0))
+    assert sim.modes == [("i0", DEFAULT_SPEED_MODE)] and sim.params == [("i0", "junctionModel.ignoreTypes", "")]
+    assert sim.slowed == [] and sim.speeds == [] and policy.actions == 1
+    policy.act(_one_pair(prob=0.0, time=0.4))
+    policy.act(_one_pair(prob=0.0, time=0.8))  # released: careless again
+    assert sim.modes[-1] == ("i0", CARELESS_SPEED_MODE) and sim.params[-1] == ("i0", "junctionModel.ignoreTypes", "ped_t bike_t")
+    assert sim.released == [] and not policy.held
+
+    drivers.careless_ids.clear()  # an attentive driver: nothing to do
+    policy.act(_one_pair(time=1.2))
+    assert len(sim.modes) == 2 and policy.actions == 1 and not policy.held

@@ -25,16 +25,14 @@ Usage: .venv/bin/python tools/bench_sdd.py [--sdd ../shared/sdd] [--checkpoint m
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import os
 import platform
-import subprocess
-import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
 import torch
+from revision import module_at  # tools/, this script's folder
 
 from sfem_sumo.checkpoint import load_checkpoint
 from sfem_sumo.data.batching import collate_windows, pinned_batches
@@ -64,15 +62,7 @@ class OtherPass(torch.nn.Module):
 
 def previous_packed_forward(rev: str):
     """``packed_forward`` of ``sfem_sumo/nets/packed.py`` at git revision ``rev``."""
-    source = subprocess.run(["git", "-C", str(REPO), "show", f"{rev}:sfem_sumo/nets/packed.py"],
-                            check=True, capture_output=True, text=True).stdout
-    with tempfile.NamedTemporaryFile("w", suffix=".py", delete=False) as fh:
-        fh.write(source)
-    spec = importlib.util.spec_from_file_location(f"packed_{rev}", fh.name)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    os.unlink(fh.name)
-    return module.packed_forward
+    return module_at(rev, "sfem_sumo/nets/packed.py").packed_forward
 
 
 def epoch_seconds(path: str, train_ws, previous, seed: int = 0) -> tuple[float, float, float]:

@@ -16,7 +16,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 from sfem_sumo.errors import UserError
-from sfem_sumo.safety.control import POLICIES, TRIGGERS, ControlConfig
+from sfem_sumo.safety.control import POLICIES, STOP_AT, TRIGGERS, ControlConfig
 
 logger = logging.getLogger("sfem_sumo.safety")
 
@@ -58,6 +58,9 @@ def control_config(args: argparse.Namespace, policy: str | None = None) -> Contr
         release_ticks=int(getattr(args, "control_release", d.release_ticks)),
         approach_only=bool(getattr(args, "control_approach_only", d.approach_only)),
         junction_max_ttc=getattr(args, "control_junction_max_ttc", d.junction_max_ttc),
+        stop_at=getattr(args, "control_stop_at", d.stop_at), hold=bool(getattr(args, "control_hold", d.hold)),
+        line_decel=float(getattr(args, "control_line_decel", d.line_decel)),
+        line_max_decel=max(d.line_max_decel, float(getattr(args, "control_line_decel", d.line_decel))),
     )
 
 
@@ -69,9 +72,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="make this share of the motor vehicles careless: they ignore foes and pedestrians "
                    "(junction-model parameters set at run time; the scenario files are not changed)")
     g.add_argument("--control", choices=POLICIES, default="none",
-                   help="prediction-aware control: 'stop' (or 'slow' to 2 m/s) a vehicle whose predicted "
-                   "path conflicts with a pedestrian's or cyclist's ahead of it (default none; docs/safety.md "
-                   "has the trade-off of the --control-* options against travel time)")
+                   help="prediction-aware control of a vehicle whose predicted path conflicts with a pedestrian's "
+                   "or cyclist's ahead of it: 'stop' it (or 'slow' it to 2 m/s) through TraCI, or 'alert' its "
+                   "driver (a --careless driver drives by SUMO's rules again until released; default none; "
+                   "docs/safety.md has the trade-off of the --control-* options against travel time)")
     g.add_argument("--control-threshold", type=_share, default=defaults.threshold, metavar="P",
                    help=f"conflict probability at which --control acts (default {defaults.threshold})")
     g.add_argument("--control-trigger", choices=TRIGGERS, default=defaults.trigger,
@@ -90,6 +94,16 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     g.add_argument("--control-junction-max-ttc", type=_positive_or_zero, default=defaults.junction_max_ttc, metavar="S",
                    help="hold a vehicle already inside a junction only for conflicts expected within S seconds "
                    "(0: never; it blocks the cross traffic; default: as outside)")
+    g.add_argument("--control-stop-at", choices=STOP_AT, default=defaults.stop_at,
+                   help="where a warned vehicle stops: 'here' (brake at once) or 'line' (brake as late as "
+                   "--control-line-decel allows to stop before the junction it approaches, and wait there "
+                   f"while warned; default {defaults.stop_at})")
+    g.add_argument("--control-hold", action=argparse.BooleanOptionalAction, default=defaults.hold,
+                   help="with --control-stop-at here: keep the vehicle at the target speed until released "
+                   "(otherwise SUMO's driver model takes over once the braking ramp is over)")
+    g.add_argument("--control-line-decel", type=_positive, default=defaults.line_decel, metavar="M_S2",
+                   help=f"deceleration of a stop at the line (m/s², default {defaults.line_decel:g}; "
+                   f"a vehicle that would need more than {defaults.line_max_decel:g} is not held)")
     g.add_argument("--ab", action="store_true",
                    help="A/B: run twice with the same seed, control off then on (--control, default stop), "
                    "into OUT/control_off and OUT/control_on, and compare them in OUT/ab.json")

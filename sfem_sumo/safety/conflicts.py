@@ -128,19 +128,36 @@ def with_start(last_xy: np.ndarray, future: np.ndarray) -> np.ndarray:
     return np.concatenate([start, future], axis=-2)
 
 
+def extents(paths: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(..., S, 2) paths -> (..., 2) lower and (..., 2) upper corner of each path's bounding box.
+
+    A running minimum over the S steps: one elementwise pass per step over ``(..., 2)``, much
+    faster than a numpy reduction along an inner axis of a few elements (same numbers)."""
+    lo = paths[..., 0, :].copy()
+    hi = lo.copy()
+    for s in range(1, paths.shape[-2]):
+        np.minimum(lo, paths[..., s, :], out=lo)
+        np.maximum(hi, paths[..., s, :], out=hi)
+    return lo, hi
+
+
 def boxes(paths: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(..., A, T+1, 2) -> (A, 2) lower and (A, 2) upper corner of each agent's paths' bounding box."""
-    lo = paths.min(-2).reshape(-1, paths.shape[-3], 2).min(0)
-    hi = paths.max(-2).reshape(-1, paths.shape[-3], 2).max(0)
-    return lo, hi
+    lo, hi = extents(paths)  # (..., A, 2)
+    A = paths.shape[-3]
+    return lo.reshape(-1, A, 2).min(0), hi.reshape(-1, A, 2).max(0)
+
+
+def _overlap(lo: np.ndarray, hi: np.ndarray, i: np.ndarray, j: np.ndarray, margin: float) -> np.ndarray:
+    """Boxes ``[lo, hi]`` (..., A, 2) of ``i`` and ``j`` (P,), grown by ``margin``, overlap: (..., P) bool."""
+    return ((lo[..., i, :] <= hi[..., j, :] + margin) & (lo[..., j, :] <= hi[..., i, :] + margin)).all(-1)
 
 
 def prune(paths: np.ndarray, i: np.ndarray, j: np.ndarray, cfg: ConflictConfig) -> np.ndarray:
     """(P,) bool: pairs that can conflict at all (exact bound: their paths' bounding boxes,
     grown by the largest conflict distance, overlap). ``paths``: (..., A, T+1, 2)."""
     lo, hi = boxes(paths)
-    m = cfg.reach_margin()
-    return ((lo[i] <= hi[j] + m) & (lo[j] <= hi[i] + m)).all(1)
+    return _overlap(lo, hi, i, j, cfg.reach_margin())
 
 
 def detect(pi: np.ndarray, pj: np.ndarray, kind: np.ndarray, cfg: ConflictConfig) -> PairConflicts:
@@ -179,46 +196,56 @@ def _crossings(pi: np.ndarray, pj: np.ndarray, cfg: ConflictConfig) -> tuple[np.
     Every segment s (steps s..s+1) of i against every segment t of j, but the intersection is
     solved only where the two segments' bounding boxes overlap (few of the (S-1)² combinations).
     Ties of the gap go to the first (s, t) in row-major order. (..., P, S, 2) -> two (..., P).
+
+    The paths are laid out ``(S, 2, M)`` (M: all leading axes and pairs, innermost), so that
+    the box tests over the ``(S-1, S-1, M)`` grid run as a few passes over long rows.
     """
-    a0, da = pi[..., :-1, :], np.diff(pi, axis=-2)  # (..., P, S-1, 2)
-    b0, db = pj[..., :-1, :], np.diff(pj, axis=-2)
-    alo, ahi = np.minimum(a0, pi[..., 1:, :]), np.maximum(a0, pi[..., 1:, :])
-    blo, bhi = np.minimum(b0, pj[..., 1:, :]), np.maximum(b0, pj[..., 1:, :])
-    # x extents overlap: tested on the whole (..., P, S-1, S-1) grid; y on the survivors only
-    overlap = alo[..., :, None, 0] <= bhi[..., None, :, 0]
-    overlap &= blo[..., None, :, 0] <= ahi[..., :, None, 0]
-    lead_shape = pi.shape[:-2]
-    best_gap = np.full(lead_shape, np.inf)
-    later = np.full(lead_shape, np.nan)
-    *lead, si, ti = np.nonzero(overlap)  # candidate segment pairs
-    lead = tuple(lead)
-    ok = (alo[lead + (si, 1)] <= bhi[lead + (ti, 1)]) & (blo[lead + (ti, 1)] <= ahi[lead + (si, 1)])
-    lead, si, ti = tuple(x[ok] for x in lead), si[ok], ti[ok]
-    if len(si) == 0:
-        return best_gap, later
-    va, vb = da[lead + (si,)], db[lead + (ti,)]  # (C, 2)
-    r = b0[lead + (ti,)] - a0[lead + (si,)]
-    la, lb = np.sqrt((va * va).sum(1)), np.sqrt((vb * vb).sum(1))
-    den = _cross(va, vb)  # |den| = la·lb·sin(angle)
+    lead_shape, S = pi.shape[:-2], pi.shape[-2]
+    n = S - 1
+    a = pi.reshape(-1, S, 2)  # (M, S, 2)
+    b = pj.reshape(-1, S, 2)
+    M = a.shape[0]
+    best_gap = np.full(M, np.inf)
+    later = np.full(M, np.nan)
+    if M == 0 or n < 1:
+        return best_gap.reshape(lead_shape), later.reshape(lead_shape)
+    at = np.ascontiguousarray(a.transpose(1, 2, 0))  # (S, 2, M)
+    bt = np.ascontiguousarray(b.transpose(1, 2, 0))
+    alo, ahi = np.minimum(at[:-1], at[1:]), np.maximum(at[:-1], at[1:])  # (n, 2, M) segment boxes
+    blo, bhi = np.minimum(bt[:-1], bt[1:]), np.maximum(bt[:-1], bt[1:])
+    overlap = alo[:, None, 0] <= bhi[None, :, 0]  # (n, n, M): segment s of i, t of j, pair m
+    overlap &= blo[None, :, 0] <= ahi[:, None, 0]
+    overlap &= alo[:, None, 1] <= bhi[None, :, 1]
+    overlap &= blo[None, :, 1] <= ahi[:, None, 1]
+    st, m = np.divmod(np.flatnonzero(overlap), M)  # for each m, (s, t) in row-major order
+    if len(m) == 0:
+        return best_gap.reshape(lead_shape), later.reshape(lead_shape)
+    s, t = np.divmod(st, n)
+    ax, ay = at[s, 0, m], at[s, 1, m]  # (C,) start of segment s of i
+    bx, by = bt[t, 0, m], bt[t, 1, m]
+    vax, vay = at[s + 1, 0, m] - ax, at[s + 1, 1, m] - ay  # segment vectors
+    vbx, vby = bt[t + 1, 0, m] - bx, bt[t + 1, 1, m] - by
+    rx, ry = bx - ax, by - ay
+    la, lb = np.sqrt(vax * vax + vay * vay), np.sqrt(vbx * vbx + vby * vby)
+    den = vax * vby - vay * vbx  # |den| = la·lb·sin(angle)
     norm = la * lb
     moving = cfg.moving_speed * cfg.dt
     valid = (np.abs(den) >= np.sin(np.deg2rad(cfg.min_crossing_angle_deg)) * norm) & (la > moving) & (lb > moving) & (norm > 0)
     with np.errstate(divide="ignore", invalid="ignore"):
-        u = _cross(r, vb) / den  # where along segment s of i
-        w = _cross(r, va) / den  # where along segment t of j
-    hit = valid & (u >= 0) & (u <= 1) & (w >= 0) & (w <= 1)
-    h = np.flatnonzero(hit)
+        u = (rx * vby - ry * vbx) / den  # where along segment s of i
+        w = (rx * vay - ry * vax) / den  # where along segment t of j
+    h = np.flatnonzero(valid & (u >= 0) & (u <= 1) & (w >= 0) & (w <= 1))
     if len(h) == 0:
-        return best_gap, later
-    pass_i, pass_j = si[h] + u[h], ti[h] + w[h]
+        return best_gap.reshape(lead_shape), later.reshape(lead_shape)
+    pass_i, pass_j = s[h] + u[h], t[h] + w[h]
     gap = np.abs(pass_i - pass_j)
-    flat = np.ravel_multi_index(tuple(x[h] for x in lead), lead_shape)
-    order = np.lexsort((ti[h], si[h], gap, flat))
+    flat = m[h]
+    order = np.lexsort((gap, flat))  # stable: ties keep the row-major (s, t) order
     first = np.r_[True, flat[order][1:] != flat[order][:-1]]
     pick = order[first]
-    best_gap.reshape(-1)[flat[pick]] = gap[pick]
-    later.reshape(-1)[flat[pick]] = np.maximum(pass_i, pass_j)[pick]
-    return best_gap, later
+    best_gap[flat[pick]] = gap[pick]
+    later[flat[pick]] = np.maximum(pass_i, pass_j)[pick]
+    return best_gap.reshape(lead_shape), later.reshape(lead_shape)
 
 
 def separations(pi: np.ndarray, pj: np.ndarray, kind: np.ndarray, cfg: ConflictConfig) -> tuple[np.ndarray, np.ndarray]:
@@ -227,10 +254,13 @@ def separations(pi: np.ndarray, pj: np.ndarray, kind: np.ndarray, cfg: ConflictC
     both vehicles) moved less than ``cfg.moving_speed`` since the previous step."""
     d = pi - pj
     sep = np.sqrt(d[..., 0] ** 2 + d[..., 1] ** 2)  # (..., P, S) synchronous distance
-    least = cfg.moving_speed * cfg.dt
-    step_i = np.linalg.norm(np.diff(pi, axis=-2), axis=-1)  # (..., P, S-1)
-    step_j = np.linalg.norm(np.diff(pj, axis=-2), axis=-1)
-    moving = (step_i > least) | ((np.asarray(kind) == VEH_VEH)[:, None] & (step_j > least))
+    least2 = (cfg.moving_speed * cfg.dt) ** 2  # compared squared: no square roots
+    di = pi[..., 1:, :] - pi[..., :-1, :]  # (..., P, S-1, 2)
+    moving = di[..., 0] ** 2 + di[..., 1] ** 2 > least2  # (..., P, S-1)
+    vv = np.asarray(kind) == VEH_VEH
+    if vv.any():
+        dj = pj[..., 1:, :] - pj[..., :-1, :]
+        moving |= vv[:, None] & (dj[..., 0] ** 2 + dj[..., 1] ** 2 > least2)
     return sep[..., 0], np.where(moving, sep[..., 1:], np.inf)
 
 
@@ -277,13 +307,13 @@ def pair_probabilities(
         return {"prob": prob, "severe": sev, "ttc": ttc}
     # float32 (the model's samples are): half the memory traffic of the segment grids
     paths = with_start(np.asarray(last_xy, dtype=np.float32), np.asarray(samples, dtype=np.float32))  # (K, A, S, 2)
-    idx = np.flatnonzero(prune(paths, i, j, cfg))
+    lo, hi = extents(paths)  # (K, A, 2) per sample path
+    m = cfg.reach_margin()
+    idx = np.flatnonzero(_overlap(lo.min(0), hi.max(0), i, j, m))  # over all samples: prune()
     if len(idx) == 0:
         return {"prob": prob, "severe": sev, "ttc": ttc}
     a, b = i[idx], j[idx]
-    lo, hi = paths.min(-2), paths.max(-2)  # (K, A, 2) per sample path
-    m = cfg.reach_margin()
-    ov = ((lo[:, a] <= hi[:, b] + m) & (lo[:, b] <= hi[:, a] + m)).all(-1)  # (K, P')
+    ov = _overlap(lo, hi, a, b, m)  # (K, P')
     kk, pp = np.nonzero(ov)  # sample-pairs that can conflict
     if len(pp):
         r = detect(paths[kk, a[pp]], paths[kk, b[pp]], kind[idx][pp], cfg)  # (C,) each

@@ -6,9 +6,14 @@
   scenario's files are never touched.
 - :class:`SlowDownPolicy` - ``--control stop``/``slow`` with the settings of a
   :class:`ControlConfig`: a vehicle whose predicted path conflicts with a pedestrian's or
-  cyclist's ahead of it with probability >= ``threshold`` (within ``max_ttc``) is brought
-  through TraCI (``vehicle.slowDown``) to 0 m/s (``slow``: 2 m/s) and released
-  (``setSpeed(-1)``) once no warning has concerned it for ``release_ticks`` ticks.
+  cyclist's ahead of it with probability >= ``threshold`` (within ``max_ttc``) is braked
+  through TraCI towards 0 m/s (``slow``: 2 m/s): where it is (``stop_at="here"``:
+  ``vehicle.slowDown``, then held with ``setSpeed`` when ``hold``) or at the end of its lane,
+  the stop line before the junction (``stop_at="line"``: ``setSpeed`` along a braking curve
+  every tick), and released (``setSpeed(-1)``) once no warning has concerned it for
+  ``release_ticks`` ticks. ``--control alert`` brakes nothing: it warns the driver, and a
+  careless one drives by SUMO's rules again (:meth:`Careless.make_attentive`) until released,
+  then is careless again (a model of an in-vehicle warning that makes the driver attentive).
 - :class:`TrafficStats` - hard-braking events and travel times per class, from the snapshots.
 - :func:`sumo_safety_args` - SUMO options of a safety run: SSM device (vehicle-vehicle
   TTC/PET into ``ssm.xml``), junction collision checks with intermodal collisions reported
@@ -26,7 +31,9 @@ import numpy as np
 from sfem_sumo.classes import BUS, CAR, CART, CLASS_NAMES
 from sfem_sumo.safety.conflicts import VEH_CYC, VEH_PED, vehicle_side
 
-POLICIES = ("none", "slow", "stop")
+POLICIES = ("none", "slow", "stop", "alert")
+#: SUMO's default speed mode (every check on), which an alerted driver gets back.
+DEFAULT_SPEED_MODE = 31
 
 #: Speed mode of a careless driver: SUMO's default 31 without bit 3 (regard right of way at
 #: intersections) and with bit 5 (disregard right of way within intersections): 0b110111.
@@ -67,6 +74,8 @@ class Careless:
     considered: int = 0
     ignored_types: str | None = None
 
+    careless_ids: set = field(default_factory=set)
+
     def on_snapshot(self, snap) -> None:
         motor = np.isin(snap.class_id, [CAR, BUS, CART]) & ~snap.is_person
         if self.ignored_types is None:
@@ -76,11 +85,23 @@ class Careless:
                 continue
             self.seen.add(vid)
             self.considered += 1
-            if _chosen(self.seed, str(vid), self.share):
-                ok = self.sim.set_speed_mode(str(vid), CARELESS_SPEED_MODE)
-                if self.ignored_types:
-                    ok &= self.sim.set_vehicle_parameter(str(vid), "junctionModel.ignoreTypes", self.ignored_types)
-                self.chosen += int(ok)
+            if _chosen(self.seed, str(vid), self.share) and self.make_careless(str(vid)):
+                self.careless_ids.add(str(vid))
+                self.chosen += 1
+
+    def make_careless(self, vid: str) -> bool:
+        """Set the careless driver's speed mode and ignored vTypes on ``vid``; False when gone."""
+        ok = self.sim.set_speed_mode(vid, CARELESS_SPEED_MODE)
+        if self.ignored_types:
+            ok &= self.sim.set_vehicle_parameter(vid, "junctionModel.ignoreTypes", self.ignored_types)
+        return ok
+
+    def make_attentive(self, vid: str) -> bool:
+        """SUMO's default driver again on ``vid`` (speed mode 31, no ignored vTypes)."""
+        ok = self.sim.set_speed_mode(vid, DEFAULT_SPEED_MODE)
+        if self.ignored_types:
+            ok &= self.sim.set_vehicle_parameter(vid, "junctionModel.ignoreTypes", "")
+        return ok
 
     def summary(self) -> dict:
         return {"share": self.share, "vehicles": self.considered, "careless": self.chosen,
@@ -103,6 +124,16 @@ class ControlConfig:
     (on one of its internal lanes) apart: they are held only for warnings expected within that
     many seconds, and one held there without such a warning is released at once. Held in the
     junction a vehicle blocks the cross traffic and the queues behind it; 0 never holds one there.
+
+    ``stop_at`` says where a warned vehicle stops. ``"here"``: it brakes at once (``slowDown``
+    over ``slow_time`` s or at ``decel``; SUMO caps it at the vType's ``decel``); with ``hold``
+    it is then kept at the target speed (``setSpeed``) until released, without ``hold`` SUMO's
+    driver model takes over when the ramp ends (a braking pulse). ``"line"``: a vehicle on a
+    lane before a junction keeps going and brakes as late as ``line_decel`` (m/s²) allows to
+    stand ``line_margin`` m before the lane's end (its speed capped every tick at
+    ``sqrt(2·line_decel·gap)``), before the crossings, and waits there while warned; one that
+    can no longer stop before the line even at ``line_max_decel`` is not held (braking would
+    leave it on the crossing); one already inside a junction is treated as with ``"here"``.
     """
 
     policy: str = "none"
@@ -115,6 +146,11 @@ class ControlConfig:
     release_ticks: int = 3
     approach_only: bool = True
     junction_max_ttc: float | None = None
+    stop_at: str = "here"
+    hold: bool = False
+    line_decel: float = 3.0
+    line_max_decel: float = 4.5
+    line_margin: float = 1.0
 
     def __post_init__(self) -> None:
         if self.policy not in POLICIES:
@@ -133,6 +169,13 @@ class ControlConfig:
             raise ValueError("control slow_time and max_ttc must be > 0 s")
         if self.release_ticks < 1:
             raise ValueError(f"control release_ticks must be >= 1, got {self.release_ticks}")
+        if self.stop_at not in STOP_AT:
+            raise ValueError(f"control stop_at must be one of {', '.join(STOP_AT)}, got {self.stop_at!r}")
+        if not 0 < self.line_decel <= self.line_max_decel:
+            raise ValueError("control line decelerations must satisfy 0 < line_decel <= line_max_decel "
+                             f"(got {self.line_decel}, {self.line_max_decel})")
+        if self.line_margin < 0:
+            raise ValueError(f"control line_margin must be >= 0 m, got {self.line_margin}")
 
     @property
     def target_speed(self) -> float:
@@ -144,6 +187,8 @@ class ControlConfig:
 
 #: Which predicted probability a policy compares with its threshold.
 TRIGGERS = ("conflict", "severe")
+#: Where a warned vehicle is stopped (see :class:`ControlConfig`).
+STOP_AT = ("here", "line")
 
 
 @dataclass
@@ -157,6 +202,9 @@ class SlowDownPolicy:
     held_ticks: int = 0
     log: list = field(default_factory=list)  # (time s, vehicle id, speed m/s) of the first slow-downs
     max_log: int = 5000
+    careless: Careless | None = None  # for ``alert``: whose carelessness to suspend and restore
+    _ramp_end: dict = field(default_factory=dict, repr=False)  # vehicle id -> time its slowDown ramp ends
+    _line: set = field(default_factory=set, repr=False)  # vehicles braking to their stop line
 
     def warned_vehicles(self, latest: dict) -> dict[str, tuple[float, float]]:
         """Vehicle id -> (its speed m/s, the soonest expected time to conflict s) for the
@@ -181,38 +229,100 @@ class SlowDownPolicy:
         return out
 
     def act(self, latest: dict) -> None:
-        cfg, target = self.cfg, self.cfg.target_speed
+        cfg = self.cfg
+        now = float(latest.get("time", float("nan")))
         warned = self.warned_vehicles(latest)
-        if cfg.junction_max_ttc is not None:
+        inside: set[str] = set()
+        if cfg.junction_max_ttc is not None or cfg.stop_at == "line":
             inside = {vid for vid in set(warned) | set(self.held) if (self.sim.vehicle_lane(vid) or "").startswith(":")}
+        if cfg.junction_max_ttc is not None:
             warned = {vid: w for vid, w in warned.items() if vid not in inside or w[1] <= cfg.junction_max_ttc}
             for vid in (inside & set(self.held)) - set(warned):
-                self.sim.release(vid)
-                del self.held[vid]
+                self._release(vid)
         for vid, (v, _) in warned.items():
+            if cfg.policy == "alert":
+                started = vid in self.held or self._alert(vid)
+            elif cfg.stop_at == "line" and vid not in inside:
+                started = self._brake_to_line(vid, v, new=vid not in self.held)
+            else:
+                started = vid in self.held or self._brake_here(vid, v, now)
+            if not started:
+                continue
             if vid not in self.held:
-                span = cfg.slow_time if cfg.decel is None else max(0.4, (v - target) / cfg.decel)
-                if self.sim.slow_down(vid, target, span):
-                    self.actions += 1
-                    if len(self.log) < self.max_log:
-                        self.log.append((round(float(latest.get("time", float("nan"))), 2), vid, round(float(v), 2)))
-                else:
-                    continue
+                self.actions += 1
+                if len(self.log) < self.max_log:
+                    self.log.append((round(now, 2), vid, round(float(v), 2)))
             self.held[vid] = 0
         for vid in list(self.held):
-            if vid in warned:
-                continue
-            self.held[vid] += 1
-            if self.held[vid] >= cfg.release_ticks:
-                self.sim.release(vid)
-                del self.held[vid]
+            if vid not in warned:
+                self.held[vid] += 1
+                if self.held[vid] >= cfg.release_ticks:
+                    self._release(vid)
+                    continue
+                if vid in self._line:  # keep braking to the line until released
+                    self._brake_to_line(vid, None, new=False)
+            if cfg.hold and vid in self._ramp_end and now >= self._ramp_end[vid] - 1e-6:
+                del self._ramp_end[vid]  # the slowDown ramp is over: hold the speed
+                self.sim.set_speed(vid, cfg.target_speed)
         self.held_ticks += len(self.held)
+
+    def _brake_here(self, vid: str, v: float, now: float) -> bool:
+        """``slowDown`` towards the target speed from where the vehicle is."""
+        cfg, target = self.cfg, self.cfg.target_speed
+        span = cfg.slow_time if cfg.decel is None else max(0.4, (v - target) / cfg.decel)
+        if not self.sim.slow_down(vid, target, span):
+            return False
+        self._ramp_end[vid] = now + span
+        return True
+
+    def _brake_to_line(self, vid: str, v: float | None, new: bool) -> bool:
+        """Cap the vehicle's speed at what stops it ``line_margin`` m before its lane's end at
+        ``line_decel``. A new vehicle that cannot stop there at ``line_max_decel`` is left alone
+        (False); one already braking keeps braking. One that entered the junction meanwhile is
+        no longer capped (it stays held until released)."""
+        cfg = self.cfg
+        where = self.sim.lane_end_distance(vid)
+        if where is None:
+            return False
+        lane, left = where
+        if lane.startswith(":"):
+            if vid in self._line:
+                self._line.discard(vid)
+                self.sim.release(vid)
+            return not new
+        gap = max(left - cfg.line_margin, 0.0)
+        if new and v is not None and v * v > 2.0 * cfg.line_max_decel * gap + 1e-9:
+            return False
+        cap = max(float(np.sqrt(2.0 * cfg.line_decel * gap)), cfg.target_speed)
+        if not self.sim.set_speed(vid, cap):
+            return False
+        self._line.add(vid)
+        return True
+
+    def _alert(self, vid: str) -> bool:
+        """Warn the driver: a careless one drives by SUMO's rules again until released (a
+        driver who already does is left alone: nothing to change)."""
+        if self.careless is None or vid not in self.careless.careless_ids:
+            return False
+        return self.careless.make_attentive(vid)
+
+    def _release(self, vid: str) -> None:
+        if self.cfg.policy == "alert":
+            if self.careless is not None and vid in self.careless.careless_ids:
+                self.careless.make_careless(vid)
+        else:
+            self.sim.release(vid)
+        self.held.pop(vid, None)
+        self._ramp_end.pop(vid, None)
+        self._line.discard(vid)
 
     def summary(self) -> dict:
         c = self.cfg
         return {"policy": c.policy, "threshold": c.threshold, "trigger": c.trigger, "speed": c.target_speed,
                 "slow_time": c.slow_time, "decel": c.decel, "max_ttc": c.max_ttc, "release_ticks": c.release_ticks,
-                "approach_only": c.approach_only, "junction_max_ttc": c.junction_max_ttc, "slowdowns": self.actions, "vehicle_seconds_held": self.held_ticks * 0.4,
+                "approach_only": c.approach_only, "junction_max_ttc": c.junction_max_ttc,
+                "stop_at": c.stop_at, "hold": c.hold, "line_decel": c.line_decel, "line_max_decel": c.line_max_decel,
+                "line_margin": c.line_margin, "slowdowns": self.actions, "vehicle_seconds_held": self.held_ticks * 0.4,
                 "slowdown_log": {"time": [t for t, _, _ in self.log], "vehicle": [v for _, v, _ in self.log],
                                  "speed": [x for _, _, x in self.log]}}
 
@@ -304,5 +414,6 @@ def monitor_for_run(sim, careless: float = 0.0, control: ControlConfig | None = 
     from sfem_sumo.safety.scoring import SafetyMonitor
 
     control = control if control is not None else ControlConfig()
-    policy = SlowDownPolicy(sim, control) if control.policy != "none" else None
-    return SafetyMonitor(controller=policy, careless=Careless(sim, careless, seed) if careless > 0 else None)
+    drivers = Careless(sim, careless, seed) if careless > 0 else None
+    policy = SlowDownPolicy(sim, control, careless=drivers) if control.policy != "none" else None
+    return SafetyMonitor(controller=policy, careless=drivers)

@@ -503,8 +503,9 @@ class Simulator:
     # ----------------------------------------------------------------- acting on vehicles
 
     def slow_down(self, vehicle_id: str, speed: float, duration: float) -> bool:
-        """Bring a vehicle to ``speed`` (m/s) over ``duration`` s and hold it there (TraCI
-        ``vehicle.slowDown`` then ``setSpeed``) until :meth:`release`. False when it is gone."""
+        """Brake a vehicle towards ``speed`` (m/s) over ``duration`` s (TraCI ``vehicle.slowDown``;
+        no harder than its vType's ``decel``). When the ramp is over SUMO's driver model takes
+        over again: :meth:`set_speed` holds a speed. False when the vehicle is gone."""
 
         def act(module):
             module.vehicle.slowDown(vehicle_id, float(speed), float(duration))
@@ -525,6 +526,18 @@ class Simulator:
         module = self._require()
         try:
             return str(module.vehicle.getLaneID(vehicle_id))
+        except self._exceptions:
+            return None
+
+    def lane_end_distance(self, vehicle_id: str) -> tuple[str, float] | None:
+        """(lane id, metres left to the end of that lane) of a vehicle (TraCI ``getLaneID``,
+        ``getLanePosition``, ``lane.getLength``; a lane ends at a junction, so this is the
+        distance to the stop line, unless the lane id starts with ``:`` and the vehicle is
+        already inside the junction), or ``None`` when it is gone."""
+        module = self._require()
+        try:
+            lane = str(module.vehicle.getLaneID(vehicle_id))
+            return lane, float(module.lane.getLength(lane)) - float(module.vehicle.getLanePosition(vehicle_id))
         except self._exceptions:
             return None
 
