@@ -15,8 +15,9 @@ from sfem_sumo.report import charts
 from sfem_sumo.report.fmt import esc, fcoord, fint, fnum
 from sfem_sumo.report.inputs import RunInputs, get
 
-NAMES = {"model": "SFEM-GCN", "cv": "CV (deterministic)", "cv_noisy": "CV (noisy samples)"}
-COLOURS = {"model": "#d62728", "cv": "#1f77b4", "cv_noisy": "#17becf"}
+NAMES = {"model": "SFEM-GCN", "model_mean": "SFEM-GCN mean (deterministic)", "cv": "CV (deterministic)",
+         "cv_noisy": "CV (noisy samples)"}
+COLOURS = {"model": "#d62728", "model_mean": "#ff9896", "cv": "#1f77b4", "cv_noisy": "#17becf"}
 KIND_COLOURS = {"vehicle-pedestrian": "#d62728", "vehicle-cyclist": "#ff7f0e", "vehicle-vehicle": "#7f7f7f"}
 
 

@@ -120,6 +120,8 @@ def run_with_safety(cfg, args: argparse.Namespace, predictor, make_predictor) ->
 
     careless, control = float(getattr(args, "careless", 0.0)), getattr(args, "control", "none")
     ab = bool(getattr(args, "ab", False))
+    if control == "alert" and careless <= 0:
+        logger.warning("--control alert acts on careless drivers only, and --careless is 0: the control changes nothing")
     outputs = bool(careless > 0 or control != "none" or ab or getattr(args, "ssm", False))
     cfg = dataclasses.replace(
         cfg, conflicts=outputs or bool(getattr(args, "conflicts", False)), careless=careless,

@@ -41,7 +41,7 @@ from sfem_sumo.safety.conflicts import (
 )
 
 #: Predictor names of the ``conflicts`` block, in order.
-PREDICTORS = ("model", "cv", "cv_noisy")
+PREDICTORS = ("model", "model_mean", "cv", "cv_noisy")
 
 
 @dataclass(frozen=True)
@@ -125,6 +125,8 @@ class SafetyMonitor:
         i, j, kind = candidate_pairs(last, hist.class_id, cc) if A else (np.empty(0, np.int64),) * 3
         self._candidates += len(i)
         futures = {"model": slot.samples if slot.samples is not None else slot.mean[None], "cv": slot.cv_mean[None]}
+        if slot.samples is not None:  # the model's mean path as a deterministic warning, like CV's
+            futures["model_mean"] = slot.mean[None]
         if slot.cv_samples is not None:
             futures["cv_noisy"] = slot.cv_samples
             self.has_cv_noisy = True
@@ -259,6 +261,8 @@ class SafetyMonitor:
             block[n] = self._predictor_block(rows, n, hours)
         if "model" in names and "cv" in names:
             block["model_vs_cv"] = recall_at_false_alarm_rate(rows, "model", "cv", self._zero, hours)
+        if "model_mean" in names and "cv" in names:
+            block["model_mean_vs_cv"] = recall_at_false_alarm_rate(rows, "model_mean", "cv", self._zero, hours)
         return {"conflicts": block}
 
     def _separation(self) -> dict:
@@ -311,7 +315,8 @@ class SafetyMonitor:
         res = {"overall": one(np.ones(len(kind), dtype=bool), int(self._zero.sum()))}
         res["per_kind"] = {KIND_NAMES[c]: one(kind == c, int(self._zero[c])) for c in range(len(KIND_NAMES))
                            if (kind == c).any()}
-        res["kind"] = {"model": "SFEM-GCN samples", "cv": "constant velocity, deterministic (probability 0 or 1)",
+        res["kind"] = {"model": "SFEM-GCN samples", "model_mean": "SFEM-GCN mean path, deterministic (probability 0 or 1)",
+                       "cv": "constant velocity, deterministic (probability 0 or 1)",
                        "cv_noisy": "constant velocity, noisy samples"}[name]
         return res
 

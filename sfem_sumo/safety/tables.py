@@ -15,7 +15,7 @@ from pathlib import Path
 
 from sfem_sumo.safety.scoring import PREDICTORS
 
-_LABEL = {"model": "SFEM-GCN", "cv": "CV", "cv_noisy": "noisy CV"}
+_LABEL = {"model": "SFEM-GCN", "model_mean": "SFEM-GCN mean", "cv": "CV", "cv_noisy": "noisy CV"}
 
 
 def _f(v, digits=3) -> str:
@@ -44,12 +44,14 @@ def scores(block: dict, threshold: str = "0.5") -> str:
             lines.append(f"| {kind} | {count} | {_LABEL[n]} | {_f(b['pr_auc'])} | {_f(b['severe_pr_auc'])} | {_f(b['brier'], 4)} | "
                          f"{_f(a.get('precision'))} | {_f(a.get('recall'))} | {_f(a.get('false_alarms_per_hour'), 0)} | "
                          f"{_f(lt.get('median'), 1)} / {_f(lt.get('mean'), 1)} |")
-    mv = block.get("model_vs_cv")
-    if mv:
+    for key, label in (("model_vs_cv", "SFEM-GCN"), ("model_mean_vs_cv", "SFEM-GCN's mean path")):
+        mv = block.get(key)
+        if not mv:
+            continue
         m = mv.get("model_at_equal_false_alarms") or {}
         lines.append("")
         lines.append(f"At CV's false-alarm count ({mv['reference_false_alarms']} episodes, "
-                     f"{_f(mv['reference_false_alarms_per_hour'], 0)}/h) CV's recall is {_f(mv['reference_recall'])}; SFEM-GCN at "
+                     f"{_f(mv['reference_false_alarms_per_hour'], 0)}/h) CV's recall is {_f(mv['reference_recall'])}; {label} at "
                      f"p >= {m.get('threshold')} has {m.get('false_alarms')} false alarms and recall {_f(m.get('recall'))}.")
     extra = []
     for key in ("ssm", "collisions"):
