@@ -252,3 +252,24 @@ def test_alert_makes_a_careless_driver_attentive_until_released_and_leaves_other
     drivers.careless_ids.clear()  # an attentive driver: nothing to do
     policy.act(_one_pair(time=1.2))
     assert len(sim.modes) == 2 and policy.actions == 1 and not policy.held
+
+
+def test_alert_brakes_any_vehicle_whose_conflict_is_imminent():
+    from sfem_sumo.safety.control import Careless
+
+    sim = DriverSim()
+    drivers = Careless(sim, share=1.0, seed=0)
+    drivers.ignored_types = "ped_t"
+    cfg = ControlConfig(policy="alert", threshold=0.5, release_ticks=1, alert_brake_ttc=2.0)
+    policy = SlowDownPolicy(sim, cfg, careless=drivers)
+    policy.act(_one_pair(time=0.0))  # an attentive driver, conflict in 1.5 s: braked, not alerted
+    assert sim.slowed == [("i0", 0.0, 1.0)] and sim.modes == [] and policy.actions == 1
+    policy.act(_one_pair(time=0.4))  # still warned: not braked again
+    assert len(sim.slowed) == 1
+    policy.act(_one_pair(prob=0.0, time=0.8))
+    assert sim.released == ["i0"] and not policy.held
+
+    far = _one_pair(time=1.2)
+    far["ttc"] = np.array([4.0])  # not imminent: no braking, and nothing to alert
+    policy.act(far)
+    assert len(sim.slowed) == 1 and policy.actions == 1

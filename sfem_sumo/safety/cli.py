@@ -61,6 +61,7 @@ def control_config(args: argparse.Namespace, policy: str | None = None) -> Contr
         stop_at=getattr(args, "control_stop_at", d.stop_at), hold=bool(getattr(args, "control_hold", d.hold)),
         line_decel=float(getattr(args, "control_line_decel", d.line_decel)),
         line_max_decel=max(d.line_max_decel, float(getattr(args, "control_line_decel", d.line_decel))),
+        alert_brake_ttc=getattr(args, "control_alert_brake_ttc", d.alert_brake_ttc),
     )
 
 
@@ -104,6 +105,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     g.add_argument("--control-line-decel", type=_positive, default=defaults.line_decel, metavar="M_S2",
                    help=f"deceleration of a stop at the line (m/s², default {defaults.line_decel:g}; "
                    f"a vehicle that would need more than {defaults.line_max_decel:g} is not held)")
+    g.add_argument("--control-alert-brake-ttc", type=_positive_or_zero, default=defaults.alert_brake_ttc, metavar="S",
+                   help="with --control alert: also brake (as stop) any warned vehicle whose conflict is expected "
+                   "within S seconds (default: never)")
     g.add_argument("--ab", action="store_true",
                    help="A/B: run twice with the same seed, control off then on (--control, default stop), "
                    "into OUT/control_off and OUT/control_on, and compare them in OUT/ab.json")

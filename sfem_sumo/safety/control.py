@@ -134,6 +134,11 @@ class ControlConfig:
     ``sqrt(2·line_decel·gap)``), before the crossings, and waits there while warned; one that
     can no longer stop before the line even at ``line_max_decel`` is not held (braking would
     leave it on the crossing); one already inside a junction is treated as with ``"here"``.
+
+    ``policy="alert"`` brakes nothing by itself: a careless driver is made attentive while
+    warned (:meth:`Careless.make_attentive`). With ``alert_brake_ttc`` (s) a vehicle, attentive
+    or not, whose conflict is expected within that many seconds is also braked as with
+    ``"stop"`` (``slowDown`` over ``slow_time``, held with ``hold``).
     """
 
     policy: str = "none"
@@ -151,6 +156,7 @@ class ControlConfig:
     line_decel: float = 3.0
     line_max_decel: float = 4.5
     line_margin: float = 1.0
+    alert_brake_ttc: float | None = None
 
     def __post_init__(self) -> None:
         if self.policy not in POLICIES:
@@ -174,6 +180,8 @@ class ControlConfig:
         if not 0 < self.line_decel <= self.line_max_decel:
             raise ValueError("control line decelerations must satisfy 0 < line_decel <= line_max_decel "
                              f"(got {self.line_decel}, {self.line_max_decel})")
+        if self.alert_brake_ttc is not None and self.alert_brake_ttc < 0:
+            raise ValueError(f"control alert_brake_ttc must be >= 0 s, got {self.alert_brake_ttc}")
         if self.line_margin < 0:
             raise ValueError(f"control line_margin must be >= 0 m, got {self.line_margin}")
 
@@ -182,7 +190,7 @@ class ControlConfig:
         """The speed a held vehicle is brought to (m/s)."""
         if self.speed is not None:
             return self.speed
-        return 0.0 if self.policy == "stop" else 2.0
+        return 0.0 if self.policy in ("stop", "alert") else 2.0
 
 
 #: Which predicted probability a policy compares with its threshold.
@@ -205,6 +213,7 @@ class SlowDownPolicy:
     careless: Careless | None = None  # for ``alert``: whose carelessness to suspend and restore
     _ramp_end: dict = field(default_factory=dict, repr=False)  # vehicle id -> time its slowDown ramp ends
     _line: set = field(default_factory=set, repr=False)  # vehicles braking to their stop line
+    _braked: set = field(default_factory=set, repr=False)  # alert: vehicles also braked (imminent conflicts)
 
     def warned_vehicles(self, latest: dict) -> dict[str, tuple[float, float]]:
         """Vehicle id -> (its speed m/s, the soonest expected time to conflict s) for the
@@ -239,9 +248,13 @@ class SlowDownPolicy:
             warned = {vid: w for vid, w in warned.items() if vid not in inside or w[1] <= cfg.junction_max_ttc}
             for vid in (inside & set(self.held)) - set(warned):
                 self._release(vid)
-        for vid, (v, _) in warned.items():
+        for vid, (v, ttc) in warned.items():
             if cfg.policy == "alert":
                 started = vid in self.held or self._alert(vid)
+                if cfg.alert_brake_ttc is not None and ttc <= cfg.alert_brake_ttc and vid not in self._braked:
+                    if self._brake_here(vid, v, now):  # imminent: brake as well, attentive or not
+                        self._braked.add(vid)
+                        started = True
             elif cfg.stop_at == "line" and vid not in inside:
                 started = self._brake_to_line(vid, v, new=vid not in self.held)
             else:
@@ -310,6 +323,9 @@ class SlowDownPolicy:
         if self.cfg.policy == "alert":
             if self.careless is not None and vid in self.careless.careless_ids:
                 self.careless.make_careless(vid)
+            if vid in self._braked:
+                self.sim.release(vid)
+                self._braked.discard(vid)
         else:
             self.sim.release(vid)
         self.held.pop(vid, None)
@@ -322,7 +338,7 @@ class SlowDownPolicy:
                 "slow_time": c.slow_time, "decel": c.decel, "max_ttc": c.max_ttc, "release_ticks": c.release_ticks,
                 "approach_only": c.approach_only, "junction_max_ttc": c.junction_max_ttc,
                 "stop_at": c.stop_at, "hold": c.hold, "line_decel": c.line_decel, "line_max_decel": c.line_max_decel,
-                "line_margin": c.line_margin, "slowdowns": self.actions, "vehicle_seconds_held": self.held_ticks * 0.4,
+                "line_margin": c.line_margin, "alert_brake_ttc": c.alert_brake_ttc, "slowdowns": self.actions, "vehicle_seconds_held": self.held_ticks * 0.4,
                 "slowdown_log": {"time": [t for t, _, _ in self.log], "vehicle": [v for _, v, _ in self.log],
                                  "speed": [x for _, _, x in self.log]}}
 
