@@ -101,4 +101,8 @@ def test_monitor_finds_the_crossing_and_warns_ahead():
     assert at["recall"] == 1.0 and at["precision"] == 1.0 and at["false_alarms"] == 0
     assert at["lead_time_s"]["n"] == 1 and 4.0 <= at["lead_time_s"]["mean"] <= 4.8
     assert m["model"]["overall"]["pr_auc"] == pytest.approx(1.0) and m["cv"]["overall"]["pr_auc"] == pytest.approx(1.0)
+    # the model's mean path is scored as a deterministic warning too, and here it is CV's line
+    assert m["model_mean"]["overall"]["pr_auc"] == pytest.approx(1.0)
+    assert m["model_mean"]["overall"]["at"]["0.5"] == m["cv"]["overall"]["at"]["0.5"]
+    assert m["model_mean_vs_cv"]["reference_recall"] == 1.0
     assert "safety_ms" in loop.ticks[-1] and loop.ticks[15]["n_pairs"] == 1 and loop.ticks[-1]["n_pairs"] == 0  # 80 m apart
