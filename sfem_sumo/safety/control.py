@@ -1,4 +1,4 @@
-"""The SUMO side of safety: careless drivers, prediction-aware slowing, traffic statistics.
+"""The SUMO side of safety: careless drivers, prediction-aware control, traffic statistics.
 
 - :class:`Careless` - a share of the drivers (chosen by a hash of seed and vehicle id, so the
   same vehicles in an A/B pair of runs) ignore pedestrians, cyclists and right of way: set on
@@ -201,7 +201,8 @@ STOP_AT = ("here", "line")
 
 @dataclass
 class SlowDownPolicy:
-    """Slows vehicles with a predicted conflict with a VRU (see the module docstring)."""
+    """Acts on vehicles with a predicted conflict with a VRU: brakes them (``stop``, ``slow``)
+    or alerts their drivers (``alert``); see the module docstring and :class:`ControlConfig`."""
 
     sim: object
     cfg: ControlConfig = field(default_factory=lambda: ControlConfig(policy="slow"))
