@@ -120,6 +120,13 @@ def test_ab_travel_time_counts_trips_the_control_left_unfinished(tmp_path):
     assert (b["trips"], b["unfinished_on"], b["off_s"], b["on_s"]) == (2, 1, 15.0, 31.0)
     assert "with unfinished" in format_ab(t)
 
+    # a run still going (its conflicts are scored only when it ends) is refused, not read as zeros
+    from sfem_sumo.errors import UserError
+
+    (on / "metrics.json").write_text(json.dumps({"status": "running", "conflicts": {"partial": "scores are computed when the run ends"}}))
+    with pytest.raises(UserError, match="has not finished"):
+        compare_ab(off, on)
+
 
 def test_junction_max_ttc_holds_vehicles_inside_a_junction_only_for_imminent_conflicts():
     sim = RecordingSim()

@@ -286,8 +286,16 @@ def compare_ab(off_dir: Path, on_dir: Path) -> dict:
     run ends would otherwise look free); trips not yet begun in the control-on run are left out.
     """
 
-    a = json.loads((off_dir / "metrics.json").read_text()).get("conflicts", {})
-    b = json.loads((on_dir / "metrics.json").read_text()).get("conflicts", {})
+    docs = {}
+    for side, folder in (("off", off_dir), ("on", on_dir)):
+        try:
+            docs[side] = json.loads((folder / "metrics.json").read_text())
+        except (OSError, ValueError) as exc:
+            raise UserError(f"{folder}: no readable metrics.json ({exc}); is it a run folder?") from None
+        if "partial" in docs[side].get("conflicts", {}):
+            raise UserError(f"{folder}: the run has not finished (status {docs[side].get('status')!r}), so its "
+                            "conflicts are not scored yet; compare it once it has ended")
+    a, b = docs["off"].get("conflicts", {}), docs["on"].get("conflicts", {})
     rows = {}
 
     def row(name, va, vb):
@@ -317,7 +325,8 @@ def compare_ab(off_dir: Path, on_dir: Path) -> dict:
     so_far = dict(zip(ua.get("agent_id", []), ua.get("duration", []), strict=True))
     on_bounded = so_far | db
     bounded = _travel_rows(da, on_bounded, [k for k in da if k in on_bounded], unfinished=set(so_far) - set(db))
-    return {"off": str(off_dir), "on": str(on_dir), "rows": rows, "travel_time": travel,
+    return {"off": str(off_dir), "on": str(on_dir),
+            "status": {"off": docs["off"].get("status"), "on": docs["on"].get("status")}, "rows": rows, "travel_time": travel,
             "travel_time_with_unfinished": bounded,
             "control": _get(b, "control"), "careless": _get(b, "careless")}
 
