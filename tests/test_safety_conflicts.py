@@ -41,7 +41,16 @@ def oracle(pi, pj, kind, cfg=CFG):
     # separations count where the vehicle moves (i; for vehicle-vehicle either of them)
     counted = [seps[s] if moves(pi, s) or (kind == VEH_VEH and moves(pj, s)) else math.inf for s in range(S)]
     min_sep = min(counted[1:])
-    first = next((s for s in range(1, S) if counted[s] < dist), None)
+
+    def alongside(s):  # a walker moving alongside the vehicle: the conflict distance does not count
+        if kind != VEH_PED or not (moves(pi, s) and moves(pj, s)):
+            return False
+        ax, ay = pi[s][0] - pi[s - 1][0], pi[s][1] - pi[s - 1][1]
+        bx, by = pj[s][0] - pj[s - 1][0], pj[s][1] - pj[s - 1][1]
+        return abs(ax * by - ay * bx) < math.sin(math.radians(cfg.min_crossing_angle_deg)) * math.hypot(ax, ay) * math.hypot(bx, by)
+
+    close = [s for s in range(1, S) if (counted[s] < dist and not alongside(s)) or counted[s] < sev_d]
+    first = close[0] if close else None
     best = None  # (gap, later passage) in steps
     for s in range(S - 1):
         ax, ay = pi[s]
@@ -64,7 +73,7 @@ def oracle(pi, pj, kind, cfg=CFG):
                     best = cand
     pet = None if best is None else best[0] * cfg.dt
     pet_conflict = pet is not None and pet < cfg.pet and best[1] > 0
-    conflict = min_sep < dist or pet_conflict
+    conflict = first is not None or pet_conflict
     severe = min_sep < sev_d or (pet_conflict and pet < cfg.severe_pet)
     onsets = [s for s in (first, best[1] if pet_conflict else None) if s is not None]
     ttc = min(onsets) * cfg.dt if conflict else None
@@ -141,6 +150,19 @@ def test_standing_pedestrian_beside_the_road_and_ongoing():
     assert r.ongoing[0]
 
 
+def test_a_walker_alongside_the_road_is_no_conflict_a_close_pass_of_a_cyclist_is():
+    car = line((-20, 0), (10, 0))
+    for vx in (1.3, -1.3):  # on the pavement 1.7 m from the car's path, either direction; level at 2 s
+        r = check_against_oracle(car, line((-2 * vx, 1.7), (vx, 0)), VEH_PED)
+        assert not r.conflict[0] and r.min_sep[0] == pytest.approx(1.7)
+    r = check_against_oracle(car, line((-2.6, 0.8), (1.3, 0)), VEH_PED)  # 0.8 m: severe, alongside or not
+    assert r.conflict[0] and r.severe[0]
+    r = check_against_oracle(car, line((0, 1.7), (0, 0)), VEH_PED)  # standing at the kerb: counted
+    assert r.conflict[0] and not r.severe[0]
+    r = check_against_oracle(car, line((-8, 1.3), (4.0, 0)), VEH_CYC)  # a cyclist passed at 1.3 m
+    assert r.conflict[0] and not r.severe[0]
+
+
 def test_a_standing_vehicle_is_no_conflict_and_the_vehicle_comes_first():
     walker = line((-3.0, 0.5), (1.25, 0))  # walks past the car's front bumper, 0.5 m away
     waiting = line((0.0, 0.0), (0, 0))
@@ -173,7 +195,12 @@ def test_vectorised_detector_matches_the_loop_oracle_on_random_pairs():
     pi[rng.random(P) < 0.15] = start_i[:1, None]  # some vehicles stand still
     stop = rng.random(P) < 0.15  # and some stop half way
     pi[stop, 6:] = pi[stop, 6:7]
+    along = rng.random(P) < 0.25  # some walk (or ride) alongside, 0.5-3 m off the vehicle's line
+    offset = np.stack([-vel_i[:, 1], vel_i[:, 0]], 1) / np.linalg.norm(vel_i, axis=1)[:, None] * rng.uniform(0.5, 2.5, (P, 1))
+    lateral = start_i + offset + rng.uniform(-10, 10, (P, 1)) * vel_i / np.linalg.norm(vel_i, axis=1)[:, None]
+    pj[along] = (lateral[:, None] + t * (vel_i * rng.choice([-0.2, 0.15], (P, 1)))[:, None])[along]
     kind = rng.integers(0, 3, P)
+    kind[along & (rng.random(P) < 0.6)] = VEH_PED  # mostly walkers beside the road
     small = ConflictConfig(chunk_elements=5000)  # several chunks
     r = detect(pi, pj, kind, small)
     n_conf = 0

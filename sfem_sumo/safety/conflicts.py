@@ -18,6 +18,10 @@ Definitions (documented with their reasons in ``docs/safety.md``), for a pair of
   time between the two passages of the crossing point, minimised over the crossings.
 - **conflict**: ``d_min < distance`` of the pair kind, or ``PET < pet`` (SUMO SSM's default PET
   threshold, 2 s). **Severe**: ``d_min < severe_distance`` or ``PET < severe_pet`` (1 s).
+  For vehicle-pedestrian pairs the conflict distance (2 m) does not count at steps where the two
+  move alongside (both moving, directions within ``min_crossing_angle_deg`` of parallel or
+  opposite; :func:`alongside`): 2 m from a car's centreline is the pavement beside it; the
+  severe distance (1 m) always counts. (Cyclists passed closer than 1.5 m stay conflicts.)
 - **time to conflict**: the first step with a separation below ``distance``, or, for a crossing
   conflict, the time of the later passage of the crossing point, whichever is earlier.
 - **ongoing**: the pair is closer than ``distance`` already at step 0; such pairs are reported
@@ -264,20 +268,40 @@ def separations(pi: np.ndarray, pj: np.ndarray, kind: np.ndarray, cfg: ConflictC
     return sep[..., 0], np.where(moving, sep[..., 1:], np.inf)
 
 
+def alongside(pi: np.ndarray, pj: np.ndarray, kind: np.ndarray, cfg: ConflictConfig) -> np.ndarray:
+    """(..., P, S-1) bool: at step s (1..S-1) a vehicle-pedestrian pair moves alongside, both
+    moving (``cfg.moving_speed``) in directions within ``cfg.min_crossing_angle_deg`` of parallel
+    or opposite: a walker on the pavement beside the road. Other pair kinds: never."""
+    out = np.zeros(pi.shape[:-2] + (pi.shape[-2] - 1,), dtype=bool)
+    ped = np.asarray(kind) == VEH_PED
+    if not ped.any() or out.shape[-1] == 0:
+        return out
+    di = pi[..., 1:, :] - pi[..., :-1, :]  # (..., P, S-1, 2)
+    dj = pj[..., 1:, :] - pj[..., :-1, :]
+    li2 = di[..., 0] ** 2 + di[..., 1] ** 2
+    lj2 = dj[..., 0] ** 2 + dj[..., 1] ** 2
+    least2 = (cfg.moving_speed * cfg.dt) ** 2
+    cross = di[..., 0] * dj[..., 1] - di[..., 1] * dj[..., 0]  # |cross| = |di|·|dj|·sin(angle)
+    sin2 = np.sin(np.deg2rad(cfg.min_crossing_angle_deg)) ** 2
+    return ped[:, None] & (li2 > least2) & (lj2 > least2) & (cross * cross < sin2 * li2 * lj2)
+
+
 def _detect_chunk(pi, pj, kind, cfg: ConflictConfig) -> dict[str, np.ndarray]:
     dist_thr = np.asarray(cfg.distance)[kind]  # (P,)
     severe_thr = np.asarray(cfg.severe_distance)[kind]
     sep_now, sep = separations(pi, pj, kind, cfg)  # (..., P), (..., P, S-1)
     min_sep = sep.min(-1) if sep.shape[-1] else np.full(sep_now.shape, np.inf)
     ongoing = sep_now < dist_thr
-    close = sep < dist_thr[:, None]  # (..., P, S-1)
+    # the conflict distance counts unless a walker moves alongside the vehicle; the severe one always
+    near = np.where(alongside(pi, pj, kind, cfg), np.inf, sep)  # (..., P, S-1)
+    close = (near < dist_thr[:, None]) | (sep < severe_thr[:, None])  # (..., P, S-1)
     first_close = np.where(close.any(-1), np.argmax(close, axis=-1) + 1.0, np.inf)  # (..., P) steps
     best_gap, later = _crossings(pi, pj, cfg)  # (..., P) steps; inf/NaN without a crossing
     has_cross = np.isfinite(best_gap)
     pet = np.where(has_cross, best_gap * cfg.dt, np.nan)
     pet_s = np.where(has_cross, pet, np.inf)
     pet_conflict = has_cross & (pet_s < cfg.pet) & (later > 0)
-    conflict = (min_sep < dist_thr) | pet_conflict
+    conflict = close.any(-1) | pet_conflict
     severe = (min_sep < severe_thr) | (pet_conflict & (pet_s < cfg.severe_pet))
     onset = np.minimum(first_close, np.where(pet_conflict, later, np.inf))
     ttc = np.where(conflict, onset * cfg.dt, np.nan)
