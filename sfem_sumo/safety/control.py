@@ -70,11 +70,9 @@ class Careless:
     share: float
     seed: int = 0
     seen: set = field(default_factory=set)
-    chosen: int = 0
     considered: int = 0
     ignored_types: str | None = None
-
-    careless_ids: set = field(default_factory=set)
+    careless_ids: set = field(default_factory=set)  # the vehicles made careless
 
     def on_snapshot(self, snap) -> None:
         motor = np.isin(snap.class_id, [CAR, BUS, CART]) & ~snap.is_person
@@ -87,7 +85,6 @@ class Careless:
             self.considered += 1
             if _chosen(self.seed, str(vid), self.share) and self.make_careless(str(vid)):
                 self.careless_ids.add(str(vid))
-                self.chosen += 1
 
     def make_careless(self, vid: str) -> bool:
         """Set the careless driver's speed mode and ignored vTypes on ``vid``; False when gone."""
@@ -104,7 +101,7 @@ class Careless:
         return ok
 
     def summary(self) -> dict:
-        return {"share": self.share, "vehicles": self.considered, "careless": self.chosen,
+        return {"share": self.share, "vehicles": self.considered, "careless": len(self.careless_ids),
                 "speed_mode": CARELESS_SPEED_MODE, "ignored_types": self.ignored_types}
 
 
