@@ -8,7 +8,10 @@ A checkpoint is a plain dict of primitives and tensors, saved with ``torch.save`
 - ``class_names``: list of class names in id order;
 - ``units``: "px" or "m"; ``time_step``: seconds per step of the training data;
   ``meters_per_unit``: float or None (e.g. SDD's estimated scale, when known);
-- ``state_dict``; ``info``: free-form dict (training data, epoch, val metrics, ...).
+- ``state_dict``; ``info``: free-form dict (training data, epoch, val metrics, ...);
+- ``sampling_calibration`` (optional): the radial calibration of the ``calibrated`` sampling
+  scheme (:class:`sfem_sumo.nets.calibration.RadialCalibration` as plain tensors), written by
+  ``sfem-sumo calibrate``.
 """
 
 from __future__ import annotations
@@ -21,6 +24,7 @@ import torch
 
 from sfem_sumo.classes import CLASS_NAMES
 from sfem_sumo.errors import UserError
+from sfem_sumo.nets.calibration import RadialCalibration
 
 FORMAT = "sfem-sumo-checkpoint"
 FORMAT_VERSION = 1
@@ -41,6 +45,8 @@ class LoadedCheckpoint:
     data: DataSpec
     info: dict = field(default_factory=dict)
     model_name: str = "SFEMGCN"
+    #: the ``calibrated`` sampling scheme's table, when the checkpoint carries one
+    calibration: RadialCalibration | None = None
 
 
 def build_model(name: str, config: dict) -> torch.nn.Module:
@@ -50,8 +56,14 @@ def build_model(name: str, config: dict) -> torch.nn.Module:
     return build(name, config)
 
 
-def save_checkpoint(path: str | Path, model: torch.nn.Module, data: DataSpec, info: dict | None = None) -> None:
-    """Write a checkpoint atomically."""
+def save_checkpoint(
+    path: str | Path,
+    model: torch.nn.Module,
+    data: DataSpec,
+    info: dict | None = None,
+    calibration: RadialCalibration | None = None,
+) -> None:
+    """Write a checkpoint atomically (with ``calibration``, for the ``calibrated`` sampling scheme)."""
     path = Path(path)
     payload = {
         "format": FORMAT,
@@ -65,6 +77,8 @@ def save_checkpoint(path: str | Path, model: torch.nn.Module, data: DataSpec, in
         "state_dict": {k: v.detach().cpu() for k, v in model.state_dict().items()},
         "info": info or {},
     }
+    if calibration is not None:
+        payload["sampling_calibration"] = calibration.to_dict()
     tmp = path.with_name(path.name + ".part")
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
@@ -110,7 +124,25 @@ def load_checkpoint(path: str | Path, device: str | torch.device = "cpu") -> Loa
     data = DataSpec(
         units=payload["units"], time_step=float(payload["time_step"]), meters_per_unit=payload.get("meters_per_unit")
     )
-    return LoadedCheckpoint(model=model, data=data, info=dict(payload.get("info", {})), model_name=payload["model"])
+    return LoadedCheckpoint(
+        model=model, data=data, info=dict(payload.get("info", {})), model_name=payload["model"],
+        calibration=_calibration(path, payload, model),
+    )
+
+
+def _calibration(path: Path, payload: dict, model: torch.nn.Module) -> RadialCalibration | None:
+    """The checkpoint's sampling calibration, checked against the model; ``UserError`` if malformed."""
+    stored = payload.get("sampling_calibration")
+    if stored is None:
+        return None
+    try:
+        cal = RadialCalibration.from_dict(stored)
+    except (KeyError, TypeError, AttributeError, ValueError) as exc:
+        raise UserError(f"{path}: checkpoint sampling_calibration is malformed ({exc})") from None
+    pred_len = getattr(model.cfg, "pred_len", cal.n_steps)
+    if cal.n_steps != int(pred_len):
+        raise UserError(f"{path}: sampling_calibration covers {cal.n_steps} steps, the model predicts {pred_len}")
+    return cal
 
 
 #: required fields of a checkpoint and the types they must have

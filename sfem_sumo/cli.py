@@ -23,6 +23,7 @@ COMMAND_MODULES = (
     "sfem_sumo.commands.synth",
     "sfem_sumo.commands.train",
     "sfem_sumo.commands.evaluate",
+    "sfem_sumo.commands.calibrate",
     "sfem_sumo.commands.sdd",
     "sfem_sumo.commands.report",
 )
@@ -101,6 +102,12 @@ def _main(argv: list[str] | None) -> int:
     except KeyboardInterrupt:
         print("sfem-sumo: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # output piped into `head` and the like: stop quietly, as Unix tools do
+        import os
+
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())  # the interpreter's final flush must not fail again
+        return 141
 
 
 if __name__ == "__main__":

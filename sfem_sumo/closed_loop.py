@@ -31,7 +31,6 @@ import numpy as np
 
 from sfem_sumo.classes import CLASS_NAMES, NUM_CLASSES
 from sfem_sumo.errors import Terminated, UserError
-from sfem_sumo.nets.gaussian import DEFAULT_SAMPLING
 from sfem_sumo.run_folder import RunWriter, StopSignals, prepare_out, write_json
 from sfem_sumo.safety.control import ControlConfig
 
@@ -485,7 +484,7 @@ class RunConfig:
     out: str
     duration: float | None = None
     samples: int = 20
-    sampling: str = DEFAULT_SAMPLING  # how the K paths' normals are tied over time (nets.gaussian)
+    sampling: str | None = None  # how the K paths are drawn (nets.gaussian); None: the checkpoint's default
     backend: str = "libsumo"
     gui: bool = False
     region: tuple[float, float, float, float] | None = None

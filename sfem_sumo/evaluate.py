@@ -43,10 +43,12 @@ def predict_windows(
     batch_size: int = 1024,
     device: str | torch.device = "cpu",
     sampling: str = DEFAULT_SAMPLING,
+    calibration=None,
 ) -> WindowPredictions:
     """Predict every window of ``ws``; seeded so the same call gives the same samples.
 
-    ``sampling``: one of :data:`sfem_sumo.nets.gaussian.SAMPLING_SCHEMES`. Batches hold at most
+    ``sampling``: one of :data:`sfem_sumo.nets.gaussian.SAMPLING_SCHEMES` (``calibrated`` needs
+    the checkpoint's ``calibration``). Batches hold at most
     ``batch_size`` windows and at most :data:`MAX_PAIRS_PER_WINDOW` ``* batch_size`` padded agent
     pairs, so large scenes (hundreds of agents) are predicted in shorter batches."""
     model.eval()
@@ -60,7 +62,7 @@ def predict_windows(
     scale = model.cfg.coord_scale
     for idx in bucketed_batches(ws.window_sizes, batch_size, max_pairs=batch_size * MAX_PAIRS_PER_WINDOW):
         batch = collate_windows(ws, idx).to(device)
-        pred = predict_batch(model, batch, n_samples, gen, sampling)
+        pred = predict_batch(model, batch, n_samples, gen, sampling, calibration)
         m = batch.mask.cpu().numpy()  # (B, N)
         flat = batch.agent_index.cpu().numpy()[m]  # (a,)
         mean[flat] = pred.mean.permute(0, 2, 1, 3).cpu().numpy()[m]
@@ -85,6 +87,7 @@ def evaluate_model(
     batch_size: int = 1024,
     device: str | torch.device = "cpu",
     sampling: str = DEFAULT_SAMPLING,
+    calibration=None,
 ) -> tuple[dict, WindowPredictions]:
     """Metrics over ``seeds`` evaluation seeds (0..seeds-1) as mean and spread.
 
@@ -92,7 +95,7 @@ def evaluate_model(
     """
     runs, first = [], None
     for seed in range(seeds):
-        pred = predict_windows(model, ws, n_samples, seed, batch_size, device, sampling)
+        pred = predict_windows(model, ws, n_samples, seed, batch_size, device, sampling, calibration)
         runs.append(evaluate_predictions(ws, pred))
         if first is None:
             first = pred

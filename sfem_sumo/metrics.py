@@ -10,6 +10,10 @@ Definitions (all in data units; pixels for SDD):
 - ``joint_mADE``/``joint_mFDE``: one sample index per *scene* (window): the k minimising the
   scene's mean ADE (resp. FDE); then averaged over agents.
 - ``ADE``/``FDE``: error of the predicted mean trajectory.
+- ``ES``: the energy score of the K samples, ``mean_k |s_k − y| − ½ mean_{k≠l} |s_k − s_l|`` per
+  future step, averaged over the steps (lower is better). Unlike aADE (minimised by putting
+  every sample on the median) and mADE (rewarded by spreading them), it is a *proper* scoring
+  rule: its expectation is lowest when the samples come from the true distribution. NaN for K < 2.
 
 Everything is computed on whole arrays: no Python loop over agents or windows.
 """
@@ -20,13 +24,30 @@ import numpy as np
 
 from sfem_sumo.classes import CLASS_NAMES
 
-METRIC_KEYS = ("mADE", "mFDE", "aADE", "aFDE", "joint_mADE", "joint_mFDE", "ADE", "FDE", "NLL")
+METRIC_KEYS = ("mADE", "mFDE", "aADE", "aFDE", "joint_mADE", "joint_mFDE", "ADE", "FDE", "NLL", "ES")
 
 
 def sample_errors(samples: np.ndarray, truth: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Per-sample ADE and FDE. samples (K, A, T, 2), truth (A, T, 2) -> (K, A), (K, A)."""
     err = np.sqrt(((samples - truth[None]) ** 2).sum(-1))  # (K, A, T)
     return err.mean(-1), err[..., -1]
+
+
+def energy_scores(samples: np.ndarray, truth: np.ndarray, chunk: int = 2048) -> np.ndarray:
+    """Energy score per agent, averaged over steps. samples (K, A, T, 2), truth (A, T, 2) -> (A,).
+
+    ``mean_k |s_k − y| − ½ · 2/(K(K−1)) Σ_{k<l} |s_k − s_l|`` at each step; NaN when K < 2."""
+    K, A = samples.shape[:2]
+    if K < 2:
+        return np.full(A, np.nan)
+    k, l = np.triu_indices(K, 1)  # the K(K-1)/2 pairs
+    out = np.empty(A, dtype=np.float64)
+    for a in range(0, A, chunk):  # bounded memory: (pairs, chunk, T) at a time
+        s, y = samples[:, a : a + chunk], truth[a : a + chunk]
+        to_truth = np.sqrt(((s - y[None]) ** 2).sum(-1)).mean(0)  # (a, T)
+        between = np.sqrt(((s[k] - s[l]) ** 2).sum(-1)).mean(0)  # (a, T) mean over pairs k < l
+        out[a : a + chunk] = (to_truth - 0.5 * between).mean(-1)
+    return out
 
 
 def joint_best(errors: np.ndarray, window_of_agent: np.ndarray, n_windows: int) -> np.ndarray:
@@ -75,6 +96,7 @@ def agent_metrics(
         "ADE": mean_err.mean(-1),
         "FDE": mean_err[:, -1],
         "NLL": np.full(truth.shape[0], np.nan) if nll is None else np.asarray(nll, dtype=np.float64),
+        "ES": energy_scores(samples, truth),
     }
 
 

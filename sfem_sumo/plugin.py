@@ -104,9 +104,9 @@ class SFEMPredictor:
             samples: K samples per agent.
             radius, max_scene: neighbourhood partition (see :mod:`sfem_sumo.partition`).
             seed: sampling seed.
-            sampling: how the K paths' normals are tied over time (one of
-                :data:`sfem_sumo.nets.gaussian.SAMPLING_SCHEMES`; default: the product default,
-                :data:`~sfem_sumo.nets.gaussian.DEFAULT_SAMPLING`).
+            sampling: how the K paths are drawn (one of
+                :data:`sfem_sumo.nets.gaussian.SAMPLING_SCHEMES`; default: the checkpoint's, see
+                :func:`~sfem_sumo.nets.gaussian.default_sampling`).
             predictor: a ready :class:`~sfem_sumo.predict.Predictor` (then ``checkpoint``,
                 ``samples``, ``radius``, ``max_scene``, ``seed`` and ``sampling`` are ignored).
         """
@@ -115,10 +115,8 @@ class SFEMPredictor:
             from sfem_sumo.resources import default_checkpoint
 
             path = Path(checkpoint) if checkpoint is not None else default_checkpoint()
-            from sfem_sumo.nets.gaussian import DEFAULT_SAMPLING
-
             predictor = Predictor.from_checkpoint(
-                path, samples=samples, radius=radius, max_scene=max_scene, seed=seed, sampling=sampling or DEFAULT_SAMPLING
+                path, samples=samples, radius=radius, max_scene=max_scene, seed=seed, sampling=sampling
             )
         return cls(Simulator.attach(module), predictor)
 

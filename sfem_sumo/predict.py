@@ -19,6 +19,7 @@ from sfem_sumo.errors import UserError
 from sfem_sumo.nets.gaussian import (
     DEFAULT_SAMPLING,
     check_sampling,
+    default_sampling,
     gaussian_nll,
     sample_displacements,
     sample_paths,
@@ -48,18 +49,20 @@ def predict_batch(
     n_samples: int,
     generator: torch.Generator | None = None,
     sampling: str = DEFAULT_SAMPLING,
+    calibration=None,
 ) -> Prediction:
     """Run the model on a batch (no grad) and integrate displacements from the last observation.
 
     ``sampling``: how the K paths' normals are tied over time (see
-    :data:`sfem_sumo.nets.gaussian.SAMPLING_SCHEMES`)."""
+    :data:`sfem_sumo.nets.gaussian.SAMPLING_SCHEMES`); ``calibration``: the checkpoint's
+    :class:`~sfem_sumo.nets.calibration.RadialCalibration` (needed by ``calibrated``)."""
     scale = model.cfg.coord_scale
     with torch.no_grad():
         raw = model(batch.obs, batch.class_id, batch.mask)  # (B, T, N, 5)
         last = batch.obs[:, -1:]  # (B, 1, N, 2)
         mean = last + torch.cumsum(raw[..., :2], dim=1) * scale
         if n_samples > 0:
-            disp = sample_displacements(raw, n_samples, generator, sampling)  # (K, B, T, N, 2)
+            disp = sample_displacements(raw, n_samples, generator, sampling, calibration, batch.class_id)  # (K, B, T, N, 2)
             samples = last[None] + torch.cumsum(disp, dim=2) * scale
         else:
             samples = mean.new_zeros((0, *mean.shape))
@@ -158,15 +161,21 @@ class Predictor:
         fold: bool = True,
         flat: bool = True,
         prefetch_normals: bool = True,
-        sampling: str = DEFAULT_SAMPLING,
+        sampling: str | None = None,
+        calibration=None,
     ):
         if samples < 0:
             raise UserError("the number of samples must be >= 0")
         try:
-            #: how the K paths' normals are tied over time (:data:`~sfem_sumo.nets.gaussian.SAMPLING_SCHEMES`)
-            self.sampling = check_sampling(sampling)
+            #: how the K paths' normals are tied over time (:data:`~sfem_sumo.nets.gaussian.SAMPLING_SCHEMES`);
+            #: default ``calibrated`` when a ``calibration`` is given, else ``sobol``
+            self.sampling = check_sampling(default_sampling(calibration) if sampling is None else sampling)
         except ValueError as exc:
             raise UserError(str(exc)) from None
+        if self.sampling == "calibrated" and calibration is None:
+            raise UserError("sampling 'calibrated' needs a checkpoint with a sampling calibration (`sfem-sumo calibrate`)")
+        #: the checkpoint's :class:`~sfem_sumo.nets.calibration.RadialCalibration`, or None
+        self.calibration = calibration
         if radius is not None and not radius > 0:
             raise UserError(f"radius must be positive, got {radius}")
         if data.units not in ("m", "px"):
@@ -184,7 +193,7 @@ class Predictor:
         #: the samples' standard normals, drawn one chunk ahead on a helper thread (``prefetch_normals``);
         #: none for ``sobol``, whose points come from ``generator`` on the calling thread (sharing
         #: one generator between two threads would make the draws depend on timing)
-        pseudo_random = samples > 0 and self.sampling != "sobol"
+        pseudo_random = samples > 0 and self.sampling not in ("sobol", "calibrated")
         self.normals = NormalStream(self.generator, background=prefetch_normals) if pseudo_random else None
         cfg = model.cfg
         self.obs_len, self.pred_len = int(cfg.obs_len), int(cfg.pred_len)
@@ -252,7 +261,7 @@ class Predictor:
         ckpt = load_checkpoint(path, device)
         if not hasattr(ckpt.model, "cfg") or not hasattr(ckpt.model.cfg, "obs_len"):
             raise UserError(f"{path}: model {ckpt.model_name} has no trajectory config")
-        predictor = cls(ckpt.model, ckpt.data, **kwargs)
+        predictor = cls(ckpt.model, ckpt.data, calibration=ckpt.calibration, **kwargs)
         predictor.info = dict(ckpt.info)
         # A model trained on radius neighbourhoods (``sfem-sumo train --scene-radius``) always
         # predicts on neighbourhoods, as it was trained; one trained on whole scenes (SDD) sees
@@ -392,7 +401,8 @@ class Predictor:
             # metres models on the tick grid: paths start straight at SUMO coordinates
             start = cur + torch.from_numpy(origin[scene].astype(np.float32)) if identity and same_grid else cur
             samp_m = sample_paths(
-                raw[:, :T] if same_grid else raw, K, self.generator, coord_scale, start, self.normals, self.sampling
+                raw[:, :T] if same_grid else raw, K, self.generator, coord_scale, start, self.normals, self.sampling,
+                self.calibration, torch.from_numpy(class_id),
             ).numpy()
         else:
             samp_m = np.zeros((0, A, self.pred_len, 2), dtype=np.float32)

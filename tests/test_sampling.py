@@ -18,10 +18,16 @@ from sfem_sumo.nets.gaussian import (
     sample_paths,
     standard_normals,
 )
+from sfem_sumo.nets.calibration import RadialCalibration
 from sfem_sumo.nets.sfem_gcn import SFEMGCNConfig
 from sfem_sumo.predict import predict_batch
 
 LOG_SIGMA = (math.log(0.3), math.log(0.2))
+
+
+def calibration_for(scheme: str, n_steps: int = 12) -> RadialCalibration | None:
+    """The calibration a scheme needs: the Gaussian's own radius law for ``calibrated``."""
+    return RadialCalibration.identity(n_steps) if scheme == "calibrated" else None
 
 
 def constant_raw(shape: tuple[int, ...], mu=(1.0, -0.5), log_sigma=LOG_SIGMA, r=0.4) -> torch.Tensor:
@@ -43,7 +49,7 @@ class FixedHead(nn.Module):
 
 
 def test_unknown_scheme_is_refused():
-    with pytest.raises(ValueError, match="independent, shared, correlated, sobol"):
+    with pytest.raises(ValueError, match="independent, shared, correlated, sobol, calibrated"):
         check_sampling("antithetic")
 
 
@@ -57,7 +63,8 @@ def test_evaluation_path_integrates_steps_from_the_last_observation(scheme: str)
     obs[:, -1] = torch.tensor([5.0, 7.0])
     batch = Batch(obs, torch.zeros((B, T, N, 2)), torch.zeros((B, N), dtype=torch.long),
                   torch.ones((B, N), dtype=torch.bool), torch.zeros((B, N), dtype=torch.long))
-    pred = predict_batch(FixedHead(raw, coord_scale=10.0), batch, 4, torch.Generator().manual_seed(0), scheme)
+    pred = predict_batch(FixedHead(raw, coord_scale=10.0), batch, 4, torch.Generator().manual_seed(0), scheme,
+                         calibration_for(scheme))
     steps = torch.arange(1, T + 1, dtype=torch.float32)[:, None]  # (T, 1)
     expected = torch.tensor([5.0, 7.0]) + 10.0 * steps * torch.tensor([1.0, -0.5])  # (T, 2)
     assert torch.allclose(pred.mean[0, :, 0], expected, atol=1e-4)
@@ -142,9 +149,10 @@ def test_sobol_samples_cover_the_distribution_evenly():
 
 def test_same_seed_same_samples():
     raw = constant_raw((3, 12))
+    cls = torch.zeros(3, dtype=torch.long)
     for scheme in SAMPLING_SCHEMES:
-        a = sample_paths(raw, 5, torch.Generator().manual_seed(9), scheme=scheme)
-        b = sample_paths(raw, 5, torch.Generator().manual_seed(9), scheme=scheme)
+        a = sample_paths(raw, 5, torch.Generator().manual_seed(9), scheme=scheme, calibration=calibration_for(scheme), class_id=cls)
+        b = sample_paths(raw, 5, torch.Generator().manual_seed(9), scheme=scheme, calibration=calibration_for(scheme), class_id=cls)
         assert torch.equal(a, b)
 
 
@@ -176,7 +184,7 @@ def test_live_predictor_is_reproducible_for_every_scheme(scheme: str):
     cls = rng.integers(0, 4, 30)
     runs = []
     for _ in range(2):
-        p = Predictor(model, data, samples=6, seed=3, sampling=scheme)
+        p = Predictor(model, data, samples=6, seed=3, sampling=scheme, calibration=calibration_for(scheme))
         runs.append([p.predict(hist, cls).samples for _ in range(3)])
     for a, b in zip(*runs):
         assert np.array_equal(a, b)

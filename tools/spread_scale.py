@@ -4,7 +4,11 @@ Scales every predicted σ of a checkpoint by τ at sampling time (``log σ + log
 output; the mean is untouched) and prints mADE/mFDE/aADE/aFDE per τ, on the windows given
 (use val: this is for choosing, and docs/results.md reports the result)::
 
-    python tools/spread_scale.py --checkpoint model/sfem_gcn_sdd.pt --data ../shared/sdd/val --tau 1,0.9,0.8,0.7
+    python tools/spread_scale.py --checkpoint model/sfem_gcn_sdd.pt --data ../shared/sdd/val --tau 1,0.9,0.8,0.7 --sampling sobol
+    python tools/spread_scale.py --checkpoint model/sfem_gcn_sdd.pt --data ../shared/sdd/val --tau 1,0.8,0.6,0.5 --sampling calibrated
+
+(with ``calibrated`` the checkpoint's calibration radii are in units of the predicted σ, so the
+paths' offsets scale by τ too).
 """
 
 from __future__ import annotations
@@ -39,16 +43,19 @@ def main() -> None:
     p.add_argument("--data", type=Path, required=True)
     p.add_argument("--tau", default="1,0.9,0.8,0.7")
     p.add_argument("--seeds", type=int, default=2)
-    p.add_argument("--sampling", default="sobol")
+    p.add_argument("--sampling", default="sobol", help="a scheme of sfem_sumo.nets.gaussian (calibrated: the checkpoint's)")
     a = p.parse_args()
     torch.set_num_threads(1)
     ck = load_checkpoint(a.checkpoint)
     ws, _ = windows_in_model_units([a.data], ck.data, None)
-    print(f"{'tau':>5} {'mADE':>7} {'mFDE':>7} {'aADE':>7} {'aFDE':>7} {'ADE':>7}")
+    keys = ("mADE", "mFDE", "aADE", "aFDE", "ES", "ADE")
+    print(f"{'tau':>5}" + "".join(f" {k:>7}" for k in keys))
     for tau in (float(t) for t in a.tau.split(",")):
-        summary, _ = evaluate_model(SpreadScaled(ck.model, tau).eval(), ws, 20, a.seeds, 1024, "cpu", a.sampling)
+        summary, _ = evaluate_model(
+            SpreadScaled(ck.model, tau).eval(), ws, 20, a.seeds, 1024, "cpu", a.sampling, ck.calibration
+        )
         o = summary["overall"]
-        print(f"{tau:5.2f}" + "".join(f" {o[k]['mean']:7.3f}" for k in ("mADE", "mFDE", "aADE", "aFDE", "ADE")), flush=True)
+        print(f"{tau:5.2f}" + "".join(f" {o[k]['mean']:7.3f}" for k in keys), flush=True)
 
 
 if __name__ == "__main__":

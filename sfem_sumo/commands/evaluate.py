@@ -23,7 +23,7 @@ from sfem_sumo.errors import UserError
 from sfem_sumo.evaluate import evaluate_model
 from sfem_sumo.kinematic import CV_STEPS, constant_velocity_baselines
 from sfem_sumo.metrics import METRIC_KEYS
-from sfem_sumo.nets.gaussian import DEFAULT_SAMPLING, SAMPLING_SCHEMES
+from sfem_sumo.nets.gaussian import DEFAULT_SAMPLING, SAMPLING_SCHEMES, default_sampling
 from sfem_sumo.nets.sfem_gcn import count_parameters
 
 
@@ -33,9 +33,11 @@ def add_parser(sub) -> None:
     p.add_argument("--data", required=True, type=Path, nargs="+", metavar="DIR", help="folder(s) of trajectory files (e.g. the test split)")
     p.add_argument("--samples", type=int, default=20, help="K samples per agent (default 20)")
     p.add_argument("--seeds", type=int, default=5, help="evaluation seeds 0..N-1 (default 5)")
-    p.add_argument("--sampling", choices=SAMPLING_SCHEMES, default=DEFAULT_SAMPLING,
-                   help="how the K paths' normals are tied over time: independent per step (the paper), "
-                        f"correlated (one draw per path), sobol (correlated, quasi-random); default {DEFAULT_SAMPLING}")
+    p.add_argument("--sampling", choices=SAMPLING_SCHEMES, default=None,
+                   help="how the K paths are drawn: independent per step (the paper), correlated (one draw "
+                        "per path), sobol (correlated, quasi-random), calibrated (sobol with the radius law "
+                        "fitted by `sfem-sumo calibrate`); default: calibrated for a checkpoint that has a "
+                        f"calibration, else {DEFAULT_SAMPLING}")
     p.add_argument("--json", type=Path, default=None, help="write the metrics as JSON here")
     p.add_argument("--save-samples", type=Path, default=None, metavar="OUT.npz", help="write arrays to recompute every metric")
     p.add_argument("--batch-size", type=int, default=1024, help="windows per forward pass")
@@ -92,6 +94,19 @@ def windows_in_model_units(dirs: list[Path], model: DataSpec, cache_dir: Path | 
     return concat_windows([p[0] for p in parts]), parts[0][1]
 
 
+def resolve_sampling(requested: str | None, calibration, checkpoint: Path) -> str:
+    """``--sampling`` as given, or the checkpoint's default; ``UserError`` for ``calibrated``
+    on a checkpoint without a calibration."""
+    if requested is None:
+        return default_sampling(calibration)
+    if requested == "calibrated" and calibration is None:
+        raise UserError(
+            f"--sampling calibrated: {checkpoint} has no sampling calibration; fit one with "
+            f"`sfem-sumo calibrate --checkpoint {checkpoint} --data TRAIN_DIR`"
+        )
+    return requested
+
+
 def run(args: argparse.Namespace) -> int:
     from sfem_sumo.closed_loop import check_memory
     from sfem_sumo.run_folder import check_writable, write_json
@@ -107,6 +122,7 @@ def run(args: argparse.Namespace) -> int:
             check_writable(path.parent if str(path.parent) else Path("."), f"{option} folder")
     ckpt = load_checkpoint(args.checkpoint, args.device)
     model = ckpt.model
+    args.sampling = resolve_sampling(args.sampling, ckpt.calibration, args.checkpoint)
     ws, units_note = windows_in_model_units(args.data, ckpt.data, args.cache_dir)
     if args.window_stride > 1:
         ws = thin_windows(ws, args.window_stride)
@@ -120,7 +136,9 @@ def run(args: argparse.Namespace) -> int:
     check_memory(2 * args.samples * ws.n_agents * ws.config.pred_len * 2 * 4,
                  f"--samples {args.samples} for {ws.n_agents:,} agents")
     t0 = time.perf_counter()
-    summary, first = evaluate_model(model, ws, args.samples, args.seeds, args.batch_size, args.device, args.sampling)
+    summary, first = evaluate_model(
+        model, ws, args.samples, args.seeds, args.batch_size, args.device, args.sampling, ckpt.calibration
+    )
     seconds = time.perf_counter() - t0
     result = {
         **summary,

@@ -53,9 +53,11 @@ def add_parser(sub) -> None:
     p.add_argument("--duration", type=float, default=None, metavar="SECONDS",
                    help="simulated seconds from the config's begin (default: as the config says)")
     p.add_argument("--samples", type=int, default=20, metavar="K", help="samples per agent (default 20)")
-    p.add_argument("--sampling", choices=SAMPLING_SCHEMES, default=DEFAULT_SAMPLING,
-                   help="how the K paths' normals are tied over time: independent per step (the paper), "
-                        f"correlated (one draw per path), sobol (correlated, quasi-random); default {DEFAULT_SAMPLING}")
+    p.add_argument("--sampling", choices=SAMPLING_SCHEMES, default=None,
+                   help="how the K paths are drawn: independent per step (the paper), correlated (one draw "
+                        "per path), sobol (correlated, quasi-random), calibrated (sobol with the checkpoint's "
+                        "fitted radius law); default: calibrated for a checkpoint with a calibration "
+                        f"(`sfem-sumo calibrate`), else {DEFAULT_SAMPLING}")
     p.add_argument("--backend", choices=("libsumo", "traci"), default=None,
                    help="SUMO interface (default libsumo; traci with --gui)")
     p.add_argument("--gui", action="store_true", help="run sumo-gui and draw predicted trajectories")

@@ -19,6 +19,10 @@ Sampling schemes (:data:`SAMPLING_SCHEMES`), all from the same per-step Gaussian
 - ``sobol``: ``correlated`` with the K pairs of each agent a scrambled Sobol set
   (``torch.quasirandom.SobolEngine``), shifted modulo 1 per agent (Cranley-Patterson rotation)
   and mapped through the inverse normal CDF: the K samples cover the distribution evenly.
+- ``calibrated``: ``sobol`` with each path's radius moved to the quantiles of the true normalised
+  radius fitted on the checkpoint's training data (:mod:`sfem_sumo.nets.calibration`): same
+  mean, covariance shape and directions, a radius law measured instead of assumed. Needs a
+  checkpoint with a calibration (``sfem-sumo calibrate``).
 """
 
 from __future__ import annotations
@@ -55,8 +59,10 @@ def gaussian_nll(raw: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
 
 
 #: Names of the sampling schemes, the paper's first.
-SAMPLING_SCHEMES = ("independent", "shared", "correlated", "sobol")
-#: The product default (``evaluate``, ``run``, the plugin), chosen on SDD val (docs/results.md).
+SAMPLING_SCHEMES = ("independent", "shared", "correlated", "sobol", "calibrated")
+#: The product default for a checkpoint without a calibration (``evaluate``, ``run``, the
+#: plugin), chosen on SDD val (docs/results.md); checkpoints with one default to ``calibrated``
+#: (:func:`default_sampling`).
 DEFAULT_SAMPLING = "sobol"
 
 
@@ -65,6 +71,12 @@ def check_sampling(scheme: str) -> str:
     if scheme not in SAMPLING_SCHEMES:
         raise ValueError(f"unknown sampling scheme {scheme!r}; choose one of {', '.join(SAMPLING_SCHEMES)}")
     return scheme
+
+
+def default_sampling(calibration) -> str:
+    """The product default: ``calibrated`` when the checkpoint carries a calibration, else
+    :data:`DEFAULT_SAMPLING` (chosen on SDD val by the energy score, docs/results.md)."""
+    return "calibrated" if calibration is not None else DEFAULT_SAMPLING
 
 
 def _sobol_normals(n_samples: int, n_agents: int, generator: torch.Generator | None) -> torch.Tensor:
@@ -93,7 +105,7 @@ def standard_normals(
     Returns:
         (2, K, A, T) float32 for ``independent``; (2, K, A, 1) for the others (one per path).
     """
-    if check_sampling(scheme) == "sobol":
+    if check_sampling(scheme) in ("sobol", "calibrated"):
         return _sobol_normals(n_samples, n_agents, generator)[..., None]
     shape = (2, n_samples, n_agents, n_steps if scheme == "independent" else 1)
     return normals.take(shape) if normals is not None else torch.randn(shape, generator=generator)
@@ -119,15 +131,28 @@ def path_factors(sigma: torch.Tensor, rho: torch.Tensor, scheme: str) -> tuple[t
     return f11, f21, f22
 
 
+def _needs_calibration(scheme: str, calibration, class_id) -> None:
+    if scheme == "calibrated" and (calibration is None or class_id is None):
+        raise ValueError("the calibrated scheme needs the checkpoint's calibration and the agents' class ids")
+
+
 def sample_displacements(
-    raw: torch.Tensor, n_samples: int, generator: torch.Generator | None, scheme: str = "independent"
+    raw: torch.Tensor,
+    n_samples: int,
+    generator: torch.Generator | None,
+    scheme: str = "independent",
+    calibration=None,
+    class_id: torch.Tensor | None = None,
 ) -> torch.Tensor:
     """K samples of each step's displacement. raw (B, T, N, 5) -> (K, B, T, N, 2).
 
     ``independent`` draws exactly ``torch.randn((K, B, T, N, 2))`` (the earlier stream); the
     other schemes draw one normal pair per path (see :data:`SAMPLING_SCHEMES`) and return the
     differences of consecutive sampled positions, so a cumulative sum gives the paths.
+    ``calibrated`` needs ``calibration`` (a :class:`~sfem_sumo.nets.calibration.RadialCalibration`)
+    and ``class_id`` (B, N).
     """
+    _needs_calibration(check_sampling(scheme), calibration, class_id)
     mu, sigma, rho = split_params(raw)
     if check_sampling(scheme) == "independent":
         eps = torch.randn((n_samples, *mu.shape), generator=generator, dtype=mu.dtype, device=mu.device)
@@ -141,6 +166,11 @@ def sample_displacements(
     f11, f21, f22 = (f.transpose(1, 2) for f in (f11, f21, f22))  # (B, T, N)
     off_x = f11 * e[0]  # (K, B, T, N)
     off_y = f21 * e[0] + f22 * e[1]
+    if scheme == "calibrated":
+        flat = e.reshape(2, n_samples, B * N)  # (2, K, B·N), b-major as drawn
+        g = calibration.radius_factors(flat, class_id.reshape(-1), T)  # (K, B·N, T)
+        g = g.reshape(n_samples, B, N, T).transpose(2, 3).to(dtype=mu.dtype)  # (K, B, T, N)
+        off_x, off_y = off_x * g, off_y * g
     pos = torch.stack((off_x, off_y), dim=-1) + mu.cumsum(1)  # (K, B, T, N, 2) relative positions
     return torch.diff(pos, dim=2, prepend=torch.zeros_like(pos[:, :, :1]))
 
@@ -153,6 +183,8 @@ def sample_paths(
     start: torch.Tensor | None = None,
     normals=None,
     scheme: str = "independent",
+    calibration=None,
+    class_id: torch.Tensor | None = None,
 ) -> torch.Tensor:
     """K sampled paths of A agents (the live loop's layout).
 
@@ -171,10 +203,13 @@ def sample_paths(
         normals: a :class:`~sfem_sumo.rng.NormalStream` to take the standard normals from
             (default: ``torch.randn`` with ``generator``).
         scheme: how the paths' normals are tied over time (:data:`SAMPLING_SCHEMES`).
+        calibration, class_id: for ``calibrated``, the checkpoint's
+            :class:`~sfem_sumo.nets.calibration.RadialCalibration` and (A,) class ids.
 
     Returns:
         (K, A, T, 2) positions, data units.
     """
+    _needs_calibration(check_sampling(scheme), calibration, class_id)
     mu, sigma, rho = split_params(raw)  # (A, T, 2), (A, T, 2), (A, T)
     base = mu * scale  # (A, T, 2)
     if start is not None:
@@ -195,7 +230,11 @@ def sample_paths(
         return out
     f11, f21, f22 = (f * scale for f in path_factors(sigma, rho, scheme))  # (A, T) each
     mean = base.cumsum(1)  # (A, T, 2)
+    e0, e1 = eps[0], eps[1]  # (K, A, 1) each
+    if scheme == "calibrated":  # each path's radius moved to its calibrated quantile, step by step
+        g = calibration.radius_factors(eps[..., 0], class_id, T).to(dtype=mu.dtype)  # (K, A, T)
+        e0, e1 = e0 * g, e1 * g  # (K, A, T)
     # two contiguous passes over (K, A, T, 2): position = mean + ε0 (f11, f21) + ε1 (0, f22)
-    torch.addcmul(mean, eps[0][..., None], torch.stack([f11, f21], dim=-1), out=out)  # eps[0][..., None]: (K, A, 1, 1)
-    out.addcmul_(eps[1][..., None], torch.stack([torch.zeros_like(f22), f22], dim=-1))
+    torch.addcmul(mean, e0[..., None], torch.stack([f11, f21], dim=-1), out=out)  # e0[..., None]: (K, A, 1|T, 1)
+    out.addcmul_(e1[..., None], torch.stack([torch.zeros_like(f22), f22], dim=-1))
     return out

@@ -1,0 +1,67 @@
+"""``sfem-sumo calibrate --checkpoint CKPT --data DIR``: fit the ``calibrated`` sampling scheme's table."""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+from sfem_sumo.checkpoint import load_checkpoint, save_checkpoint
+from sfem_sumo.errors import UserError
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser(
+        "calibrate",
+        help="fit a checkpoint's radial sampling calibration on its training data",
+        description=(
+            "Measure, per class and future step, how far the true futures of DIR lie from the "
+            "checkpoint's mean path in units of its predicted spread, and store the quantiles in "
+            "the checkpoint. The checkpoint then samples with the 'calibrated' scheme by default "
+            "(same mean and covariance shape, the measured radius law instead of the Gaussian's). "
+            "Fit on the training split, never on the data you report on."
+        ),
+    )
+    p.add_argument("--checkpoint", required=True, type=Path)
+    p.add_argument("--data", required=True, type=Path, nargs="+", metavar="DIR",
+                   help="folder(s) of trajectory files: the checkpoint's training split")
+    p.add_argument("--out", type=Path, default=None, help="write the calibrated checkpoint here (default: in place)")
+    p.add_argument("--window-stride", type=int, default=1, metavar="N", help="keep every N-th window start (default 1)")
+    p.add_argument("--batch-size", type=int, default=1024, help="windows per forward pass")
+    p.add_argument("--device", default="cpu")
+    p.add_argument("--cache-dir", type=Path, default=None)
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from sfem_sumo.calibrate import fit_calibration
+    from sfem_sumo.commands.evaluate import windows_in_model_units
+    from sfem_sumo.data.windows import thin_windows
+    from sfem_sumo.nets.calibration import describe
+    from sfem_sumo.run_folder import check_writable
+
+    if args.window_stride < 1 or args.batch_size < 1:
+        raise UserError("--window-stride and --batch-size must be at least 1")
+    out = args.out or args.checkpoint
+    if out.is_dir():
+        raise UserError(f"--out {out}: is a folder; give a file name")
+    check_writable(out.parent if str(out.parent) else Path("."), "--out folder")
+    ckpt = load_checkpoint(args.checkpoint, args.device)
+    if not hasattr(ckpt.model.cfg, "coord_scale"):
+        raise UserError(f"{args.checkpoint}: a {ckpt.model_name} has no Gaussian path head to calibrate")
+    ws, units_note = windows_in_model_units(args.data, ckpt.data, args.cache_dir)
+    if args.window_stride > 1:
+        ws = thin_windows(ws, args.window_stride)
+    if ws.n_windows == 0:
+        raise UserError(f"{args.data}: no 20-frame windows with at least 2 agents")
+    t0 = time.perf_counter()
+    cal = fit_calibration(ckpt.model, ws, args.batch_size, args.device)
+    info = dict(ckpt.info)
+    info["sampling_calibration"] = {
+        "data": [str(d) for d in args.data], "window_stride": args.window_stride, "agent_windows": cal.n_agents,
+    }
+    save_checkpoint(out, ckpt.model, ckpt.data, info, calibration=cal)
+    print(units_note)
+    print(f"{describe(cal)}; {time.perf_counter() - t0:.1f} s")
+    print(f"wrote {out}: it now samples with --sampling calibrated by default")
+    return 0
