@@ -50,6 +50,23 @@ def oracle(pi, pj, kind, cfg=CFG):
         return abs(ax * by - ay * bx) < math.sin(math.radians(cfg.min_crossing_angle_deg)) * math.hypot(ax, ay) * math.hypot(bx, by)
 
     close = [s for s in range(1, S) if (counted[s] < dist and not alongside(s)) or counted[s] < sev_d]
+
+    def jump(path, s):  # segment s moves sideways faster than max_lateral_speed against each neighbour
+        if S - 1 < 2:
+            return False
+        d = [(path[k + 1][0] - path[k][0], path[k + 1][1] - path[k][1]) for k in range(S - 1)]
+        limit = cfg.max_lateral_speed * cfg.dt
+        for k in (s - 1, s + 1):
+            if not 0 <= k < S - 1:
+                continue
+            if math.hypot(*d[k]) <= cfg.moving_speed * cfg.dt:
+                sideways = math.hypot(*d[s])
+            else:
+                sideways = abs(d[s][0] * d[k][1] - d[s][1] * d[k][0]) / math.hypot(*d[k])
+            if sideways <= limit:
+                return False
+        return True
+
     first = close[0] if close else None
     best = None  # (gap, later passage) in steps
     for s in range(S - 1):
@@ -59,7 +76,7 @@ def oracle(pi, pj, kind, cfg=CFG):
             bx, by = pj[t]
             dbx, dby = pj[t + 1][0] - bx, pj[t + 1][1] - by
             la, lb = math.hypot(dax, day), math.hypot(dbx, dby)
-            if la <= cfg.moving_speed * cfg.dt or lb <= cfg.moving_speed * cfg.dt:
+            if la <= cfg.moving_speed * cfg.dt or lb <= cfg.moving_speed * cfg.dt or jump(pi, s) or jump(pj, t):
                 continue
             den = dax * dby - day * dbx
             if abs(den) < math.sin(math.radians(cfg.min_crossing_angle_deg)) * la * lb:
@@ -201,6 +218,11 @@ def test_vectorised_detector_matches_the_loop_oracle_on_random_pairs():
     pj[along] = (lateral[:, None] + t * (vel_i * rng.choice([-0.2, 0.15], (P, 1)))[:, None])[along]
     kind = rng.integers(0, 3, P)
     kind[along & (rng.random(P) < 0.6)] = VEH_PED  # mostly walkers beside the road
+    jumper = rng.random(P) < 0.25  # some change lanes the SUMO way: a sideways jump in one step
+    at = rng.integers(0, T, P)
+    side = np.stack([-vel_i[:, 1], vel_i[:, 0]], 1) / np.linalg.norm(vel_i, axis=1)[:, None] * rng.uniform(0.5, 4, (P, 1))
+    for p in np.flatnonzero(jumper):
+        pi[p, at[p] + 1:] += side[p]
     small = ConflictConfig(chunk_elements=5000)  # several chunks
     r = detect(pi, pj, kind, small)
     n_conf = 0
@@ -253,3 +275,61 @@ def test_pruned_probabilities_equal_the_detector_on_every_sample_and_pair():
     with np.errstate(invalid="ignore"):
         ttc = np.where(n > 0, np.where(full.conflict, full.ttc, 0.0).sum(0) / np.maximum(n, 1), np.nan)
     np.testing.assert_allclose(out["ttc"], ttc, rtol=1e-6, equal_nan=True)
+
+
+def test_a_lane_change_jump_crosses_nothing_a_gradual_one_does():
+    """SUMO changes lanes in one step: a car 3.2 m to the side jumps into the cyclist's lane
+    behind it. The jump's segment would 'cross' the cyclist's path a moment after the cyclist
+    passed (a severe PET); it is a position jump and crosses nothing. A lane change at 2 m/s
+    sideways over four steps is a real crossing and stays a conflict."""
+    from sfem_sumo.safety.conflicts import position_jumps
+
+    bike = line((0.0, 0.0), (4.0, 0.0))  # 4 m/s along y = 0
+    car = line((-2.0, 3.2), (4.0, 0.0))
+    car[4:, 1] -= 3.2  # jumps into the bike's lane between steps 3 and 4
+    jumps = position_jumps(car, CFG)
+    assert jumps.tolist() == [s == 3 for s in range(T)]
+    r = check_against_oracle(car, bike, VEH_CYC)
+    assert not r.severe[0] and np.isnan(r.pet[0]) and r.min_sep[0] > 1.5
+    slow = line((-1.0, 3.2), (2.0, 0.0))  # 2 m/s ahead, and 0.8 m (2 m/s) sideways per step over four steps
+    slow[:, 1] -= np.clip(np.arange(T + 1) - 1, 0, 4) * 0.8
+    assert not position_jumps(slow, CFG).any()
+    r = check_against_oracle(slow, bike, VEH_CYC)
+    assert r.conflict[0] and not np.isnan(r.pet[0])
+    standing = np.zeros((T + 1, 2))
+    standing[6:] = (0.0, 2.0)  # a person standing, then 2 m away one step later
+    assert position_jumps(standing, CFG).tolist() == [s == 5 for s in range(T)]
+
+
+def test_lane_changes_against_the_loop_oracle():
+    """Random lane changes beside a road user in the target lane: sideways jumps of 0.5-4 m in
+    one step, or the same change spread over three steps; the detector equals the oracle, and the
+    jump rule changes the outcome of some pairs (so the oracle comparison exercises it)."""
+    import dataclasses
+
+    rng = np.random.default_rng(11)
+    P = 400
+    t = np.arange(T + 1)[None, :, None] * 0.4
+    vel = np.stack([rng.uniform(1, 12, P), np.zeros(P)], 1)  # (P, 2) along x
+    pi = rng.uniform(-10, 0, (P, 1, 2)) + t * vel[:, None]
+    side = rng.uniform(0.5, 4.0, P) * rng.choice([-1, 1], P)
+    at = rng.integers(0, T - 2, P)
+    gradual = rng.random(P) < 0.4
+    for p in range(P):
+        if gradual[p]:
+            pi[p, at[p] + 1 : at[p] + 4, 1] += side[p] * np.array([1, 2, 3]) / 3
+            pi[p, at[p] + 4 :, 1] += side[p]
+        else:
+            pi[p, at[p] + 1 :, 1] += side[p]
+    offset = pi[:, :1, :] + np.stack([rng.uniform(-8, 8, P), side * rng.uniform(0.2, 0.8, P)], 1)[:, None]
+    pj = offset + t * np.stack([rng.uniform(0.5, 8, P), np.zeros(P)], 1)[:, None]  # in the target lane, same way
+    kind = rng.choice([VEH_CYC, VEH_VEH, VEH_PED], P)
+    r = detect(pi, pj, kind, CFG)
+    for p in range(P):
+        c, s, ttc, ms, pet, ongoing = oracle(pi[p].tolist(), pj[p].tolist(), int(kind[p]))
+        assert (bool(r.conflict[p]), bool(r.severe[p])) == (c, s), p
+        assert (np.isnan(r.pet[p]) and pet is None) or r.pet[p] == pytest.approx(pet)
+        assert (np.isnan(r.ttc[p]) and ttc is None) or r.ttc[p] == pytest.approx(ttc)
+    no_rule = detect(pi, pj, kind, dataclasses.replace(CFG, max_lateral_speed=math.inf))
+    changed = np.isnan(r.pet) & ~np.isnan(no_rule.pet)
+    assert changed.sum() > 10 and not changed[gradual & (np.abs(side) / 3 < CFG.max_lateral_speed * CFG.dt)].any()

@@ -27,6 +27,9 @@ def add_parser(sub) -> None:
                    help="folder(s) of trajectory files: the checkpoint's training split")
     p.add_argument("--out", type=Path, default=None, help="write the calibrated checkpoint here (default: in place)")
     p.add_argument("--window-stride", type=int, default=1, metavar="N", help="keep every N-th window start (default 1)")
+    p.add_argument("--scene-radius", type=float, default=None, metavar="R",
+                   help="split windows into neighbourhoods closer than R (model units), as the model was trained")
+    p.add_argument("--max-scene", type=int, default=64)
     p.add_argument("--batch-size", type=int, default=1024, help="windows per forward pass")
     p.add_argument("--device", default="cpu")
     p.add_argument("--cache-dir", type=Path, default=None)
@@ -36,12 +39,16 @@ def add_parser(sub) -> None:
 def run(args: argparse.Namespace) -> int:
     from sfem_sumo.calibrate import fit_calibration
     from sfem_sumo.commands.evaluate import windows_in_model_units
-    from sfem_sumo.data.windows import thin_windows
+    import math
+
+    from sfem_sumo.data.windows import split_windows_by_radius, thin_windows
     from sfem_sumo.nets.calibration import describe
     from sfem_sumo.run_folder import check_writable
 
-    if args.window_stride < 1 or args.batch_size < 1:
-        raise UserError("--window-stride and --batch-size must be at least 1")
+    if args.window_stride < 1 or args.batch_size < 1 or args.max_scene < 1:
+        raise UserError("--window-stride, --batch-size and --max-scene must be at least 1")
+    if args.scene_radius is not None and not (args.scene_radius > 0 and math.isfinite(args.scene_radius)):
+        raise UserError(f"--scene-radius {args.scene_radius!r}: must be a positive finite number")
     out = args.out or args.checkpoint
     if out.is_dir():
         raise UserError(f"--out {out}: is a folder; give a file name")
@@ -52,6 +59,8 @@ def run(args: argparse.Namespace) -> int:
     ws, units_note = windows_in_model_units(args.data, ckpt.data, args.cache_dir)
     if args.window_stride > 1:
         ws = thin_windows(ws, args.window_stride)
+    if args.scene_radius is not None:
+        ws = split_windows_by_radius(ws, args.scene_radius, args.max_scene)
     if ws.n_windows == 0:
         raise UserError(f"{args.data}: no 20-frame windows with at least 2 agents")
     t0 = time.perf_counter()
@@ -59,6 +68,7 @@ def run(args: argparse.Namespace) -> int:
     info = dict(ckpt.info)
     info["sampling_calibration"] = {
         "data": [str(d) for d in args.data], "window_stride": args.window_stride, "agent_windows": cal.n_agents,
+        "scene_radius": args.scene_radius, "max_scene": args.max_scene if args.scene_radius is not None else None,
     }
     save_checkpoint(out, ckpt.model, ckpt.data, info, calibration=cal)
     print(units_note)

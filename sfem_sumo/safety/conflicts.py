@@ -15,7 +15,11 @@ Definitions (documented with their reasons in ``docs/safety.md``), for a pair of
 - **post-encroachment time** (PET): where the two paths cross (paths are straight between
   steps; a segment of one intersects a segment of the other, both moving, their directions at
   least ``min_crossing_angle`` apart so that following and oncoming traffic is no crossing), the
-  time between the two passages of the crossing point, minimised over the crossings.
+  time between the two passages of the crossing point, minimised over the crossings. A step in
+  which an agent moves sideways faster than ``max_lateral_speed`` relative to its neighbouring
+  steps is a **position jump**, not a movement (:func:`position_jumps`: SUMO's instantaneous
+  lane changes move a vehicle 3.2 m sideways within one step, persons jump between walking
+  areas); it crosses nothing.
 - **conflict**: ``d_min < distance`` of the pair kind, or ``PET < pet`` (SUMO SSM's default PET
   threshold, 2 s). **Severe**: ``d_min < severe_distance`` or ``PET < severe_pet`` (1 s).
   For vehicle-pedestrian pairs the conflict distance (2 m) does not count at steps where the two
@@ -67,6 +71,7 @@ class ConflictConfig:
     severe_pet: float = 1.0  # severe: PET below this
     min_crossing_angle_deg: float = 30.0  # crossing directions differ by at least this
     moving_speed: float = 0.5  # m/s: slower agents do not "pass" a crossing point
+    max_lateral_speed: float = 2.5  # m/s sideways within one step: faster is a position jump, which crosses nothing
     chunk_elements: int = 2_000_000  # float elements per temporary (K·P·(T+1)²) array
 
     def reach_margin(self) -> float:
@@ -194,11 +199,43 @@ def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
 
 
+def position_jumps(paths: np.ndarray, cfg: ConflictConfig) -> np.ndarray:
+    """(..., S, 2) paths -> (..., S-1) bool: step s (s..s+1) is a position jump.
+
+    The step moves sideways by more than ``max_lateral_speed · dt`` relative to the direction of
+    *each* neighbouring step (s-1 and s+1, where they exist); relative to a neighbour that stands
+    still (less than ``moving_speed``) its whole displacement counts as sideways. A smooth turn
+    moves a step sideways by a few decimetres against its neighbours; SUMO's instantaneous lane
+    change moves it by a lane width against both (the steps beside a jump keep one straight
+    neighbour, so they are no jumps). Paths of one step have no neighbours and no jumps."""
+    d = paths[..., 1:, :] - paths[..., :-1, :]  # (..., n, 2)
+    n = d.shape[-2]
+    if n < 2:
+        return np.zeros(d.shape[:-1], dtype=bool)
+    d2 = d[..., 0] ** 2 + d[..., 1] ** 2  # (..., n)
+    limit2 = (cfg.max_lateral_speed * cfg.dt) ** 2
+    still = d2 <= (cfg.moving_speed * cfg.dt) ** 2
+
+    def sideways2(a, b, b2, b_still):  # squared sideways part of steps a relative to neighbours b
+        cross = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return np.where(b_still, a[..., 0] ** 2 + a[..., 1] ** 2, cross * cross / np.where(b_still, 1.0, b2))
+
+    jump = d2 > limit2  # a step shorter than the limit cannot move further sideways
+    # against the previous step (steps 1..n-1) and the next one (steps 0..n-2); the end steps
+    # have one neighbour only
+    before = np.ones(d2.shape, dtype=bool)
+    after = np.ones(d2.shape, dtype=bool)
+    before[..., 1:] = sideways2(d[..., 1:, :], d[..., :-1, :], d2[..., :-1], still[..., :-1]) > limit2
+    after[..., :-1] = sideways2(d[..., :-1, :], d[..., 1:, :], d2[..., 1:], still[..., 1:]) > limit2
+    return jump & before & after
+
+
 def _crossings(pi: np.ndarray, pj: np.ndarray, cfg: ConflictConfig) -> tuple[np.ndarray, np.ndarray]:
     """Smallest passage gap over crossing segments, and the later passage there (steps).
 
-    Every segment s (steps s..s+1) of i against every segment t of j, but the intersection is
-    solved only where the two segments' bounding boxes overlap (few of the (S-1)² combinations).
+    Every segment s (steps s..s+1) of i against every segment t of j that is no position jump
+    (:func:`position_jumps`), but the intersection is solved only where the two segments' bounding boxes overlap (few of the (S-1)² combinations).
     Ties of the gap go to the first (s, t) in row-major order. (..., P, S, 2) -> two (..., P).
 
     The paths are laid out ``(S, 2, M)`` (M: all leading axes and pairs, innermost), so that
@@ -221,6 +258,8 @@ def _crossings(pi: np.ndarray, pj: np.ndarray, cfg: ConflictConfig) -> tuple[np.
     overlap &= blo[None, :, 0] <= ahi[:, None, 0]
     overlap &= alo[:, None, 1] <= bhi[None, :, 1]
     overlap &= blo[None, :, 1] <= ahi[:, None, 1]
+    overlap &= ~position_jumps(a, cfg).T[:, None, :]  # a position jump crosses nothing
+    overlap &= ~position_jumps(b, cfg).T[None, :, :]
     st, m = np.divmod(np.flatnonzero(overlap), M)  # for each m, (s, t) in row-major order
     if len(m) == 0:
         return best_gap.reshape(lead_shape), later.reshape(lead_shape)
