@@ -10,6 +10,8 @@ far; ``compare_ab``'s ``travel_time_with_unfinished``), per seed and pooled::
         --careless 0.5 --out-root runs/control_sweep \\
         --policy "stop=--control stop --control-approach-only" \\
         --policy "slow=--control slow"
+
+``--run-args`` adds options to every run, control off and on (e.g. ``"--duration 600 --cv-noise 0.1,0.1"``).
 """
 
 from __future__ import annotations
@@ -53,7 +55,9 @@ def main() -> int:
     p.add_argument("--out-root", type=Path, default=Path("runs/control_sweep"))
     p.add_argument("--policy", action="append", default=[], metavar="NAME=OPTIONS",
                    help="a control-on variant: a name and its run options")
+    p.add_argument("--run-args", default="", metavar="OPTIONS", help="options for every run (control off and on)")
     a = p.parse_args()
+    common = shlex.split(a.run_args)
     seeds = [int(s) for s in a.seeds.split(",")]
     policies = [tuple(spec.split("=", 1)) for spec in a.policy]
     print("| policy | options | severe VRU conflicts off -> on | change | travel time change per seed | pooled | unfinished trips |")
@@ -64,8 +68,8 @@ def main() -> int:
         for seed in seeds:
             off = a.out_root / f"off_s{seed}"
             on = a.out_root / f"{name}_s{seed}"
-            _run(a.config, off, seed, a.careless, [])
-            _run(a.config, on, seed, a.careless, shlex.split(options))
+            _run(a.config, off, seed, a.careless, common)
+            _run(a.config, on, seed, a.careless, common + shlex.split(options))
             t = compare_ab(off, on)
             sev_off += sum(t["rows"][r]["off"] or 0 for r in VRU_SEVERE)
             sev_on += sum(t["rows"][r]["on"] or 0 for r in VRU_SEVERE)
