@@ -170,4 +170,8 @@ def run(args: argparse.Namespace) -> int:
     }
     train(model, train_ws, val_ws, cfg, args.out, data, data_info, progress=not args.quiet)
     print(f"best checkpoint: {args.out}")
+    scenes = f" --scene-radius {args.scene_radius:g} --max-scene {args.max_scene}" if args.scene_radius is not None else ""
+    stride = f" --window-stride {args.window_stride}" if args.window_stride > 1 else ""
+    print("to sample it with its measured radius law (the 'calibrated' scheme): sfem-sumo calibrate "
+          f"--checkpoint {args.out} --data {' '.join(str(d) for d in args.data)}{stride}{scenes}")
     return 0

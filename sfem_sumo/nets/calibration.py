@@ -64,6 +64,9 @@ class RadialCalibration:
         r = self.radii
         if not bool(torch.isfinite(r).all()) or bool((r < 0).any()) or bool((r[..., 1:] < r[..., :-1]).any()):
             raise ValueError("calibration radii must be finite, >= 0 and non-decreasing along the levels")
+        # the table as rows of T squared radii, one per (class, level): sampling copies whole rows
+        rows = r.float().permute(0, 2, 1).reshape(-1, r.shape[1]).square().contiguous()  # (C·Q, T)
+        object.__setattr__(self, "_rows2", rows)
 
     @property
     def n_steps(self) -> int:
@@ -123,20 +126,18 @@ class RadialCalibration:
         if n_steps > self.n_steps:
             raise ValueError(f"calibration covers {self.n_steps} steps, {n_steps} asked for")
         Q = self.radii.shape[2]
-        r = torch.sqrt(eps[0].double() ** 2 + eps[1].double() ** 2)  # (K, A)
-        u = -torch.expm1(-0.5 * r * r)  # (K, A) the radius's quantile under the Gaussian
+        r2 = eps[0].float().square() + eps[1].float().square()  # (K, A) squared radius
+        u = -torch.expm1(-0.5 * r2)  # (K, A) the radius's quantile under the Gaussian
         pos = (u * Q - 0.5).clamp(0.0, Q - 1.0)  # fractional index into the levels
         i0 = pos.floor().long().clamp(max=Q - 2)  # (K, A)
-        w = (pos - i0).float()[..., None]  # (K, A, 1)
-        table = self.radii[class_id.long(), :n_steps]  # (A, T, Q)
-        K, A = r.shape
-        idx = i0.T[:, None, :].expand(A, n_steps, K)  # (A, T, K)
-        lo = torch.gather(table, 2, idx).permute(2, 0, 1)  # (K, A, T)
-        hi = torch.gather(table, 2, idx + 1).permute(2, 0, 1)
+        w = (pos - i0)[..., None]  # (K, A, 1)
+        # one row of T squared radii per path and level: (K·A) row copies, no per-element gather
+        idx = (class_id.long()[None, :] * Q + i0).reshape(-1)  # (K·A,) row of (class, level)
+        lo2 = self._rows2.index_select(0, idx)[:, :n_steps].reshape(*i0.shape, n_steps)  # (K, A, T)
+        hi2 = self._rows2.index_select(0, idx + 1)[:, :n_steps].reshape(*i0.shape, n_steps)
         # linear in the squared radius (for the Gaussian's own table r² = −2 ln(1 − u), close to
         # linear in u where r is small, where interpolating r itself is not)
-        target = torch.sqrt(lo * lo + (hi * hi - lo * lo) * w)  # (K, A, T)
-        return target / r.float().clamp_min(1e-12)[..., None]
+        return torch.sqrt((lo2 + (hi2 - lo2) * w) / r2.clamp_min(1e-24)[..., None])  # (K, A, T)
 
 
 def normalised_radii(offset: torch.Tensor, f11: torch.Tensor, f21: torch.Tensor, f22: torch.Tensor) -> torch.Tensor:
