@@ -169,7 +169,13 @@ def prune(paths: np.ndarray, i: np.ndarray, j: np.ndarray, cfg: ConflictConfig) 
     return _overlap(lo, hi, i, j, cfg.reach_margin())
 
 
-def detect(pi: np.ndarray, pj: np.ndarray, kind: np.ndarray, cfg: ConflictConfig) -> PairConflicts:
+def detect(
+    pi: np.ndarray,
+    pj: np.ndarray,
+    kind: np.ndarray,
+    cfg: ConflictConfig,
+    jumps: tuple[np.ndarray, np.ndarray] | None = None,
+) -> PairConflicts:
     """Conflicts of pairs of paths.
 
     Args:
@@ -177,8 +183,15 @@ def detect(pi: np.ndarray, pj: np.ndarray, kind: np.ndarray, cfg: ConflictConfig
             leading axes, e.g. K samples, are matched element by element).
         kind: (P,) pair kind ids.
         cfg: thresholds.
+        jumps: the :func:`position_jumps` ``(jumps_i, jumps_j)``, each (..., P, T), when the
+            caller has them (computed once per agent rather than once per pair), or
+            :data:`NO_JUMPS` when it knows there are none; ``None``: computed here.
     """
     pi, pj = np.broadcast_arrays(np.asarray(pi), np.asarray(pj))
+    if jumps is None:
+        jumps = (position_jumps(pi, cfg), position_jumps(pj, cfg))
+    if jumps is not NO_JUMPS and not (jumps[0].any() or jumps[1].any()):
+        jumps = NO_JUMPS
     lead, P, S = pi.shape[:-3], pi.shape[-3], pi.shape[-2]
     kind = np.asarray(kind, dtype=np.int64)
     out = {k: np.empty(lead + (P,), dtype=t) for k, t in
@@ -188,7 +201,8 @@ def detect(pi: np.ndarray, pj: np.ndarray, kind: np.ndarray, cfg: ConflictConfig
     step = max(1, cfg.chunk_elements // per)
     for a in range(0, P, step):  # chunks of pairs bound the (..., P, S, S) temporaries
         b = min(P, a + step)
-        part = _detect_chunk(pi[..., a:b, :, :], pj[..., a:b, :, :], kind[a:b], cfg)
+        part_jumps = NO_JUMPS if jumps is NO_JUMPS else (jumps[0][..., a:b, :], jumps[1][..., a:b, :])
+        part = _detect_chunk(pi[..., a:b, :, :], pj[..., a:b, :, :], kind[a:b], cfg, part_jumps)
         for k, v in part.items():
             out[k][..., a:b] = v
     return PairConflicts(**out)
@@ -197,6 +211,10 @@ def detect(pi: np.ndarray, pj: np.ndarray, kind: np.ndarray, cfg: ConflictConfig
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """z component of the cross product over the last axis (size 2)."""
     return a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+
+
+#: ``detect(..., jumps=NO_JUMPS)``: the caller knows no path has a position jump
+NO_JUMPS: tuple = ()
 
 
 def position_jumps(paths: np.ndarray, cfg: ConflictConfig) -> np.ndarray:
@@ -208,35 +226,52 @@ def position_jumps(paths: np.ndarray, cfg: ConflictConfig) -> np.ndarray:
     moves a step sideways by a few decimetres against its neighbours; SUMO's instantaneous lane
     change moves it by a lane width against both (the steps beside a jump keep one straight
     neighbour, so they are no jumps). Paths of one step have no neighbours and no jumps."""
-    d = paths[..., 1:, :] - paths[..., :-1, :]  # (..., n, 2)
-    n = d.shape[-2]
+    lead, S = paths.shape[:-2], paths.shape[-2]
+    n = S - 1
     if n < 2:
-        return np.zeros(d.shape[:-1], dtype=bool)
-    d2 = d[..., 0] ** 2 + d[..., 1] ** 2  # (..., n)
-    limit2 = (cfg.max_lateral_speed * cfg.dt) ** 2
-    still = d2 <= (cfg.moving_speed * cfg.dt) ** 2
+        return np.zeros(lead + (max(n, 0),), dtype=bool)
+    # steps first, paths innermost: every slice below is a block of whole rows
+    st = np.ascontiguousarray(paths.reshape(-1, S, 2).transpose(1, 2, 0))  # (S, 2, M)
+    d = st[1:] - st[:-1]  # (n, 2, M) steps
+    M = d.shape[-1]
+    out = np.zeros((M, n), dtype=bool)
+    limit = cfg.max_lateral_speed * cfg.dt
+    moving = cfg.moving_speed * cfg.dt
+    # a necessary condition, cheap: a jump at s makes |d_s - d_k| > limit - moving for its
+    # neighbours k (the sideways part against a moving d_k is at most |d_s - d_k|; against a
+    # standing one, |d_s| > limit and |d_k| <= moving). Smooth paths (all predicted ones) stop here.
+    a = d[1:] - d[:-1]  # (n-1, 2, M)
+    rough = ((a[:, 0] * a[:, 0] + a[:, 1] * a[:, 1]) > (limit - moving) ** 2).any(0)  # (M,)
+    cols = np.flatnonzero(rough)
+    if len(cols) == 0:
+        return out.reshape(lead + (n,))
+    dx, dy = d[:, 0, cols], d[:, 1, cols]  # (n, M')
+    d2 = dx * dx + dy * dy
+    limit2 = limit * limit
+    still = d2 <= moving * moving
+    # sideways part of step s against step k: |cross(d_s, d_k)| / |d_k|, compared squared and
+    # without the division; c[s] = cross(d_s, d_{s+1}) serves both neighbours
+    c = dx[:-1] * dy[1:] - dy[:-1] * dx[1:]  # (n-1, M')
+    c *= c
+    long = d2 > limit2  # only a step longer than the limit can move further sideways
+    jump = long.copy()
+    # against the previous step (steps 1..n-1; step 0 has none) and the next (steps 0..n-2);
+    # next to a standing neighbour the whole step counts, so the step's own length decides
+    jump[1:] &= (still[:-1] & long[1:]) | (~still[:-1] & (c > limit2 * d2[:-1]))
+    jump[:-1] &= (still[1:] & long[:-1]) | (~still[1:] & (c > limit2 * d2[1:]))
+    out[cols] = jump.T
+    return out.reshape(lead + (n,))
 
-    def sideways2(a, b, b2, b_still):  # squared sideways part of steps a relative to neighbours b
-        cross = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            return np.where(b_still, a[..., 0] ** 2 + a[..., 1] ** 2, cross * cross / np.where(b_still, 1.0, b2))
 
-    jump = d2 > limit2  # a step shorter than the limit cannot move further sideways
-    # against the previous step (steps 1..n-1) and the next one (steps 0..n-2); the end steps
-    # have one neighbour only
-    before = np.ones(d2.shape, dtype=bool)
-    after = np.ones(d2.shape, dtype=bool)
-    before[..., 1:] = sideways2(d[..., 1:, :], d[..., :-1, :], d2[..., :-1], still[..., :-1]) > limit2
-    after[..., :-1] = sideways2(d[..., :-1, :], d[..., 1:, :], d2[..., 1:], still[..., 1:]) > limit2
-    return jump & before & after
-
-
-def _crossings(pi: np.ndarray, pj: np.ndarray, cfg: ConflictConfig) -> tuple[np.ndarray, np.ndarray]:
+def _crossings(
+    pi: np.ndarray, pj: np.ndarray, cfg: ConflictConfig, jumps: tuple = ()
+) -> tuple[np.ndarray, np.ndarray]:
     """Smallest passage gap over crossing segments, and the later passage there (steps).
 
     Every segment s (steps s..s+1) of i against every segment t of j that is no position jump
     (:func:`position_jumps`), but the intersection is solved only where the two segments' bounding boxes overlap (few of the (S-1)² combinations).
-    Ties of the gap go to the first (s, t) in row-major order. (..., P, S, 2) -> two (..., P).
+    Ties of the gap go to the first (s, t) in row-major order. (..., P, S, 2) -> two (..., P);
+    ``jumps``: the two paths' position jumps, (..., P, S-1) each, or :data:`NO_JUMPS`.
 
     The paths are laid out ``(S, 2, M)`` (M: all leading axes and pairs, innermost), so that
     the box tests over the ``(S-1, S-1, M)`` grid run as a few passes over long rows.
@@ -258,8 +293,9 @@ def _crossings(pi: np.ndarray, pj: np.ndarray, cfg: ConflictConfig) -> tuple[np.
     overlap &= blo[None, :, 0] <= ahi[:, None, 0]
     overlap &= alo[:, None, 1] <= bhi[None, :, 1]
     overlap &= blo[None, :, 1] <= ahi[:, None, 1]
-    overlap &= ~position_jumps(a, cfg).T[:, None, :]  # a position jump crosses nothing
-    overlap &= ~position_jumps(b, cfg).T[None, :, :]
+    if jumps is not NO_JUMPS:  # a position jump crosses nothing (predicted paths rarely have one)
+        overlap &= ~jumps[0].reshape(-1, n).T[:, None, :]
+        overlap &= ~jumps[1].reshape(-1, n).T[None, :, :]
     st, m = np.divmod(np.flatnonzero(overlap), M)  # for each m, (s, t) in row-major order
     if len(m) == 0:
         return best_gap.reshape(lead_shape), later.reshape(lead_shape)
@@ -325,7 +361,7 @@ def alongside(pi: np.ndarray, pj: np.ndarray, kind: np.ndarray, cfg: ConflictCon
     return ped[:, None] & (li2 > least2) & (lj2 > least2) & (cross * cross < sin2 * li2 * lj2)
 
 
-def _detect_chunk(pi, pj, kind, cfg: ConflictConfig) -> dict[str, np.ndarray]:
+def _detect_chunk(pi, pj, kind, cfg: ConflictConfig, jumps: tuple) -> dict[str, np.ndarray]:
     dist_thr = np.asarray(cfg.distance)[kind]  # (P,)
     severe_thr = np.asarray(cfg.severe_distance)[kind]
     sep_now, sep = separations(pi, pj, kind, cfg)  # (..., P), (..., P, S-1)
@@ -335,7 +371,7 @@ def _detect_chunk(pi, pj, kind, cfg: ConflictConfig) -> dict[str, np.ndarray]:
     near = np.where(alongside(pi, pj, kind, cfg), np.inf, sep)  # (..., P, S-1)
     close = (near < dist_thr[:, None]) | (sep < severe_thr[:, None])  # (..., P, S-1)
     first_close = np.where(close.any(-1), np.argmax(close, axis=-1) + 1.0, np.inf)  # (..., P) steps
-    best_gap, later = _crossings(pi, pj, cfg)  # (..., P) steps; inf/NaN without a crossing
+    best_gap, later = _crossings(pi, pj, cfg, jumps)  # (..., P) steps; inf/NaN without a crossing
     has_cross = np.isfinite(best_gap)
     pet = np.where(has_cross, best_gap * cfg.dt, np.nan)
     pet_s = np.where(has_cross, pet, np.inf)
@@ -379,7 +415,9 @@ def pair_probabilities(
     ov = _overlap(lo, hi, a, b, m)  # (K, P')
     kk, pp = np.nonzero(ov)  # sample-pairs that can conflict
     if len(pp):
-        r = detect(paths[kk, a[pp]], paths[kk, b[pp]], kind[idx][pp], cfg)  # (C,) each
+        jumps = position_jumps(paths, cfg)  # (K, A, S-1): once per sample path, not per pair
+        pair_jumps = (jumps[kk, a[pp]], jumps[kk, b[pp]]) if jumps.any() else NO_JUMPS
+        r = detect(paths[kk, a[pp]], paths[kk, b[pp]], kind[idx][pp], cfg, pair_jumps)  # (C,) each
         n = np.bincount(pp, weights=r.conflict, minlength=len(idx))
         prob[idx] = n / K
         sev[idx] = np.bincount(pp, weights=r.severe, minlength=len(idx)) / K
@@ -401,7 +439,9 @@ def truth_conflicts(
                         ongoing=sep_now < np.asarray(cfg.distance)[kind])
     idx = np.flatnonzero(prune(paths, i, j, cfg))  # the others are far apart: no conflict, no crossing
     if len(idx):
-        r = detect(paths[i[idx]], paths[j[idx]], kind[idx], cfg)
+        jumps = position_jumps(paths, cfg)  # (A, S-1)
+        pair_jumps = (jumps[i[idx]], jumps[j[idx]]) if jumps.any() else NO_JUMPS
+        r = detect(paths[i[idx]], paths[j[idx]], kind[idx], cfg, pair_jumps)
         for name in ("conflict", "severe", "ttc", "min_sep", "pet", "ongoing"):
             getattr(out, name)[idx] = getattr(r, name)
     return out

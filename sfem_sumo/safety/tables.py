@@ -50,9 +50,13 @@ def scores(block: dict, threshold: str = "0.5") -> str:
             continue
         m = mv.get("model_at_equal_false_alarms") or {}
         lines.append("")
-        lines.append(f"At CV's false-alarm count ({mv['reference_false_alarms']} episodes, "
-                     f"{_f(mv['reference_false_alarms_per_hour'], 0)}/h) CV's recall is {_f(mv['reference_recall'])}; {label} at "
-                     f"p >= {m.get('threshold')} has {m.get('false_alarms')} false alarms and recall {_f(m.get('recall'))}.")
+        head = (f"At CV's false-alarm count ({mv['reference_false_alarms']} episodes, "
+                f"{_f(mv['reference_false_alarms_per_hour'], 0)}/h) CV's recall is {_f(mv['reference_recall'])}; ")
+        if m:
+            lines.append(head + f"{label} at p >= {m.get('threshold')} has {m.get('false_alarms')} false alarms and "
+                                f"recall {_f(m.get('recall'))}.")
+        else:
+            lines.append(head + f"{label} raises more false alarms than that at every threshold.")
     extra = []
     for key in ("ssm", "collisions"):
         if isinstance(block.get(key), dict):
