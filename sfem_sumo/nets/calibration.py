@@ -64,9 +64,12 @@ class RadialCalibration:
         r = self.radii
         if not bool(torch.isfinite(r).all()) or bool((r < 0).any()) or bool((r[..., 1:] < r[..., :-1]).any()):
             raise ValueError("calibration radii must be finite, >= 0 and non-decreasing along the levels")
-        # the table as rows of T squared radii, one per (class, level): sampling copies whole rows
-        rows = r.float().permute(0, 2, 1).reshape(-1, r.shape[1]).square().contiguous()  # (C·Q, T)
-        object.__setattr__(self, "_rows2", rows)
+        # the table as rows of T squared radii, one per (class, level), and the step to the next
+        # level: sampling copies whole rows
+        sq = r.float().square()  # (C, T, Q)
+        step = torch.cat([sq[..., 1:] - sq[..., :-1], torch.zeros_like(sq[..., :1])], -1)
+        object.__setattr__(self, "_rows2", sq.permute(0, 2, 1).reshape(-1, r.shape[1]).contiguous())  # (C·Q, T)
+        object.__setattr__(self, "_steps2", step.permute(0, 2, 1).reshape(-1, r.shape[1]).contiguous())
 
     @property
     def n_steps(self) -> int:
@@ -133,11 +136,12 @@ class RadialCalibration:
         w = (pos - i0)[..., None]  # (K, A, 1)
         # one row of T squared radii per path and level: (K·A) row copies, no per-element gather
         idx = (class_id.long()[None, :] * Q + i0).reshape(-1)  # (K·A,) row of (class, level)
-        lo2 = self._rows2.index_select(0, idx)[:, :n_steps].reshape(*i0.shape, n_steps)  # (K, A, T)
-        hi2 = self._rows2.index_select(0, idx + 1)[:, :n_steps].reshape(*i0.shape, n_steps)
+        lo2 = self._rows2.index_select(0, idx)  # (K·A, T_all)
+        step2 = self._steps2.index_select(0, idx)
         # linear in the squared radius (for the Gaussian's own table r² = −2 ln(1 − u), close to
-        # linear in u where r is small, where interpolating r itself is not)
-        return torch.sqrt((lo2 + (hi2 - lo2) * w) / r2.clamp_min(1e-24)[..., None])  # (K, A, T)
+        # linear in u where r is small, where interpolating r itself is not), over |ε|²
+        g2 = torch.addcmul(lo2, step2, w.reshape(-1, 1)).mul_(r2.clamp_min(1e-24).reciprocal().reshape(-1, 1))
+        return g2.sqrt_().reshape(*i0.shape, -1)[..., :n_steps]  # (K, A, T)
 
 
 def normalised_radii(offset: torch.Tensor, f11: torch.Tensor, f21: torch.Tensor, f22: torch.Tensor) -> torch.Tensor:
