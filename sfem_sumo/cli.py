@@ -92,7 +92,9 @@ def _main(argv: list[str] | None) -> int:
         if not getattr(args, "func", None):
             parser.print_help()
             return 2
-        return int(args.func(args) or 0)
+        code = int(args.func(args) or 0)
+        sys.stdout.flush()  # a reader that went away fails here, inside the handlers below
+        return code
     except UserError as exc:
         print(f"sfem-sumo: error: {exc}", file=sys.stderr)
         return 2

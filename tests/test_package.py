@@ -84,3 +84,20 @@ def test_wheel_in_a_fresh_venv_runs_from_any_folder(tmp_path):
     _run([exe, "sweep", "my_junction/crossroads.sumocfg", "--seeds", "0:1", "--duration", "4", "--samples", "2",
           "--out", "sw", "--no-progress"], user, 600, env)
     assert json.loads((user / "sw" / "sweep.json").read_text())["n_completed"] == 1
+
+
+def test_output_piped_into_a_closed_reader_ends_quietly(tmp_path, sdd_dir):
+    """``sfem-sumo evaluate … | head -1``: the reader closes the pipe; the command stops without
+    a BrokenPipe traceback, with the shell's 141 (128 + SIGPIPE) convention."""
+    data = tmp_path / "data"
+    data.mkdir()
+    src = sorted((sdd_dir / "test").glob("*.txt"))[0]
+    (data / src.name).symlink_to(src.resolve())
+    repo = Path(__file__).resolve().parents[1]
+    cmd = [sys.executable, "-m", "sfem_sumo.cli", "evaluate", "--checkpoint", str(repo / "model" / "sfem_gcn_sdd_paper.pt"),
+           "--data", str(data), "--seeds", "1", "--samples", "2"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, cwd=repo)
+    proc.stdout.close()  # the reader is gone before anything is written
+    _, err = proc.communicate(timeout=300)
+    assert b"Traceback" not in err and b"BrokenPipe" not in err, err[-500:]
+    assert proc.returncode == 141
