@@ -145,7 +145,7 @@ def header(run: RunInputs) -> str:
             + (f" ({esc(get(m, 'backend'))})" if get(m, "backend") else ""),
         ),
         ("Simulated", fnum(get(m, "duration"), 1, " s")),
-        ("Samples K", fint(get(m, "samples"))),
+        ("Samples K", fint(get(m, "samples")) + (f" ({esc(get(m, 'sampling'))} sampling)" if get(m, "sampling") else "")),
         ("Radius", fnum(get(m, "radius"), 1, f" {esc(units)}")),
         (
             "Step",
