@@ -16,6 +16,7 @@ from sfem_sumo.data.batching import bucketed_batches, collate_windows
 from sfem_sumo.data.windows import WindowSet
 from sfem_sumo.nets.calibration import RadialCalibration, normalised_radii
 from sfem_sumo.nets.gaussian import path_factors, split_params
+from sfem_sumo.predict import predict_batch
 
 
 def true_radii(
@@ -28,10 +29,9 @@ def true_radii(
     with torch.no_grad():
         for idx in bucketed_batches(ws.window_sizes, batch_size):
             batch = collate_windows(ws, idx).to(device)
-            raw = model(batch.obs, batch.class_id, batch.mask)  # (B, T, N, 5)
-            mu, sigma, rho = split_params(raw)
-            mean = batch.obs[:, -1:] + mu.cumsum(1) * scale  # (B, T, N, 2) data units
-            offset = ((batch.fut - mean) / scale).transpose(1, 2)  # (B, N, T, 2) model units
+            pred = predict_batch(model, batch, 0)  # mean (B, T, N, 2) data units, raw (B, T, N, 5)
+            _, sigma, rho = split_params(pred.raw)
+            offset = ((batch.fut - pred.mean) / scale).transpose(1, 2)  # (B, N, T, 2) model units
             f11, f21, f22 = path_factors(sigma.transpose(1, 2), rho.transpose(1, 2), "correlated")  # (B, N, T)
             r = normalised_radii(offset.double(), f11.double(), f21.double(), f22.double())  # (B, N, T)
             m = batch.mask.cpu().numpy()

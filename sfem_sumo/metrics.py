@@ -40,12 +40,12 @@ def energy_scores(samples: np.ndarray, truth: np.ndarray, chunk: int = 2048) -> 
     K, A = samples.shape[:2]
     if K < 2:
         return np.full(A, np.nan)
-    k, l = np.triu_indices(K, 1)  # the K(K-1)/2 pairs
+    first, second = np.triu_indices(K, 1)  # the K(K-1)/2 pairs
     out = np.empty(A, dtype=np.float64)
     for a in range(0, A, chunk):  # bounded memory: (pairs, chunk, T) at a time
         s, y = samples[:, a : a + chunk], truth[a : a + chunk]
         to_truth = np.sqrt(((s - y[None]) ** 2).sum(-1)).mean(0)  # (a, T)
-        between = np.sqrt(((s[k] - s[l]) ** 2).sum(-1)).mean(0)  # (a, T) mean over pairs k < l
+        between = np.sqrt(((s[first] - s[second]) ** 2).sum(-1)).mean(0)  # (a, T) mean over pairs k < l
         out[a : a + chunk] = (to_truth - 0.5 * between).mean(-1)
     return out
 

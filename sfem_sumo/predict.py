@@ -18,9 +18,9 @@ from sfem_sumo.data.batching import Batch, batch_from_arrays
 from sfem_sumo.errors import UserError
 from sfem_sumo.nets.gaussian import (
     DEFAULT_SAMPLING,
-    check_sampling,
-    default_sampling,
+    QUASI_RANDOM,
     gaussian_nll,
+    resolve_sampling,
     sample_displacements,
     sample_paths,
 )
@@ -169,11 +169,9 @@ class Predictor:
         try:
             #: how the K paths' normals are tied over time (:data:`~sfem_sumo.nets.gaussian.SAMPLING_SCHEMES`);
             #: default ``calibrated`` when a ``calibration`` is given, else ``sobol``
-            self.sampling = check_sampling(default_sampling(calibration) if sampling is None else sampling)
+            self.sampling = resolve_sampling(sampling, calibration)
         except ValueError as exc:
             raise UserError(str(exc)) from None
-        if self.sampling == "calibrated" and calibration is None:
-            raise UserError("sampling 'calibrated' needs a checkpoint with a sampling calibration (`sfem-sumo calibrate`)")
         #: the checkpoint's :class:`~sfem_sumo.nets.calibration.RadialCalibration`, or None
         self.calibration = calibration
         if radius is not None and not radius > 0:
@@ -193,7 +191,7 @@ class Predictor:
         #: the samples' standard normals, drawn one chunk ahead on a helper thread (``prefetch_normals``);
         #: none for ``sobol``, whose points come from ``generator`` on the calling thread (sharing
         #: one generator between two threads would make the draws depend on timing)
-        pseudo_random = samples > 0 and self.sampling not in ("sobol", "calibrated")
+        pseudo_random = samples > 0 and self.sampling not in QUASI_RANDOM
         self.normals = NormalStream(self.generator, background=prefetch_normals) if pseudo_random else None
         cfg = model.cfg
         self.obs_len, self.pred_len = int(cfg.obs_len), int(cfg.pred_len)

@@ -23,7 +23,13 @@ from sfem_sumo.nets.calibration import (
     quantile_levels,
     rayleigh_quantiles,
 )
-from sfem_sumo.nets.gaussian import default_sampling, path_factors, sample_displacements, sample_paths, split_params
+from sfem_sumo.nets.gaussian import (
+    default_sampling,
+    path_factors,
+    sample_displacements,
+    sample_paths,
+    split_params,
+)
 from sfem_sumo.nets.sfem_gcn import SFEMGCN, SFEMGCNConfig
 
 REPO = Path(__file__).resolve().parents[1]

@@ -11,6 +11,7 @@ from torch import nn
 
 from sfem_sumo.data.batching import Batch
 from sfem_sumo.errors import UserError
+from sfem_sumo.nets.calibration import RadialCalibration
 from sfem_sumo.nets.gaussian import (
     SAMPLING_SCHEMES,
     check_sampling,
@@ -18,7 +19,6 @@ from sfem_sumo.nets.gaussian import (
     sample_paths,
     standard_normals,
 )
-from sfem_sumo.nets.calibration import RadialCalibration
 from sfem_sumo.nets.sfem_gcn import SFEMGCNConfig
 from sfem_sumo.predict import predict_batch
 

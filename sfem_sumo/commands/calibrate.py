@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 import time
 from pathlib import Path
 
@@ -39,8 +40,6 @@ def add_parser(sub) -> None:
 def run(args: argparse.Namespace) -> int:
     from sfem_sumo.calibrate import fit_calibration
     from sfem_sumo.commands.evaluate import windows_in_model_units
-    import math
-
     from sfem_sumo.data.windows import split_windows_by_radius, thin_windows
     from sfem_sumo.nets.calibration import describe
     from sfem_sumo.run_folder import check_writable

@@ -23,7 +23,7 @@ from sfem_sumo.errors import UserError
 from sfem_sumo.evaluate import evaluate_model
 from sfem_sumo.kinematic import CV_STEPS, constant_velocity_baselines
 from sfem_sumo.metrics import METRIC_KEYS
-from sfem_sumo.nets.gaussian import DEFAULT_SAMPLING, SAMPLING_SCHEMES, default_sampling
+from sfem_sumo.nets.gaussian import DEFAULT_SAMPLING, SAMPLING_SCHEMES, resolve_sampling
 from sfem_sumo.nets.sfem_gcn import count_parameters
 
 
@@ -94,19 +94,6 @@ def windows_in_model_units(dirs: list[Path], model: DataSpec, cache_dir: Path | 
     return concat_windows([p[0] for p in parts]), parts[0][1]
 
 
-def resolve_sampling(requested: str | None, calibration, checkpoint: Path) -> str:
-    """``--sampling`` as given, or the checkpoint's default; ``UserError`` for ``calibrated``
-    on a checkpoint without a calibration."""
-    if requested is None:
-        return default_sampling(calibration)
-    if requested == "calibrated" and calibration is None:
-        raise UserError(
-            f"--sampling calibrated: {checkpoint} has no sampling calibration; fit one with "
-            f"`sfem-sumo calibrate --checkpoint {checkpoint} --data TRAIN_DIR`"
-        )
-    return requested
-
-
 def run(args: argparse.Namespace) -> int:
     from sfem_sumo.closed_loop import check_memory
     from sfem_sumo.run_folder import check_writable, write_json
@@ -122,7 +109,10 @@ def run(args: argparse.Namespace) -> int:
             check_writable(path.parent if str(path.parent) else Path("."), f"{option} folder")
     ckpt = load_checkpoint(args.checkpoint, args.device)
     model = ckpt.model
-    args.sampling = resolve_sampling(args.sampling, ckpt.calibration, args.checkpoint)
+    try:
+        args.sampling = resolve_sampling(args.sampling, ckpt.calibration)
+    except ValueError as exc:
+        raise UserError(f"{args.checkpoint}: {exc}") from None
     ws, units_note = windows_in_model_units(args.data, ckpt.data, args.cache_dir)
     if args.window_stride > 1:
         ws = thin_windows(ws, args.window_stride)

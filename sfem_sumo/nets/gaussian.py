@@ -73,10 +73,24 @@ def check_sampling(scheme: str) -> str:
     return scheme
 
 
+#: The schemes whose K points are a scrambled Sobol set (drawn on the calling thread).
+QUASI_RANDOM = ("sobol", "calibrated")
+
+
 def default_sampling(calibration) -> str:
     """The product default: ``calibrated`` when the checkpoint carries a calibration, else
     :data:`DEFAULT_SAMPLING` (chosen on SDD val by the energy score, docs/results.md)."""
     return "calibrated" if calibration is not None else DEFAULT_SAMPLING
+
+
+def resolve_sampling(requested: str | None, calibration) -> str:
+    """``requested`` (checked), or :func:`default_sampling` when ``None``; ``ValueError`` for an
+    unknown scheme or for ``calibrated`` without a ``calibration``."""
+    scheme = default_sampling(calibration) if requested is None else check_sampling(requested)
+    if scheme == "calibrated" and calibration is None:
+        raise ValueError("sampling 'calibrated' needs a checkpoint with a sampling calibration; fit one with "
+                         "`sfem-sumo calibrate --checkpoint CKPT --data TRAIN_DIR`")
+    return scheme
 
 
 def _sobol_normals(n_samples: int, n_agents: int, generator: torch.Generator | None) -> torch.Tensor:
@@ -105,7 +119,7 @@ def standard_normals(
     Returns:
         (2, K, A, T) float32 for ``independent``; (2, K, A, 1) for the others (one per path).
     """
-    if check_sampling(scheme) in ("sobol", "calibrated"):
+    if check_sampling(scheme) in QUASI_RANDOM:
         return _sobol_normals(n_samples, n_agents, generator)[..., None]
     shape = (2, n_samples, n_agents, n_steps if scheme == "independent" else 1)
     return normals.take(shape) if normals is not None else torch.randn(shape, generator=generator)
