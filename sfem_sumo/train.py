@@ -61,6 +61,10 @@ class TrainConfig:
     Loss: the mean NLL per agent-step (the paper), plus ``mean_loss_weight`` times the ADE of the
     mean path in model units (0 = the paper's loss; ours, for models whose users read the mean
     prediction: under the NLL alone, agents with small σ dominate how the mean is fitted).
+
+    A model with a learned prior (``prior_net_hidden``) first fits it alone for ``prior_epochs``
+    epochs of Adam at ``prior_lr`` on the ADE of its path (:mod:`sfem_sumo.train_prior`), then
+    freezes it; the SGD epochs above train the rest.
     """
 
     epochs: int = 250
@@ -75,6 +79,8 @@ class TrainConfig:
     val_samples: int = 20
     device: str = "cpu"
     mean_loss_weight: float = 0.0
+    prior_epochs: int = 6
+    prior_lr: float = 1e-3
 
     def __post_init__(self) -> None:
         if self.epochs < 1 or self.batch_size < 1 or self.lr_decay_epoch < 0 or self.val_samples < 1:
@@ -88,6 +94,8 @@ class TrainConfig:
             raise UserError(f"--mean-loss-weight {self.mean_loss_weight!r}: must be a finite number >= 0")
         if self.momentum < 0 or self.clip_grad < 0:
             raise UserError("--momentum and --clip-grad must be >= 0")
+        if self.prior_epochs < 0 or not (math.isfinite(self.prior_lr) and self.prior_lr > 0):
+            raise UserError("--prior-epochs must be >= 0 and --prior-lr a finite number > 0")
         if self.select_on not in ("NLL", "mADE", "ADE"):
             raise UserError(f"select_on must be NLL, mADE or ADE, not {self.select_on!r}")
 
@@ -254,7 +262,10 @@ def train(
     """
     out = Path(out)
     torch.manual_seed(cfg.seed)
-    optimizer = torch.optim.SGD(model.parameters(), lr=cfg.lr, momentum=cfg.momentum)
+    prior_net = getattr(model, "prior_net", None)
+    if prior_net is not None:  # fitted in its own stage below, frozen while the rest trains
+        prior_net.requires_grad_(False)
+    optimizer = torch.optim.SGD([p for p in model.parameters() if p.requires_grad], lr=cfg.lr, momentum=cfg.momentum)
     history: list[dict] = []
     best = float("inf")
     start_epoch = 0
@@ -262,9 +273,12 @@ def train(
     train_id = asdict(cfg) | {"device": None}
     if cfg.mean_loss_weight == 0.0:  # added later: in the id only when used, so older states resume
         del train_id["mean_loss_weight"]
+    if prior_net is None:  # the same: only models with a learned prior have these in their id
+        del train_id["prior_epochs"], train_id["prior_lr"]
     run_id = {"train": train_id, "model": model.cfg.to_dict(), "model_name": type(model).__name__,
               "batches": "pinned"}
     per_epoch_batches = False  # True only to resume a run started before batches were pinned
+    prior_fit = None
     if sp.is_file():
         try:
             state = torch.load(sp, map_location=cfg.device, weights_only=True)
@@ -286,10 +300,19 @@ def train(
         model.load_state_dict(state["model"])
         optimizer.load_state_dict(state["optimizer"])
         history, best, start_epoch = state["history"], state["best"], state["epoch"]
+        prior_fit = state.get("prior_fit")
         log(f"resuming from {sp} after epoch {start_epoch}"
             + (" (a run started with batches redrawn every epoch: it keeps them)" if per_epoch_batches else ""))
+    if prior_net is not None and prior_fit is None:  # a fresh run (or one killed before its first epoch)
+        from sfem_sumo.train_prior import fit_learned_prior
+
+        log(f"fitting the learned prior: {cfg.prior_epochs} epochs of Adam on the ADE of its path")
+        prior_fit = fit_learned_prior(model, train_ws, val_ws, cfg.prior_epochs, cfg.prior_lr, seed=cfg.seed,
+                                      device=cfg.device, progress=progress, log=log)
     batches = None if per_epoch_batches else TrainBatches(model, train_ws, cfg)  # built once, reused every epoch
     info_base = {"train_config": asdict(cfg), "data": data_info or {}}
+    if prior_fit is not None:
+        info_base["prior_fit"] = prior_fit
     for epoch in range(start_epoch, cfg.epochs):
         for group in optimizer.param_groups:
             group["lr"] = _lr_at(cfg, epoch)
@@ -330,6 +353,8 @@ def train(
             "best": best,
             "epoch": epoch + 1,
         }
+        if prior_fit is not None:
+            state["prior_fit"] = prior_fit
         tmp = sp.with_name(sp.name + ".part")
         try:
             torch.save(state, tmp)

@@ -25,6 +25,8 @@ def random_model(**kw) -> SFEMGCN:
                 m.weight.uniform_(0.5, 2)
                 m.bias.uniform_(-1, 1)
         model.txp.out.reset_parameters()  # a velocity-residual model starts at zero otherwise
+        if model.prior_net is not None:
+            model.prior_net.out.reset_parameters()
     return model.eval()
 
 
@@ -80,7 +82,10 @@ def test_flat_graph_matrix_is_the_transposed_block_adjacency():
      {"use_velocity_graph": False}, {"temporal_kernel": 5, "n_txpcnn": 3}, {"velocity_residual": True},
      {"velocity_residual": True, "residual_steps": 4},
      {"velocity_residual": True, "prior_mean_steps": (4, 1, 2, 1, 1, 1),
-      "prior_accel_damping": (0.0, 0.5, 0.5, 0.75, 1.0, 0.0)}],
+      "prior_accel_damping": (0.0, 0.5, 0.5, 0.75, 1.0, 0.0)},
+     {"velocity_residual": True, "prior_net_hidden": 16},
+     {"velocity_residual": True, "prior_net_hidden": 16, "graph_mean": False},
+     {"velocity_residual": True, "graph_mean": False}],
 )
 def test_flat_forward_equals_padded_model(radius, kw):
     model = random_model(interaction_radius=radius, **kw)

@@ -25,6 +25,11 @@ CONFIGS = {
     "agent kernel 1, kinematic prior": SFEMGCNConfig(
         txp_agent_kernel=1, velocity_residual=True, prior_mean_steps=(4, 1, 2, 1, 1, 1),
         prior_accel_damping=(0.0, 0.5, 0.5, 0.75, 1.0, 0.0), prior_accel_lag=3),
+    "agent kernel 1, learned prior": SFEMGCNConfig(
+        txp_agent_kernel=1, velocity_residual=True, prior_mean_steps=(4, 1, 2, 1, 1, 1),
+        prior_accel_damping=(0.0, 0.5, 0.5, 0.75, 1.0, 0.0), prior_net_hidden=8, prior_net_layers=2),
+    "agent kernel 1, learned prior, mean from the prior": SFEMGCNConfig(
+        txp_agent_kernel=1, velocity_residual=True, prior_net_hidden=8, prior_net_layers=1, graph_mean=False),
     "agent kernel 5, 3 TXP layers, temporal 5": SFEMGCNConfig(txp_agent_kernel=5, n_txpcnn=3, temporal_kernel=5),
 }
 
@@ -79,6 +84,8 @@ def test_packed_equals_padded_in_training(name: str, prefix_mask: bool):
     packed = SFEMGCN(cfg).double().train()
     with torch.no_grad():  # a velocity-residual model starts with a silent output layer
         packed.txp.out.reset_parameters()
+        if packed.prior_net is not None:
+            packed.prior_net.out.reset_parameters()
     padded = copy.deepcopy(packed)
     b = random_batch(prefix_mask=prefix_mask)
     batch = Batch(b.obs.double(), b.fut.double(), b.class_id, b.mask, b.agent_index)
@@ -133,7 +140,8 @@ def test_packed_agent_kernel_3_depends_on_agent_order_and_kernel_1_does_not():
         assert torch.allclose(a, b, atol=1e-5) == order_free
 
 
-@pytest.mark.parametrize("name", ["paper", "agent kernel 1, residual, radius", "agent kernel 1, residual over 4 steps", "w/o PG"])
+@pytest.mark.parametrize("name", ["paper", "agent kernel 1, residual, radius", "agent kernel 1, residual over 4 steps", "w/o PG",
+                                  "agent kernel 1, learned prior", "agent kernel 1, learned prior, mean from the prior"])
 @pytest.mark.parametrize("mean_loss_weight", [0.0, 0.5])
 def test_training_step_on_a_prepared_batch_equals_the_padded_loss(name: str, mean_loss_weight: float):
     """The training step's loss on a prepared batch (packed NLL and mean-path ADE, see
@@ -145,6 +153,8 @@ def test_training_step_on_a_prepared_batch_equals_the_padded_loss(name: str, mea
     model = SFEMGCN(cfg).double().train()
     with torch.no_grad():
         model.txp.out.reset_parameters()
+        if model.prior_net is not None:
+            model.prior_net.out.reset_parameters()
     padded = copy.deepcopy(model)
     b = random_batch(seed=3)
     batch = Batch(b.obs.double(), b.fut.double(), b.class_id, b.mask, b.agent_index)

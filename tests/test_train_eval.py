@@ -27,6 +27,26 @@ def sdd_slice(tmp_path, sdd_dir):
     return tr, va
 
 
+def _killed_in_epoch_2(argv: list[str]) -> int:
+    """``main(argv)`` with a Ctrl-C raised as epoch 2 starts; returns its exit code."""
+    import sfem_sumo.train as train_mod
+
+    calls = {"n": 0}
+    real = train_mod.train_one_epoch
+
+    def dying(*a, **k):
+        calls["n"] += 1
+        if calls["n"] == 2:
+            raise KeyboardInterrupt
+        return real(*a, **k)
+
+    train_mod.train_one_epoch = dying
+    try:
+        return main(argv)
+    finally:
+        train_mod.train_one_epoch = real
+
+
 def test_train_resume_evaluate(tmp_path, sdd_slice, capsys):
     tr, va = sdd_slice
 
@@ -43,22 +63,7 @@ def test_train_resume_evaluate(tmp_path, sdd_slice, capsys):
     # A run killed (Ctrl-C) during epoch 2 and rerun continues after epoch 1 and ends where the
     # uninterrupted run ended.
     killed, killed_cmd = cmd("killed")
-    import sfem_sumo.train as train_mod
-
-    calls = {"n": 0}
-    real = train_mod.train_one_epoch
-
-    def dying(*a, **k):
-        calls["n"] += 1
-        if calls["n"] == 2:
-            raise KeyboardInterrupt
-        return real(*a, **k)
-
-    train_mod.train_one_epoch = dying
-    try:
-        assert main(killed_cmd) == 130
-    finally:
-        train_mod.train_one_epoch = real
+    assert _killed_in_epoch_2(killed_cmd) == 130
     assert json.loads(killed.with_name("killed.log.json").read_text())[-1]["epoch"] == 1
     assert main(killed_cmd) == 0
     resumed = json.loads(killed.with_name("killed.log.json").read_text())
@@ -96,6 +101,42 @@ def test_train_resume_evaluate(tmp_path, sdd_slice, capsys):
                  "--window-stride", "3", "--json", str(js2), "--cache-dir", str(tmp_path / "c")]) == 0
     thin = json.loads(js2.read_text())
     assert thin["window_stride"] == 3 and 0 < thin["n_windows"] < result["n_windows"]
+
+
+def test_learned_prior_is_fitted_once_frozen_and_a_resumed_run_equals_a_straight_one(tmp_path, sdd_slice, capsys):
+    """A model with a learned prior: the prior stage runs before epoch 1, only in a fresh run; a
+    run killed in epoch 2 resumes without refitting and ends where the uninterrupted one did."""
+    import torch
+
+    from sfem_sumo.checkpoint import load_checkpoint
+
+    tr, va = sdd_slice
+
+    def cmd(name):
+        out = tmp_path / f"{name}.pt"
+        return out, ["train", "--data", str(tr), "--val", str(va), "--out", str(out), "--quiet",
+                     "--cache-dir", str(tmp_path / "c"), "--epochs", "2", "--prior-epochs", "2",
+                     "--set", "txp_agent_kernel=1", "--set", "velocity_residual=true", "--set", "prior_net_hidden=8"]
+
+    out, straight_cmd = cmd("straight")
+    assert main(straight_cmd) == 0
+    assert capsys.readouterr().out.count("fitting the learned prior") == 1
+    straight = json.loads(out.with_name("straight.log.json").read_text())
+    loaded = load_checkpoint(out)
+    fit = loaded.info["prior_fit"]
+    assert fit["epochs"] == 2 and fit["val_ADE"] <= fit["val_ADE_base"] * 1.0001
+
+    killed, killed_cmd = cmd("killed")
+    assert _killed_in_epoch_2(killed_cmd) == 130
+    capsys.readouterr()
+    assert main(killed_cmd) == 0
+    out_text = capsys.readouterr().out
+    assert "resuming" in out_text and "fitting the learned prior" not in out_text
+    resumed = json.loads(killed.with_name("killed.log.json").read_text())
+    assert resumed[-1]["val_nll"] == pytest.approx(straight[-1]["val_nll"], rel=1e-5)
+    a, b = load_checkpoint(out).model.prior_net, load_checkpoint(killed).model.prior_net
+    for pa, pb in zip(a.parameters(), b.parameters()):
+        assert torch.equal(pa, pb)
 
 
 def test_evaluate_rejects_a_file_that_is_not_a_checkpoint(tmp_path, sdd_slice, capsys):

@@ -38,6 +38,10 @@ def add_parser(sub) -> None:
     p.add_argument("--clip-grad", type=float, default=d.clip_grad, help="gradient norm clip (0 = off)")
     p.add_argument("--mean-loss-weight", type=float, default=d.mean_loss_weight, metavar="W",
                    help="add W x the ADE of the mean path (model units) to the NLL loss (default 0 = the paper)")
+    p.add_argument("--prior-epochs", type=int, default=d.prior_epochs, metavar="N",
+                   help="with a learned prior (--set prior_net_hidden=H): Adam epochs that fit it first "
+                        f"(default {d.prior_epochs})")
+    p.add_argument("--prior-lr", type=float, default=d.prior_lr, help=f"its learning rate (default {d.prior_lr:g})")
     p.add_argument("--seed", type=int, default=d.seed)
     p.add_argument("--select-on", choices=("NLL", "mADE", "ADE"), default=d.select_on,
                    help="val metric that picks the saved epoch (ADE: of the mean prediction); default NLL")
@@ -134,6 +138,8 @@ def run(args: argparse.Namespace) -> int:
         seed=args.seed,
         select_on=args.select_on,
         mean_loss_weight=args.mean_loss_weight,
+        prior_epochs=args.prior_epochs,
+        prior_lr=args.prior_lr,
         device=args.device,
     )
     train_ws = prepare_windows(args.data, args)

@@ -19,6 +19,7 @@ Its cost grows with A + E instead of B·N². It needs a TXP-CNN that does not mi
 
 from __future__ import annotations
 
+import copy
 import warnings
 from dataclasses import dataclass
 
@@ -235,6 +236,8 @@ class FlatSFEMGCN:
             self.channels = C
             self.txp = [(_txp_banded(c, C), p.weight.clone()) for c, p in zip(txp.convs, txp.prelus)]
             self.txp_out = _txp_banded(txp.out, C)
+            # the learned prior (a small per-agent MLP) runs as it is, a frozen copy
+            self.prior_net = None if model.prior_net is None else copy.deepcopy(model.prior_net).eval()
 
     def _adjacency(self, pos: torch.Tensor, vel: torch.Tensor, class_id: torch.Tensor, graph: FlatGraph) -> torch.Tensor:
         """Normalised fused adjacency per edge, (T, E): ``Â_t[src, dst]`` of the padded model.
@@ -299,8 +302,9 @@ class FlatSFEMGCN:
                 v = F.prelu(_linear(w, bias, v), a) + v
             out = _linear(*self.txp_out, v).reshape(self.channels, -1, A)  # (C, T_pred, A), C = the 5 outputs
             if self.cfg.velocity_residual:  # + constant velocity (or the kinematic prior), every future step
-                base = residual_base(vel.permute(2, 1, 0), class_id, self.cfg).permute(2, 1, 0)  # (2, T_pred or 1, A)
-                out = torch.cat([out[:2] + base, out[2:]], dim=0)
+                base = residual_base(vel.permute(2, 1, 0), class_id, self.cfg, self.prior_net).permute(2, 1, 0)  # (2, T_pred or 1, A)
+                mean = out[:2] + base if self.cfg.graph_mean else base.expand(2, out.shape[1], A)
+                out = torch.cat([mean, out[2:]], dim=0)
             return out.permute(2, 1, 0)  # (A, T_pred, 5)
 
 

@@ -152,9 +152,9 @@ def kinematic_prior(
     return future_speed[..., None] * heading[:, None, :]  # (A, T_pred, 2)
 
 
-def residual_base(vel: torch.Tensor, class_id: torch.Tensor, cfg) -> torch.Tensor:
-    """What the velocity residual adds back to every future step, for an SFEM-GCN config
-    ``cfg``: constant velocity over the last ``cfg.residual_steps`` displacements, or, when
+def kinematic_base(vel: torch.Tensor, class_id: torch.Tensor, cfg) -> torch.Tensor:
+    """The non-learned base of the velocity residual, for an SFEM-GCN config ``cfg``: constant
+    velocity over the last ``cfg.residual_steps`` displacements, or, when
     ``cfg.prior_mean_steps`` / ``cfg.prior_accel_damping`` are set, :func:`kinematic_prior`.
 
     Args:
@@ -169,6 +169,25 @@ def residual_base(vel: torch.Tensor, class_id: torch.Tensor, cfg) -> torch.Tenso
     mean_steps = cfg.prior_mean_steps if cfg.prior_mean_steps is not None else (cfg.residual_steps,) * n
     damping = cfg.prior_accel_damping if cfg.prior_accel_damping is not None else (0.0,) * n
     return kinematic_prior(vel, class_id, mean_steps, damping, cfg.prior_accel_lag, cfg.pred_len)
+
+
+def residual_base(vel: torch.Tensor, class_id: torch.Tensor, cfg, prior_net=None) -> torch.Tensor:
+    """What the velocity residual adds back to every future step: :func:`kinematic_base`, corrected
+    by the learned prior ``prior_net`` (:class:`~sfem_sumo.nets.prior.LearnedPrior`) when the
+    config has one (``cfg.prior_net_hidden``).
+
+    Args:
+        vel: (A, T_obs, 2) observed displacements; class_id: (A,).
+
+    Returns:
+        (A, T_pred, 2), or (A, 1, 2) for plain constant velocity without a learned prior.
+    """
+    base = kinematic_base(vel, class_id, cfg)
+    if getattr(cfg, "prior_net_hidden", None) is None:
+        return base
+    if prior_net is None:
+        raise ValueError("this configuration has a learned prior (prior_net_hidden); pass the model's prior_net")
+    return prior_net(vel, class_id, base.expand(-1, cfg.pred_len, -1))
 
 
 def residual_velocity(vel: torch.Tensor, steps: int, dim: int) -> torch.Tensor:

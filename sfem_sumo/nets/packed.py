@@ -394,7 +394,9 @@ def prepared_forward(model, prep: PreparedBatch) -> torch.Tensor:
         x = _stgcn_block(block, x, adj, prep.scenes)  # (A, T, 5)
     v = _txpcnn(model.txp, x, prep.scenes)  # (A, T_pred, 5)
     if model.cfg.velocity_residual:  # + constant velocity (or the kinematic prior), every future step
-        base = residual_base(prep.vel, prep.scenes.pack(prep.class_id), model.cfg)  # (A, T_pred or 1, 2)
+        base = residual_base(prep.vel, prep.scenes.pack(prep.class_id), model.cfg, model.prior_net)  # (A, T_pred or 1, 2)
+        if not model.cfg.graph_mean:  # the mean is the base's alone
+            v = torch.cat([torch.zeros_like(v[..., :2]), v[..., 2:]], dim=-1)
         v = v + F.pad(base, (0, 3))  # (vx, vy, 0, 0, 0)
     return v
 

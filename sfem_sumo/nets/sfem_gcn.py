@@ -31,6 +31,7 @@ from torch import nn
 
 from sfem_sumo.nets.graphs import inverse_distance_kernel, nonnegative_normalized, within_radius
 from sfem_sumo.nets.layers import TXPCNN, STGCNBlock, residual_base
+from sfem_sumo.nets.prior import LearnedPrior
 
 OUTPUT_CHANNELS = 5
 
@@ -70,6 +71,16 @@ class SFEMGCNConfig:
             (speed change over ``prior_accel_lag`` steps) carried into the future, the speed
             never below 0. Chosen per class on the SUMO val windows for the SUMO model
             (``docs/sumo.md``).
+        prior_net_hidden, prior_net_layers: with ``velocity_residual``, a learned per-agent
+            correction of that base in each agent's heading frame
+            (:class:`~sfem_sumo.nets.prior.LearnedPrior`; ``None``: not used), an MLP of
+            ``prior_net_layers`` hidden layers of ``prior_net_hidden`` units. Fitted first on
+            the ADE of its own path, then frozen while the rest trains (``sfem-sumo train
+            --prior-epochs``).
+        graph_mean: with ``velocity_residual``, whether the graph network's mean output is added
+            to the base (``True``, as before) or dropped (``False``): the mean path is then the
+            base's (the learned prior's) and the graph network gives only the distribution
+            around it (σ, ρ).
     """
 
     obs_len: int = 8
@@ -90,6 +101,9 @@ class SFEMGCNConfig:
     prior_mean_steps: tuple[int, ...] | None = None
     prior_accel_damping: tuple[float, ...] | None = None
     prior_accel_lag: int = 2
+    prior_net_hidden: int | None = None
+    prior_net_layers: int = 2
+    graph_mean: bool = True
 
     def __post_init__(self) -> None:
         # JSON (checkpoints, --set) gives lists; the config keeps tuples so that it stays hashable
@@ -123,6 +137,13 @@ class SFEMGCNConfig:
             raise ValueError("prior_accel_damping values must be in 0..2")
         if not 1 <= self.prior_accel_lag <= self.obs_len - 2:
             raise ValueError(f"prior_accel_lag must be in 1..{self.obs_len - 2}")
+        if not self.graph_mean and not self.velocity_residual:
+            raise ValueError("graph_mean = false needs velocity_residual = true (the mean is the base's)")
+        if self.prior_net_hidden is not None:
+            if not self.velocity_residual:
+                raise ValueError("prior_net_hidden needs velocity_residual = true")
+            if self.prior_net_hidden < 1 or self.prior_net_layers < 1:
+                raise ValueError("prior_net_hidden and prior_net_layers must be >= 1")
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -194,6 +215,10 @@ class SFEMGCN(nn.Module):
         ]
         self.stgcn = nn.ModuleList(blocks)
         self.txp = TXPCNN(cfg.obs_len, cfg.pred_len, cfg.n_txpcnn, cfg.txp_agent_kernel)
+        self.prior_net = (
+            LearnedPrior(cfg.obs_len, cfg.pred_len, cfg.num_classes, cfg.prior_net_hidden, cfg.prior_net_layers)
+            if cfg.prior_net_hidden is not None else None
+        )
         if cfg.velocity_residual:  # start exactly at constant velocity (unit Gaussians around it)
             nn.init.zeros_(self.txp.out.weight)
             nn.init.zeros_(self.txp.out.bias)
@@ -245,8 +270,11 @@ class SFEMGCN(nn.Module):
         v = self.txp(x.permute(0, 2, 1, 3), m).permute(0, 1, 3, 2)  # (B, T_pred, N, 5)
         if self.cfg.velocity_residual:  # + constant velocity (or the kinematic prior), every future step
             B, T, N, _ = vel.shape
-            base = residual_base(vel.permute(0, 2, 1, 3).reshape(B * N, T, 2), class_id.reshape(B * N), self.cfg)
-            base = base.reshape(B, N, -1, 2).permute(0, 2, 1, 3)  # (B, T_pred or 1, N, 2); 0 at padding (vel is)
+            base = residual_base(vel.permute(0, 2, 1, 3).reshape(B * N, T, 2), class_id.reshape(B * N), self.cfg,
+                                 self.prior_net)
+            base = base.reshape(B, N, -1, 2).permute(0, 2, 1, 3) * m.permute(0, 1, 3, 2)  # (B, T_pred or 1, N, 2); 0 at padding
+            if not self.cfg.graph_mean:  # the mean is the base's alone
+                v = torch.cat([torch.zeros_like(v[..., :2]), v[..., 2:]], dim=-1)
             v = v + F.pad(base, (0, 3))  # (vx, vy, 0, 0, 0)
         return v
 
