@@ -13,6 +13,8 @@ from sfem_sumo.safety.scoring import (
     false_alarm_episodes,
     lead_times,
     pair_keys,
+    recall_at_false_alarm_rate,
+    recall_at_false_alarm_rate_per_kind,
 )
 
 
@@ -50,6 +52,29 @@ def test_false_alarm_episodes_and_lead_times():
     assert ev["severe"].tolist() == [True, False] and ev["min_sep"].tolist() == pytest.approx([1.0, 1.9])
     lead = lead_times(rows, np.array([0, 1, 1, 0], bool))  # first warning of event 1 at 1.6 s; event 2 missed
     assert lead[0] == pytest.approx(3.2 - 1.6) and np.isnan(lead[1])
+
+
+def test_recall_at_cv_false_alarms_overall_and_per_kind_by_hand():
+    """Two pair kinds: kind 0 (vehicle-pedestrian) has the conflict, kind 2 (vehicle-vehicle) only
+    false alarms of CV. Overall, the model must stay under CV's 3 episodes; per kind, under
+    CV's own episodes of that kind."""
+    rows = {
+        "key": np.array([1, 1, 2, 3, 4, 5], np.int64), "tick": np.array([0, 1, 0, 0, 0, 0]),
+        "kind": np.array([0, 0, 0, 2, 2, 2], np.int8),
+        "y": np.array([0, 1, 0, 0, 0, 0], bool),
+        "p_cv": np.array([0, 1, 1, 1, 1, 0], np.float32),  # kind 0: pair 2 is CV's false alarm; kind 2: pairs 3, 4
+        "p_model": np.array([0.9, 0.9, 0.3, 0.6, 0.2, 0.7], np.float32),
+    }
+    overall = recall_at_false_alarm_rate(rows, "model", "cv", None, 1.0)
+    assert overall["reference_false_alarms"] == 3 and overall["reference_recall"] == 1.0
+    # p >= 0.05: pairs 2, 3, 4, 5 warned without a conflict = 4 > 3; p >= 0.25: pairs 2, 3, 5 = 3
+    assert overall["model_at_equal_false_alarms"] == {"threshold": 0.25, "false_alarms": 3, "recall": 1.0}
+    per_kind = recall_at_false_alarm_rate_per_kind(rows, "model", "cv", 1.0)
+    assert list(per_kind) == ["vehicle-pedestrian"]  # the kind without conflicts is left out
+    vp = per_kind["vehicle-pedestrian"]
+    assert vp["reference_false_alarms"] == 1
+    # within the kind: pair 2 (p 0.3) is the only false alarm, at every threshold up to 0.3
+    assert vp["model_at_equal_false_alarms"] == {"threshold": 0.05, "false_alarms": 1, "recall": 1.0}
 
 
 def test_pair_keys_are_symmetric():

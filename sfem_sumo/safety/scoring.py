@@ -261,6 +261,7 @@ class SafetyMonitor:
             block[n] = self._predictor_block(rows, n, hours)
         if "model" in names and "cv" in names:
             block["model_vs_cv"] = recall_at_false_alarm_rate(rows, "model", "cv", self._zero, hours)
+            block["model_vs_cv_per_kind"] = recall_at_false_alarm_rate_per_kind(rows, "model", "cv", hours)
         if "model_mean" in names and "cv" in names:
             block["model_mean_vs_cv"] = recall_at_false_alarm_rate(rows, "model_mean", "cv", self._zero, hours)
         return {"conflicts": block}
@@ -435,6 +436,21 @@ def lead_times(rows: dict[str, np.ndarray], warn: np.ndarray) -> np.ndarray:
     np.minimum.at(first_warn, ev["run"][hit], rows["time"][hit])
     lead = ev["onset"] - first_warn
     return np.where(np.isfinite(first_warn), lead, np.nan)
+
+
+def recall_at_false_alarm_rate_per_kind(rows, name: str, reference: str, hours: float) -> dict:
+    """:func:`recall_at_false_alarm_rate` within each pair kind that has a true conflict, each kind
+    against the reference's false alarms of that kind (``{kind name: block}``): the overall
+    comparison is dominated by the kind with the most false alarms (vehicle-vehicle pairs in a
+    city), not by the kind with the most conflicts."""
+    out = {}
+    for c in range(len(KIND_NAMES)):
+        m = rows["kind"] == c
+        if not rows["y"][m].any():
+            continue
+        sub = {k: v[m] for k, v in rows.items()}
+        out[KIND_NAMES[c]] = recall_at_false_alarm_rate(sub, name, reference, None, hours)
+    return out
 
 
 def recall_at_false_alarm_rate(rows, name: str, reference: str, zero: np.ndarray, hours: float) -> dict:

@@ -57,6 +57,17 @@ def scores(block: dict, threshold: str = "0.5") -> str:
                                 f"recall {_f(m.get('recall'))}.")
         else:
             lines.append(head + f"{label} raises more false alarms than that at every threshold.")
+    per_kind = block.get("model_vs_cv_per_kind") or {}
+    if per_kind:
+        lines += ["", "Per pair kind, at CV's false-alarm count of that kind:", "",
+                  "| pairs | CV false alarms (/h) | CV recall | SFEM-GCN threshold | SFEM-GCN false alarms | SFEM-GCN recall |",
+                  "|---|---|---|---|---|---|"]
+        for kind, mv in per_kind.items():
+            m = mv.get("model_at_equal_false_alarms") or {}
+            lines.append(f"| {kind} | {mv['reference_false_alarms']} ({_f(mv['reference_false_alarms_per_hour'], 0)}) | "
+                         f"{_f(mv['reference_recall'])} | "
+                         + (f"{m.get('threshold')} | {m.get('false_alarms')} | {_f(m.get('recall'))} |" if m
+                            else "more at every threshold | | |"))
     extra = []
     for key in ("ssm", "collisions"):
         if isinstance(block.get(key), dict):
