@@ -158,6 +158,9 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(f"invalid model configuration: {exc}") from None
     torch.manual_seed(cfg.seed)
     model = model_cls(model_cfg).to(cfg.device)
+    if getattr(model, "prior_net", None) is None and (args.prior_epochs != TrainConfig.prior_epochs
+                                                      or args.prior_lr != TrainConfig.prior_lr):
+        print("note: --prior-epochs / --prior-lr do nothing without a learned prior (--set prior_net_hidden=H)")
     print(
         f"{args.model}: {count_parameters(model):,} parameters; train {train_ws.n_windows:,} windows "
         f"({train_ws.n_agents:,} agents), val {val_ws.n_windows:,}; units {data.units}, "
