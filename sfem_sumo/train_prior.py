@@ -54,7 +54,7 @@ def _ade(prior, data: dict[str, torch.Tensor], chunk: int = 65536) -> float:
         n = data["feats"].shape[0]
         for i in range(0, n, chunk):
             s = slice(i, i + chunk)
-            total += path_ade(prior.apply(data["feats"][s], data["frames"][s], data["base"][s]), data["target"][s]).sum().item()
+            total += path_ade(prior.from_features(data["feats"][s], data["frames"][s], data["base"][s]), data["target"][s]).sum().item()
         return total / max(n, 1)
 
 
@@ -99,7 +99,7 @@ def fit_learned_prior(
                    unit="batch")
         for i in bar:
             idx = order[i : i + batch_size].to(device)
-            loss = path_ade(prior.apply(train["feats"][idx], train["frames"][idx], train["base"][idx]),
+            loss = path_ade(prior.from_features(train["feats"][idx], train["frames"][idx], train["base"][idx]),
                             train["target"][idx]).mean()
             opt.zero_grad(set_to_none=True)
             loss.backward()

@@ -117,7 +117,7 @@ def test_fitting_learns_a_turn_keeps_its_best_epoch_and_freezes_it():
     assert not any(p.requires_grad for p in model.prior_net.parameters())
     data = prior_inputs(model, val_ws)
     with torch.no_grad():
-        ade = path_ade(model.prior_net.apply(data["feats"], data["frames"], data["base"]), data["target"]).mean().item()
+        ade = path_ade(model.prior_net.from_features(data["feats"], data["frames"], data["base"]), data["target"]).mean().item()
     assert ade == pytest.approx(summary["val_ADE"], rel=1e-5)
     # deterministic: the same seed gives the same weights
     torch.manual_seed(0)
@@ -157,3 +157,11 @@ def test_without_the_graph_mean_the_mean_path_is_the_learned_prior():
         expected = model.prior_net(vel, cls.reshape(10), kinematic_base(vel, cls.reshape(10), model.cfg).expand(-1, 12, -1))
     assert torch.allclose(raw[..., :2].permute(0, 2, 1, 3).reshape(10, 12, 2), expected, atol=1e-5)
     assert raw[..., 2:].abs().sum() > 0  # the distribution still comes from the graph network
+
+
+def test_module_apply_still_reaches_the_prior():
+    """``nn.Module.apply`` (e.g. a custom initialisation) recurses into the learned prior."""
+    model = SFEMGCN(SFEMGCNConfig(txp_agent_kernel=1, velocity_residual=True, prior_net_hidden=8))
+    seen = []
+    model.apply(lambda m: seen.append(type(m).__name__))
+    assert "LearnedPrior" in seen

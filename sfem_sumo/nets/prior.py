@@ -93,7 +93,7 @@ class LearnedPrior(nn.Module):
         A = vel.shape[0]
         return torch.cat([local.reshape(A, -1), speed, path.reshape(A, -1), onehot], dim=1), R
 
-    def apply(self, feats: torch.Tensor, R: torch.Tensor, base: torch.Tensor) -> torch.Tensor:
+    def from_features(self, feats: torch.Tensor, R: torch.Tensor, base: torch.Tensor) -> torch.Tensor:
         """(A, F) features, (A, 2, 2) frames, (A, T_pred, 2) base -> (A, T_pred, 2) displacements."""
         corr = self.out(self.hidden(feats)).view(-1, self.pred_len, 2)  # (A, T_pred, 2) in the frame
         return base + torch.einsum("aji,atj->ati", R, corr)  # R^T: back to world axes
@@ -101,4 +101,4 @@ class LearnedPrior(nn.Module):
     def forward(self, vel: torch.Tensor, class_id: torch.Tensor, base: torch.Tensor) -> torch.Tensor:
         """(A, T_obs, 2) displacements, (A,) classes, (A, T_pred, 2) base -> (A, T_pred, 2)."""
         feats, R = self.features(vel, class_id, base)
-        return self.apply(feats, R, base)
+        return self.from_features(feats, R, base)
