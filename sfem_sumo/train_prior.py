@@ -48,13 +48,16 @@ def path_ade(disp: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
     return torch.sqrt((err * err).sum(-1) + 1e-12).mean(1)
 
 
+def _rows_ade(prior, data: dict[str, torch.Tensor], rows) -> torch.Tensor:
+    """(R,) ADE of the prior's path on rows ``rows`` (a slice or an index tensor) of ``data``."""
+    return path_ade(prior.from_features(data["feats"][rows], data["frames"][rows], data["base"][rows]),
+                    data["target"][rows])
+
+
 def _ade(prior, data: dict[str, torch.Tensor], chunk: int = 65536) -> float:
     with torch.no_grad():
-        total = 0.0
         n = data["feats"].shape[0]
-        for i in range(0, n, chunk):
-            s = slice(i, i + chunk)
-            total += path_ade(prior.from_features(data["feats"][s], data["frames"][s], data["base"][s]), data["target"][s]).sum().item()
+        total = sum(_rows_ade(prior, data, slice(i, i + chunk)).sum().item() for i in range(0, n, chunk))
         return total / max(n, 1)
 
 
@@ -99,8 +102,7 @@ def fit_learned_prior(
                    unit="batch")
         for i in bar:
             idx = order[i : i + batch_size].to(device)
-            loss = path_ade(prior.from_features(train["feats"][idx], train["frames"][idx], train["base"][idx]),
-                            train["target"][idx]).mean()
+            loss = _rows_ade(prior, train, idx).mean()
             opt.zero_grad(set_to_none=True)
             loss.backward()
             opt.step()

@@ -183,7 +183,7 @@ def residual_base(vel: torch.Tensor, class_id: torch.Tensor, cfg, prior_net=None
         (A, T_pred, 2), or (A, 1, 2) for plain constant velocity without a learned prior.
     """
     base = kinematic_base(vel, class_id, cfg)
-    if getattr(cfg, "prior_net_hidden", None) is None:
+    if cfg.prior_net_hidden is None:
         return base
     if prior_net is None:
         raise ValueError("this configuration has a learned prior (prior_net_hidden); pass the model's prior_net")
