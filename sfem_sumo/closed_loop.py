@@ -500,6 +500,7 @@ class RunConfig:
     conflicts: bool = False  # score predicted conflicts (sfem_sumo.safety; "conflicts" in metrics.json)
     careless: float = 0.0  # share of careless drivers (sfem_sumo.safety.control.Careless)
     control: ControlConfig = field(default_factory=ControlConfig)  # prediction-aware control (policy "none": off)
+    warning_hold: int = 0  # ticks a pair's conflict warning stays on (sfem_sumo.safety.scoring.WarningConfig.hold_ticks)
     safety_outputs: bool = False  # SSM device and junction collision checks into <out>/sumo/
 
 
@@ -698,7 +699,7 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
         if cfg.conflicts:
             from sfem_sumo.safety.control import monitor_for_run
 
-            loop.observers.append(monitor_for_run(sim, cfg.careless, cfg.control, cfg.seed))
+            loop.observers.append(monitor_for_run(sim, cfg.careless, cfg.control, cfg.seed, cfg.warning_hold))
         info = getattr(sim, "info", None)
         state.begin = begin = float(sim.time)
         end = None if cfg.duration is None else begin + float(cfg.duration)

@@ -242,3 +242,31 @@ def test_calibrate_command_on_an_sdd_slice(tmp_path: Path, sdd_dir: Path):
     bad = subprocess.run([*cli, "evaluate", "--checkpoint", str(REPO / "model/sfem_gcn_sdd_paper.pt"), "--data",
                           str(data), "--sampling", "calibrated"], capture_output=True, text=True, cwd=REPO)
     assert bad.returncode != 0 and "sfem-sumo calibrate" in bad.stderr and "Traceback" not in bad.stderr
+    # --spread scales the fitted radii and says so in the checkpoint
+    half = tmp_path / "half.pt"
+    run = subprocess.run([*cli, "calibrate", "--checkpoint", str(REPO / "model/sfem_gcn_sdd_paper.pt"), "--data",
+                          str(data), "--out", str(half), "--spread", "0.5"], capture_output=True, text=True, cwd=REPO)
+    assert run.returncode == 0, run.stderr
+    full_ck, half_ck = load_checkpoint(out), load_checkpoint(half)
+    assert torch.allclose(half_ck.calibration.radii, 0.5 * full_ck.calibration.radii)
+    assert half_ck.info["sampling_calibration"]["spread"] == 0.5
+    bad = subprocess.run([*cli, "calibrate", "--checkpoint", str(REPO / "model/sfem_gcn_sdd_paper.pt"), "--data",
+                          str(data), "--out", str(half), "--spread", "0"], capture_output=True, text=True, cwd=REPO)
+    assert bad.returncode != 0 and "--spread" in bad.stderr and "Traceback" not in bad.stderr
+
+
+def test_a_scaled_table_equals_scaled_sigmas():
+    """``RadialCalibration.scaled(tau)`` samples exactly what the unscaled table samples with every
+    predicted σ multiplied by tau (log σ + log tau), same generator."""
+    raw, A, K, tau = random_raw(25, seed=8), 25, 20, 0.6
+    cls = torch.tensor([0, 1, 2, 3, 4] * 5)
+    table = scaled_rayleigh({1: 2.0, 3: 0.5})
+    narrow = raw.clone()
+    narrow[..., 2:4] += math.log(tau)
+    a = sample_paths(raw, K, torch.Generator().manual_seed(9), scheme="calibrated", calibration=table.scaled(tau), class_id=cls)
+    b = sample_paths(narrow, K, torch.Generator().manual_seed(9), scheme="calibrated", calibration=table, class_id=cls)
+    assert torch.allclose(a, b, atol=1e-5)
+    assert not torch.allclose(a, sample_paths(raw, K, torch.Generator().manual_seed(9), scheme="calibrated",
+                                              calibration=table, class_id=cls), atol=1e-3)
+    with pytest.raises(ValueError):
+        table.scaled(0.0)

@@ -7,7 +7,9 @@ import pytest
 
 from sfem_sumo.classes import CAR, PEDESTRIAN
 from sfem_sumo.safety.scoring import (
+    ProbabilityHold,
     SafetyMonitor,
+    WarningConfig,
     average_precision,
     events,
     false_alarm_episodes,
@@ -77,6 +79,36 @@ def test_recall_at_cv_false_alarms_overall_and_per_kind_by_hand():
     assert vp["model_at_equal_false_alarms"] == {"threshold": 0.05, "false_alarms": 1, "recall": 1.0}
 
 
+def test_probability_hold_by_hand():
+    hold = ProbabilityHold(2)
+    # tick 0: pairs 5 and 9; tick 1: pair 5 only; tick 2: pairs 9 and 5; tick 3: 5; tick 5: 9
+    assert hold.apply(0, np.array([9, 5]), {"m": np.array([0.6, 0.1])})["m"].tolist() == [0.6, 0.1]
+    assert hold.apply(1, np.array([5]), {"m": np.array([0.0])})["m"].tolist() == [0.1]
+    assert hold.apply(2, np.array([9, 5]), {"m": np.array([0.2, 0.05])})["m"].tolist() == [0.6, 0.1]  # tick 0 is 2 back
+    assert hold.apply(3, np.array([5]), {"m": np.array([0.0])})["m"].tolist() == [0.05]  # tick 0 has left the hold
+    assert hold.apply(5, np.array([9]), {"m": np.array([0.0])})["m"].tolist() == [0.0]  # tick 2 is 3 back
+    no_hold = ProbabilityHold(0)
+    assert no_hold.apply(0, np.array([1]), {"m": np.array([0.7])})["m"].tolist() == [0.7]
+    assert no_hold.apply(1, np.array([1]), {"m": np.array([0.0])})["m"].tolist() == [0.0]
+    with pytest.raises(ValueError):
+        ProbabilityHold(-1)
+
+
+def test_probability_hold_matches_a_loop_oracle():
+    rng = np.random.default_rng(3)
+    ticks, hold_ticks = 30, 3
+    seen: list[dict[int, float]] = []
+    hold = ProbabilityHold(hold_ticks)
+    for t in range(ticks):
+        keys = rng.choice(40, size=rng.integers(0, 25), replace=False).astype(np.int64)
+        p = rng.random(len(keys)) * (rng.random(len(keys)) < 0.5)
+        got = hold.apply(t, keys, {"m": p, "s": p / 2})
+        seen.append(dict(zip(keys.tolist(), p.tolist())))
+        for n, k in enumerate(keys.tolist()):
+            want = max(seen[u].get(k, 0.0) for u in range(max(0, t - hold_ticks), t + 1))
+            assert got["m"][n] == want and got["s"][n] == want / 2
+
+
 def test_pair_keys_are_symmetric():
     assert pair_keys(np.array([3, 9]), np.array([9, 3])).tolist() == [(3 << 32) | 9] * 2
 
@@ -131,3 +163,44 @@ def test_monitor_finds_the_crossing_and_warns_ahead():
     assert m["model_mean"]["overall"]["at"]["0.5"] == m["cv"]["overall"]["at"]["0.5"]
     assert m["model_mean_vs_cv"]["reference_recall"] == 1.0
     assert "safety_ms" in loop.ticks[-1] and loop.ticks[15]["n_pairs"] == 1 and loop.ticks[-1]["n_pairs"] == 0  # 80 m apart
+
+
+def test_monitor_hold_merges_a_flickering_warning_into_one_episode():
+    """A predictor whose warning on a pair that never conflicts comes and goes every other tick:
+    without a hold every warned tick is its own false-alarm episode, with a hold of one tick
+    they are one episode."""
+    from sfem_sumo.closed_loop import ClosedLoop
+
+    class Flicker(_LinePredictor):
+        calls = 0
+
+        def predict(self, xy, class_id):
+            out = super().predict(xy, class_id)
+            Flicker.calls += 1
+            if Flicker.calls % 2 and out.samples.shape[1] == 2:  # every other tick the pedestrian's samples are moved onto the car's path
+                out.samples = out.samples.copy()
+                out.samples[:, 1] = out.samples[:, 0]
+            return out
+
+    def snapshots(n):  # the car and a pedestrian walking parallel 6 m away: no conflict ever
+        from sfem_sumo.sim.snapshot import Snapshot
+
+        for k in range(n):
+            t = 0.4 * (k + 1)
+            yield Snapshot(time=t, tick=k, agent_ids=np.array(["car", "ped"], dtype=object), is_person=np.array([False, True]),
+                           track_ids=np.array([0, 1]), xy=np.array([[10 * t, 0.0], [1.25 * t + 5, 6.0]]),
+                           speed=np.array([10.0, 1.25]), heading=np.zeros(2), class_id=np.array([CAR, PEDESTRIAN]))
+
+    fa = {}
+    for hold in (0, 1):
+        Flicker.calls = 0
+        loop = ClosedLoop(Flicker())
+        monitor = SafetyMonitor(WarningConfig(hold_ticks=hold))
+        loop.observers.append(monitor)
+        for snap in snapshots(30):
+            loop.process(snap)
+        loop.finish()
+        m = loop.metrics()["conflicts"]
+        assert m["true_conflicts"]["overall"] == 0 and m["definition"]["warning_hold_ticks"] == hold
+        fa[hold] = m["model"]["overall"]["at"]["0.5"]["false_alarms"]
+    assert fa[0] > 3 and fa[1] == 1

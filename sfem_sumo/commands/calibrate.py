@@ -31,6 +31,10 @@ def add_parser(sub) -> None:
     p.add_argument("--scene-radius", type=float, default=None, metavar="R",
                    help="split windows into neighbourhoods closer than R (model units), as the model was trained")
     p.add_argument("--max-scene", type=int, default=64)
+    p.add_argument("--spread", type=float, default=1.0, metavar="TAU",
+                   help="scale the fitted radii by TAU (default 1: the measured law). Below 1 the samples lie "
+                   "closer to the mean path: average-over-K errors (aADE) fall and best-of-K errors (mADE) rise; "
+                   "choose TAU on val (tools/spread_scale.py), never on the data you report on")
     p.add_argument("--batch-size", type=int, default=1024, help="windows per forward pass")
     p.add_argument("--device", default="cpu")
     p.add_argument("--cache-dir", type=Path, default=None)
@@ -46,6 +50,8 @@ def run(args: argparse.Namespace) -> int:
 
     if args.window_stride < 1 or args.batch_size < 1 or args.max_scene < 1:
         raise UserError("--window-stride, --batch-size and --max-scene must be at least 1")
+    if not (args.spread > 0 and math.isfinite(args.spread)):
+        raise UserError(f"--spread {args.spread!r}: must be a positive finite number")
     if args.scene_radius is not None and not (args.scene_radius > 0 and math.isfinite(args.scene_radius)):
         raise UserError(f"--scene-radius {args.scene_radius!r}: must be a positive finite number")
     out = args.out or args.checkpoint
@@ -64,13 +70,17 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(f"{args.data}: no 20-frame windows with at least 2 agents")
     t0 = time.perf_counter()
     cal = fit_calibration(ckpt.model, ws, args.batch_size, args.device)
+    if args.spread != 1.0:
+        cal = cal.scaled(args.spread)
     info = dict(ckpt.info)
     info["sampling_calibration"] = {
         "data": [str(d) for d in args.data], "window_stride": args.window_stride, "agent_windows": cal.n_agents,
         "scene_radius": args.scene_radius, "max_scene": args.max_scene if args.scene_radius is not None else None,
+        "spread": args.spread,
     }
     save_checkpoint(out, ckpt.model, ckpt.data, info, calibration=cal)
     print(units_note)
-    print(f"{describe(cal)}; {time.perf_counter() - t0:.1f} s")
+    spread = f", radii scaled by {args.spread:g}" if args.spread != 1.0 else ""
+    print(f"{describe(cal)}{spread}; {time.perf_counter() - t0:.1f} s")
     print(f"wrote {out}: it now samples with --sampling calibrated by default")
     return 0

@@ -106,6 +106,13 @@ class RadialCalibration:
             n_agents=int(radii.shape[0]),
         )
 
+    def scaled(self, tau: float) -> RadialCalibration:
+        """The same table with every radius multiplied by ``tau`` (> 0): sampling with it equals
+        sampling the unscaled table with every predicted σ multiplied by ``tau``."""
+        if not (tau > 0 and math.isfinite(tau)):
+            raise ValueError(f"spread factor must be positive and finite, got {tau!r}")
+        return RadialCalibration(radii=self.radii * float(tau), per_class=self.per_class.clone(), n_agents=self.n_agents)
+
     def to_dict(self) -> dict:
         """Plain tensors and numbers (a checkpoint field, loadable with ``weights_only=True``)."""
         return {"radii": self.radii.clone(), "per_class": self.per_class.clone(), "n_agents": int(self.n_agents)}

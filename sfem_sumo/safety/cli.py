@@ -47,6 +47,10 @@ def _positive_int(text: str) -> int:
     return int(_number(text, lambda v: v >= 1 and v == int(v), "a whole number >= 1"))
 
 
+def _non_negative_int(text: str) -> int:
+    return int(_number(text, lambda v: v >= 0 and v == int(v), "a whole number >= 0"))
+
+
 def control_config(args: argparse.Namespace, policy: str | None = None) -> ControlConfig:
     """The :class:`ControlConfig` of the ``--control*`` options (``policy`` overrides ``--control``)."""
     d = ControlConfig()
@@ -113,6 +117,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    "into OUT/control_off and OUT/control_on, and compare them in OUT/ab.json")
     g.add_argument("--ssm", action="store_true",
                    help="SUMO's SSM device and junction collision checks on (implied by --careless, --control, --ab)")
+    g.add_argument("--warning-hold", type=_non_negative_int, default=0, metavar="TICKS",
+                   help="keep a pair's conflict warning on for this many ticks after its probability last reached "
+                   "the threshold, for every predictor alike (scores, false alarms and lead times; not --control; "
+                   "default 0: each tick on its own)")
     g.add_argument("--conflicts", action="store_true",
                    help="score predicted conflicts as warnings (implied by --careless, --control, --ab, --ssm; "
                    "costs about as much per tick as the prediction itself, see docs/safety.md)")
@@ -129,7 +137,7 @@ def run_with_safety(cfg, args: argparse.Namespace, predictor, make_predictor) ->
     outputs = bool(careless > 0 or control != "none" or ab or getattr(args, "ssm", False))
     cfg = dataclasses.replace(
         cfg, conflicts=outputs or bool(getattr(args, "conflicts", False)), careless=careless,
-        control=control_config(args), safety_outputs=outputs,
+        control=control_config(args), safety_outputs=outputs, warning_hold=int(getattr(args, "warning_hold", 0)),
     )
     if not ab:
         doc = run_closed_loop(cfg, predictor=predictor)

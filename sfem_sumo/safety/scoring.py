@@ -50,8 +50,46 @@ class WarningConfig:
 
     conflict: ConflictConfig = field(default_factory=ConflictConfig)
     thresholds: tuple[float, ...] = (0.2, 0.5)  # warn when the conflict probability is >= this
+    #: a pair's warning stays on this many ticks after its probability last reached the threshold
+    #: (every predictor alike; the scored probability of a pair is the largest of its last
+    #: ``hold_ticks + 1`` ticks, see :class:`ProbabilityHold`). 0: each tick on its own
+    hold_ticks: int = 0
     max_events_kept: int = 5000  # events listed in metrics.json (map, lead-time histogram)
     curve_points: int = 60  # points of each PR curve kept for the report
+
+
+class ProbabilityHold:
+    """Per pair, the largest probability of its last ``ticks + 1`` ticks: a warning that stays on
+    ``ticks`` ticks after its last reason, so that a probability hovering about a threshold is
+    one warning, not many.
+
+    Vectorised over pairs: each of the last ``ticks`` ticks is kept as its sorted pair keys and
+    probabilities, and the current pairs are matched into them with ``searchsorted``.
+    """
+
+    def __init__(self, ticks: int):
+        if ticks < 0:
+            raise ValueError(f"hold ticks must be >= 0, got {ticks}")
+        self.ticks = int(ticks)
+        self._past: list[tuple[int, np.ndarray, dict[str, np.ndarray]]] = []  # (tick, sorted keys, name -> probs)
+
+    def apply(self, tick: int, keys: np.ndarray, probs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        """Held probabilities of the pairs ``keys`` (P,) at ``tick`` (name -> (P,)); remembers this tick."""
+        held = {n: np.asarray(v, dtype=np.float64).copy() for n, v in probs.items()}
+        if self.ticks == 0:
+            return held
+        self._past = [e for e in self._past if e[0] >= tick - self.ticks]
+        for _, past_keys, past_probs in self._past:
+            if not len(past_keys) or not len(keys):
+                continue
+            at = np.minimum(np.searchsorted(past_keys, keys), len(past_keys) - 1)
+            hit = past_keys[at] == keys
+            for n, v in held.items():
+                if n in past_probs:
+                    v[hit] = np.maximum(v[hit], past_probs[n][at[hit]])
+        order = np.argsort(keys, kind="stable")
+        self._past.append((tick, keys[order], {n: np.asarray(v, dtype=np.float64)[order] for n, v in probs.items()}))
+        return held
 
 
 @dataclass
@@ -90,6 +128,7 @@ class SafetyMonitor:
         self.careless = careless  # a :class:`~sfem_sumo.safety.control.Careless`, or None
         self.traffic = TrafficStats(dt=self.cfg.conflict.dt)
         self.pending: dict[int, _Pending] = {}
+        self._hold = ProbabilityHold(self.cfg.hold_ticks)
         self.latest: dict | None = None  # the last tick's pairs and probabilities (plugin, control)
         self._rows: list[dict[str, np.ndarray]] = []
         self._zero = np.zeros(len(KIND_NAMES), dtype=np.int64)  # all-zero negative rows per kind
@@ -135,7 +174,11 @@ class SafetyMonitor:
             out = pair_probabilities(fut, last, i, j, kind, cc)
             probs[name], severe[name], ttc[name] = out["prob"], out["severe"], out["ttc"]
         if len(slot.track_ids):
-            self.pending[slot.tick] = _Pending(slot.tick, float(slot.time), i, j, kind, last.copy(), probs, severe, ttc)
+            keys = pair_keys(slot.track_ids[i], slot.track_ids[j])
+            held = self._hold.apply(slot.tick, keys, {**probs, **{f"severe:{n}": v for n, v in severe.items()}})
+            self.pending[slot.tick] = _Pending(
+                slot.tick, float(slot.time), i, j, kind, last.copy(), {n: held[n] for n in probs},
+                {n: held[f"severe:{n}"] for n in severe}, ttc)
         at = np.searchsorted(snap.track_ids, hist.track_ids)  # snapshot agents are sorted by track id
         speed = np.asarray(snap.speed, dtype=np.float64)[at] if A else np.empty(0)  # (A,) m/s
         step = hist.xy[:, -1] - hist.xy[:, -2] if A and hist.xy.shape[1] > 1 else np.zeros((A, 2))  # (A, 2) last displacement
@@ -221,7 +264,8 @@ class SafetyMonitor:
         names = [n for n in PREDICTORS if rows and f"p_{n}" in rows]
         cost = np.asarray(self._cost_ms)
         block = {
-            "definition": asdict(self.cfg.conflict) | {"kinds": list(KIND_NAMES), "thresholds": list(self.cfg.thresholds)},
+            "definition": asdict(self.cfg.conflict) | {"kinds": list(KIND_NAMES), "thresholds": list(self.cfg.thresholds),
+                                                       "warning_hold_ticks": self.cfg.hold_ticks},
             "simulated_hours": hours,
             "pair_ticks_candidates": self._candidates,
             "pair_ticks_scored": int(self._zero.sum() + (len(rows["y"]) if rows else 0)),
