@@ -31,7 +31,7 @@ import numpy as np
 
 from sfem_sumo.classes import CLASS_NAMES, NUM_CLASSES
 from sfem_sumo.errors import Terminated, UserError
-from sfem_sumo.run_folder import RunWriter, StopSignals, prepare_out, write_json
+from sfem_sumo.run_folder import RunWriter, StopSignals, prepare_out, write_columns, write_json
 from sfem_sumo.safety.control import ControlConfig
 
 __all__ = ["ClosedLoop", "GuiView", "OnlineScorer", "RunConfig", "RunWriter", "prepare_out", "run_closed_loop"]
@@ -644,6 +644,16 @@ def _scenario_names(scenario: str) -> tuple[str, str | None]:
         return Path(scenario).name, None
 
 
+def _write_observer_tables(out: Path, observers) -> None:
+    """Each observer's ``tables()`` (file name -> columns), if it has any, into the run folder."""
+    for observer in observers:
+        for name, columns in (observer.tables() if hasattr(observer, "tables") else {}).items():
+            try:
+                write_columns(out / name, columns)
+            except UserError as exc:  # the run's other files are written; say what is missing
+                logger.error("%s", exc)
+
+
 def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
     """Run SUMO with live prediction and write the run folder ``cfg.out``; returns metrics.
 
@@ -781,6 +791,8 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
                 writer.close()
             doc = state.doc()
             write_json(out / "metrics.json", doc)
+            if state.loop is not None:
+                _write_observer_tables(out, state.loop.observers)
             for skip in doc.get("skipped", []):
                 logger.info("skipped %d agents of vClass %s: %s", skip["agents"], skip["vclass"], skip["reason"])
             logger.info("status %s; %s", state.status, json.dumps(doc.get("counts", {})))

@@ -49,7 +49,8 @@ TRACK_SCHEMA = (
     ("x", "float64"), ("y", "float64"),
 )
 #: files of a run folder (removed by :func:`prepare_out` with ``--force``)
-RUN_FILES = ("predictions.parquet", "tracks.parquet", "metrics.json", "config.json", "run.log", "report.html")
+RUN_FILES = ("predictions.parquet", "tracks.parquet", "metrics.json", "config.json", "run.log", "report.html",
+             "conflict_rows.parquet")
 STATUS_RUNNING = "running"
 STATUS_RECOVERED = "killed (recovered by sfem-sumo report)"
 
@@ -99,6 +100,17 @@ def write_text(path: Path, text: str) -> None:
 def write_json(path: Path, obj) -> None:
     """Strict JSON (NaN and inf become ``null``), written atomically."""
     write_text(path, json.dumps(_finite(obj), indent=1, allow_nan=False, default=_json_default))
+
+
+def write_columns(path: Path, columns: dict[str, np.ndarray]) -> None:
+    """A table of equal-length numeric columns as one parquet file, written atomically."""
+    import pyarrow as pa
+
+    table = pa.table({name: pa.array(np.asarray(col)) for name, col in columns.items()})
+    try:
+        _write_parquet(Path(path), table)
+    except OSError as exc:
+        raise UserError(f"cannot write {path}: {exc.strerror or exc}") from None
 
 
 def check_writable(folder: Path, option: str = "--out") -> None:

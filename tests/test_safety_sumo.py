@@ -110,6 +110,15 @@ def test_careless_car_hits_the_walker_and_control_prevents_it(crossing, tmp_path
     assert ped["events"] >= 1 and ped["severe"] >= 1
     assert off["collisions"]["intermodal"] >= 1  # SUMO saw the car hit the walker
     assert off["model"]["per_kind"]["vehicle-pedestrian"]["at"]["0.5"]["events_warned"] >= 1
+    # the scored pair-ticks are in the run folder, and give back the run's scores
+    import pandas as pd
+
+    from sfem_sumo.safety.scoring import average_precision
+
+    rows = pd.read_parquet(tmp_path / "off" / "conflict_rows.parquet")
+    zero = sum(off["pair_ticks_zero_per_kind"].values())
+    assert len(rows) + zero == off["pair_ticks_scored"] and rows["y"].any()
+    assert average_precision(rows["p_model"].to_numpy(np.float64), rows["y"].to_numpy(), zero) == off["model"]["overall"]["pr_auc"]
 
     on = _run(crossing, tmp_path / "on", careless=1.0, control="stop")
     assert on["control"]["policy"] == "stop" and on["control"]["slowdowns"] >= 1
@@ -156,7 +165,7 @@ def test_run_safety_options_are_checked(crossing, tmp_path, capsys):
     from sfem_sumo.cli import main
 
     for bad in (["--careless", "2"], ["--careless", "x"], ["--control", "brake"], ["--control-threshold", "-0.1"],
-                ["--control-release", "0"], ["--control-release", "1.5"], ["--control-decel", "0"],
+                ["--control-release", "0"], ["--control-release", "1.5"], ["--warning-hold", "-1"], ["--warning-hold", "0.5"], ["--control-decel", "0"],
                 ["--control-speed", "-1"], ["--control-trigger", "any"], ["--control-junction-max-ttc", "x"]):
         with pytest.raises(SystemExit) as e:
             main(["run", str(crossing), "--out", str(tmp_path / "x"), *bad])

@@ -257,6 +257,16 @@ class SafetyMonitor:
             cols &= set(r)
         return {c: np.concatenate([r[c] for r in self._rows]) for c in self._rows[0] if c in cols}
 
+    def tables(self) -> dict[str, dict[str, np.ndarray]]:
+        """Files for the run folder once the run has ended: ``conflict_rows.parquet``, the kept
+        scored pair-ticks (one row per pair and prediction tick; ``key`` = the two track ids,
+        the smaller in the high 32 bits; ``p_/s_/ttc_<predictor>`` its conflict probability,
+        severe-conflict probability and expected time to conflict; ``y``, ``y_severe``,
+        ``ttc_true``, ``min_sep`` the truth). Pair-ticks every predictor gave 0 and without a
+        conflict are not rows: ``conflicts.pair_ticks_zero_per_kind`` counts them."""
+        rows = self.rows() if self.finished else {}
+        return {"conflict_rows.parquet": rows} if rows else {}
+
     def metrics(self) -> dict:
         """The ``conflicts`` block of ``metrics.json``."""
         rows = self.rows()
@@ -270,6 +280,7 @@ class SafetyMonitor:
             "pair_ticks_candidates": self._candidates,
             "pair_ticks_scored": int(self._zero.sum() + (len(rows["y"]) if rows else 0)),
             "pair_ticks_ongoing": self._ongoing,
+            "pair_ticks_zero_per_kind": {KIND_NAMES[c]: int(self._zero[c]) for c in range(len(KIND_NAMES))},
             "cost_ms": {
                 "mean": float(cost.mean()) if len(cost) else None,
                 "p50": float(np.percentile(cost, 50)) if len(cost) else None,
