@@ -501,6 +501,7 @@ class RunConfig:
     careless: float = 0.0  # share of careless drivers (sfem_sumo.safety.control.Careless)
     control: ControlConfig = field(default_factory=ControlConfig)  # prediction-aware control (policy "none": off)
     warning_hold: int = 0  # ticks a pair's conflict warning stays on (sfem_sumo.safety.scoring.WarningConfig.hold_ticks)
+    warning_confirm: int = 1  # consecutive ticks before a pair's warning sounds (WarningConfig.confirm_ticks)
     safety_outputs: bool = False  # SSM device and junction collision checks into <out>/sumo/
 
 
@@ -709,7 +710,7 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
         if cfg.conflicts:
             from sfem_sumo.safety.control import monitor_for_run
 
-            loop.observers.append(monitor_for_run(sim, cfg.careless, cfg.control, cfg.seed, cfg.warning_hold))
+            loop.observers.append(monitor_for_run(sim, cfg.careless, cfg.control, cfg.seed, cfg.warning_hold, cfg.warning_confirm))
         info = getattr(sim, "info", None)
         state.begin = begin = float(sim.time)
         end = None if cfg.duration is None else begin + float(cfg.duration)

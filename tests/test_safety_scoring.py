@@ -7,7 +7,7 @@ import pytest
 
 from sfem_sumo.classes import CAR, PEDESTRIAN
 from sfem_sumo.safety.scoring import (
-    ProbabilityHold,
+    WarningFilter,
     SafetyMonitor,
     WarningConfig,
     average_precision,
@@ -79,33 +79,52 @@ def test_recall_at_cv_false_alarms_overall_and_per_kind_by_hand():
     assert vp["model_at_equal_false_alarms"] == {"threshold": 0.05, "false_alarms": 1, "recall": 1.0}
 
 
-def test_probability_hold_by_hand():
-    hold = ProbabilityHold(2)
+def test_warning_filter_hold_by_hand():
+    hold = WarningFilter(hold_ticks=2)
     # tick 0: pairs 5 and 9; tick 1: pair 5 only; tick 2: pairs 9 and 5; tick 3: 5; tick 5: 9
     assert hold.apply(0, np.array([9, 5]), {"m": np.array([0.6, 0.1])})["m"].tolist() == [0.6, 0.1]
     assert hold.apply(1, np.array([5]), {"m": np.array([0.0])})["m"].tolist() == [0.1]
     assert hold.apply(2, np.array([9, 5]), {"m": np.array([0.2, 0.05])})["m"].tolist() == [0.6, 0.1]  # tick 0 is 2 back
     assert hold.apply(3, np.array([5]), {"m": np.array([0.0])})["m"].tolist() == [0.05]  # tick 0 has left the hold
     assert hold.apply(5, np.array([9]), {"m": np.array([0.0])})["m"].tolist() == [0.0]  # tick 2 is 3 back
-    no_hold = ProbabilityHold(0)
-    assert no_hold.apply(0, np.array([1]), {"m": np.array([0.7])})["m"].tolist() == [0.7]
-    assert no_hold.apply(1, np.array([1]), {"m": np.array([0.0])})["m"].tolist() == [0.0]
+    none = WarningFilter()
+    assert none.apply(0, np.array([1]), {"m": np.array([0.7])})["m"].tolist() == [0.7]
+    assert none.apply(1, np.array([1]), {"m": np.array([0.0])})["m"].tolist() == [0.0]
     with pytest.raises(ValueError):
-        ProbabilityHold(-1)
+        WarningFilter(hold_ticks=-1)
+    with pytest.raises(ValueError):
+        WarningFilter(confirm_ticks=0)
 
 
-def test_probability_hold_matches_a_loop_oracle():
-    rng = np.random.default_rng(3)
-    ticks, hold_ticks = 30, 3
+def test_warning_filter_confirm_by_hand():
+    f = WarningFilter(confirm_ticks=2)
+    assert f.apply(0, np.array([3, 4]), {"m": np.array([0.9, 0.5])})["m"].tolist() == [0.0, 0.0]  # no tick before
+    assert f.apply(1, np.array([4, 3]), {"m": np.array([0.7, 0.2])})["m"].tolist() == [0.5, 0.2]
+    assert f.apply(2, np.array([3]), {"m": np.array([0.8])})["m"].tolist() == [0.2]  # pair 4 gone: nothing of it kept
+    assert f.apply(4, np.array([3]), {"m": np.array([0.8])})["m"].tolist() == [0.0]  # tick 3 missing
+    both = WarningFilter(confirm_ticks=2, hold_ticks=1)  # confirm, then hold the confirmed value
+    both.apply(0, np.array([1]), {"m": np.array([0.9])})
+    assert both.apply(1, np.array([1]), {"m": np.array([0.8])})["m"].tolist() == [0.8]
+    assert both.apply(2, np.array([1]), {"m": np.array([0.1])})["m"].tolist() == [0.8]  # held from tick 1
+    assert both.apply(3, np.array([1]), {"m": np.array([0.0])})["m"].tolist() == [0.1]
+
+
+@pytest.mark.parametrize("confirm,hold", [(1, 3), (3, 0), (2, 2)])
+def test_warning_filter_matches_a_loop_oracle(confirm, hold):
+    rng = np.random.default_rng(3 + confirm + hold)
+    ticks = 30
     seen: list[dict[int, float]] = []
-    hold = ProbabilityHold(hold_ticks)
+    conf_seen: list[dict[int, float]] = []
+    f = WarningFilter(confirm, hold)
     for t in range(ticks):
         keys = rng.choice(40, size=rng.integers(0, 25), replace=False).astype(np.int64)
-        p = rng.random(len(keys)) * (rng.random(len(keys)) < 0.5)
-        got = hold.apply(t, keys, {"m": p, "s": p / 2})
+        p = rng.random(len(keys)) * (rng.random(len(keys)) < 0.7)
+        got = f.apply(t, keys, {"m": p, "s": p / 2})
         seen.append(dict(zip(keys.tolist(), p.tolist())))
+        conf = {k: min(seen[u].get(k, 0.0) if u >= 0 else 0.0 for u in range(t - confirm + 1, t + 1)) for k in keys.tolist()}
+        conf_seen.append(conf)
         for n, k in enumerate(keys.tolist()):
-            want = max(seen[u].get(k, 0.0) for u in range(max(0, t - hold_ticks), t + 1))
+            want = max(conf_seen[u].get(k, 0.0) for u in range(max(0, t - hold), t + 1))
             assert got["m"][n] == want and got["s"][n] == want / 2
 
 
@@ -165,7 +184,7 @@ def test_monitor_finds_the_crossing_and_warns_ahead():
     assert "safety_ms" in loop.ticks[-1] and loop.ticks[15]["n_pairs"] == 1 and loop.ticks[-1]["n_pairs"] == 0  # 80 m apart
 
 
-def test_monitor_hold_merges_a_flickering_warning_into_one_episode():
+def test_monitor_hold_merges_a_flickering_warning_and_confirm_drops_it():
     """A predictor whose warning on a pair that never conflicts comes and goes every other tick:
     without a hold every warned tick is its own false-alarm episode, with a hold of one tick
     they are one episode."""
@@ -204,3 +223,14 @@ def test_monitor_hold_merges_a_flickering_warning_into_one_episode():
         assert m["true_conflicts"]["overall"] == 0 and m["definition"]["warning_hold_ticks"] == hold
         fa[hold] = m["model"]["overall"]["at"]["0.5"]["false_alarms"]
     assert fa[0] > 3 and fa[1] == 1
+    # a 2-tick confirmation: the one-tick warnings never sound
+    Flicker.calls = 0
+    loop = ClosedLoop(Flicker())
+    loop.observers.append(SafetyMonitor(WarningConfig(confirm_ticks=2)))
+    for snap in snapshots(30):
+        loop.process(snap)
+    loop.finish()
+    m = loop.metrics()["conflicts"]
+    assert m["definition"]["warning_confirm_ticks"] == 2 and m["pair_ticks_scored"] >= 5
+    # no scored pair-tick kept a probability above 0 (nothing to score: no warning ever sounded)
+    assert "model" not in m or m["model"]["overall"]["at"]["0.5"]["false_alarms"] == 0

@@ -121,6 +121,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="keep a pair's conflict warning on for this many ticks after its probability last reached "
                    "the threshold, for every predictor alike (scores, false alarms and lead times; not --control; "
                    "default 0: each tick on its own)")
+    g.add_argument("--warning-confirm", type=_positive_int, default=1, metavar="TICKS",
+                   help="a pair's conflict warning sounds only after this many consecutive ticks at the threshold, "
+                   "for every predictor alike (scores, false alarms and lead times; not --control; default 1: each "
+                   "tick on its own)")
     g.add_argument("--conflicts", action="store_true",
                    help="score predicted conflicts as warnings (implied by --careless, --control, --ab, --ssm; "
                    "costs about as much per tick as the prediction itself, see docs/safety.md)")
@@ -138,6 +142,7 @@ def run_with_safety(cfg, args: argparse.Namespace, predictor, make_predictor) ->
     cfg = dataclasses.replace(
         cfg, conflicts=outputs or bool(getattr(args, "conflicts", False)), careless=careless,
         control=control_config(args), safety_outputs=outputs, warning_hold=int(getattr(args, "warning_hold", 0)),
+        warning_confirm=int(getattr(args, "warning_confirm", 1)),
     )
     if not ab:
         doc = run_closed_loop(cfg, predictor=predictor)

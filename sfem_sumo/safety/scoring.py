@@ -50,45 +50,74 @@ class WarningConfig:
 
     conflict: ConflictConfig = field(default_factory=ConflictConfig)
     thresholds: tuple[float, ...] = (0.2, 0.5)  # warn when the conflict probability is >= this
-    #: a pair's warning stays on this many ticks after its probability last reached the threshold
-    #: (every predictor alike; the scored probability of a pair is the largest of its last
-    #: ``hold_ticks + 1`` ticks, see :class:`ProbabilityHold`). 0: each tick on its own
+    #: a pair's warning sounds only after this many consecutive ticks at the threshold (every
+    #: predictor alike; see :class:`WarningFilter`). 1: each tick on its own
+    confirm_ticks: int = 1
+    #: a pair's warning stays on this many ticks after its last (confirmed) reason (every
+    #: predictor alike; see :class:`WarningFilter`). 0: each tick on its own
     hold_ticks: int = 0
     max_events_kept: int = 5000  # events listed in metrics.json (map, lead-time histogram)
     curve_points: int = 60  # points of each PR curve kept for the report
 
 
-class ProbabilityHold:
-    """Per pair, the largest probability of its last ``ticks + 1`` ticks: a warning that stays on
-    ``ticks`` ticks after its last reason, so that a probability hovering about a threshold is
-    one warning, not many.
+class WarningFilter:
+    """Per pair, a probability filtered over its last ticks, every predictor alike.
 
-    Vectorised over pairs: each of the last ``ticks`` ticks is kept as its sorted pair keys and
-    probabilities, and the current pairs are matched into them with ``searchsorted``.
+    - **confirm** (``confirm_ticks`` = m): the smallest probability of the pair's last m ticks (0
+      for a tick the pair was not a candidate): a warning needs m consecutive ticks at the
+      threshold before it sounds, so a one-tick blip is no warning (m = 1: no filter);
+    - **hold** (``hold_ticks`` = H): then the largest confirmed probability of the last H + 1
+      ticks: a warning stays on H ticks after its last reason (H = 0: no hold).
+
+    Vectorised over pairs: each past tick is kept as its sorted pair keys with the raw and the
+    confirmed probabilities, and the current pairs are matched into them with ``searchsorted``.
+    Ticks are the loop's consecutive tick numbers.
     """
 
-    def __init__(self, ticks: int):
-        if ticks < 0:
-            raise ValueError(f"hold ticks must be >= 0, got {ticks}")
-        self.ticks = int(ticks)
-        self._past: list[tuple[int, np.ndarray, dict[str, np.ndarray]]] = []  # (tick, sorted keys, name -> probs)
+    def __init__(self, confirm_ticks: int = 1, hold_ticks: int = 0):
+        if confirm_ticks < 1 or hold_ticks < 0:
+            raise ValueError(f"need confirm ticks >= 1 and hold ticks >= 0, got {confirm_ticks} and {hold_ticks}")
+        self.confirm_ticks, self.hold_ticks = int(confirm_ticks), int(hold_ticks)
+        #: (tick, sorted keys, name -> raw probs, name -> confirmed probs), oldest first
+        self._past: list[tuple[int, np.ndarray, dict[str, np.ndarray], dict[str, np.ndarray]]] = []
+
+    @staticmethod
+    def _match(past_keys: np.ndarray, keys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Index into ``past_keys`` of each of ``keys`` and whether it is there."""
+        if not len(past_keys):
+            return np.zeros(len(keys), dtype=np.int64), np.zeros(len(keys), dtype=bool)
+        at = np.minimum(np.searchsorted(past_keys, keys), len(past_keys) - 1)
+        return at, past_keys[at] == keys
 
     def apply(self, tick: int, keys: np.ndarray, probs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-        """Held probabilities of the pairs ``keys`` (P,) at ``tick`` (name -> (P,)); remembers this tick."""
-        held = {n: np.asarray(v, dtype=np.float64).copy() for n, v in probs.items()}
-        if self.ticks == 0:
-            return held
-        self._past = [e for e in self._past if e[0] >= tick - self.ticks]
-        for _, past_keys, past_probs in self._past:
-            if not len(past_keys) or not len(keys):
+        """Filtered probabilities of the pairs ``keys`` (P,) at ``tick`` (name -> (P,)); remembers this tick."""
+        raw = {n: np.asarray(v, dtype=np.float64) for n, v in probs.items()}
+        if self.confirm_ticks == 1 and self.hold_ticks == 0:
+            return {n: v.copy() for n, v in raw.items()}
+        keep = max(self.confirm_ticks - 1, self.hold_ticks)
+        self._past = [e for e in self._past if e[0] >= tick - keep]
+        by_tick = {e[0]: e for e in self._past}
+        confirmed = {n: v.copy() for n, v in raw.items()}
+        for back in range(1, self.confirm_ticks):
+            entry = by_tick.get(tick - back)
+            at, hit = self._match(entry[1], keys) if entry is not None else (None, np.zeros(len(keys), dtype=bool))
+            for n, v in confirmed.items():
+                past = entry[2].get(n) if entry is not None else None
+                v[~hit] = 0.0
+                if past is not None:
+                    v[hit] = np.minimum(v[hit], past[at[hit]])
+                else:
+                    v[hit] = 0.0
+        held = {n: v.copy() for n, v in confirmed.items()}
+        for t_past, past_keys, _, past_conf in self._past:
+            if t_past < tick - self.hold_ticks:
                 continue
-            at = np.minimum(np.searchsorted(past_keys, keys), len(past_keys) - 1)
-            hit = past_keys[at] == keys
+            at, hit = self._match(past_keys, keys)
             for n, v in held.items():
-                if n in past_probs:
-                    v[hit] = np.maximum(v[hit], past_probs[n][at[hit]])
+                if n in past_conf:
+                    v[hit] = np.maximum(v[hit], past_conf[n][at[hit]])
         order = np.argsort(keys, kind="stable")
-        self._past.append((tick, keys[order], {n: np.asarray(v, dtype=np.float64)[order] for n, v in probs.items()}))
+        self._past.append((tick, keys[order], {n: v[order] for n, v in raw.items()}, {n: v[order] for n, v in confirmed.items()}))
         return held
 
 
@@ -128,7 +157,7 @@ class SafetyMonitor:
         self.careless = careless  # a :class:`~sfem_sumo.safety.control.Careless`, or None
         self.traffic = TrafficStats(dt=self.cfg.conflict.dt)
         self.pending: dict[int, _Pending] = {}
-        self._hold = ProbabilityHold(self.cfg.hold_ticks)
+        self._filter = WarningFilter(self.cfg.confirm_ticks, self.cfg.hold_ticks)
         self.latest: dict | None = None  # the last tick's pairs and probabilities (plugin, control)
         self._rows: list[dict[str, np.ndarray]] = []
         self._zero = np.zeros(len(KIND_NAMES), dtype=np.int64)  # all-zero negative rows per kind
@@ -175,7 +204,7 @@ class SafetyMonitor:
             probs[name], severe[name], ttc[name] = out["prob"], out["severe"], out["ttc"]
         if len(slot.track_ids):
             keys = pair_keys(slot.track_ids[i], slot.track_ids[j])
-            held = self._hold.apply(slot.tick, keys, {**probs, **{f"severe:{n}": v for n, v in severe.items()}})
+            held = self._filter.apply(slot.tick, keys, {**probs, **{f"severe:{n}": v for n, v in severe.items()}})
             self.pending[slot.tick] = _Pending(
                 slot.tick, float(slot.time), i, j, kind, last.copy(), {n: held[n] for n in probs},
                 {n: held[f"severe:{n}"] for n in severe}, ttc)
@@ -275,6 +304,7 @@ class SafetyMonitor:
         cost = np.asarray(self._cost_ms)
         block = {
             "definition": asdict(self.cfg.conflict) | {"kinds": list(KIND_NAMES), "thresholds": list(self.cfg.thresholds),
+                                                       "warning_confirm_ticks": self.cfg.confirm_ticks,
                                                        "warning_hold_ticks": self.cfg.hold_ticks},
             "simulated_hours": hours,
             "pair_ticks_candidates": self._candidates,
