@@ -234,3 +234,41 @@ def test_monitor_hold_merges_a_flickering_warning_and_confirm_drops_it():
     assert m["definition"]["warning_confirm_ticks"] == 2 and m["pair_ticks_scored"] >= 5
     # no scored pair-tick kept a probability above 0 (nothing to score: no warning ever sounded)
     assert "model" not in m or m["model"]["overall"]["at"]["0.5"]["false_alarms"] == 0
+
+
+def test_offline_confirm_equals_a_run_with_the_filter():
+    """``confirm_rows`` on a run's rows gives the probabilities a run with ``confirm_ticks`` scores
+    (the pair-ticks only one of them keeps have probability 0 in every predictor)."""
+    from sfem_sumo.closed_loop import ClosedLoop
+    from sfem_sumo.safety.scoring import confirm_rows
+
+    class Noisy(_LinePredictor):
+        def __init__(self):
+            self.rng = np.random.default_rng(7)
+
+        def predict(self, xy, class_id):
+            out = super().predict(xy, class_id)
+            out.samples = (out.samples + self.rng.normal(0, 1.5, out.samples.shape)).astype(np.float32)
+            return out
+
+    def rows_of(confirm):
+        loop = ClosedLoop(Noisy())
+        monitor = SafetyMonitor(WarningConfig(confirm_ticks=confirm))
+        loop.observers.append(monitor)
+        for snap in _snapshots(40):
+            loop.process(snap)
+        loop.finish()
+        return monitor.rows()
+
+    offline = confirm_rows(rows_of(1), 2)
+    online = rows_of(2)
+    at_off = {(k, t): n for n, (k, t) in enumerate(zip(offline["key"].tolist(), offline["tick"].tolist()))}
+    at_on = {(k, t): n for n, (k, t) in enumerate(zip(online["key"].tolist(), online["tick"].tolist()))}
+    assert len(at_on) > 10 and (0 < online["p_model"]).any() and (online["p_model"] < 1).any()
+    for col in ("p_model", "s_model", "p_cv", "p_model_mean"):
+        for kt in at_off.keys() | at_on.keys():
+            a = offline[col][at_off[kt]] if kt in at_off else 0.0
+            b = online[col][at_on[kt]] if kt in at_on else 0.0
+            assert a == b, (col, kt, a, b)
+    with pytest.raises(ValueError):
+        confirm_rows(online, 0)

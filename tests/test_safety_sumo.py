@@ -119,6 +119,10 @@ def test_careless_car_hits_the_walker_and_control_prevents_it(crossing, tmp_path
     zero = sum(off["pair_ticks_zero_per_kind"].values())
     assert len(rows) + zero == off["pair_ticks_scored"] and rows["y"].any()
     assert average_precision(rows["p_model"].to_numpy(np.float64), rows["y"].to_numpy(), zero) == off["model"]["overall"]["pr_auc"]
+    from sfem_sumo.safety.tables import confirmed
+
+    text = confirmed(tmp_path / "off", 2)
+    assert text.startswith("Rescored with a 2-tick confirmation") and "| vehicle-pedestrian |" in text
 
     on = _run(crossing, tmp_path / "on", careless=1.0, control="stop")
     assert on["control"]["policy"] == "stop" and on["control"]["slowdowns"] >= 1

@@ -523,6 +523,39 @@ def lead_times(rows: dict[str, np.ndarray], warn: np.ndarray) -> np.ndarray:
     return np.where(np.isfinite(first_warn), lead, np.nan)
 
 
+def confirm_rows(rows: dict[str, np.ndarray], confirm_ticks: int) -> dict[str, np.ndarray]:
+    """The rows of a run (``conflict_rows.parquet``) rescored offline with a ``confirm_ticks``
+    persistence filter (:class:`WarningFilter`), every predictor's ``p_`` and ``s_`` columns alike.
+
+    A pair-tick that is not a row counts as probability 0 (every predictor gave it 0, unless it
+    was already in conflict or not scored), so this equals a run with ``--warning-confirm`` apart
+    from those few pair-ticks.
+    """
+    m = int(confirm_ticks)
+    if m < 1:
+        raise ValueError(f"confirm ticks must be >= 1, got {m}")
+    out = dict(rows)
+    if m == 1 or not len(rows["key"]):
+        return out
+    order = np.lexsort((rows["tick"], rows["key"]))  # by pair, then tick
+    key, tick = rows["key"][order], rows["tick"][order]
+    n = len(key)
+    cols = [c for c in rows if c.startswith(("p_", "s_"))]
+    for c in cols:
+        v = rows[c][order].astype(np.float64)
+        res = v.copy()
+        for back in range(1, m):
+            prev = np.zeros(n)
+            i = np.arange(back, n)
+            there = (key[i - back] == key[i]) & (tick[i - back] == tick[i] - back)  # rows of ticks t-back..t all exist
+            prev[i[there]] = v[i[there] - back]
+            res = np.minimum(res, prev)
+        back_to = np.empty(n, dtype=res.dtype)
+        back_to[order] = res
+        out[c] = back_to.astype(rows[c].dtype)
+    return out
+
+
 def recall_at_false_alarm_rate_per_kind(rows, name: str, reference: str, hours: float) -> dict:
     """:func:`recall_at_false_alarm_rate` within each pair kind that has a true conflict, each kind
     against the reference's false alarms of that kind (``{kind name: block}``): the overall

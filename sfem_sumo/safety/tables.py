@@ -1,8 +1,11 @@
 """Markdown tables of a run's conflict scores and A/B comparison (for docs/safety.md).
 
-    python -m sfem_sumo.safety.tables RUN_DIR [--threshold 0.5]
+    python -m sfem_sumo.safety.tables RUN_DIR [--threshold 0.5] [--confirm TICKS]
 
 ``RUN_DIR`` is a run folder, or an ``--ab`` folder (then both runs' scores and the A/B table).
+``--confirm TICKS`` rescores the run's ``conflict_rows.parquet`` with a TICKS-tick persistence
+filter on every predictor (``sfem_sumo.safety.scoring.confirm_rows``) and prints the comparison
+at CV's false-alarm count, overall and per pair kind.
 """
 
 from __future__ import annotations
@@ -98,17 +101,62 @@ def ab(table: dict) -> str:
     return "\n".join(lines)
 
 
+def confirmed(run_dir: Path, confirm_ticks: int) -> str:
+    """The model-against-CV comparison of a run rescored with a persistence filter (markdown)."""
+    import numpy as np
+    import pandas as pd
+
+    from sfem_sumo.safety.scoring import (
+        average_precision,
+        confirm_rows,
+        recall_at_false_alarm_rate,
+        recall_at_false_alarm_rate_per_kind,
+    )
+
+    path = run_dir / "conflict_rows.parquet"
+    if not path.is_file():
+        return f"{path}: not there (a run with conflict scoring writes it since 2026-12-17)"
+    block = json.loads((run_dir / "metrics.json").read_text())["conflicts"]
+    frame = pd.read_parquet(path)
+    rows = confirm_rows({c: frame[c].to_numpy() for c in frame.columns}, confirm_ticks)
+    zero = sum(block.get("pair_ticks_zero_per_kind", {}).values())
+    hours = block["simulated_hours"]
+    lines = [f"Rescored with a {confirm_ticks}-tick confirmation (every predictor): PR-AUC SFEM-GCN "
+             f"{_f(average_precision(rows['p_model'].astype(np.float64), rows['y'], zero))}, CV "
+             f"{_f(average_precision(rows['p_cv'].astype(np.float64), rows['y'], zero))}.", "",
+             "| pairs | CV false alarms (/h) | CV recall | SFEM-GCN threshold | SFEM-GCN false alarms | SFEM-GCN recall |",
+             "|---|---|---|---|---|---|"]
+    per = {"overall": recall_at_false_alarm_rate(rows, "model", "cv", None, hours)}
+    per |= recall_at_false_alarm_rate_per_kind(rows, "model", "cv", hours)
+    for kind, mv in per.items():
+        m = mv.get("model_at_equal_false_alarms") or {}
+        lines.append(f"| {kind} | {mv['reference_false_alarms']} ({_f(mv['reference_false_alarms_per_hour'], 0)}) | "
+                     f"{_f(mv['reference_recall'])} | "
+                     + (f"{m.get('threshold')} | {m.get('false_alarms')} | {_f(m.get('recall'))} |" if m
+                        else "more at every threshold | | |"))
+    return "\n".join(lines)
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("run_dir", type=Path)
     p.add_argument("--threshold", default="0.5")
+    p.add_argument("--confirm", type=int, default=None, metavar="TICKS",
+                   help="rescore conflict_rows.parquet with this persistence filter (ticks >= 1)")
     a = p.parse_args(argv)
+    if a.confirm is not None and a.confirm < 1:
+        p.error("--confirm must be at least 1")
     dirs = [a.run_dir / "control_off", a.run_dir / "control_on"] if (a.run_dir / "control_off").is_dir() else [a.run_dir]
     for d in dirs:
+        if not (d / "metrics.json").is_file():
+            p.error(f"{d}: no metrics.json (is it a run folder of sfem-sumo run?)")
         block = json.loads((d / "metrics.json").read_text()).get("conflicts")
         print(f"### {d.name}\n")
         print(scores(block, a.threshold) if block else "no conflicts block")
         print()
+        if a.confirm is not None and block:
+            print(confirmed(d, a.confirm))
+            print()
     if (a.run_dir / "ab.json").is_file():
         print("### A/B\n")
         print(ab(json.loads((a.run_dir / "ab.json").read_text())))
