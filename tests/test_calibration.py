@@ -258,7 +258,7 @@ def test_calibrate_command_on_an_sdd_slice(tmp_path: Path, sdd_dir: Path):
 def test_a_scaled_table_equals_scaled_sigmas():
     """``RadialCalibration.scaled(tau)`` samples exactly what the unscaled table samples with every
     predicted σ multiplied by tau (log σ + log tau), same generator."""
-    raw, A, K, tau = random_raw(25, seed=8), 25, 20, 0.6
+    raw, K, tau = random_raw(25, seed=8), 20, 0.6
     cls = torch.tensor([0, 1, 2, 3, 4] * 5)
     table = scaled_rayleigh({1: 2.0, 3: 0.5})
     narrow = raw.clone()

@@ -11,7 +11,6 @@ import importlib.util
 from pathlib import Path
 
 import pytest
-
 from conftest import REPO, SHARED, _need
 
 pytestmark = pytest.mark.slow

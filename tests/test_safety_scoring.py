@@ -7,9 +7,9 @@ import pytest
 
 from sfem_sumo.classes import CAR, PEDESTRIAN
 from sfem_sumo.safety.scoring import (
-    WarningFilter,
     SafetyMonitor,
     WarningConfig,
+    WarningFilter,
     average_precision,
     events,
     false_alarm_episodes,
@@ -160,6 +160,19 @@ def _snapshots(n_ticks: int):
                        class_id=np.array([CAR, PEDESTRIAN]))
 
 
+def _monitored(predictor, cfg: WarningConfig, snapshots) -> SafetyMonitor:
+    """A finished SafetyMonitor of a ClosedLoop over ``snapshots``."""
+    from sfem_sumo.closed_loop import ClosedLoop
+
+    loop = ClosedLoop(predictor)
+    monitor = SafetyMonitor(cfg)
+    loop.observers.append(monitor)
+    for snap in snapshots:
+        loop.process(snap)
+    loop.finish()
+    return monitor
+
+
 def test_monitor_finds_the_crossing_and_warns_ahead():
     from sfem_sumo.closed_loop import ClosedLoop
 
@@ -188,7 +201,6 @@ def test_monitor_hold_merges_a_flickering_warning_and_confirm_drops_it():
     """A predictor whose warning on a pair that never conflicts comes and goes every other tick:
     without a hold every warned tick is its own false-alarm episode, with a hold of one tick
     they are one episode."""
-    from sfem_sumo.closed_loop import ClosedLoop
 
     class Flicker(_LinePredictor):
         calls = 0
@@ -213,24 +225,13 @@ def test_monitor_hold_merges_a_flickering_warning_and_confirm_drops_it():
     fa = {}
     for hold in (0, 1):
         Flicker.calls = 0
-        loop = ClosedLoop(Flicker())
-        monitor = SafetyMonitor(WarningConfig(hold_ticks=hold))
-        loop.observers.append(monitor)
-        for snap in snapshots(30):
-            loop.process(snap)
-        loop.finish()
-        m = loop.metrics()["conflicts"]
+        m = _monitored(Flicker(), WarningConfig(hold_ticks=hold), snapshots(30)).metrics()["conflicts"]
         assert m["true_conflicts"]["overall"] == 0 and m["definition"]["warning_hold_ticks"] == hold
         fa[hold] = m["model"]["overall"]["at"]["0.5"]["false_alarms"]
     assert fa[0] > 3 and fa[1] == 1
     # a 2-tick confirmation: the one-tick warnings never sound
     Flicker.calls = 0
-    loop = ClosedLoop(Flicker())
-    loop.observers.append(SafetyMonitor(WarningConfig(confirm_ticks=2)))
-    for snap in snapshots(30):
-        loop.process(snap)
-    loop.finish()
-    m = loop.metrics()["conflicts"]
+    m = _monitored(Flicker(), WarningConfig(confirm_ticks=2), snapshots(30)).metrics()["conflicts"]
     assert m["definition"]["warning_confirm_ticks"] == 2 and m["pair_ticks_scored"] >= 5
     # no scored pair-tick kept a probability above 0 (nothing to score: no warning ever sounded)
     assert "model" not in m or m["model"]["overall"]["at"]["0.5"]["false_alarms"] == 0
@@ -239,7 +240,6 @@ def test_monitor_hold_merges_a_flickering_warning_and_confirm_drops_it():
 def test_offline_confirm_equals_a_run_with_the_filter():
     """``confirm_rows`` on a run's rows gives the probabilities a run with ``confirm_ticks`` scores
     (the pair-ticks only one of them keeps have probability 0 in every predictor)."""
-    from sfem_sumo.closed_loop import ClosedLoop
     from sfem_sumo.safety.scoring import confirm_rows
 
     class Noisy(_LinePredictor):
@@ -251,17 +251,8 @@ def test_offline_confirm_equals_a_run_with_the_filter():
             out.samples = (out.samples + self.rng.normal(0, 1.5, out.samples.shape)).astype(np.float32)
             return out
 
-    def rows_of(confirm):
-        loop = ClosedLoop(Noisy())
-        monitor = SafetyMonitor(WarningConfig(confirm_ticks=confirm))
-        loop.observers.append(monitor)
-        for snap in _snapshots(40):
-            loop.process(snap)
-        loop.finish()
-        return monitor.rows()
-
-    offline = confirm_rows(rows_of(1), 2)
-    online = rows_of(2)
+    offline = confirm_rows(_monitored(Noisy(), WarningConfig(confirm_ticks=1), _snapshots(40)).rows(), 2)
+    online = _monitored(Noisy(), WarningConfig(confirm_ticks=2), _snapshots(40)).rows()
     at_off = {(k, t): n for n, (k, t) in enumerate(zip(offline["key"].tolist(), offline["tick"].tolist()))}
     at_on = {(k, t): n for n, (k, t) in enumerate(zip(online["key"].tolist(), online["tick"].tolist()))}
     assert len(at_on) > 10 and (0 < online["p_model"]).any() and (online["p_model"] < 1).any()

@@ -199,10 +199,10 @@ class RssSampler:
 def sumo_alone(cfg_path: Path, seconds: float, seed: int, sumo_args=()) -> dict:
     """SUMO by itself in this process: the same command line ``run`` starts (outputs switched
     off), a plain ``simulationStep`` loop to each 0.4 s tick; ms per tick and agents per tick."""
+    import libsumo
+
     from sfem_sumo.sim import SimConfig, Simulator
     from sfem_sumo.sim.config import plan_outputs
-
-    import libsumo
 
     sim = Simulator(SimConfig(str(cfg_path), seed=seed, extra_args=tuple(sumo_args)))
     with tempfile.TemporaryDirectory() as tmp:

@@ -27,6 +27,19 @@ def _f(v, digits=3) -> str:
     return f"{v:.{digits}f}" if isinstance(v, float) else str(v)
 
 
+_EQUAL_FA_HEADER = ["| pairs | CV false alarms (/h) | CV recall | SFEM-GCN threshold | SFEM-GCN false alarms | SFEM-GCN recall |",
+                    "|---|---|---|---|---|---|"]
+
+
+def _equal_false_alarm_row(kind: str, mv: dict) -> str:
+    """One row of the at-CV's-false-alarm-count table from a ``recall_at_false_alarm_rate`` block."""
+    m = mv.get("model_at_equal_false_alarms") or {}
+    return (f"| {kind} | {mv['reference_false_alarms']} ({_f(mv['reference_false_alarms_per_hour'], 0)}) | "
+            f"{_f(mv['reference_recall'])} | "
+            + (f"{m.get('threshold')} | {m.get('false_alarms')} | {_f(m.get('recall'))} |" if m
+               else "more at every threshold | | |"))
+
+
 def scores(block: dict, threshold: str = "0.5") -> str:
     """Per pair kind: events, PR-AUC, Brier, precision/recall, false alarms/h, lead time."""
     names = [n for n in PREDICTORS if isinstance(block.get(n), dict)]
@@ -62,15 +75,8 @@ def scores(block: dict, threshold: str = "0.5") -> str:
             lines.append(head + f"{label} raises more false alarms than that at every threshold.")
     per_kind = block.get("model_vs_cv_per_kind") or {}
     if per_kind:
-        lines += ["", "Per pair kind, at CV's false-alarm count of that kind:", "",
-                  "| pairs | CV false alarms (/h) | CV recall | SFEM-GCN threshold | SFEM-GCN false alarms | SFEM-GCN recall |",
-                  "|---|---|---|---|---|---|"]
-        for kind, mv in per_kind.items():
-            m = mv.get("model_at_equal_false_alarms") or {}
-            lines.append(f"| {kind} | {mv['reference_false_alarms']} ({_f(mv['reference_false_alarms_per_hour'], 0)}) | "
-                         f"{_f(mv['reference_recall'])} | "
-                         + (f"{m.get('threshold')} | {m.get('false_alarms')} | {_f(m.get('recall'))} |" if m
-                            else "more at every threshold | | |"))
+        lines += ["", "Per pair kind, at CV's false-alarm count of that kind:", "", *_EQUAL_FA_HEADER]
+        lines += [_equal_false_alarm_row(kind, mv) for kind, mv in per_kind.items()]
     extra = []
     for key in ("ssm", "collisions"):
         if isinstance(block.get(key), dict):
@@ -123,17 +129,10 @@ def confirmed(run_dir: Path, confirm_ticks: int) -> str:
     hours = block["simulated_hours"]
     lines = [f"Rescored with a {confirm_ticks}-tick confirmation (every predictor): PR-AUC SFEM-GCN "
              f"{_f(average_precision(rows['p_model'].astype(np.float64), rows['y'], zero))}, CV "
-             f"{_f(average_precision(rows['p_cv'].astype(np.float64), rows['y'], zero))}.", "",
-             "| pairs | CV false alarms (/h) | CV recall | SFEM-GCN threshold | SFEM-GCN false alarms | SFEM-GCN recall |",
-             "|---|---|---|---|---|---|"]
+             f"{_f(average_precision(rows['p_cv'].astype(np.float64), rows['y'], zero))}.", "", *_EQUAL_FA_HEADER]
     per = {"overall": recall_at_false_alarm_rate(rows, "model", "cv", None, hours)}
     per |= recall_at_false_alarm_rate_per_kind(rows, "model", "cv", hours)
-    for kind, mv in per.items():
-        m = mv.get("model_at_equal_false_alarms") or {}
-        lines.append(f"| {kind} | {mv['reference_false_alarms']} ({_f(mv['reference_false_alarms_per_hour'], 0)}) | "
-                     f"{_f(mv['reference_recall'])} | "
-                     + (f"{m.get('threshold')} | {m.get('false_alarms')} | {_f(m.get('recall'))} |" if m
-                        else "more at every threshold | | |"))
+    lines += [_equal_false_alarm_row(kind, mv) for kind, mv in per.items()]
     return "\n".join(lines)
 
 
