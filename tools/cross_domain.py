@@ -129,16 +129,15 @@ def render(results: dict, args) -> str:
 
 
 STATEMENT = (
-    "What this shows (measured 2026-12-13; mean prediction against deterministic CV on the same windows). "
-    "Real SDD test: the SDD-trained model beats CV overall (ADE 0.76 vs 0.78 m) and for pedestrians, cars and buses, "
-    "and loses for bikers, skaters and carts. The SUMO-trained model transfers to real data (mADE 0.66 m over 4.8 s) "
-    "and its mean prediction is level with CV there (0.85 vs 0.84 m: better for cars and skaters by 0.01-0.02 m, "
-    "behind by 0.01-0.07 m for the other classes). Held-out SUMO seeds: the SDD model loses to CV for every class "
-    "(0.99 vs 0.56 m at 4.0 s); the SUMO model is 5 % behind CV overall (0.83 vs 0.79 m at 4.8 s), level for buses "
-    "(ADE 2.12 vs 2.12 m, FDE 5.21 vs 5.27 m) and 0.01-0.08 m behind for the other classes. Simulated walkers and "
-    "cyclists keep an almost constant velocity (CV ADE 0.27 m for pedestrians over 4.8 s), which leaves a learned "
-    "model little to add; the previous SUMO checkpoint (paper output parameterisation) was 48 % behind CV here "
-    "(1.17 vs 0.79 m)."
+    "What this shows (measured 2026-12-17 with the learned-prior checkpoints; mean prediction against deterministic CV "
+    "over the last displacement, on the same windows). Real SDD test: the SDD-trained model beats CV overall (ADE 0.66 "
+    "vs 0.78 m, -15 %) and for every class (buses level: 1.17 vs 1.18 m). The SUMO-trained model, which never saw real "
+    "data, is 6 % behind CV there (0.89 vs 0.84 m): ahead for pedestrians (0.61 vs 0.65 m) and buses, behind for "
+    "bikers, cars, skaters and carts, whose real motion its simulated training traffic does not have. Held-out SUMO "
+    "seeds: the SUMO model is 32 % ahead of CV (0.54 vs 0.79 m at 4.8 s) and ahead for every class (the checkpoint "
+    "before the learned prior was 5 % behind here: 0.83 vs 0.79 m); the SDD model is behind CV on simulated traffic "
+    "(0.80 vs 0.56 m at 4.0 s) for every class but pedestrians (0.16 vs 0.19 m). Each model is best on its own "
+    "domain; neither transfers to the other's vehicles."
 )
 
 
