@@ -91,9 +91,22 @@ def test_held_vehicle_is_released_after_release_ticks_without_a_warning():
     assert policy.summary()["slowdowns"] == 1 and policy.summary()["vehicle_seconds_held"] == pytest.approx(0.8)
 
 
+def test_confirm_acts_only_after_consecutive_hot_ticks_of_the_same_pair():
+    sim = RecordingSim()
+    policy = SlowDownPolicy(sim, ControlConfig(policy="slow", threshold=0.5, approach_only=False, confirm_ticks=2))
+    policy.act(LATEST)
+    assert sim.slowed == []  # every pair hot for one tick only
+    only_pair_0 = {k: v[:1] for k, v in LATEST.items()}
+    policy.act(only_pair_0)
+    assert [v for v, _, _ in sim.slowed] == ["i0"]  # pair 0 hot twice in a row; j1 and i4 were not
+    policy.act({k: v[:0] for k, v in LATEST.items()})
+    policy.act(only_pair_0)  # the streak was broken by a tick without the pair
+    assert [v for v, _, _ in sim.slowed] == ["i0"]
+
+
 @pytest.mark.parametrize("bad", [dict(policy="brake"), dict(trigger="any"), dict(threshold=1.5), dict(speed=-1.0),
                                  dict(decel=0.0), dict(max_ttc=0.0), dict(release_ticks=0),
-                                 dict(junction_max_ttc=-1.0)])
+                                 dict(junction_max_ttc=-1.0), dict(confirm_ticks=0)])
 def test_control_config_rejects_bad_values(bad):
     with pytest.raises(ValueError):
         ControlConfig(**bad)

@@ -66,6 +66,7 @@ def control_config(args: argparse.Namespace, policy: str | None = None) -> Contr
         line_decel=float(getattr(args, "control_line_decel", d.line_decel)),
         line_max_decel=max(d.line_max_decel, float(getattr(args, "control_line_decel", d.line_decel))),
         alert_brake_ttc=getattr(args, "control_alert_brake_ttc", d.alert_brake_ttc),
+        confirm_ticks=int(getattr(args, "control_confirm", d.confirm_ticks)),
     )
 
 
@@ -112,6 +113,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     g.add_argument("--control-alert-brake-ttc", type=_positive_or_zero, default=defaults.alert_brake_ttc, metavar="S",
                    help="with --control alert: also brake (as stop) any warned vehicle whose conflict is expected "
                    "within S seconds (default: never)")
+    g.add_argument("--control-confirm", type=_positive_int, default=defaults.confirm_ticks, metavar="TICKS",
+                   help="act on a vehicle-VRU pair only once it has been warned this many consecutive ticks "
+                   f"(default {defaults.confirm_ticks}: every warned tick)")
     g.add_argument("--ab", action="store_true",
                    help="A/B: run twice with the same seed, control off then on (--control, default stop), "
                    "into OUT/control_off and OUT/control_on, and compare them in OUT/ab.json")

@@ -132,6 +132,10 @@ class ControlConfig:
     can no longer stop before the line even at ``line_max_decel`` is not held (braking would
     leave it on the crossing); one already inside a junction is treated as with ``"here"``.
 
+    ``confirm_ticks``: a vehicle-VRU pair counts only once it has been hot (above the threshold,
+    within ``max_ttc``, in front) on that many consecutive ticks, so a one-tick blip of the
+    probability acts on nobody (1: every hot tick counts).
+
     ``policy="alert"`` brakes nothing by itself: a careless driver is made attentive while
     warned (:meth:`Careless.make_attentive`). With ``alert_brake_ttc`` (s) a vehicle, attentive
     or not, whose conflict is expected within that many seconds is also braked as with
@@ -154,8 +158,11 @@ class ControlConfig:
     line_max_decel: float = 4.5
     line_margin: float = 1.0
     alert_brake_ttc: float | None = None
+    confirm_ticks: int = 1  # act on a vehicle-VRU pair only once it has been hot this many consecutive ticks
 
     def __post_init__(self) -> None:
+        if self.confirm_ticks < 1:
+            raise ValueError(f"control confirm_ticks must be >= 1, got {self.confirm_ticks}")
         if self.policy not in POLICIES:
             raise ValueError(f"control policy must be one of {', '.join(POLICIES)}, got {self.policy!r}")
         if self.trigger not in TRIGGERS:
@@ -212,6 +219,7 @@ class SlowDownPolicy:
     _ramp_end: dict = field(default_factory=dict, repr=False)  # vehicle id -> time its slowDown ramp ends
     _line: set = field(default_factory=set, repr=False)  # vehicles braking to their stop line
     _braked: set = field(default_factory=set, repr=False)  # alert: vehicles also braked (imminent conflicts)
+    _streak: dict = field(default_factory=dict, repr=False)  # (vehicle id, VRU id) -> consecutive hot ticks
 
     def warned_vehicles(self, latest: dict) -> dict[str, tuple[float, float]]:
         """Vehicle id -> (its speed m/s, the soonest expected time to conflict s) for the
@@ -228,10 +236,18 @@ class SlowDownPolicy:
             heading = np.where(veh_first, latest["step_i"], latest["step_j"])  # (P, 2) vehicle's last step
             hot &= (to_vru * heading).sum(axis=1) > 0.0
         ids = np.where(side == 0, latest["agent_i"], latest["agent_j"])[hot]
+        vrus = np.where(side == 0, latest["agent_j"], latest["agent_i"])[hot]
         speeds = np.where(side == 0, latest["speed_i"], latest["speed_j"])[hot]
         ttc = np.nan_to_num(latest["ttc"], nan=np.inf)[hot]
+        # consecutive hot ticks per pair (the hot pairs of a tick are few: a dict is enough)
+        streak = {}
+        for pair in zip((str(v) for v in ids), (str(u) for u in vrus), strict=True):
+            streak[pair] = self._streak.get(pair, 0) + 1
+        self._streak = streak
         out: dict[str, tuple[float, float]] = {}
-        for vid, v, t in zip((str(v) for v in ids), speeds.tolist(), ttc.tolist(), strict=True):
+        for vid, vru, v, t in zip((str(v) for v in ids), (str(u) for u in vrus), speeds.tolist(), ttc.tolist(), strict=True):
+            if streak[(vid, vru)] < cfg.confirm_ticks:
+                continue
             out[vid] = (v, min(t, out[vid][1])) if vid in out else (v, t)
         return out
 
