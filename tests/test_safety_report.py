@@ -29,5 +29,8 @@ def test_safety_section_renders_and_escapes(tmp_path):
     assert "True conflicts in this run: <b>1</b>" in html
     assert html.count("<svg") >= 3  # PR curves, lead-time histogram, conflict map
     assert "-66.7%" in html and "5.0%" in html
+    assert "Warnings filtered" not in html
+    block["definition"]["warning_confirm_ticks"] = 2
+    assert "sounds after 2 consecutive tick(s)" in safety_section(RunInputs(run_dir=tmp_path, metrics={"conflicts": block}))
     empty = safety_section(RunInputs(run_dir=tmp_path, metrics={}))
     assert "did not score conflicts" in empty

@@ -190,6 +190,10 @@ def safety_section(run: RunInputs) -> str:
                      f"conflict pairs {fint(ssm.get('our_pairs_also_in_ssm'))} are SSM conflicts too.")
     if isinstance(col, dict):
         extra.append(f"SUMO collisions: {fint(col.get('total'))}, {fint(col.get('intermodal'))} intermodal.")
+    confirm, hold = d.get("warning_confirm_ticks") or 1, d.get("warning_hold_ticks") or 0
+    if confirm > 1 or hold > 0:
+        extra.append(f"Warnings filtered, every predictor alike: a warning sounds after {fint(confirm)} consecutive "
+                     f"tick(s) at the threshold and stays on {fint(hold)} tick(s) after its last reason.")
     careless = block.get("careless")
     if isinstance(careless, dict):
         extra.append(f"Careless drivers: {fint(careless.get('careless'))} of {fint(careless.get('vehicles'))} vehicles.")
