@@ -81,6 +81,11 @@ class WarningFilter:
         #: (tick, sorted keys, name -> raw probs, name -> confirmed probs), oldest first
         self._past: list[tuple[int, np.ndarray, dict[str, np.ndarray], dict[str, np.ndarray]]] = []
 
+    @property
+    def active(self) -> bool:
+        """Whether the filter changes anything (a confirmation or a hold)."""
+        return self.confirm_ticks > 1 or self.hold_ticks > 0
+
     @staticmethod
     def _match(past_keys: np.ndarray, keys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Index into ``past_keys`` of each of ``keys`` and whether it is there."""
@@ -92,7 +97,7 @@ class WarningFilter:
     def apply(self, tick: int, keys: np.ndarray, probs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
         """Filtered probabilities of the pairs ``keys`` (P,) at ``tick`` (name -> (P,)); remembers this tick."""
         raw = {n: np.asarray(v, dtype=np.float64) for n, v in probs.items()}
-        if self.confirm_ticks == 1 and self.hold_ticks == 0:
+        if not self.active:
             return {n: v.copy() for n, v in raw.items()}
         keep = max(self.confirm_ticks - 1, self.hold_ticks)
         self._past = [e for e in self._past if e[0] >= tick - keep]
@@ -203,11 +208,14 @@ class SafetyMonitor:
             out = pair_probabilities(fut, last, i, j, kind, cc)
             probs[name], severe[name], ttc[name] = out["prob"], out["severe"], out["ttc"]
         if len(slot.track_ids):
-            keys = pair_keys(slot.track_ids[i], slot.track_ids[j])
-            held = self._filter.apply(slot.tick, keys, {**probs, **{f"severe:{n}": v for n, v in severe.items()}})
-            self.pending[slot.tick] = _Pending(
-                slot.tick, float(slot.time), i, j, kind, last.copy(), {n: held[n] for n in probs},
-                {n: held[f"severe:{n}"] for n in severe}, ttc)
+            scored_probs, scored_severe = probs, severe
+            if self._filter.active:  # the scored probabilities are the filtered ones; control keeps each tick's own
+                keys = pair_keys(slot.track_ids[i], slot.track_ids[j])
+                held = self._filter.apply(slot.tick, keys, {**probs, **{f"severe:{n}": v for n, v in severe.items()}})
+                scored_probs = {n: held[n] for n in probs}
+                scored_severe = {n: held[f"severe:{n}"] for n in severe}
+            self.pending[slot.tick] = _Pending(slot.tick, float(slot.time), i, j, kind, last.copy(), scored_probs,
+                                               scored_severe, ttc)
         at = np.searchsorted(snap.track_ids, hist.track_ids)  # snapshot agents are sorted by track id
         speed = np.asarray(snap.speed, dtype=np.float64)[at] if A else np.empty(0)  # (A,) m/s
         step = hist.xy[:, -1] - hist.xy[:, -2] if A and hist.xy.shape[1] > 1 else np.zeros((A, 2))  # (A, 2) last displacement
