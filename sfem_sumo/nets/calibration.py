@@ -130,8 +130,23 @@ class RadialCalibration:
             n_steps: T ≤ :attr:`n_steps`, the steps wanted.
 
         Returns:
-            (K, A, T) factors ``R_t(u) / |ε|``, ``u = 1 − exp(−|ε|²/2)``, ``R_t`` the table
-            interpolated linearly in ``R²`` between its levels and held at the outer ones.
+            (K, A, T) factors ``R_t(u) / |ε|`` (:meth:`radii`).
+        """
+        r2 = eps[0].float().square() + eps[1].float().square()  # (K, A)
+        return self.radii_at(eps, class_id, n_steps).mul_(r2.clamp_min(1e-24).rsqrt()[..., None])
+
+    def radii_at(self, eps: torch.Tensor, class_id: torch.Tensor, n_steps: int) -> torch.Tensor:
+        """Per path and step, the calibrated radius ``R_t(u)`` of the path's normal pair.
+
+        Args:
+            eps: (2, K, A) one standard normal pair per path.
+            class_id: (A,) int class ids.
+            n_steps: T ≤ :attr:`n_steps`, the steps wanted.
+
+        Returns:
+            (K, A, T) radii ``R_t(u)``, ``u = 1 − exp(−|ε|²/2)`` the quantile of ``|ε|`` under
+            the Gaussian, ``R_t`` the table interpolated linearly in ``R²`` between its levels and
+            held at the outer ones.
         """
         if n_steps > self.n_steps:
             raise ValueError(f"calibration covers {self.n_steps} steps, {n_steps} asked for")
@@ -140,15 +155,14 @@ class RadialCalibration:
         u = -torch.expm1(-0.5 * r2)  # (K, A) the radius's quantile under the Gaussian
         pos = (u * Q - 0.5).clamp(0.0, Q - 1.0)  # fractional index into the levels
         i0 = pos.floor().long().clamp(max=Q - 2)  # (K, A)
-        w = (pos - i0)[..., None]  # (K, A, 1)
+        w = (pos - i0).reshape(-1, 1)  # (K·A, 1)
         # one row of T squared radii per path and level: (K·A) row copies, no per-element gather
         idx = (class_id.long()[None, :] * Q + i0).reshape(-1)  # (K·A,) row of (class, level)
         lo2 = self._rows2.index_select(0, idx)  # (K·A, T_all)
         step2 = self._steps2.index_select(0, idx)
         # linear in the squared radius (for the Gaussian's own table r² = −2 ln(1 − u), close to
-        # linear in u where r is small, where interpolating r itself is not), over |ε|²
-        g2 = torch.addcmul(lo2, step2, w.reshape(-1, 1)).mul_(r2.clamp_min(1e-24).reciprocal().reshape(-1, 1))
-        return g2.sqrt_().reshape(*i0.shape, -1)[..., :n_steps]  # (K, A, T)
+        # linear in u where r is small, where interpolating r itself is not)
+        return lo2.addcmul_(step2, w).sqrt_().reshape(*i0.shape, -1)[..., :n_steps]  # (K, A, T)
 
 
 def normalised_radii(offset: torch.Tensor, f11: torch.Tensor, f21: torch.Tensor, f22: torch.Tensor) -> torch.Tensor:

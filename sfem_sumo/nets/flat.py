@@ -302,7 +302,10 @@ class FlatSFEMGCN:
                 v = F.prelu(_linear(w, bias, v), a) + v
             out = _linear(*self.txp_out, v).reshape(self.channels, -1, A)  # (C, T_pred, A), C = the 5 outputs
             if self.cfg.velocity_residual:  # + constant velocity (or the kinematic prior), every future step
-                base = residual_base(vel.permute(2, 1, 0), class_id, self.cfg, self.prior_net).permute(2, 1, 0)  # (2, T_pred or 1, A)
+                # (A, T_obs, 2) made contiguous first: reductions over the last axis of the strided view are
+                # ten times slower (a 5,000-agent tick spent ~20 ms in two norms)
+                steps = vel.permute(2, 1, 0).contiguous()  # (A, T_obs, 2)
+                base = residual_base(steps, class_id, self.cfg, self.prior_net).permute(2, 1, 0)  # (2, T_pred or 1, A)
                 mean = out[:2] + base if self.cfg.graph_mean else base.expand(2, out.shape[1], A)
                 out = torch.cat([mean, out[2:]], dim=0)
             return out.permute(2, 1, 0)  # (A, T_pred, 5)

@@ -246,9 +246,18 @@ def sample_paths(
     mean = base.cumsum(1)  # (A, T, 2)
     e0, e1 = eps[0], eps[1]  # (K, A, 1) each
     if scheme == "calibrated":  # each path's radius moved to its calibrated quantile, step by step
-        g = calibration.radius_factors(eps[..., 0], class_id, T).to(dtype=mu.dtype)  # (K, A, T)
-        e0, e1 = e0 * g, e1 * g  # (K, A, T)
+        # offset_t = R_t(u) · (ε / |ε|) through the path factors, one coordinate plane at a time:
+        # x = mean_x + a0 f11, y = mean_y + a0 f21 + a1 f22 with a = R_t · direction (K, A, T)
+        inv = (e0.square() + e1.square()).clamp_min_(1e-24).rsqrt_()  # (K, A, 1) 1 / |ε|
+        a0 = calibration.radii_at(eps[..., 0], class_id, T).to(dtype=mu.dtype)  # (K, A, T) radii
+        a1 = a0 * (e1 * inv)  # (K, A, T)
+        a0.mul_(e0 * inv)
+        ox, oy = out[..., 0], out[..., 1]  # (K, A, T) strided views
+        torch.addcmul(mean[..., 0], a0, f11, out=ox)
+        torch.addcmul(mean[..., 1], a0, f21, out=oy)
+        oy.addcmul_(a1, f22)
+        return out
     # two contiguous passes over (K, A, T, 2): position = mean + ε0 (f11, f21) + ε1 (0, f22)
-    torch.addcmul(mean, e0[..., None], torch.stack([f11, f21], dim=-1), out=out)  # e0[..., None]: (K, A, 1|T, 1)
+    torch.addcmul(mean, e0[..., None], torch.stack([f11, f21], dim=-1), out=out)  # e0[..., None]: (K, A, 1, 1)
     out.addcmul_(e1[..., None], torch.stack([torch.zeros_like(f22), f22], dim=-1))
     return out
