@@ -135,10 +135,15 @@ def _errors(pred_mean, pred_samples, truth, valid: int) -> tuple[dict[str, np.nd
     e = step_err[:, :valid]
     out = {"ADE": e.mean(1), "FDE": e[:, -1]}
     if pred_samples is not None and len(pred_samples):
-        d = pred_samples[:, :, :valid] - truth[None, :, :valid].astype(pred_samples.dtype)  # (K, A, V, 2), a new array
-        d *= d
-        ek = np.sqrt(d[..., 0] + d[..., 1])  # (K, A, V)
-        ade_k, fde_k = ek @ np.full(valid, 1.0 / valid, dtype=ek.dtype), ek[:, :, -1]  # a product: faster than mean(2)
+        if pred_samples.dtype == np.float32:  # one compiled pass over the (K, A, V, 2) samples
+            from sfem_sumo.nets.kernels import sample_errors
+
+            ade_k, fde_k = sample_errors(pred_samples, np.ascontiguousarray(truth[:, :valid], dtype=np.float32), valid)  # (K, A) each
+        else:
+            d = pred_samples[:, :, :valid] - truth[None, :, :valid].astype(pred_samples.dtype)  # (K, A, V, 2), a new array
+            d *= d
+            ek = np.sqrt(d[..., 0] + d[..., 1])  # (K, A, V)
+            ade_k, fde_k = ek @ np.full(valid, 1.0 / valid, dtype=ek.dtype), ek[:, :, -1]  # a product: faster than mean(2)
         out |= {"mADE": ade_k.min(0), "mFDE": fde_k.min(0), "aADE": ade_k.mean(0), "aFDE": fde_k.mean(0)}
     return out, step_err
 

@@ -15,8 +15,10 @@ agents are split into neighbourhoods, one scene each:
   predictions for the others are exactly those of the components on their own.
 - :func:`close_pairs` - the candidate pairs themselves (i < j, distance < radius).
 
-Everything is numpy; there is no Python loop over agents (only over the union-find rounds,
-O(log N) of them in practice); the five neighbour cells of all points are looked up at once.
+Everything is numpy, except the walk over the grid's cells (a compiled loop,
+:func:`~sfem_sumo.nets.kernels.grid_pairs`; ``compiled=False`` gives the numpy version, which
+looks the five neighbour cells of all points up at once); there is no Python loop over agents
+(only over the union-find rounds, O(log N) of them in practice).
 """
 
 from __future__ import annotations
@@ -28,12 +30,15 @@ import numpy as np
 _OFFSETS = ((0, 0), (1, -1), (1, 0), (1, 1), (0, 1))
 
 
-def close_pairs(xy: np.ndarray, radius: float) -> tuple[np.ndarray, np.ndarray]:
+def close_pairs(xy: np.ndarray, radius: float, compiled: bool = True) -> tuple[np.ndarray, np.ndarray]:
     """All pairs ``(i, j)``, ``i != j``, with ``||xy_i - xy_j|| < radius``, each pair once.
 
     Args:
         xy: (N, 2) positions.
         radius: positive distance.
+        compiled: walk the grid's cells with the compiled
+            :func:`~sfem_sumo.nets.kernels.grid_pairs` (the same pairs in the same order;
+            several times faster than the numpy candidate arrays).
 
     Returns:
         ``(i, j)``: two (P,) int64 arrays.
@@ -50,7 +55,11 @@ def close_pairs(xy: np.ndarray, radius: float) -> tuple[np.ndarray, np.ndarray]:
     key = (cell[:, 0] + 1) * width + (cell[:, 1] + 1)  # (N,)
     order = np.argsort(key, kind="stable")
     sorted_key = key[order]
-    offsets = np.array([dx * width + dy for dx, dy in _OFFSETS])  # (5,)
+    offsets = np.array([dx * width + dy for dx, dy in _OFFSETS], dtype=np.int64)  # (5,)
+    if compiled:
+        from sfem_sumo.nets.kernels import grid_pairs
+
+        return grid_pairs(xy, float(radius), key, order.astype(np.int64), sorted_key, offsets)
     # all five neighbour cells of every point at once: (N·5,) targets, (N·5,) runs in sorted_key
     target = (key[:, None] + offsets[None, :]).reshape(-1)
     lo = np.searchsorted(sorted_key, target, side="left")

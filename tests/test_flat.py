@@ -75,6 +75,7 @@ def test_flat_graph_matrix_is_the_transposed_block_adjacency():
     assert torch.equal(M, expected)
 
 
+@pytest.mark.parametrize("compiled", [True, False], ids=["compiled", "torch"])
 @pytest.mark.parametrize("radius", [None, 20.0])
 @pytest.mark.parametrize(
     "kw",
@@ -87,7 +88,7 @@ def test_flat_graph_matrix_is_the_transposed_block_adjacency():
      {"velocity_residual": True, "prior_net_hidden": 16, "graph_mean": False},
      {"velocity_residual": True, "graph_mean": False}],
 )
-def test_flat_forward_equals_padded_model(radius, kw):
+def test_flat_forward_equals_padded_model(radius, kw, compiled):
     model = random_model(interaction_radius=radius, **kw)
     obs, cls, scene = scenes_of_agents()
     ref = padded_output(model, obs, cls, scene)
@@ -95,7 +96,7 @@ def test_flat_forward_equals_padded_model(radius, kw):
     if radius is not None:
         near = np.linalg.norm(obs[src, -1] - obs[dst, -1], axis=1) < radius
         src, dst = src[near], dst[near]
-    out = flat_forward(model, torch.from_numpy(obs), torch.from_numpy(cls), src, dst)
+    out = flat_forward(model, torch.from_numpy(obs), torch.from_numpy(cls), src, dst, compiled=compiled)
     assert out.shape == ref.shape
     assert torch.allclose(out, ref, atol=2e-5), (out - ref).abs().max()
 

@@ -71,6 +71,16 @@ class RadialCalibration:
         object.__setattr__(self, "_rows2", sq.permute(0, 2, 1).reshape(-1, r.shape[1]).contiguous())  # (C·Q, T)
         object.__setattr__(self, "_steps2", step.permute(0, 2, 1).reshape(-1, r.shape[1]).contiguous())
 
+    def squared_rows(self) -> tuple[torch.Tensor, torch.Tensor]:
+        """The table as rows of squared radii: (C·Q, T) per (class, level) row, and the step
+        to the next level's row (0 at the last level), both float32 (what sampling reads)."""
+        return self._rows2, self._steps2
+
+    @property
+    def n_levels(self) -> int:
+        """Q, the quantile levels of the table."""
+        return int(self.radii.shape[2])
+
     @property
     def n_steps(self) -> int:
         return int(self.radii.shape[1])

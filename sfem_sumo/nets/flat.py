@@ -191,11 +191,14 @@ class FlatSFEMGCN:
     the model's weights are not seen (prepare again).
     """
 
-    def __init__(self, model: SFEMGCN) -> None:
+    def __init__(self, model: SFEMGCN, compiled: bool = True) -> None:
         if not supports_flat(model):
             raise ValueError("flat inference needs an SFEM-GCN with txp_agent_kernel = 1")
         cfg, g = model.cfg, model.graph
         self.cfg = cfg
+        #: whether the adjacency and the graph convolutions run as the compiled kernels of
+        #: :mod:`sfem_sumo.nets.kernels` (else the torch reference, the same function)
+        self.compiled = bool(compiled)
         T = cfg.obs_len
         with torch.no_grad():
             def norm(lin, act):
@@ -243,6 +246,40 @@ class FlatSFEMGCN:
         """Normalised fused adjacency per edge, (T, E): ``Â_t[src, dst]`` of the padded model.
 
         pos, vel: (2, T, A) model units (x and y planes); class_id: (A,)."""
+        if self.compiled:
+            return self._adjacency_compiled(pos, vel, class_id, graph)
+        return self._adjacency_reference(pos, vel, class_id, graph)
+
+    def _adjacency_compiled(self, pos: torch.Tensor, vel: torch.Tensor, class_id: torch.Tensor, graph: FlatGraph) -> torch.Tensor:
+        """:meth:`_adjacency` with the per-edge gathers, kernels and normalisation compiled
+        (:mod:`sfem_sumo.nets.kernels`) and the fusion's small matrix products in torch."""
+        from sfem_sumo.nets.kernels import edge_kernels, normalise_adjacency, semantic_edges
+
+        src, dst = graph.src.numpy(), graph.dst.numpy()
+        per_agent = [np.ascontiguousarray(x.numpy().transpose(2, 0, 1)) for x in (pos, vel)]  # (A, 2, T) each
+        kern = torch.from_numpy(edge_kernels(*per_agent, src, dst, np.float32(self.cfg.kernel_eps)))  # (2, T, E)
+        fused = self._fused_kernels(kern)  # (T, E)
+        if self.cfg.use_semantic_graph:
+            a_s = semantic_edges(class_id.numpy(), src, dst, self.sem_row.numpy(), self.sem_col.numpy(),
+                                 np.float32(self.sem_bias.item()), np.float32(self.sem_act.item()))  # (E,)
+            fused = fused + self.fusion["s"] * torch.from_numpy(a_s)[None, :]  # (T, E)
+        adj = F.softplus(fused).add_(graph.src == graph.dst)  # (T, E): A^f + I
+        return torch.from_numpy(normalise_adjacency(adj.numpy(), src, dst, pos.shape[2]))  # (T, E)
+
+    def _fused_kernels(self, kern: torch.Tensor) -> torch.Tensor:
+        """The fusion layer's bias plus its terms of the position and velocity graphs:
+        (2, T, E) inverse-distance kernels -> (T, E) (or (T, 1) with neither graph)."""
+        fused = self.fusion_bias  # (T, 1), broadcast over edges
+        if self.pos is not None:
+            w, b, a = self.pos
+            fused = fused + self.fusion["p"] @ F.prelu(_linear(w, b, kern[0]), a)  # (T, E)
+        if self.vel is not None:
+            w, b, a = self.vel
+            fused = fused + self.fusion["v"] @ F.prelu(_linear(w, b, kern[1]), a)
+        return fused
+
+    def _adjacency_reference(self, pos: torch.Tensor, vel: torch.Tensor, class_id: torch.Tensor, graph: FlatGraph) -> torch.Tensor:
+        """:meth:`_adjacency` in torch operations (the reference of the compiled kernel)."""
         src, dst = graph.src, graph.dst
         T, A = pos.shape[1], pos.shape[2]
         # rows of one (A, 4·T) table are gathered per edge (row gathers are fast; column gathers are not)
@@ -252,13 +289,7 @@ class FlatSFEMGCN:
         dist = torch.sqrt(sq[:, 0::2] + sq[:, 1::2]).permute(1, 2, 0).contiguous()  # (2, T, E): position, velocity
         positive = dist > 0
         kern = dist.clamp_(min=self.cfg.kernel_eps).reciprocal_().mul_(positive)  # 1/d, 0 where d = 0
-        fused = self.fusion_bias  # (T, 1), broadcast over edges
-        if self.pos is not None:
-            w, b, a = self.pos
-            fused = fused + self.fusion["p"] @ F.prelu(_linear(w, b, kern[0]), a)  # (T, E)
-        if self.vel is not None:
-            w, b, a = self.vel
-            fused = fused + self.fusion["v"] @ F.prelu(_linear(w, b, kern[1]), a)
+        fused = self._fused_kernels(kern)  # (T, E)
         if self.cfg.use_semantic_graph:
             row, col = self.sem_row[class_id], self.sem_col[class_id]  # (A,) each: the one-hot products
             a_s = F.prelu(row[src] + col[dst] + self.sem_bias, self.sem_act)  # (E,)
@@ -267,6 +298,23 @@ class FlatSFEMGCN:
         deg = torch.zeros((A, T), dtype=adj.dtype).index_add_(0, src, adj.t())  # (A, T) row sums
         d = deg.rsqrt()
         return adj * (d.index_select(0, src) * d.index_select(0, dst)).t()  # (T, E)
+
+    def _learned_prior_compiled(self, steps: torch.Tensor, class_id: torch.Tensor) -> torch.Tensor:
+        """:func:`~sfem_sumo.nets.layers.residual_base` with a learned prior: its base path,
+        features and frames from :func:`~sfem_sumo.nets.kernels.prior_inputs`, its MLP in torch.
+
+        steps: (A, T_obs, 2) observed displacements; class_id: (A,). Returns (A, T_pred, 2)."""
+        from sfem_sumo.nets.kernels import add_rotated_back, prior_inputs
+
+        cfg, net = self.cfg, self.prior_net
+        n = cfg.num_classes
+        mean_steps = cfg.prior_mean_steps if cfg.prior_mean_steps is not None else (cfg.residual_steps,) * n
+        damping = cfg.prior_accel_damping if cfg.prior_accel_damping is not None else (0.0,) * n
+        base, feats, frames = prior_inputs(
+            steps.numpy(), class_id.numpy(), np.asarray(mean_steps, np.int64), np.asarray(damping, np.float32),
+            int(cfg.prior_accel_lag), int(cfg.pred_len), np.asarray(net.base_steps, np.int64), int(net.num_classes))
+        corr = net.out(net.hidden(torch.from_numpy(feats))).view(-1, net.pred_len, 2)  # (A, T_pred, 2) in the frames
+        return torch.from_numpy(add_rotated_back(base, frames, corr.numpy()))
 
     def __call__(self, obs: torch.Tensor, class_id: torch.Tensor, graph: FlatGraph) -> torch.Tensor:
         """Gaussian parameters for A agents connected by the edges of ``graph``.
@@ -285,14 +333,22 @@ class FlatSFEMGCN:
             pos = (obs.permute(2, 1, 0) / self.cfg.coord_scale).contiguous()  # (2, T, A)
             vel = torch.zeros_like(pos)  # (2, T, A), the first step's displacement is 0
             torch.sub(pos[:, 1:], pos[:, :-1], out=vel[:, 1:])
-            M = graph.matrix(self._adjacency(pos, vel, class_id, graph))  # (T·A, T·A)
+            adj = self._adjacency(pos, vel, class_id, graph)  # (T, E)
+            M = None if self.compiled else graph.matrix(adj)  # (T·A, T·A) sparse, for the reference
             x = vel.reshape(2, T * A)  # (C, T·A): the (C, T, A) layout, flattened two ways below
             for b in self.blocks:
                 res = x if b["res"] is None else _linear(*b["res"], x)
                 h = _linear(*b["gcn"], x)  # (C_out, T·A)
                 c_out = h.shape[0]
-                agg = (M @ h.t()).t()  # (C_out, T·A) Σ_v Â_t[v,w] h_(t,v)
-                h = F.prelu(agg + b["shift1"], b["prelu1"]).reshape(c_out * T, A)
+                if self.compiled:  # Σ_v Â_t[v,w] h_(t,v), + shift, PReLU in one pass
+                    from sfem_sumo.nets.kernels import graph_conv
+
+                    h = torch.from_numpy(graph_conv(
+                        h.numpy(), adj.numpy(), graph.src.numpy(), graph.dst.numpy(), A,
+                        b["shift1"].numpy()[:, 0], np.float32(b["prelu1"].item()))).reshape(c_out * T, A)
+                else:
+                    agg = (M @ h.t()).t()  # (C_out, T·A) Σ_v Â_t[v,w] h_(t,v)
+                    h = F.prelu(agg + b["shift1"], b["prelu1"]).reshape(c_out * T, A)
                 h = _linear(*b["tconv"], h)  # (C_out·T, A) temporal conv + bn2
                 x = F.prelu(h.reshape(c_out, T * A) + res, b["prelu_out"])
             x = x.reshape(-1, A)  # (C·T_obs, A)
@@ -305,16 +361,20 @@ class FlatSFEMGCN:
                 # (A, T_obs, 2) made contiguous first: reductions over the last axis of the strided view are
                 # ten times slower (a 5,000-agent tick spent ~20 ms in two norms)
                 steps = vel.permute(2, 1, 0).contiguous()  # (A, T_obs, 2)
-                base = residual_base(steps, class_id, self.cfg, self.prior_net).permute(2, 1, 0)  # (2, T_pred or 1, A)
+                if self.compiled and self.prior_net is not None:
+                    base = self._learned_prior_compiled(steps, class_id)  # (A, T_pred, 2)
+                else:
+                    base = residual_base(steps, class_id, self.cfg, self.prior_net)  # (A, T_pred or 1, 2)
+                base = base.permute(2, 1, 0)  # (2, T_pred or 1, A)
                 mean = out[:2] + base if self.cfg.graph_mean else base.expand(2, out.shape[1], A)
                 out = torch.cat([mean, out[2:]], dim=0)
             return out.permute(2, 1, 0)  # (A, T_pred, 5)
 
 
 def flat_forward(
-    model: SFEMGCN, obs: torch.Tensor, class_id: torch.Tensor, src: np.ndarray, dst: np.ndarray
+    model: SFEMGCN, obs: torch.Tensor, class_id: torch.Tensor, src: np.ndarray, dst: np.ndarray, compiled: bool = True
 ) -> torch.Tensor:
     """One-off :class:`FlatSFEMGCN` call on the edges ``(src, dst)`` (every self pair included);
     prepare a :class:`FlatSFEMGCN` once for repeated use. Returns (A, T_pred, 5)."""
     graph = FlatGraph.build(src, dst, obs.shape[0], model.cfg.obs_len)
-    return FlatSFEMGCN(model)(obs, class_id, graph)
+    return FlatSFEMGCN(model, compiled=compiled)(obs, class_id, graph)

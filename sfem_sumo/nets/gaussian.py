@@ -199,6 +199,7 @@ def sample_paths(
     scheme: str = "independent",
     calibration=None,
     class_id: torch.Tensor | None = None,
+    compiled: bool = True,
 ) -> torch.Tensor:
     """K sampled paths of A agents (the live loop's layout).
 
@@ -219,6 +220,9 @@ def sample_paths(
         scheme: how the paths' normals are tied over time (:data:`SAMPLING_SCHEMES`).
         calibration, class_id: for ``calibrated``, the checkpoint's
             :class:`~sfem_sumo.nets.calibration.RadialCalibration` and (A,) class ids.
+        compiled: float32 paths of the one-pair schemes in one compiled pass
+            (:mod:`sfem_sumo.nets.kernels`) instead of torch operations (the same values to
+            float32 rounding).
 
     Returns:
         (K, A, T, 2) positions, data units.
@@ -232,8 +236,8 @@ def sample_paths(
     K = int(n_samples)
     A, T = rho.shape
     eps = standard_normals(scheme, K, A, T, generator, normals).to(dtype=mu.dtype, device=mu.device)  # (2, K, A, T|1)
-    out = torch.empty((K, *mu.shape), dtype=mu.dtype, device=mu.device)  # (K, A, T, 2)
     if scheme == "independent":
+        out = torch.empty((K, *mu.shape), dtype=mu.dtype, device=mu.device)  # (K, A, T, 2)
         sx, sy = sigma[..., 0] * scale, sigma[..., 1] * scale  # (A, T)
         # one contiguous plane per coordinate: dx = μx + σx ε0, dy = μy + σy (ρ ε0 + √(1-ρ²) ε1)
         dx = torch.addcmul(base[..., 0], eps[0], sx)  # (K, A, T)
@@ -245,6 +249,22 @@ def sample_paths(
     f11, f21, f22 = (f * scale for f in path_factors(sigma, rho, scheme))  # (A, T) each
     mean = base.cumsum(1)  # (A, T, 2)
     e0, e1 = eps[0], eps[1]  # (K, A, 1) each
+    if scheme == "calibrated" and T > calibration.n_steps:
+        raise ValueError(f"calibration covers {calibration.n_steps} steps, {T} asked for")
+    if compiled and mu.dtype == torch.float32 and mu.device.type == "cpu":  # one pass, no (K, A, T) temporaries
+        from sfem_sumo.nets.kernels import calibrated_paths, correlated_paths
+
+        m, a, b, c = (x.contiguous().numpy() for x in (mean, f11, f21, f22))
+        x0, x1 = e0[..., 0].contiguous().numpy(), e1[..., 0].contiguous().numpy()  # (K, A) each
+        if scheme == "calibrated":
+            u = torch.expm1(-0.5 * (e0[..., 0].square() + e1[..., 0].square())).neg_()  # (K, A) quantile of |ε|
+            rows2, steps2 = calibration.squared_rows()
+            paths = calibrated_paths(m, a, b, c, x0, x1, u.numpy(), class_id.long().contiguous().numpy(),
+                                     rows2.numpy(), steps2.numpy(), calibration.n_levels)
+        else:
+            paths = correlated_paths(m, a, b, c, x0, x1)
+        return torch.from_numpy(paths)
+    out = torch.empty((K, *mu.shape), dtype=mu.dtype, device=mu.device)  # (K, A, T, 2)
     if scheme == "calibrated":  # each path's radius moved to its calibrated quantile, step by step
         # offset_t = R_t(u) · (ε / |ε|) through the path factors, one coordinate plane at a time:
         # x = mean_x + a0 f11, y = mean_y + a0 f21 + a1 f22 with a = R_t · direction (K, A, T)

@@ -1,0 +1,382 @@
+"""Compiled kernels of the live loop's edge-list pass (numba, one thread, float32).
+
+Each kernel computes in one pass over its data what :class:`~sfem_sumo.nets.flat.FlatSFEMGCN`'s
+torch reference computes in a dozen small tensor operations (each a full pass over memory and
+a few microseconds of dispatch): on a 5,000-agent tick the fused adjacency alone was ~10 ms in
+torch. The results equal the torch reference to float32 rounding (``tests/test_kernels.py``).
+
+Kernels are compiled on first use and cached on disk (numba's ``cache=True``: next to this
+file, or in the user's cache directory where that is read-only), so only the first run on a
+machine pays the compilation (a few seconds).
+
+- :func:`edge_kernels`, :func:`semantic_edges` and :func:`normalise_adjacency`: the graphs per
+  edge and step and the normalisation of the fused adjacency ``Â_t`` (the small dense products
+  of the fusion and the softplus in between stay in torch, whose vectorised matrix products and
+  ``exp``/``log1p`` are faster than numba's scalar loops);
+- :func:`graph_conv`: the graph convolution of an ST-GCNN block;
+- :func:`prior_inputs` and :func:`add_rotated_back`: the kinematic base path and the learned
+  prior's per-agent features and frames, and its correction turned back to world axes (the
+  prior's small MLP runs in torch in between).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+
+@njit(cache=True, nogil=True, fastmath=False)
+def _prelu(x, a):
+    return x if x >= 0.0 else a * x
+
+
+@njit(cache=True, nogil=True, fastmath=True)
+def edge_kernels(pos, vel, src, dst, eps):
+    """The bounded inverse-distance kernels of every edge and step, positions and velocities.
+
+    Args:
+        pos, vel: (A, 2, T) float32 positions and displacements per agent, model units.
+        src, dst: (E,) int64 edges.
+        eps: the kernels' lower bound on distances (``kernel_eps``).
+
+    Returns:
+        (2, T, E) float32: ``1 / max(|x_src,t − x_dst,t|, eps)``, 0 where the two coincide;
+        [0] positions, [1] velocities.
+    """
+    T = pos.shape[2]
+    E = src.shape[0]
+    out = np.empty((2, T, E), dtype=np.float32)
+    one, zero = np.float32(1.0), np.float32(0.0)
+    for e in range(E):
+        s = src[e]
+        d = dst[e]
+        for g in range(2):
+            x = pos if g == 0 else vel
+            for t in range(T):
+                dx = x[s, 0, t] - x[d, 0, t]
+                dy = x[s, 1, t] - x[d, 1, t]
+                r = np.sqrt(dx * dx + dy * dy)
+                out[g, t, e] = one / max(r, eps) if r > zero else zero
+    return out
+
+
+@njit(cache=True, nogil=True, fastmath=True)
+def semantic_edges(class_id, src, dst, row, col, bias, slope):
+    """The semantic graph per edge, (E,) float32: ``prelu(row[c_src] + col[c_dst] + bias)``."""
+    E = src.shape[0]
+    out = np.empty(E, dtype=np.float32)
+    for e in range(E):
+        v = row[class_id[src[e]]] + col[class_id[dst[e]]] + bias
+        out[e] = v if v >= 0 else slope * v
+    return out
+
+
+@njit(cache=True, nogil=True, fastmath=True)
+def normalise_adjacency(adj, src, dst, n_agents):
+    """In place: ``adj[t, e] ← d_t(src)^{-1/2} adj[t, e] d_t(dst)^{-1/2}``, ``d_t`` the sums of
+    ``adj[t]`` over each source's edges (every self pair included, so ``d > 0``); returns adj.
+
+    adj: (T, E) float32 non-negative edge weights (softplus of the fusion plus the identity)."""
+    T, E = adj.shape
+    deg = np.empty(n_agents, dtype=np.float32)
+    for t in range(T):
+        deg[:] = 0.0
+        for e in range(E):
+            deg[src[e]] += adj[t, e]
+        for a in range(n_agents):
+            deg[a] = np.float32(1.0) / np.sqrt(deg[a]) if deg[a] > 0 else np.float32(0.0)
+        for e in range(E):
+            adj[t, e] *= deg[src[e]] * deg[dst[e]]
+    return adj
+
+
+@njit(cache=True, nogil=True, fastmath=True)
+def graph_conv(h, adj, src, dst, n_agents, shift, slope):
+    """The graph convolution of an ST-GCNN block, then its shift and PReLU.
+
+    Args:
+        h: (C, T·A) float32 node features, laid out (C, T, A).
+        adj: (T, E) float32 ``Â`` (:func:`normalise_adjacency`); src, dst: (E,) int64.
+        n_agents: A.
+        shift: (C,) float32 the block's folded batch-norm shift; slope: the PReLU's slope.
+
+    Returns:
+        (C, T·A) float32 ``prelu(Σ_v Â_t[v, w] h_(t, v) + shift)`` at node ``(t, w)``.
+    """
+    C = h.shape[0]
+    T = adj.shape[0]
+    E = src.shape[0]
+    A = n_agents
+    if E == 0:  # no agents
+        return np.zeros((C, T * A), dtype=np.float32)
+    out = np.empty((C, T * A), dtype=np.float32)
+    for c in range(C):  # one (channel, step) row of A agents at a time: it stays in the L1 cache
+        for t in range(T):
+            base = t * A
+            row = out[c, base : base + A]
+            row[:] = 0.0
+            hs = h[c, base : base + A]
+            w = adj[t]
+            # edges sorted by dst: one running sum per destination (no store-to-load chain)
+            cur, acc = dst[0], np.float32(0.0)
+            for e in range(E):
+                if dst[e] != cur:
+                    row[cur] = acc
+                    cur, acc = dst[e], np.float32(0.0)
+                acc += w[e] * hs[src[e]]
+            row[cur] = acc
+            sc = shift[c]
+            for i in range(A):
+                v = row[i] + sc
+                row[i] = v if v >= 0 else slope * v
+    return out
+
+
+@njit(cache=True, nogil=True, fastmath=False)
+def prior_inputs(vel, class_id, mean_steps, damping, lag, pred_len, base_steps, n_classes):
+    """The kinematic base path and the learned prior's inputs, per agent in one pass.
+
+    Computes :func:`~sfem_sumo.nets.layers.kinematic_prior` and
+    :meth:`~sfem_sumo.nets.prior.LearnedPrior.features` (the same operations in the same
+    order, float32).
+
+    Args:
+        vel: (A, T_obs, 2) float32 observed displacements (first step 0), model units.
+        class_id: (A,) int64; mean_steps: (L,) int64 and damping: (L,) float32 per class.
+        lag: the acceleration's lag in steps; pred_len: T_pred.
+        base_steps: (S,) int64 future steps whose cumulated base enters the features.
+        n_classes: L, the length of the one-hot class input.
+
+    Returns:
+        base (A, T_pred, 2), features (A, 3·(T_obs − 1) + 2·S + L), frames (A, 2, 2) float32.
+    """
+    A, T, _ = vel.shape
+    S = base_steps.shape[0]
+    n_feat = 3 * (T - 1) + 2 * S + n_classes
+    base = np.empty((A, pred_len, 2), dtype=np.float32)
+    feats = np.zeros((A, n_feat), dtype=np.float32)
+    frames = np.empty((A, 2, 2), dtype=np.float32)
+    tiny = np.float32(np.finfo(np.float32).tiny)
+    zero = np.float32(0.0)
+    for a in range(A):
+        c = class_id[a]
+        m = mean_steps[c]
+        # velocity: the mean of the last m displacements (summed newest first, as flip + cumsum)
+        vx, vy = zero, zero
+        for k in range(m):
+            vx += vel[a, T - 1 - k, 0]
+            vy += vel[a, T - 1 - k, 1]
+        vx /= np.float32(m)
+        vy /= np.float32(m)
+        speed = np.float32(np.sqrt(vx * vx + vy * vy))
+        hx, hy = vx / max(speed, tiny), vy / max(speed, tiny)
+        s_last = np.sqrt(vel[a, T - 1, 0] ** 2 + vel[a, T - 1, 1] ** 2)
+        s_lag = np.sqrt(vel[a, T - 1 - lag, 0] ** 2 + vel[a, T - 1 - lag, 1] ** 2)
+        accel = np.float32((s_last - s_lag) / np.float32(lag))
+        da = damping[c] * accel
+        for t in range(pred_len):
+            fs = max(speed + da * np.float32(t + 1), zero)
+            base[a, t, 0] = fs * hx
+            base[a, t, 1] = fs * hy
+        # the heading frame: the sum of the last two displacements, world axes when standing
+        fx = vel[a, T - 1, 0] + vel[a, T - 2, 0]
+        fy = vel[a, T - 1, 1] + vel[a, T - 2, 1]
+        n = np.float32(np.sqrt(fx * fx + fy * fy))
+        if n > np.float32(1e-6):
+            fx, fy = fx / n, fy / n
+        else:
+            fx, fy = np.float32(1.0), zero
+        frames[a, 0, 0], frames[a, 0, 1] = fx, fy
+        frames[a, 1, 0], frames[a, 1, 1] = -fy, fx
+        col = 0
+        for t in range(1, T):  # the observed steps in the frame
+            sx, sy = vel[a, t, 0], vel[a, t, 1]
+            feats[a, col] = fx * sx + fy * sy
+            feats[a, col + 1] = -fy * sx + fx * sy
+            col += 2
+        for t in range(1, T):  # their speeds
+            feats[a, col] = np.sqrt(vel[a, t, 0] ** 2 + vel[a, t, 1] ** 2)
+            col += 1
+        px, py = zero, zero
+        for t in range(pred_len):  # the cumulated base at the chosen steps, in the frame
+            px += base[a, t, 0]
+            py += base[a, t, 1]
+            for k in range(S):
+                if base_steps[k] == t:
+                    feats[a, col + 2 * k] = fx * px + fy * py
+                    feats[a, col + 2 * k + 1] = -fy * px + fx * py
+        col += 2 * S
+        feats[a, col + c] = 1.0
+    return base, feats, frames
+
+
+@njit(cache=True, nogil=True, fastmath=True)
+def add_rotated_back(base, frames, corr):
+    """``base + Rᵀ corr`` per agent and step: the learned prior's correction back in world
+    axes. base, corr: (A, T, 2); frames: (A, 2, 2) rows (forward, left). Returns (A, T, 2)."""
+    A, T, _ = base.shape
+    out = np.empty_like(base)
+    for a in range(A):
+        r00, r01, r10, r11 = frames[a, 0, 0], frames[a, 0, 1], frames[a, 1, 0], frames[a, 1, 1]
+        for t in range(T):
+            cx, cy = corr[a, t, 0], corr[a, t, 1]
+            out[a, t, 0] = base[a, t, 0] + r00 * cx + r10 * cy
+            out[a, t, 1] = base[a, t, 1] + r01 * cx + r11 * cy
+    return out
+
+
+@njit(cache=True, nogil=True, fastmath=True)
+def correlated_paths(mean, f11, f21, f22, e0, e1):
+    """K sampled paths from one normal pair per path: ``mean + (f11 ε0, f21 ε0 + f22 ε1)``.
+
+    Args:
+        mean: (A, T, 2) float32 mean path; f11, f21, f22: (A, T) path factors
+            (:func:`~sfem_sumo.nets.gaussian.path_factors`, scaled).
+        e0, e1: (K, A) float32 the paths' standard normal pair.
+
+    Returns:
+        (K, A, T, 2) float32 positions.
+    """
+    K, A = e0.shape
+    T = mean.shape[1]
+    out = np.empty((K, A, T, 2), dtype=np.float32)
+    for k in range(K):
+        for a in range(A):
+            x0, x1 = e0[k, a], e1[k, a]
+            for t in range(T):
+                out[k, a, t, 0] = mean[a, t, 0] + x0 * f11[a, t]
+                out[k, a, t, 1] = mean[a, t, 1] + x0 * f21[a, t] + x1 * f22[a, t]
+    return out
+
+
+@njit(cache=True, nogil=True, fastmath=True)
+def calibrated_paths(mean, f11, f21, f22, e0, e1, u, class_id, rows2, steps2, n_levels):
+    """:func:`correlated_paths` with each path's radius moved to its calibrated quantile, step
+    by step: offset_t = ``R_t(u) · ε / |ε|`` through the path factors.
+
+    Args:
+        mean, f11, f21, f22, e0, e1: as :func:`correlated_paths`.
+        u: (K, A) float32 the quantile of ``|ε|`` under the Gaussian, ``1 − exp(−|ε|²/2)``.
+        class_id: (A,) int64.
+        rows2, steps2: (C·Q, T_all) float32 the squared radii per (class, level) row and the step
+            to the next level (:meth:`~sfem_sumo.nets.calibration.RadialCalibration.squared_rows`).
+        n_levels: Q.
+
+    Returns:
+        (K, A, T, 2) float32 positions; ``R_t`` interpolated linearly in ``R²`` between the
+        levels and held at the outer ones, as
+        :meth:`~sfem_sumo.nets.calibration.RadialCalibration.radii_at`.
+    """
+    K, A = e0.shape
+    T = mean.shape[1]
+    Q = n_levels
+    out = np.empty((K, A, T, 2), dtype=np.float32)
+    for k in range(K):
+        for a in range(A):
+            x0, x1 = e0[k, a], e1[k, a]
+            inv = np.float32(1.0) / np.sqrt(max(x0 * x0 + x1 * x1, np.float32(1e-24)))
+            d0, d1 = x0 * inv, x1 * inv
+            pos = min(max(u[k, a] * np.float32(Q) - np.float32(0.5), np.float32(0.0)), np.float32(Q - 1))
+            i0 = min(int(np.floor(pos)), Q - 2)
+            w = pos - np.float32(i0)
+            row = class_id[a] * Q + i0
+            for t in range(T):
+                r = np.sqrt(rows2[row, t] + steps2[row, t] * w)
+                a0, a1 = r * d0, r * d1
+                out[k, a, t, 0] = mean[a, t, 0] + a0 * f11[a, t]
+                out[k, a, t, 1] = mean[a, t, 1] + a0 * f21[a, t] + a1 * f22[a, t]
+    return out
+
+
+@njit(cache=True, nogil=True, fastmath=False)
+def sample_errors(samples, truth, valid):
+    """Each sampled path's average and final displacement error over the first ``valid`` steps.
+
+    Args:
+        samples: (K, A, T, 2) float32 sampled positions; truth: (A, T', 2) float32 the observed
+            future (NaN where unknown), T, T' >= valid.
+
+    Returns:
+        ade (K, A) and fde (K, A) float32 (NaN where the truth is).
+    """
+    K, A = samples.shape[0], samples.shape[1]
+    ade = np.empty((K, A), dtype=np.float32)
+    fde = np.empty((K, A), dtype=np.float32)
+    scale = np.float32(1.0 / valid)
+    for k in range(K):
+        for a in range(A):
+            total = np.float32(0.0)
+            d = np.float32(0.0)
+            for t in range(valid):
+                dx = samples[k, a, t, 0] - truth[a, t, 0]
+                dy = samples[k, a, t, 1] - truth[a, t, 1]
+                d = np.sqrt(dx * dx + dy * dy)
+                total += d
+            ade[k, a] = total * scale
+            fde[k, a] = d
+    return ade, fde
+
+
+@njit(cache=True, nogil=True, fastmath=False)
+def grid_pairs(xy, radius, key, order, sorted_key, offsets):
+    """The close pairs of :func:`sfem_sumo.partition.close_pairs` from its cell grid, in its order.
+
+    Args:
+        xy: (N, 2) float64 positions; radius: the pair distance.
+        key: (N,) int64 cell key of each point; order: (N,) its stable argsort; sorted_key:
+            ``key[order]``; offsets: (5,) int64 key offsets of the compared cells, ``(0, 0)``
+            first.
+
+    Returns:
+        ``(i, j)``: two (P,) int64 arrays, for each point i in turn, its cells in ``offsets``
+        order and their points in ``sorted_key`` order (in its own cell only j > i).
+    """
+    n = xy.shape[0]
+    cap = max(64, 4 * n)
+    src = np.empty(cap, dtype=np.int64)
+    dst = np.empty(cap, dtype=np.int64)
+    m = 0
+    r2 = radius * radius
+    # where each cell's points start in sorted_key: a dense table over the keys when the grid is
+    # not much larger than the crowd (a lookup per cell), else a binary search per cell
+    n_keys = sorted_key[n - 1] + offsets.max() + 2 if n else 1
+    dense = n_keys <= 16 * n + 4096
+    first = np.zeros(n_keys + 1 if dense else 1, dtype=np.int64)
+    if dense:
+        for p in range(n):
+            first[sorted_key[p] + 1] += 1
+        for k in range(n_keys):
+            first[k + 1] += first[k]
+    for i in range(n):
+        for o in range(offsets.shape[0]):
+            target = key[i] + offsets[o]
+            if dense:
+                p = first[target]
+            else:
+                lo, hi = 0, n  # first position with sorted_key >= target
+                while lo < hi:
+                    mid = (lo + hi) >> 1
+                    if sorted_key[mid] < target:
+                        lo = mid + 1
+                    else:
+                        hi = mid
+                p = lo
+            while p < n and sorted_key[p] == target:
+                j = order[p]
+                p += 1
+                if o == 0 and j <= i:
+                    continue
+                dx = xy[i, 0] - xy[j, 0]
+                dy = xy[i, 1] - xy[j, 1]
+                if dx * dx + dy * dy < r2:
+                    if m == cap:  # grow
+                        cap *= 2
+                        src2 = np.empty(cap, dtype=np.int64)
+                        dst2 = np.empty(cap, dtype=np.int64)
+                        src2[:m] = src[:m]
+                        dst2[:m] = dst[:m]
+                        src, dst = src2, dst2
+                    src[m] = i
+                    dst[m] = j
+                    m += 1
+    return src[:m].copy(), dst[:m].copy()
