@@ -76,6 +76,9 @@ def main(argv: list[str] | None = None) -> int:
     import signal
     import threading
 
+    from sfem_sumo.allocator import retain_freed_memory
+
+    retain_freed_memory()  # large arrays reused instead of faulted in again every tick / batch
     main_thread = threading.current_thread() is threading.main_thread()
     previous = signal.signal(signal.SIGTERM, _on_sigterm) if main_thread else None
     try:

@@ -129,16 +129,17 @@ def _distance(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.sqrt(d[..., 0] * d[..., 0] + d[..., 1] * d[..., 1])
 
 
-def _errors(pred_mean, pred_samples, truth, valid: int) -> tuple[dict[str, np.ndarray], np.ndarray]:
-    """Per-agent metrics over the first ``valid`` steps, and the mean's error per step (A, T)."""
+def _errors(pred_mean, pred_samples, truth, valid: int, compiled: bool = True) -> tuple[dict[str, np.ndarray], np.ndarray]:
+    """Per-agent metrics over the first ``valid`` steps, and the mean's error per step (A, T);
+    ``compiled``: the samples' errors in one compiled pass (:func:`~sfem_sumo.nets.kernels.path_errors`)."""
     step_err = _distance(pred_mean, truth)  # (A, T), NaN beyond the model's horizon
     e = step_err[:, :valid]
     out = {"ADE": e.mean(1), "FDE": e[:, -1]}
     if pred_samples is not None and len(pred_samples):
-        if pred_samples.dtype == np.float32:  # one compiled pass over the (K, A, V, 2) samples
-            from sfem_sumo.nets.kernels import sample_errors
+        if compiled and pred_samples.dtype == np.float32:  # one pass over the (K, A, V, 2) samples
+            from sfem_sumo.nets.kernels import path_errors
 
-            ade_k, fde_k = sample_errors(pred_samples, np.ascontiguousarray(truth[:, :valid], dtype=np.float32), valid)  # (K, A) each
+            ade_k, fde_k = path_errors(pred_samples, np.ascontiguousarray(truth[:, :valid], dtype=np.float32), valid)  # (K, A) each
         else:
             d = pred_samples[:, :, :valid] - truth[None, :, :valid].astype(pred_samples.dtype)  # (K, A, V, 2), a new array
             d *= d
@@ -161,8 +162,10 @@ class OnlineScorer:
         cv_samples: whether the baseline has samples (then its mADE... are computed).
     """
 
-    def __init__(self, horizon: int = HORIZON, valid_steps: int | None = None, model_samples: bool = True, cv_samples: bool = False):
+    def __init__(self, horizon: int = HORIZON, valid_steps: int | None = None, model_samples: bool = True,
+                 cv_samples: bool = False, compiled: bool = True):
         self.horizon = horizon
+        self.compiled = compiled
         self.valid = horizon if valid_steps is None else int(valid_steps)
         self.pending: list[_Slot] = []  # at most `horizon` slots, oldest first
         keys_m = METRICS if model_samples else ("ADE", "FDE")
@@ -179,8 +182,12 @@ class OnlineScorer:
     def observe(self, snap: Snapshot) -> list[FinalBlock]:
         """Record the positions of ``snap`` as the future of pending predictions."""
         tids = np.asarray(snap.track_ids, dtype=np.int64)
-        order = np.argsort(tids, kind="stable")
-        tids, xy = tids[order], np.asarray(snap.xy, dtype=np.float64)[order]
+        # the row of each present track id, -1 for absent ones: one gather per pending slot
+        # (track ids are small, increasing integers); row n is NaN, the "position" of the absent
+        largest = max([int(tids.max()) if len(tids) else -1] + [int(s.track_ids[-1]) for s in self.pending])
+        row_of = np.full(largest + 1, len(tids), dtype=np.int64)
+        row_of[tids] = np.arange(len(tids))
+        xy = np.concatenate([np.asarray(snap.xy, dtype=np.float64).reshape(-1, 2), np.full((1, 2), np.nan)])  # (n + 1, 2)
         done = []
         keep = []
         for slot in self.pending:
@@ -189,14 +196,9 @@ class OnlineScorer:
                 slot.alive[:] = False
                 slot.seen = min(max(age, slot.seen), self.horizon)
             else:
-                if len(tids):
-                    pos = np.minimum(np.searchsorted(tids, slot.track_ids), len(tids) - 1)
-                    found = tids[pos] == slot.track_ids
-                else:
-                    pos = np.zeros(len(slot.track_ids), dtype=np.int64)
-                    found = np.zeros(len(slot.track_ids), dtype=bool)
-                slot.alive &= found
-                slot.truth[found, age - 1] = xy[pos[found]]
+                row = row_of[slot.track_ids]  # (A,)
+                slot.alive &= row < len(tids)
+                slot.truth[:, age - 1] = xy[row]  # NaN where absent (as before it was observed)
                 slot.seen = age
             if slot.seen >= self.horizon:
                 done.append(self._finalise(slot, at_end=False))
@@ -232,7 +234,7 @@ class OnlineScorer:
             # (K, A, T, 2) sample arrays are never copied by a boolean index
             cls = slot.class_id[scored]
             for acc, mean, samples in ((self.model_acc, slot.mean, slot.samples), (self.cv_acc, slot.cv_mean, slot.cv_samples)):
-                vals, step_err = _errors(mean, samples, slot.truth, self.valid)
+                vals, step_err = _errors(mean, samples, slot.truth, self.valid, self.compiled)
                 acc.add(cls, {k: v[scored] for k, v in vals.items()}, step_err[scored])
         return FinalBlock(slot=slot, scored=scored)
 
@@ -317,7 +319,8 @@ class ClosedLoop:
         self.rng = np.random.default_rng(seed)
         self.history = HistoryBuffer(max(predictor.history_ticks, 8))
         self.scorer = OnlineScorer(
-            predictor.horizon, predictor.valid_steps, model_samples=predictor.samples > 0, cv_samples=cv_noise is not None
+            predictor.horizon, predictor.valid_steps, model_samples=predictor.samples > 0, cv_samples=cv_noise is not None,
+            compiled=getattr(predictor, "compiled", True),
         )
         self.ticks: list[dict] = []
         self._unwritten: list[FinalBlock] = []  # final blocks of the current tick, not written yet

@@ -160,6 +160,7 @@ class Predictor:
         jit: bool = True,
         fold: bool = True,
         flat: bool = True,
+        compiled: bool = True,
         prefetch_normals: bool = True,
         sampling: str | None = None,
         calibration=None,
@@ -214,6 +215,9 @@ class Predictor:
         self.fold = fold
         #: use the edge-list forward when the model allows it (:mod:`sfem_sumo.nets.flat`)
         self.flat = flat
+        #: the compiled kernels (:mod:`sfem_sumo.nets.kernels`) for the edge-list pass, the sampled
+        #: paths, the close pairs and the live scorer; ``False``: their torch/numpy references
+        self.compiled = bool(compiled)
         #: partition into radius neighbourhoods even when all agents would fit one scene
         self.always_partition = False
         #: the checkpoint's free-form ``info`` (training data, validation metrics, ...)
@@ -400,7 +404,7 @@ class Predictor:
             start = cur + torch.from_numpy(origin[scene].astype(np.float32)) if identity and same_grid else cur
             samp_m = sample_paths(
                 raw[:, :T] if same_grid else raw, K, self.generator, coord_scale, start, self.normals, self.sampling,
-                self.calibration, torch.from_numpy(class_id),
+                self.calibration, torch.from_numpy(class_id), compiled=self.compiled,
             ).numpy()
         else:
             samp_m = np.zeros((0, A, self.pred_len, 2), dtype=np.float32)
@@ -427,7 +431,7 @@ class Predictor:
         the close pairs ``(i, j)``, i < j, they were made of (the graph's edges)."""
         from sfem_sumo.partition import close_pairs, union_find
 
-        pairs = close_pairs(last_xy, self.interaction_radius_m)
+        pairs = close_pairs(last_xy, self.interaction_radius_m, compiled=self.compiled)
         return union_find(len(last_xy), *pairs), pairs
 
     def _use_flat(self) -> bool:
@@ -469,7 +473,7 @@ class Predictor:
             else:  # the pairs the scenes were made of: all within a scene
                 src, dst = edges_from_pairs(*pairs, len(obs))
         if self._flat_net is None:
-            self._flat_net = FlatSFEMGCN(self.model)
+            self._flat_net = FlatSFEMGCN(self.model, compiled=self.compiled)
         graph = FlatGraph.build(src, dst, len(obs), self.obs_len)
         self.stage_clock.mark("graph")
         return self._flat_net(torch.from_numpy(obs), torch.from_numpy(class_id), graph)

@@ -11,8 +11,8 @@ from sfem_sumo.nets.kernels import (
     edge_kernels,
     graph_conv,
     normalise_adjacency,
+    path_errors,
     prior_inputs,
-    sample_errors,
     semantic_edges,
 )
 from sfem_sumo.nets.layers import kinematic_prior
@@ -111,13 +111,13 @@ def test_prior_inputs_equal_the_torch_prior():
     assert np.allclose(add_rotated_back(base, frames, corr), ref.numpy(), atol=1e-5)
 
 
-def test_sample_errors_equal_numpy_and_keep_nan():
+def test_path_errors_equal_numpy_and_keep_nan():
     rng = np.random.default_rng(6)
     K, A, T, V = 4, 6, 12, 10
     samples = rng.normal(0, 5, (K, A, T, 2)).astype(np.float32)
     truth = rng.normal(0, 5, (A, T, 2)).astype(np.float32)
     truth[2] = np.nan  # an unscored agent
-    ade, fde = sample_errors(samples[:, :, :V], np.ascontiguousarray(truth[:, :V]), V)
+    ade, fde = path_errors(samples[:, :, :V], np.ascontiguousarray(truth[:, :V]), V)
     d = np.linalg.norm(samples[:, :, :V] - truth[None, :, :V], axis=-1)  # (K, A, V)
     ok = np.arange(A) != 2
     assert np.allclose(ade[:, ok], d.mean(2)[:, ok], rtol=1e-5)
@@ -139,3 +139,16 @@ def test_grid_pairs_equal_the_numpy_walk_in_order():
         assert len(fast[0]) > 100
         assert all(np.array_equal(a, b) for a, b in zip(fast, slow))
     assert (399 + 1, 399 + 2) in set(zip(*close_pairs(sparse, 12.0)))
+
+
+def test_shifted_uniforms_equal_the_torch_expression_bit_for_bit():
+    from sfem_sumo.nets.kernels import shifted_uniforms
+
+    g = torch.Generator().manual_seed(8)
+    points = torch.rand((20, 2), generator=g, dtype=torch.float64)
+    shift = torch.rand((300, 2), generator=g, dtype=torch.float64)
+    shift[:3] = torch.tensor([[0.0, 1.0 - 1e-9], [1.0 - points[0, 0].item(), 0.5], [1e-12, 0.0]], dtype=torch.float64)
+    u = points[:, None, :] + shift[None]  # (K, A, 2)
+    u -= (u >= 1.0).to(u.dtype)
+    u.clamp_(1e-7, 1.0 - 1e-7).mul_(2.0).sub_(1.0)
+    assert torch.equal(torch.from_numpy(shifted_uniforms(points.numpy(), shift.numpy())), u.permute(2, 0, 1))

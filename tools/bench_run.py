@@ -11,7 +11,8 @@
    hectare, moving at walking to driving speeds: per-tick latency of :class:`ClosedLoop`
    (scoring + history + partition + model + CV), without SUMO; the edge-list forward pass
    (default) and the padded one it replaced run the same ticks, interleaved, and each row gives
-   its CPU time as a ratio to the first variant (``--also CKPT`` adds checkpoints);
+   its CPU time as a ratio to the first variant (``--also CKPT`` adds checkpoints,
+   ``--compare-reference`` the same checkpoint without the compiled kernels);
 3. exactness on one synthetic tick: edge-list vs padded forward on the same neighbourhoods, and
    the neighbourhoods ``run`` uses vs one dense graph over all agents (exact for a checkpoint
    with an interaction radius; not for one without).
@@ -109,12 +110,15 @@ def bench_synthetic(predictors: dict, sizes, ticks, density, repeat=1):
                          "p99_ms": float(np.percentile(lat, 99)), "mean_ms": float(lat.mean()), "cpu_p50_ms": cpu50,
                          "cpu_p99_ms": float(np.percentile(cpu, 99)), "scenes": float(np.mean(sc)),
                          "cpu_us_per_agent": cpu50 * 1000 / n, "scored": loop.scorer.scored,
-                         "ratio_to_first": cpu50 / base, "ADE": loop.scorer.model_acc.summary()["overall"]["ADE"]})
+                         "ratio_to_first": cpu50 / base, "ADE": loop.scorer.model_acc.summary()["overall"]["ADE"],
+                         "stages": loop.stages.summary()})
             r = rows[-1]
             print(f"  {k:>22s} {n:5d} agents: wall p50 {r['p50_ms']:8.2f} ms p99 {r['p99_ms']:8.2f} ms | "
                   f"cpu p50 {r['cpu_p50_ms']:8.2f} ms p99 {r['cpu_p99_ms']:8.2f} ms "
                   f"({r['cpu_us_per_agent']:.1f} us/agent, {r['scenes']:.0f} scenes, x{r['ratio_to_first']:.2f} of {names[0]})",
                   flush=True)
+            print("      stages, p50 ms per tick: " + " | ".join(
+                f"{name} {v['p50']:.2f}" for name, v in r["stages"].items() if v["p50"] >= 0.01), flush=True)
     return rows
 
 
@@ -327,6 +331,8 @@ def main() -> int:
     ap.add_argument("--checkpoint", type=Path, default=REPO / "model" / "sfem_gcn_sumo.pt")
     ap.add_argument("--also", type=Path, nargs="*", default=[], metavar="CKPT",
                     help="more checkpoints timed beside --checkpoint on the same synthetic ticks")
+    ap.add_argument("--compare-reference", action="store_true",
+                    help="also run the synthetic ticks without the compiled kernels (their torch/numpy references)")
     ap.add_argument("--no-padded", action="store_true",
                     help="skip the padded-batch variant (the forward pass used before the edge-list one)")
     ap.add_argument("--sim-seconds", type=float, default=120.0)
@@ -341,6 +347,8 @@ def main() -> int:
     ap.add_argument("--skip-sumo", action="store_true")
     ap.add_argument("--dense", default="campus:8", metavar="SCENARIO:SCALE",
                     help="also run SCENARIO with SUMO's --scale SCALE (a dense crowd; default campus:8; 'none' to skip)")
+    ap.add_argument("--default-allocator", action="store_true",
+                    help="leave glibc's allocator as it is (the sfem-sumo command keeps freed memory: sfem_sumo.allocator)")
     ap.add_argument("--threads", type=int, default=1, help="torch threads (default 1, as sfem-sumo run)")
     ap.add_argument("--skip-exactness", action="store_true")
     ap.add_argument("--city", type=Path, default=None, metavar="CFG.sumocfg",
@@ -351,6 +359,10 @@ def main() -> int:
                     help="only the memory benchmark: 900 synthetic agents for TICKS ticks (9000 = 1 h simulated)")
     ap.add_argument("--json", type=Path, default=None)
     args = ap.parse_args()
+    if not args.default_allocator:  # as the sfem-sumo command does (sfem_sumo.allocator)
+        from sfem_sumo.allocator import retain_freed_memory
+
+        retain_freed_memory()
     import torch
 
     torch.set_num_threads(args.threads)
@@ -385,6 +397,9 @@ def main() -> int:
     variants = {"edge-list": predictor}
     if not args.no_padded and predictor._use_flat():
         variants["padded"] = Predictor.from_checkpoint(args.checkpoint, samples=args.samples, radius=args.radius, flat=False)
+    if args.compare_reference:
+        variants["edge-list, reference ops"] = Predictor.from_checkpoint(
+            args.checkpoint, samples=args.samples, radius=args.radius, compiled=False)
     for extra in args.also:
         variants[f"edge-list {extra.stem}"] = Predictor.from_checkpoint(extra, samples=args.samples, radius=args.radius)
     result["synthetic"] = bench_synthetic(

@@ -90,6 +90,8 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--sdd", type=Path, default=REPO.parent / "shared" / "sdd")
     ap.add_argument("--checkpoint", type=Path, default=REPO / "model" / "sfem_gcn_sdd.pt")
+    ap.add_argument("--default-allocator", action="store_true",
+                    help="leave glibc's allocator as it is (the sfem-sumo command keeps freed memory: sfem_sumo.allocator)")
     ap.add_argument("--threads", default="1,2", help="comma-separated torch thread counts for the epochs")
     ap.add_argument("--rounds", type=int, default=1, help="epochs per path and thread count")
     ap.add_argument("--scenes", type=int, default=300)
@@ -99,6 +101,10 @@ def main() -> None:
     ap.add_argument("--previous-rev", default="54b7b86",
                     help="git revision whose sfem_sumo/nets/packed.py is the 'previous' path")
     args = ap.parse_args()
+    if not args.default_allocator:  # as the sfem-sumo command does (sfem_sumo.allocator)
+        from sfem_sumo.allocator import retain_freed_memory
+
+        retain_freed_memory()
     print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} CPUs, torch {torch.__version__}")
     train_ws = load_windows(args.sdd / "train")
     if args.max_batches:  # a spread of whole batches across scene sizes, the same for every path

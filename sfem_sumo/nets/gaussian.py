@@ -96,14 +96,14 @@ def resolve_sampling(requested: str | None, calibration) -> str:
 def _sobol_normals(n_samples: int, n_agents: int, generator: torch.Generator | None) -> torch.Tensor:
     """(2, K, n_agents) standard normals: one scrambled 2-D Sobol set of K points, shifted
     modulo 1 by a uniform offset per agent, through the inverse normal CDF."""
+    from sfem_sumo.nets.kernels import shifted_uniforms
+
     seed = int(torch.randint(0, 2**31 - 1, (1,), generator=generator))
     points = torch.quasirandom.SobolEngine(2, scramble=True, seed=seed).draw(n_samples, dtype=torch.float64)  # (K, 2)
     shift = torch.rand((n_agents, 2), generator=generator, dtype=torch.float64)  # (A, 2)
-    u = points[:, None, :] + shift[None]  # (K, A, 2) in [0, 2)
-    u -= (u >= 1.0).to(u.dtype)  # modulo 1
-    u.clamp_(1e-7, 1.0 - 1e-7).mul_(2.0).sub_(1.0)
+    u = torch.from_numpy(shifted_uniforms(points.numpy(), shift.numpy()))  # (2, K, A): 2·((points + shift) mod 1) − 1
     # the inverse normal CDF as √2 erfinv(2u - 1): the same values in float64, several times faster than ndtri
-    return u.erfinv_().mul_(math.sqrt(2.0)).float().permute(2, 0, 1)  # (2, K, A)
+    return u.erfinv_().mul_(math.sqrt(2.0)).float()  # (2, K, A)
 
 
 def standard_normals(

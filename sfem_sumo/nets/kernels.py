@@ -289,7 +289,7 @@ def calibrated_paths(mean, f11, f21, f22, e0, e1, u, class_id, rows2, steps2, n_
 
 
 @njit(cache=True, nogil=True, fastmath=False)
-def sample_errors(samples, truth, valid):
+def path_errors(samples, truth, valid):
     """Each sampled path's average and final displacement error over the first ``valid`` steps.
 
     Args:
@@ -380,3 +380,26 @@ def grid_pairs(xy, radius, key, order, sorted_key, offsets):
                     dst[m] = j
                     m += 1
     return src[:m].copy(), dst[:m].copy()
+
+
+@njit(cache=True, nogil=True, fastmath=False)
+def shifted_uniforms(points, shift):
+    """One shifted Sobol set per agent, as ``2u − 1`` ready for ``erfinv``: (2, K, A) float64.
+
+    ``u = (points_k + shift_a) mod 1``, clamped to [1e-7, 1 − 1e-7] (the same float64 operations
+    as the torch expression in :func:`~sfem_sumo.nets.gaussian._sobol_normals`, bit for bit).
+
+    points: (K, 2) float64 Sobol points; shift: (A, 2) float64 uniform offsets."""
+    K = points.shape[0]
+    A = shift.shape[0]
+    out = np.empty((2, K, A), dtype=np.float64)
+    for c in range(2):
+        for k in range(K):
+            p = points[k, c]
+            for a in range(A):
+                u = p + shift[a, c]
+                if u >= 1.0:
+                    u -= 1.0
+                u = min(max(u, 1e-7), 1.0 - 1e-7)
+                out[c, k, a] = u * 2.0 - 1.0
+    return out
