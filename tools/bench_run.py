@@ -76,15 +76,40 @@ def synthetic_snapshots(n: int, ticks: int, density_per_ha: float, seed: int = 0
                        xy=pos.copy(), speed=speed, heading=np.degrees(ang), class_id=cls)
 
 
-def bench_synthetic(predictors: dict, sizes, ticks, density, repeat=1):
+def replayed_snapshots(tracks_parquet: Path, busiest_share: float = 0.0):
+    """The ticks of a finished run again, from its ``tracks.parquet`` (positions, track ids,
+    classes; speed and heading, which the loop does not use, are 0), oldest first. With
+    ``busiest_share`` > 0 only the stretch from 20 ticks before the first tick with at least that
+    share of the run's most agents to its last such tick."""
+    import pandas as pd
+
+    from sfem_sumo.classes import CLASS_NAMES, PEDESTRIAN
+
+    t = pd.read_parquet(tracks_parquet, columns=["time", "agent_id", "track_id", "class", "x", "y"])
+    class_of = {name: i for i, name in enumerate(CLASS_NAMES)}
+    frames = [f for _, f in t.groupby("time", sort=True)]
+    if busiest_share > 0:
+        n = np.array([len(f) for f in frames])
+        busy = np.flatnonzero(n >= busiest_share * n.max())
+        frames = frames[max(0, busy[0] - 20) : busy[-1] + 1]
+    for tick, f in enumerate(frames):
+        cls = f["class"].map(class_of).to_numpy(np.int64)
+        yield Snapshot(time=float(f["time"].iloc[0]), tick=tick, agent_ids=f["agent_id"].to_numpy(object),
+                       is_person=cls == PEDESTRIAN, track_ids=f["track_id"].to_numpy(np.int64),
+                       xy=f[["x", "y"]].to_numpy(np.float64), speed=np.zeros(len(f)), heading=np.zeros(len(f)),
+                       class_id=cls)
+
+
+def bench_synthetic(predictors: dict, sizes, ticks, density, repeat=1, replay: Path | None = None):
     """Per size, every variant of ``predictors`` (name -> Predictor) runs the same snapshots,
     interleaved tick by tick (so a change of machine load hits all variants alike); ``repeat``
     runs, the one with the lowest median latency per variant reported. Returns rows per
     (variant, size) with the CPU-time ratio to the first variant."""
     rows = []
     names = list(predictors)
-    for n in sizes:
-        snaps = list(synthetic_snapshots(n, ticks, density))
+    for n in sizes if replay is None else [0]:
+        snaps = list(synthetic_snapshots(n, ticks, density)) if replay is None else list(replayed_snapshots(replay, 0.9))
+        n = n or max(len(x) for x in snaps)
         best: dict = {}
         for _ in range(repeat):
             loops = {k: ClosedLoop(p, None) for k, p in predictors.items()}
@@ -353,6 +378,9 @@ def main() -> int:
     ap.add_argument("--skip-exactness", action="store_true")
     ap.add_argument("--city", type=Path, default=None, metavar="CFG.sumocfg",
                     help="only the city-scale benchmark on this config (run it from a copy of the scenario folder)")
+    ap.add_argument("--replay", type=Path, default=None, metavar="RUN_FOLDER",
+                    help="instead of synthetic agents, the busiest ticks of a finished run (its tracks.parquet), "
+                         "every variant interleaved on them")
     ap.add_argument("--scale", default="1,2,4", help="SUMO demand scales for --city (default 1,2,4)")
     ap.add_argument("--city-seconds", type=float, default=300.0, help="simulated seconds per --city run (default 300)")
     ap.add_argument("--memory", type=int, default=0, metavar="TICKS",
@@ -402,6 +430,12 @@ def main() -> int:
             args.checkpoint, samples=args.samples, radius=args.radius, compiled=False)
     for extra in args.also:
         variants[f"edge-list {extra.stem}"] = Predictor.from_checkpoint(extra, samples=args.samples, radius=args.radius)
+    if args.replay is not None:
+        print(f"replayed ticks of {args.replay} (its busiest stretch; 'agents' = its most):", flush=True)
+        result["replay"] = bench_synthetic(variants, [], 0, 0.0, args.repeat, replay=args.replay / "tracks.parquet")
+        if args.json:
+            args.json.write_text(json.dumps(result, indent=1))
+        return 0
     result["synthetic"] = bench_synthetic(
         variants, [int(s) for s in args.sizes.split(",")], args.ticks, args.density, args.repeat
     )
