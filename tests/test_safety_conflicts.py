@@ -17,6 +17,7 @@ from sfem_sumo.safety.conflicts import (
     detect,
     pair_kind,
     pair_probabilities,
+    position_jumps,
 )
 
 CFG = ConflictConfig()
@@ -333,3 +334,27 @@ def test_lane_changes_against_the_loop_oracle():
     no_rule = detect(pi, pj, kind, dataclasses.replace(CFG, max_lateral_speed=math.inf))
     changed = np.isnan(r.pet) & ~np.isnan(no_rule.pet)
     assert changed.sum() > 10 and not changed[gradual & (np.abs(side) / 3 < CFG.max_lateral_speed * CFG.dt)].any()
+
+
+def test_compiled_detector_equals_the_numpy_grids_exactly():
+    """float32 sample paths (as the live loop's), position jumps included: the compiled pass
+    gives the numpy version's booleans and times bit for bit."""
+    rng = np.random.default_rng(11)
+    K, P = 6, 400
+    start = rng.uniform(-12, 12, (2, P, 2))
+    vel = rng.normal(0, [[[4.0]], [[1.5]]], (2, P, 2))
+    t = np.arange(T + 1)[:, None] * 0.4
+    paths = start[:, None, :, None] + t[None, None] * vel[:, None, :, None] + rng.normal(0, 0.3, (2, K, P, T + 1, 2))
+    stand = rng.random(P) < 0.2  # some vehicles stand
+    paths[0][:, stand] = start[0][stand][None, :, None, :]
+    jumpers = rng.random(P) < 0.2
+    paths[0][:, jumpers, 7:] += 3.0  # a sideways jump
+    pi, pj = paths.astype(np.float32)
+    kind = rng.integers(0, 3, P)
+    jumps = (position_jumps(pi, CFG), position_jumps(pj, CFG))
+    assert jumps[0].any()
+    fast = detect(pi, pj, kind, CFG, jumps, compiled=True)
+    slow = detect(pi, pj, kind, ConflictConfig(chunk_elements=20_000), jumps, compiled=False)
+    for name in ("conflict", "severe", "ongoing", "ttc", "min_sep", "pet"):
+        assert np.array_equal(getattr(fast, name), getattr(slow, name), equal_nan=name in ("ttc", "pet")), name
+    assert 50 < fast.conflict.sum() < fast.conflict.size - 50

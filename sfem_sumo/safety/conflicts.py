@@ -175,6 +175,7 @@ def detect(
     kind: np.ndarray,
     cfg: ConflictConfig,
     jumps: tuple[np.ndarray, np.ndarray] | None = None,
+    compiled: bool = True,
 ) -> PairConflicts:
     """Conflicts of pairs of paths.
 
@@ -186,6 +187,8 @@ def detect(
         jumps: the :func:`position_jumps` ``(jumps_i, jumps_j)``, each (..., P, T), when the
             caller has them (computed once per agent rather than once per pair), or
             :data:`NO_JUMPS` when it knows there are none; ``None``: computed here.
+        compiled: one compiled pass over the pairs (:func:`sfem_sumo.safety.kernels.detect_pairs`,
+            the same results) instead of the numpy grids below.
     """
     pi, pj = np.broadcast_arrays(np.asarray(pi), np.asarray(pj))
     if jumps is None:
@@ -194,6 +197,8 @@ def detect(
         jumps = NO_JUMPS
     lead, P, S = pi.shape[:-3], pi.shape[-3], pi.shape[-2]
     kind = np.asarray(kind, dtype=np.int64)
+    if compiled and np.result_type(pi, pj) in (np.float32, np.float64):
+        return _detect_compiled(pi, pj, kind, cfg, jumps)
     out = {k: np.empty(lead + (P,), dtype=t) for k, t in
            (("conflict", bool), ("severe", bool), ("ttc", np.float64), ("min_sep", np.float64),
             ("pet", np.float64), ("ongoing", bool))}
@@ -206,6 +211,30 @@ def detect(
         for k, v in part.items():
             out[k][..., a:b] = v
     return PairConflicts(**out)
+
+
+def _detect_compiled(pi: np.ndarray, pj: np.ndarray, kind: np.ndarray, cfg: ConflictConfig, jumps: tuple) -> PairConflicts:
+    """:func:`detect` through :func:`sfem_sumo.safety.kernels.detect_pairs` (all leading axes
+    flattened; the constants in the dtypes numpy would compare them in)."""
+    from sfem_sumo.safety.kernels import detect_pairs
+
+    lead_p, S = pi.shape[:-2], pi.shape[-2]
+    dtype = np.result_type(pi, pj)  # as numpy's pi - pj
+    real = dtype.type
+    a = np.ascontiguousarray(pi, dtype=dtype).reshape(-1, S, 2)
+    b = np.ascontiguousarray(pj, dtype=dtype).reshape(-1, S, 2)
+    k = np.ascontiguousarray(np.broadcast_to(kind, lead_p)).reshape(-1)
+    if jumps is NO_JUMPS:
+        ji = jj = np.zeros((0, 0), dtype=bool)
+    else:
+        ji, jj = (np.ascontiguousarray(x).reshape(-1, S - 1) for x in jumps)
+    moving = cfg.moving_speed * cfg.dt
+    sin_angle = float(np.sin(np.deg2rad(cfg.min_crossing_angle_deg)))
+    out = detect_pairs(a, b, k, ji, jj, np.asarray(cfg.distance, np.float64), np.asarray(cfg.severe_distance, np.float64),
+                       VEH_VEH, VEH_PED, real(moving), real(moving**2), sin_angle, sin_angle**2,
+                       float(cfg.dt), float(cfg.pet), float(cfg.severe_pet))
+    names = ("conflict", "severe", "ttc", "min_sep", "pet", "ongoing")
+    return PairConflicts(**{name: v.reshape(lead_p) for name, v in zip(names, out)})
 
 
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
