@@ -140,8 +140,15 @@ def with_start(last_xy: np.ndarray, future: np.ndarray) -> np.ndarray:
 def extents(paths: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(..., S, 2) paths -> (..., 2) lower and (..., 2) upper corner of each path's bounding box.
 
-    A running minimum over the S steps: one elementwise pass per step over ``(..., 2)``, much
-    faster than a numpy reduction along an inner axis of a few elements (same numbers)."""
+    A running minimum over the S steps (compiled, :func:`sfem_sumo.safety.kernels.path_extents`,
+    for contiguous float paths; else one elementwise pass per step over ``(..., 2)``, much faster
+    than a numpy reduction along an inner axis of a few elements; the same numbers)."""
+    if paths.dtype in (np.float32, np.float64) and paths.flags.c_contiguous and paths.ndim >= 2:
+        from sfem_sumo.safety.kernels import path_extents
+
+        lead, S = paths.shape[:-2], paths.shape[-2]
+        lo, hi = path_extents(paths.reshape(-1, S, 2))
+        return lo.reshape(lead + (2,)), hi.reshape(lead + (2,))
     lo = paths[..., 0, :].copy()
     hi = lo.copy()
     for s in range(1, paths.shape[-2]):

@@ -78,10 +78,17 @@ def detect_pairs(pi, pj, kind, jumps_i, jumps_j, dist_thr, severe_thr, vv_kind, 
         # crossings: the smallest passage gap over segment pairs (first in (s, t) order on ties)
         best_gap = np.inf
         later = np.nan
+        # j's whole path box: a segment of i outside it meets none of j's segments (exact skip)
+        bminx, bmaxx, bminy, bmaxy = pj[m, 0, 0], pj[m, 0, 0], pj[m, 0, 1], pj[m, 0, 1]
+        for t in range(1, S):
+            bminx, bmaxx = min(bminx, pj[m, t, 0]), max(bmaxx, pj[m, t, 0])
+            bminy, bmaxy = min(bminy, pj[m, t, 1]), max(bmaxy, pj[m, t, 1])
         for s in range(n):
             a0x, a0y, a1x, a1y = pi[m, s, 0], pi[m, s, 1], pi[m, s + 1, 0], pi[m, s + 1, 1]
             alox, ahix = min(a0x, a1x), max(a0x, a1x)
             aloy, ahiy = min(a0y, a1y), max(a0y, a1y)
+            if not (alox <= bmaxx and bminx <= ahix and aloy <= bmaxy and bminy <= ahiy):
+                continue
             if has_jumps and jumps_i[m, s]:
                 continue
             for t in range(n):
@@ -124,3 +131,22 @@ def detect_pairs(pi, pj, kind, jumps_i, jumps_j, dist_thr, severe_thr, vv_kind, 
                 onset = later
             ttc[m] = onset * dt
     return conflict, severe, ttc, min_sep_out, pet_out, ongoing
+
+
+@njit(cache=True, nogil=True, fastmath=False)
+def path_extents(paths):
+    """(M, S, 2) paths -> (M, 2) lower and (M, 2) upper corners of their bounding boxes."""
+    M, S = paths.shape[0], paths.shape[1]
+    lo = np.empty((M, 2), dtype=paths.dtype)
+    hi = np.empty((M, 2), dtype=paths.dtype)
+    for m in range(M):
+        for c in range(2):
+            a = paths[m, 0, c]
+            b = a
+            for s in range(1, S):
+                v = paths[m, s, c]
+                a = min(a, v)
+                b = max(b, v)
+            lo[m, c] = a
+            hi[m, c] = b
+    return lo, hi
