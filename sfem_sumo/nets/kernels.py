@@ -1,13 +1,17 @@
-"""Compiled kernels of the live loop's edge-list pass (numba, one thread, float32).
+"""Compiled kernels of the live loop (numba, one thread).
 
-Each kernel computes in one pass over its data what :class:`~sfem_sumo.nets.flat.FlatSFEMGCN`'s
-torch reference computes in a dozen small tensor operations (each a full pass over memory and
-a few microseconds of dispatch): on a 5,000-agent tick the fused adjacency alone was ~10 ms in
-torch. The results equal the torch reference to float32 rounding (``tests/test_kernels.py``).
+Each kernel computes in one pass over its data what the torch or numpy reference beside its
+caller computes in a dozen small array operations (each a full pass over memory and a few
+microseconds of dispatch): on a 5,000-agent tick the fused adjacency alone was ~10 ms in torch.
+The results equal the references to float32 rounding, most of them bit for bit
+(``tests/test_kernels.py``, ``tests/test_flat.py``); ``Predictor(compiled=False)`` runs the
+references.
 
 Kernels are compiled on first use and cached on disk (numba's ``cache=True``: next to this
 file, or in the user's cache directory where that is read-only), so only the first run on a
 machine pays the compilation (a few seconds).
+
+The edge-list pass (:class:`~sfem_sumo.nets.flat.FlatSFEMGCN`):
 
 - :func:`edge_kernels`, :func:`semantic_edges` and :func:`normalise_adjacency`: the graphs per
   edge and step and the normalisation of the fused adjacency ``Â_t`` (the small dense products
@@ -17,17 +21,20 @@ machine pays the compilation (a few seconds).
 - :func:`prior_inputs` and :func:`add_rotated_back`: the kinematic base path and the learned
   prior's per-agent features and frames, and its correction turned back to world axes (the
   prior's small MLP runs in torch in between).
+
+Sampling, scoring, neighbours:
+
+- :func:`correlated_paths`, :func:`calibrated_paths`: the K sampled paths from one normal pair
+  per path (:func:`~sfem_sumo.nets.gaussian.sample_paths`); :func:`shifted_uniforms`: the
+  shifted Sobol points behind those pairs;
+- :func:`path_errors`: each sampled path's ADE and FDE (the live scorer);
+- :func:`grid_pairs`: the walk over the grid's cells of :func:`sfem_sumo.partition.close_pairs`.
 """
 
 from __future__ import annotations
 
 import numpy as np
 from numba import njit
-
-
-@njit(cache=True, nogil=True, fastmath=False)
-def _prelu(x, a):
-    return x if x >= 0.0 else a * x
 
 
 @njit(cache=True, nogil=True, fastmath=True)
