@@ -262,3 +262,20 @@ def test_attach_reads_a_simulation_stepped_by_its_owner(net_dir):
     for a, b in zip(snaps, reference, strict=True):
         assert a.time == pytest.approx(b.time) and list(a.agent_ids) == list(b.agent_ids)
         assert np.allclose(a.xy, b.xy) and list(a.track_ids) == list(b.track_ids)
+
+
+@pytest.mark.parametrize("name,routes,extra", [
+    ("ride_getters", None, {}),
+    ("teleport_getters", TELEPORT_ROUTES, {"additional": None, "processing": '<time-to-teleport value="5"/>'}),
+])
+def test_libsumo_getters_and_subscriptions_give_the_same_snapshots(net_dir, name, routes, extra):
+    """Riders, departures, arrivals and a teleport: bit-identical snapshots both ways."""
+    kw = {"routes": routes} if routes is not None else {}
+    cfg = write_cfg(net_dir, step_length=0.2, name=name, **kw, **extra)
+    a, _ = run_ticks(cfg, 300, seed=3, libsumo_getters=True)
+    b, _ = run_ticks(cfg, 300, seed=3, libsumo_getters=False)
+    assert sum(len(s) for s in a) > 300
+    for x, y in zip(a, b, strict=True):
+        assert x.time == y.time and list(x.agent_ids) == list(y.agent_ids) and x.teleported == y.teleported
+        for field in ("track_ids", "xy", "speed", "heading", "class_id", "is_person"):
+            np.testing.assert_array_equal(getattr(x, field), getattr(y, field))

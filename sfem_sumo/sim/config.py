@@ -43,6 +43,10 @@ class SimConfig:
         person_jump_limit_m: the same for walking persons. Default 3 m per tick = 7.5 m/s (a
             sprint); SUMO moves a person who reaches a bus stop onto the stop's waiting spot,
             often several metres away, and that waiting spot starts a new track.
+        libsumo_getters: with libsumo, read the agents each tick with its getters instead of
+            per-agent subscriptions (the same snapshots; SUMO's step is 2-5 ms faster at 660
+            agents without the subscriptions to update). TraCI always subscribes: a getter
+            there is a socket round trip.
     """
 
     sumocfg: str | Path
@@ -54,6 +58,7 @@ class SimConfig:
     jump_limit_m: float = 25.0
     person_jump_limit_m: float = 3.0
     output_dir: str | Path | None = None
+    libsumo_getters: bool = True
 
     def __post_init__(self):
         if self.backend not in BACKENDS:

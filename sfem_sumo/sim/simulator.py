@@ -141,7 +141,9 @@ class Simulator:
         self._error_log: str | None = None
         self._tick = -1
         self._t0 = 0.0
-        self._vclass: dict[str, int] = {}  # subscribed vehicle id -> class id
+        self._vclass: dict[str, int] = {}  # subscribed (or, with getters, known) vehicle id -> class id
+        #: read the agents with libsumo's getters, not subscriptions (:attr:`SimConfig.libsumo_getters`)
+        self._getters = False
         self._skipped_ids: set[str] = set()
         self._skipped: dict[str, int] = {}  # vClass -> distinct agents skipped
         # the last snapshot's agents: (is_person, id) -> row of the arrays below
@@ -209,7 +211,7 @@ class Simulator:
             )
         self._tick = tick
         self.teleport_count += len(teleported)
-        return self._snapshot(now, vehicles, persons, teleported)
+        return self._snapshot(now, *self._rows(vehicles, persons), teleported)
 
     # ----------------------------------------------------------------- lifecycle
 
@@ -284,6 +286,7 @@ class Simulator:
                 if line.strip() and not line.startswith("Error"):
                     print(line, file=sys.stderr)
             self._module = module
+            self._getters = bool(self.config.libsumo_getters)
         else:
             import traci  # lazy on purpose
             import traci.constants as tc
@@ -414,27 +417,45 @@ class Simulator:
                 self._vclass.pop(vid, None)
             teleported.update(events.get(tc.VAR_TELEPORT_STARTING_VEHICLES_IDS, ()))
             teleported.update(events.get(tc.VAR_TELEPORT_ENDING_VEHICLES_IDS, ()))
-            vehicles = module.vehicle.getAllSubscriptionResults()
-            persons = module.person.getAllSubscriptionResults()
+            if self._getters:
+                rows = self._read_with_getters(module)
+            else:
+                rows = self._rows(module.vehicle.getAllSubscriptionResults(), module.person.getAllSubscriptionResults())
             now = float(module.simulation.getTime())
         except self._exceptions as exc:
             raise self._error("SUMO failed during the simulation", exc) from None
         self._tick += 1
         self.teleport_count += len(teleported)
         clock.mark("read")
-        snap = self._snapshot(now, vehicles, persons, teleported)
+        snap = self._snapshot(now, *rows, teleported)
         clock.mark("snapshot")
         return snap
 
-    def _snapshot(self, now: float, vehicles: dict, persons: dict, teleported: set[str]) -> Snapshot:
+    def _rows(self, vehicles: dict, persons: dict) -> tuple[list[str], list[str], list[tuple]]:
+        """The agents from subscription results: vehicle ids, walking person ids (both sorted:
+        track ids do not depend on the backend's result order) and their (x, y, speed, angle)
+        rows, vehicles first."""
         tc = self._tc
         pos, spd, ang = tc.VAR_POSITION, tc.VAR_SPEED, tc.VAR_ANGLE
         vclass = self._vclass
-        # sorted ids: track ids do not depend on the backend's result order
         vids = [v for v in sorted(vehicles) if v in vclass]
         pids = [p for p in sorted(persons) if not persons[p].get(tc.VAR_VEHICLE)]  # not riding
         rows = [(*(r := vehicles[v])[pos][:2], r[spd], r[ang]) for v in vids]
         rows += [(*(r := persons[p])[pos][:2], r[spd], r[ang]) for p in pids]
+        return vids, pids, rows
+
+    def _read_with_getters(self, module) -> tuple[list[str], list[str], list[tuple]]:
+        """:meth:`_rows` from libsumo's getters (no per-agent subscriptions)."""
+        V, P = module.vehicle, module.person
+        vclass = self._vclass
+        vids = [v for v in sorted(V.getIDList()) if v in vclass]
+        pids = [p for p in sorted(P.getIDList()) if not P.getVehicle(p)]  # not riding
+        rows = [(*V.getPosition(v), V.getSpeed(v), V.getAngle(v)) for v in vids]
+        rows += [(*P.getPosition(p), P.getSpeed(p), P.getAngle(p)) for p in pids]
+        return vids, pids, rows
+
+    def _snapshot(self, now: float, vids: list[str], pids: list[str], rows: list[tuple], teleported: set[str]) -> Snapshot:
+        vclass = self._vclass
         table = np.array(rows, dtype=np.float64).reshape(-1, 4)  # (N, 4) x, y, speed, angle
         class_id = np.full(len(rows), PEDESTRIAN, dtype=np.int64)
         class_id[: len(vids)] = np.fromiter(map(vclass.__getitem__, vids), np.int64, len(vids))
@@ -485,13 +506,16 @@ class Simulator:
                 self._skipped[vclass] = self._skipped.get(vclass, 0) + 1
             return
         tc = self._tc
-        try:
-            self._module.vehicle.subscribe(vid, [tc.VAR_POSITION, tc.VAR_SPEED, tc.VAR_ANGLE])
-        except self._exceptions:  # left again within the same step
-            return
+        if not self._getters:
+            try:
+                self._module.vehicle.subscribe(vid, [tc.VAR_POSITION, tc.VAR_SPEED, tc.VAR_ANGLE])
+            except self._exceptions:  # left again within the same step
+                return
         self._vclass[vid] = cid
 
     def _subscribe_person(self, pid: str) -> None:
+        if self._getters:  # read with the getters each tick
+            return
         tc = self._tc
         try:
             self._module.person.subscribe(
