@@ -704,6 +704,8 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
                 sampling=cfg.sampling,
             )
         predictor = state.predictor
+        if hasattr(predictor, "warm_up"):  # kernels compiled before the first tick, not inside it
+            logger.info("kernels ready in %.1f s", predictor.warm_up())
         logger.info("units: %s", predictor.units_note)
         if getattr(predictor, "graph_note", None):
             logger.info("graphs: %s", predictor.graph_note)
@@ -718,7 +720,10 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
         if cfg.conflicts:
             from sfem_sumo.safety.control import monitor_for_run
 
+            from sfem_sumo.safety.conflicts import warm_up as warm_up_detector
+
             loop.observers.append(monitor_for_run(sim, cfg.careless, cfg.control, cfg.seed, cfg.warning_hold, cfg.warning_confirm))
+            warm_up_detector()
         info = getattr(sim, "info", None)
         state.begin = begin = float(sim.time)
         end = None if cfg.duration is None else begin + float(cfg.duration)

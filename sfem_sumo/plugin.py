@@ -118,6 +118,8 @@ class SFEMPredictor:
             predictor = Predictor.from_checkpoint(
                 path, samples=samples, radius=radius, max_scene=max_scene, seed=seed, sampling=sampling
             )
+        if hasattr(predictor, "warm_up"):  # the kernels compiled now, not inside the first step()
+            predictor.warm_up()
         return cls(Simulator.attach(module), predictor)
 
     def step(self) -> PluginPrediction:

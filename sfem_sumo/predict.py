@@ -8,6 +8,7 @@ does the same for live agents in metres (the SUMO loop and the plugin).
 from __future__ import annotations
 
 import math
+import time
 import warnings
 from dataclasses import dataclass
 
@@ -433,6 +434,32 @@ class Predictor:
 
         pairs = close_pairs(last_xy, self.interaction_radius_m, compiled=self.compiled)
         return union_find(len(last_xy), *pairs), pairs
+
+    def warm_up(self) -> float:
+        """Compile (or load from numba's cache) the kernels this predictor uses, on a tiny made-up
+        tick, so that the first real tick does not pay for it; returns the seconds it took.
+
+        The run's random draws are untouched: the samples are drawn from a throwaway generator.
+        Nothing to do with ``compiled=False``."""
+        t0 = time.perf_counter()
+        if not self.compiled:
+            return 0.0
+        steps = np.arange(self.history_ticks, dtype=np.float64)[None, :, None]  # (1, H, 1)
+        start = np.array([[0.0, 0.0], [3.0, 1.0], [60.0, 0.0]])  # two close agents, one far off
+        hist = start[:, None, :] + steps * np.array([1.0, 0.2])  # (3, H, 2) metres, moving
+        own, self.generator = self.generator, torch.Generator().manual_seed(0)
+        own_normals, self.normals = self.normals, None
+        try:
+            pred = self.predict(hist, np.array([2, 0, 1]))
+        finally:
+            self.generator, self.normals = own, own_normals
+        if pred.samples.shape[0]:  # the live scorer's sample errors
+            from sfem_sumo.nets.kernels import path_errors
+
+            path_errors(pred.samples, np.ascontiguousarray(pred.mean[:, : self.valid_steps], dtype=np.float32),
+                        self.valid_steps)
+        self.stage_clock.take()  # the made-up tick's stage times are no tick's
+        return time.perf_counter() - t0
 
     def _use_flat(self) -> bool:
         """Whether the edge-list forward (:mod:`sfem_sumo.nets.flat`) computes this model."""

@@ -152,3 +152,19 @@ def test_shifted_uniforms_equal_the_torch_expression_bit_for_bit():
     u -= (u >= 1.0).to(u.dtype)
     u.clamp_(1e-7, 1.0 - 1e-7).mul_(2.0).sub_(1.0)
     assert torch.equal(torch.from_numpy(shifted_uniforms(points.numpy(), shift.numpy())), u.permute(2, 0, 1))
+
+
+def test_warm_up_leaves_the_run_s_draws_and_stage_times_alone():
+    """A predictor warmed up draws the same samples as one that was not, and its first tick's
+    stage times are its own."""
+    from sfem_sumo.predict import Predictor
+    from sfem_sumo.resources import default_checkpoint
+
+    hist = np.cumsum(np.random.default_rng(9).normal(0.5, 0.3, (12, 8, 2)), 1) + np.arange(12)[:, None, None] * 4.0
+    cls = np.arange(12) % 3
+    cold = Predictor.from_checkpoint(default_checkpoint(), samples=5, seed=3)
+    warm = Predictor.from_checkpoint(default_checkpoint(), samples=5, seed=3)
+    assert warm.warm_up() >= 0.0
+    assert warm.stage_clock.take() == {}
+    a, b = cold.predict(hist, cls), warm.predict(hist, cls)
+    assert np.array_equal(a.samples, b.samples) and np.array_equal(a.mean, b.mean)

@@ -522,3 +522,15 @@ def predicted_pairs(
     out = pair_probabilities(samples, last_xy, i, j, kind, cfg)
     ids = np.asarray(agent_ids, dtype=object)
     return ConflictPairs(i, j, ids[i], ids[j], kind, out["prob"], out["severe"], out["ttc"])
+
+
+def warm_up(cfg: ConflictConfig | None = None) -> None:
+    """Compile (or load from numba's cache) the detector's kernels on a made-up crossing, so that
+    the first scored tick does not pay for it."""
+    cfg = ConflictConfig() if cfg is None else cfg
+    t = np.arange(1, 13, dtype=np.float32)[:, None]  # (T, 1)
+    car = np.array([-20.0, 0.0], np.float32) + t * np.array([4.0, 0.0], np.float32)  # (T, 2)
+    walker = np.array([0.0, -2.5], np.float32) + t * np.array([0.0, 0.5], np.float32)
+    samples = np.stack([car, walker])[None]  # (K=1, A=2, T, 2)
+    last = np.array([[-20.0, 0.0], [0.0, -2.5]])  # (A, 2) now
+    pair_probabilities(samples, last, np.array([0]), np.array([1]), np.array([VEH_PED]), cfg)
