@@ -718,9 +718,8 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
         if not sim.running:
             sim.start()
         if cfg.conflicts:
-            from sfem_sumo.safety.control import monitor_for_run
-
             from sfem_sumo.safety.conflicts import warm_up as warm_up_detector
+            from sfem_sumo.safety.control import monitor_for_run
 
             loop.observers.append(monitor_for_run(sim, cfg.careless, cfg.control, cfg.seed, cfg.warning_hold, cfg.warning_confirm))
             warm_up_detector()
