@@ -59,7 +59,7 @@ def close_pairs(xy: np.ndarray, radius: float, compiled: bool = True) -> tuple[n
     if compiled:
         from sfem_sumo.nets.kernels import grid_pairs
 
-        return grid_pairs(xy, float(radius), key, order.astype(np.int64), sorted_key, offsets)
+        return grid_pairs(np.ascontiguousarray(xy), float(radius), key, order.astype(np.int64), sorted_key, offsets)
     # all five neighbour cells of every point at once: (N·5,) targets, (N·5,) runs in sorted_key
     target = (key[:, None] + offsets[None, :]).reshape(-1)
     lo = np.searchsorted(sorted_key, target, side="left")

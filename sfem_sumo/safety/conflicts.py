@@ -534,3 +534,5 @@ def warm_up(cfg: ConflictConfig | None = None) -> None:
     samples = np.stack([car, walker])[None]  # (K=1, A=2, T, 2)
     last = np.array([[-20.0, 0.0], [0.0, -2.5]])  # (A, 2) now
     pair_probabilities(samples, last, np.array([0]), np.array([1]), np.array([VEH_PED]), cfg)
+    paths = with_start(last, samples[0].astype(np.float64))  # (A, T+1, 2): the truth's float64 paths
+    detect(paths[None, 0], paths[None, 1], np.array([VEH_PED]), cfg)
