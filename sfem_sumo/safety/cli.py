@@ -131,7 +131,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    "tick on its own)")
     g.add_argument("--conflicts", action="store_true",
                    help="score predicted conflicts as warnings (implied by --careless, --control, --ab, --ssm; "
-                   "costs about as much per tick as the prediction itself, see docs/safety.md)")
+                   "adds about 50 ms per tick at Bologna's 660 agents with K = 20 and the noisy CV, see docs/safety.md)")
 
 
 def run_with_safety(cfg, args: argparse.Namespace, predictor, make_predictor) -> dict:
