@@ -233,10 +233,9 @@ class PartSink:
             self.rows_buffered += n
 
     def take(self, index: int):
-        """The buffered rows as part ``index``: ``(path, schema, blocks)`` to write (also when
-        empty: every commit has its part; :func:`_table` builds its table); the buffer is emptied
-        and the rows counted as committed."""
-        part = (self.folder / f"part-{index:05d}.parquet", self.schema, self._blocks)
+        """The buffered rows as part ``index``: ``(path, table)`` to write (also when empty: every
+        commit has its part); the buffer is emptied and the rows counted as committed."""
+        part = (self.folder / f"part-{index:05d}.parquet", _table(self.schema, self._blocks))
         self.rows_committed += self.rows_buffered
         self._blocks, self.rows_buffered = [], 0
         return part
@@ -379,7 +378,7 @@ class RunWriter:
         files = [self.tracks.take(k), self.predictions.take(k)]
         if pending:
             blocks = [prediction_rows(s, np.full_like(s.mean, np.nan, dtype=np.float64)) for s in pending]
-            files.append((folder / f"_pending-{k:05d}.parquet", self.predictions.schema, blocks))
+            files.append((folder / f"_pending-{k:05d}.parquet", _table(self.predictions.schema, blocks)))
         commit = {"index": k, "prediction_rows": self.predictions.rows_committed,
                   "track_rows": self.tracks.rows_committed, "pending_predictions":
                   int(sum(len(s.track_ids) for s in pending)), "pid": os.getpid()}
@@ -409,8 +408,8 @@ class RunWriter:
         try:
             for folder in (self.tracks.folder, self.predictions.folder):
                 folder.mkdir(parents=True, exist_ok=True)
-            for path, schema, blocks in files:  # the tables are built here, off the loop's thread
-                _write_parquet(path, _table(schema, blocks))
+            for path, table in files:
+                _write_parquet(path, table)
         except OSError as exc:
             raise UserError(f"cannot write {self.out}: {exc.strerror or exc}") from None
         for path, text in docs:
