@@ -132,16 +132,8 @@ class RadialCalibration:
         return cls(radii=d["radii"].float(), per_class=d["per_class"].bool(), n_agents=int(d["n_agents"]))
 
     def radius_factors(self, eps: torch.Tensor, class_id: torch.Tensor, n_steps: int) -> torch.Tensor:
-        """Per path and step, the factor that moves ``|ε|`` to its calibrated radius.
-
-        Args:
-            eps: (2, K, A) one standard normal pair per path.
-            class_id: (A,) int class ids.
-            n_steps: T ≤ :attr:`n_steps`, the steps wanted.
-
-        Returns:
-            (K, A, T) factors ``R_t(u) / |ε|`` (:meth:`radii`).
-        """
+        """Per path and step, the factor that moves ``|ε|`` to its calibrated radius: (K, A, T)
+        ``R_t(u) / |ε|``, with the arguments and ``R_t(u)`` of :meth:`radii_at`."""
         r2 = eps[0].float().square() + eps[1].float().square()  # (K, A)
         return self.radii_at(eps, class_id, n_steps).mul_(r2.clamp_min(1e-24).rsqrt()[..., None])
 
