@@ -9,9 +9,12 @@ Measures, in one process (so the ratios are fair on a noisy machine):
        each step (the training loop before pinned batches);
      - ``previous``: the packed pass of ``--previous-rev`` (loaded from git), batches collated
        at each step: training as it was at that revision;
+     - ``torch``: training as it is, but the packed pass all in torch
+       (``prepared_forward(..., compiled=False)``: no compiled kernels), i.e. before 2026-12-18;
      - ``new``: training as it is (``sfem_sumo.train``): batches built once per run
-       (``TrainBatches``: kernels, masks, index maps, targets) and the packed pass on them;
-       the one-off build is timed apart (``build``) and is not part of the epoch.
+       (``TrainBatches``: kernels, masks, index maps, targets) and the packed pass on them, with
+       its compiled kernels (``sfem_sumo.nets.packed_kernels``, warmed up before the first
+       epoch); the one-off build is timed apart (``build``) and is not part of the epoch.
      Each epoch is reported in wall seconds and in CPU seconds of this process (which a loaded
      machine inflates much less; with one thread it estimates the epoch on a quiet machine).
   2. a full evaluation of the test split at K=20 (prediction + all metrics, one seed);
@@ -20,6 +23,7 @@ Measures, in one process (so the ratios are fair on a noisy machine):
 Usage: .venv/bin/python tools/bench_sdd.py [--sdd ../shared/sdd] [--checkpoint model/sfem_gcn_sdd.pt]
                                            [--threads 1,2] [--rounds 1] [--scenes 300] [--skip-eval]
                                            [--max-batches K] [--previous-rev 54b7b86]
+                                           [--paths padded,previous,torch,new]
 """
 
 from __future__ import annotations
@@ -38,12 +42,13 @@ from sfem_sumo.checkpoint import load_checkpoint
 from sfem_sumo.data.batching import collate_windows, pinned_batches
 from sfem_sumo.data.windows import load_windows
 from sfem_sumo.evaluate import evaluate_predictions, predict_windows
+from sfem_sumo.nets.packed import prepared_forward
 from sfem_sumo.nets.sfem_gcn import SFEMGCN
 from sfem_sumo.predict import predict_batch
 from sfem_sumo.train import TrainBatches, TrainConfig, train_one_epoch
 
 REPO = Path(__file__).resolve().parents[1]
-PATHS = ("padded", "previous", "new")
+PATHS = ("padded", "previous", "torch", "new")
 
 
 class OtherPass(torch.nn.Module):
@@ -60,6 +65,22 @@ class OtherPass(torch.nn.Module):
         return self.fn(self.inner, obs, class_id, mask)
 
 
+class TorchKernels(torch.nn.Module):
+    """An SFEM-GCN trained as ``sfem_sumo.train`` does (prepared batches), whose packed pass runs
+    without the compiled kernels (``prepared_forward(..., compiled=False)``)."""
+
+    def __init__(self, model: SFEMGCN) -> None:
+        super().__init__()
+        self.inner = model
+        self.cfg = model.cfg
+
+    def prepare(self, *args):
+        return self.inner.prepare(*args)
+
+    def forward_prepared(self, prep):
+        return prepared_forward(self.inner, prep, compiled=False)
+
+
 def previous_packed_forward(rev: str):
     """``packed_forward`` of ``sfem_sumo/nets/packed.py`` at git revision ``rev``."""
     return module_at(rev, "sfem_sumo/nets/packed.py").packed_forward
@@ -70,14 +91,14 @@ def epoch_seconds(path: str, train_ws, previous, seed: int = 0) -> tuple[float, 
     torch.manual_seed(seed)
     model = SFEMGCN()
     cfg = TrainConfig(epochs=1)
-    if path == "new":
-        net, build, per_epoch = model, None, False
+    if path in ("new", "torch"):
+        net, build, per_epoch = (model if path == "new" else TorchKernels(model)), None, False
     else:
         fn = previous if path == "previous" else (lambda m, *a: m.forward_padded(*a))
         net, build, per_epoch = OtherPass(model, fn), 0.0, True
     opt = torch.optim.SGD(net.parameters(), lr=0.01)
     batches = None
-    if path == "new":
+    if path in ("new", "torch"):
         t0 = time.perf_counter()
         batches = TrainBatches(net, train_ws, cfg)
         build = time.perf_counter() - t0
@@ -100,7 +121,11 @@ def main() -> None:
                     help="train on this many of the 128-window batches only (spread over scene sizes); 0 = all")
     ap.add_argument("--previous-rev", default="54b7b86",
                     help="git revision whose sfem_sumo/nets/packed.py is the 'previous' path")
+    ap.add_argument("--paths", default=",".join(PATHS), help=f"comma-separated subset of {', '.join(PATHS)}")
     args = ap.parse_args()
+    paths = tuple(p for p in PATHS if p in args.paths.split(","))
+    if "new" not in paths:
+        ap.error("--paths must include new (the ratios are to it)")
     if not args.default_allocator:  # as the sfem-sumo command does (sfem_sumo.allocator)
         from sfem_sumo.allocator import retain_freed_memory
 
@@ -112,24 +137,28 @@ def main() -> None:
         picks = np.linspace(0, len(all_batches) - 1, min(args.max_batches, len(all_batches))).round().astype(int)
         train_ws = train_ws.subset(np.concatenate([all_batches[i] for i in picks]))
     print(f"training windows: {train_ws.n_windows:,} ({train_ws.n_agents:,} agents); previous = {args.previous_rev}")
-    previous = previous_packed_forward(args.previous_rev)
+    previous = previous_packed_forward(args.previous_rev) if "previous" in paths else None
+    if "new" in paths:  # compile (or load from numba's cache) the kernels before any timing
+        warm = train_ws.subset(np.arange(min(256, train_ws.n_windows)))
+        epoch_seconds("new", warm, previous)
 
     print("\n| threads | path | epoch wall (s) | epoch CPU (s) | batch build, once (s) | load avg (1 min) before |"
           "\n|---|---|---|---|---|---|")
     for threads in (int(t) for t in args.threads.split(",")):
         torch.set_num_threads(threads)
-        wall: dict[str, list[float]] = {p: [] for p in PATHS}
-        cpu: dict[str, list[float]] = {p: [] for p in PATHS}
+        wall: dict[str, list[float]] = {p: [] for p in paths}
+        cpu: dict[str, list[float]] = {p: [] for p in paths}
         for _ in range(args.rounds):
-            for path in PATHS:  # alternating, so drift hits every path
+            for path in paths:  # alternating, so drift hits every path
                 load = os.getloadavg()[0]
                 w, c, build = epoch_seconds(path, train_ws, previous)
                 wall[path].append(w)
                 cpu[path].append(c)
                 print(f"| {threads} | {path} | {w:.2f} | {c:.2f} | {build:.2f} | {load:.2f} |", flush=True)
-        med = {p: (float(np.median(wall[p])), float(np.median(cpu[p]))) for p in PATHS}
+        med = {p: (float(np.median(wall[p])), float(np.median(cpu[p]))) for p in paths}
         print(f"| {threads} | median of {args.rounds}: ratio to new (wall; CPU) | "
-              + ", ".join(f"{p} {med[p][0] / med['new'][0]:.2f}x; {med[p][1] / med['new'][1]:.2f}x" for p in PATHS[:2])
+              + ", ".join(f"{p} {med[p][0] / med['new'][0]:.2f}x; {med[p][1] / med['new'][1]:.2f}x"
+                          for p in paths if p != "new")
               + " | | | |", flush=True)
     if args.skip_eval:
         return

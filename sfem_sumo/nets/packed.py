@@ -39,11 +39,18 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
 import torch
 import torch.nn.functional as F
 
+from sfem_sumo.nets import packed_kernels
 from sfem_sumo.nets.graphs import within_radius
 from sfem_sumo.nets.layers import TXPCNN, MaskedBatchNorm2d, STGCNBlock, residual_base
+
+
+def _numpy(t: torch.Tensor) -> np.ndarray:
+    """A contiguous CPU tensor's memory as a numpy array (no copy)."""
+    return t.detach().numpy()
 
 
 def _shift_matrices(n: int, width: int, dtype: torch.dtype, device: torch.device) -> torch.Tensor:
@@ -79,17 +86,74 @@ def _pointwise(x: torch.Tensor, conv: torch.nn.Conv2d) -> torch.Tensor:
     return F.linear(x, conv.weight[:, :, 0, 0], conv.bias)
 
 
-def _batch_norm(x: torch.Tensor, bn: MaskedBatchNorm2d) -> torch.Tensor:
-    """:class:`MaskedBatchNorm2d` on packed real agents. x: (A, T, C) -> (A, T, C)."""
+class _CompiledBatchNorm(torch.autograd.Function):
+    """Training batch normalisation of (M, C) rows, then optionally a residual (M, C) and a
+    PReLU with one slope, forward and backward in compiled kernels
+    (:func:`~sfem_sumo.nets.packed_kernels.batch_norm_train`). Returns the output and, without
+    gradient, the batch mean and biased variance (C,)."""
+
+    @staticmethod
+    def forward(ctx, x, weight, bias, eps, res, slope):
+        x = x.contiguous()
+        M, C = x.shape
+        y, xhat, pre = torch.empty_like(x), torch.empty_like(x), torch.empty_like(x)
+        mean, var = x.new_empty(C), x.new_empty(C)
+        no_res = x.new_empty((0, C))
+        slope_value = 1.0 if slope is None else float(slope)
+        packed_kernels.batch_norm_train(_numpy(x), _numpy(weight), _numpy(bias), float(eps),
+                                        _numpy(no_res if res is None else res.contiguous()), slope_value, _numpy(y),
+                                        _numpy(xhat), _numpy(pre), _numpy(mean), _numpy(var))
+        ctx.save_for_backward(xhat, pre, var, weight)
+        ctx.eps, ctx.slope_value = float(eps), slope_value
+        ctx.has_res, ctx.has_slope = res is not None, slope is not None
+        ctx.mark_non_differentiable(mean, var)
+        return y, mean, var
+
+    @staticmethod
+    def backward(ctx, gy, _gmean, _gvar):
+        xhat, pre, var, weight = ctx.saved_tensors
+        gy = gy.contiguous()
+        gx, gpre = torch.empty_like(gy), torch.empty_like(gy)
+        gw, gb = torch.empty_like(weight), torch.empty_like(weight)
+        gslope = packed_kernels.batch_norm_backward(_numpy(gy), _numpy(xhat), _numpy(pre), _numpy(var), _numpy(weight),
+                                                    ctx.eps, ctx.slope_value, _numpy(gx), _numpy(gpre), _numpy(gw),
+                                                    _numpy(gb))
+        g_res = gpre if ctx.has_res else None
+        g_slope = weight.new_full((1,), gslope) if ctx.has_slope else None
+        return gx, gw, gb, None, g_res, g_slope
+
+
+def _batch_norm(
+    x: torch.Tensor, bn: MaskedBatchNorm2d, compiled: bool, res: torch.Tensor | None = None,
+    prelu: torch.nn.PReLU | None = None,
+) -> torch.Tensor:
+    """:class:`MaskedBatchNorm2d` on packed real agents, then ``+ res`` and ``prelu`` if given.
+    x, res: (A, T, C) -> (A, T, C).
+
+    ``compiled``: in training on the CPU, all of it in compiled kernels
+    (:class:`_CompiledBatchNorm`, the running statistics updated as ``F.batch_norm`` does);
+    else ``F.batch_norm`` and torch (the reference)."""
     A, T, C = x.shape
     if bn.training:
         with torch.no_grad():
             bn.num_batches_tracked += 1
+    n = A * T
+    single_slope = prelu is None or prelu.weight.numel() == 1
+    if compiled and bn.training and x.device.type == "cpu" and n > 1 and single_slope:
+        y, mean, var = _CompiledBatchNorm.apply(
+            x.reshape(n, C), bn.weight, bn.bias, bn.eps, None if res is None else res.reshape(n, C),
+            None if prelu is None else prelu.weight)
+        with torch.no_grad():  # the unbiased variance goes into the running estimate
+            bn.running_mean.mul_(1 - bn.momentum).add_(mean, alpha=bn.momentum)
+            bn.running_var.mul_(1 - bn.momentum).add_(var, alpha=bn.momentum * n / (n - 1))
+        return y.view(A, T, C)
     y = F.batch_norm(
-        x.reshape(A * T, C), bn.running_mean, bn.running_var, bn.weight, bn.bias,
+        x.reshape(n, C), bn.running_mean, bn.running_var, bn.weight, bn.bias,
         training=bn.training, momentum=bn.momentum, eps=bn.eps,
-    )
-    return y.view(A, T, C)
+    ).view(A, T, C)
+    if res is not None:
+        y = y + res
+    return y if prelu is None else prelu(y)
 
 
 class PackedScenes:
@@ -257,7 +321,7 @@ class _FusedAdjacency(torch.autograd.Function):
     """
 
     @staticmethod
-    def forward(ctx, kernels, pair, a_s, W, b, alpha, Wf, c, bf):
+    def forward(ctx, kernels, pair, a_s, W, b, alpha, Wf, c, bf, compiled):
         B, _, N, _ = pair.shape
         T = bf.shape[0]
         NN = N * N
@@ -267,16 +331,22 @@ class _FusedAdjacency(torch.autograd.Function):
             G = kernels.shape[1]
             K = kernels.view(B, G, T, NN)
             z = torch.matmul(W, K).add_(b[..., None])  # (B, G, T, N·N)
-            h = torch.where(z > 0, z, z * alpha[:, None, None])
+            h = F.prelu(z, alpha) if compiled else torch.where(z > 0, z, z * alpha[:, None, None])
             f.baddbmm_(Wf.expand(B, T, G * T), h.view(B, G * T, NN))
         if a_s is not None:
             f.addcmul_(c[:, None], a_s.view(B, 1, NN))
         f = f.view(B, T, N, N)
         sig = torch.sigmoid(f)
-        a = F.softplus(f).mul_(pair)  # (B, T, N, N) >= 0
-        a.diagonal(dim1=-2, dim2=-1).add_(1.0)
-        d = a.sum(-1).rsqrt_()  # (B, T, N)
-        adj = a.mul_(d[..., :, None]).mul_(d[..., None, :])
+        if compiled:
+            sp = F.softplus(f)
+            adj, d = torch.empty_like(sp), sp.new_empty((B, T, N))
+            packed_kernels.normalise_adjacency(_numpy(sp), _numpy(pair.contiguous()), _numpy(adj), _numpy(d))
+        else:
+            a = F.softplus(f).mul_(pair)  # (B, T, N, N) >= 0
+            a.diagonal(dim1=-2, dim2=-1).add_(1.0)
+            d = a.sum(-1).rsqrt_()  # (B, T, N)
+            adj = a.mul_(d[..., :, None]).mul_(d[..., None, :])
+        ctx.compiled = compiled
         ctx.save_for_backward(K, z, h, sig, pair, a_s, adj, d, W, alpha, Wf, c)
         return adj
 
@@ -285,30 +355,48 @@ class _FusedAdjacency(torch.autograd.Function):
         K, z, h, sig, pair, a_s, adj, d, W, alpha, Wf, c = ctx.saved_tensors
         B, T, N, _ = adj.shape
         NN = N * N
-        Gm = g * adj
-        u = Gm.sum(-1).add_(Gm.sum(-2))  # (B, T, N)
-        ga = (g * d[..., None, :]).sub_((0.5 * d * u)[..., :, None]).mul_(d[..., :, None])
-        gf = ga.mul_(sig).mul_(pair).view(B, T, NN)  # ∂L/∂f
-        gbf = gf.sum((0, 2))
-        ga_s = gc = gK = gW = gb = galpha = gWf = None
+        if ctx.compiled:
+            g = g.contiguous()
+            gf, gbf, gc = torch.empty_like(g), g.new_empty(T), g.new_empty(T)
+            no_semantic = g.new_empty((0, 0, 0))
+            packed_kernels.adjacency_backward(_numpy(g), _numpy(adj), _numpy(d), _numpy(sig), _numpy(pair.contiguous()),
+                                              _numpy(no_semantic if a_s is None else a_s.contiguous()), _numpy(gf),
+                                              _numpy(gbf), _numpy(gc))
+            gf = gf.view(B, T, NN)
+        else:
+            Gm = g * adj
+            u = Gm.sum(-1).add_(Gm.sum(-2))  # (B, T, N)
+            ga = (g * d[..., None, :]).sub_((0.5 * d * u)[..., :, None]).mul_(d[..., :, None])
+            gf = ga.mul_(sig).mul_(pair).view(B, T, NN)  # ∂L/∂f
+            gbf = gf.sum((0, 2))
+            gc = None if a_s is None else (gf * a_s.view(B, 1, NN)).sum((0, 2))
+        ga_s = gK = gW = gb = galpha = gWf = None
         if a_s is not None:
-            gc = (gf * a_s.view(B, 1, NN)).sum((0, 2))
             ga_s = torch.matmul(c, gf).view(B, N, N)
+        else:
+            gc = None
         if K is not None:
             G = K.shape[1]
             gWf = torch.bmm(gf, h.view(B, G * T, NN).transpose(1, 2)).sum(0)  # (T, G·T)
             gh = torch.matmul(Wf.t(), gf).view(B, G, T, NN)
-            neg = z <= 0
-            galpha = (gh * z).masked_fill_(~neg, 0.0).sum((0, 2, 3))  # (G,)
-            gz = torch.where(neg, gh * alpha[:, None, None], gh)
+            if ctx.compiled:
+                gz, galpha, gb = torch.empty_like(gh), alpha.new_empty(G), gh.new_empty((G, T))
+                packed_kernels.prelu_backward(_numpy(gh), _numpy(z), _numpy(alpha), _numpy(gz), _numpy(galpha),
+                                              _numpy(gb))
+            else:
+                neg = z <= 0
+                galpha = (gh * z).masked_fill_(~neg, 0.0).sum((0, 2, 3))  # (G,)
+                gz = torch.where(neg, gh * alpha[:, None, None], gh)
+                gb = gz.sum((0, 3))  # (G, T)
             gW = torch.matmul(gz, K.transpose(-1, -2)).sum(0)  # (G, T, T)
-            gb = gz.sum((0, 3))  # (G, T)
-        return gK, None, ga_s, gW, gb, galpha, gWf, gc, gbf
+        return gK, None, ga_s, gW, gb, galpha, gWf, gc, gbf, None
 
 
-def fused_adjacency(graph, prep: PreparedBatch) -> torch.Tensor:
+def fused_adjacency(graph, prep: PreparedBatch, compiled: bool = False) -> torch.Tensor:
     """``graph`` (a :class:`~sfem_sumo.nets.sfem_gcn.FusedGraph`) on a prepared batch:
-    (B, T, N, N) ``Â`` with ``[b, t, v, w] = Â_t[v, w]``, differentiable in the graph's parameters."""
+    (B, T, N, N) ``Â`` with ``[b, t, v, w] = Â_t[v, w]``, differentiable in the graph's parameters.
+    ``compiled`` (CPU tensors): the normalisation and the elementwise backward in compiled kernels
+    (:mod:`~sfem_sumo.nets.packed_kernels`); else the torch reference."""
     cfg = graph.cfg
     T = cfg.obs_len
     layers = []
@@ -329,7 +417,8 @@ def fused_adjacency(graph, prep: PreparedBatch) -> torch.Tensor:
     if cfg.use_semantic_graph:
         a_s = graph.semantic_graph(prep.class_id)  # (B, N, N), the same at every step
         c = Wf[:, G * T :].sum(1)  # (T,)
-    return _FusedAdjacency.apply(prep.kernels, prep.pair, a_s, W, b, alpha, Wf_d, c, graph.fusion.bias)
+    compiled = compiled and prep.pair.device.type == "cpu"
+    return _FusedAdjacency.apply(prep.kernels, prep.pair, a_s, W, b, alpha, Wf_d, c, graph.fusion.bias, compiled)
 
 
 def _graph_conv(h: torch.Tensor, adj: torch.Tensor, scenes: PackedScenes) -> torch.Tensor:
@@ -345,13 +434,14 @@ def _graph_conv(h: torch.Tensor, adj: torch.Tensor, scenes: PackedScenes) -> tor
     return out.view(-1).index_select(0, idx).view(A, T, C)
 
 
-def _stgcn_block(block: STGCNBlock, x: torch.Tensor, adj: torch.Tensor, scenes: PackedScenes) -> torch.Tensor:
+def _stgcn_block(
+    block: STGCNBlock, x: torch.Tensor, adj: torch.Tensor, scenes: PackedScenes, compiled: bool
+) -> torch.Tensor:
     """:class:`STGCNBlock` on packed features. x: (A, T, C_in) -> (A, T, C_out)."""
-    res = x if block.res_conv is None else _batch_norm(_pointwise(x, block.res_conv), block.res_bn)
+    res = x if block.res_conv is None else _batch_norm(_pointwise(x, block.res_conv), block.res_bn, compiled)
     h = _graph_conv(_pointwise(x, block.gcn), adj, scenes)  # (A, T, C_out)
-    h = block.prelu1(_batch_norm(h, block.bn1))
-    h = _batch_norm(_temporal_apply(h, block.tconv), block.bn2)
-    return block.prelu_out(h + res)
+    h = _batch_norm(h, block.bn1, compiled, prelu=block.prelu1)
+    return _batch_norm(_temporal_apply(h, block.tconv), block.bn2, compiled, res=res, prelu=block.prelu_out)
 
 
 def _txp_conv(conv: torch.nn.Conv2d, x: torch.Tensor, scenes: PackedScenes) -> torch.Tensor:
@@ -385,13 +475,17 @@ def _txpcnn(txp: TXPCNN, x: torch.Tensor, scenes: PackedScenes) -> torch.Tensor:
     return _txp_conv(txp.out, v, scenes)
 
 
-def prepared_forward(model, prep: PreparedBatch) -> torch.Tensor:
+def prepared_forward(model, prep: PreparedBatch, compiled: bool = True) -> torch.Tensor:
     """The network on a :class:`PreparedBatch`. Returns (A, T_pred, 5) packed raw Gaussian
-    parameters (the rows of :meth:`SFEMGCN.forward_padded`'s real agents)."""
-    adj = fused_adjacency(model.graph, prep)  # (B, T, N, N)
+    parameters (the rows of :meth:`SFEMGCN.forward_padded`'s real agents).
+
+    ``compiled`` (CPU tensors): the fused adjacency's elementwise passes and the training batch
+    norms in compiled kernels (:mod:`~sfem_sumo.nets.packed_kernels`); False runs the torch
+    reference (the same function to float rounding, ``tests/test_packed.py``)."""
+    adj = fused_adjacency(model.graph, prep, compiled)  # (B, T, N, N)
     x = prep.vel  # (A, T, 2)
     for block in model.stgcn:
-        x = _stgcn_block(block, x, adj, prep.scenes)  # (A, T, 5)
+        x = _stgcn_block(block, x, adj, prep.scenes, compiled)  # (A, T, 5)
     v = _txpcnn(model.txp, x, prep.scenes)  # (A, T_pred, 5)
     if model.cfg.velocity_residual:  # + constant velocity (or the kinematic prior), every future step
         base = residual_base(prep.vel, prep.scenes.pack(prep.class_id), model.cfg, model.prior_net)  # (A, T_pred or 1, 2)
@@ -401,15 +495,18 @@ def prepared_forward(model, prep: PreparedBatch) -> torch.Tensor:
     return v
 
 
-def packed_forward(model, obs: torch.Tensor, class_id: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+def packed_forward(
+    model, obs: torch.Tensor, class_id: torch.Tensor, mask: torch.Tensor, compiled: bool = True
+) -> torch.Tensor:
     """:meth:`SFEMGCN.forward_padded`'s result, computed on packed agents.
 
     Args:
         model: an :class:`~sfem_sumo.nets.sfem_gcn.SFEMGCN` (its modules and parameters are used).
         obs: (B, T_obs, N, 2) observed positions, data units; class_id, mask: (B, N).
+        compiled: see :func:`prepared_forward`.
 
     Returns:
         (B, T_pred, N, 5) raw Gaussian parameters, zero at padded agents.
     """
     prep = prepare_batch(model.cfg, obs, class_id, mask)
-    return prep.scenes.unpack(prepared_forward(model, prep)).permute(0, 2, 1, 3)  # (B, T_pred, N, 5)
+    return prep.scenes.unpack(prepared_forward(model, prep, compiled)).permute(0, 2, 1, 3)  # (B, T_pred, N, 5)

@@ -1,0 +1,113 @@
+"""The packed pass's compiled kernels (``sfem_sumo.nets.packed_kernels``) against torch: the
+training batch norm (with residual and PReLU) and the fused adjacency, forward and gradients,
+and the whole packed training pass with ``compiled=True`` against ``compiled=False``."""
+
+from __future__ import annotations
+
+import copy
+
+import pytest
+import torch
+import torch.nn.functional as F
+
+from sfem_sumo.nets import packed
+from sfem_sumo.nets.layers import MaskedBatchNorm2d
+from sfem_sumo.nets.sfem_gcn import SFEMGCN, SFEMGCNConfig
+from tests.test_packed import random_batch
+
+
+@pytest.mark.parametrize("with_res", [False, True])
+@pytest.mark.parametrize("with_prelu", [False, True])
+def test_compiled_batch_norm_equals_torch(with_res: bool, with_prelu: bool):
+    g = torch.Generator().manual_seed(0)
+    x0 = torch.randn((37, 8, 5), generator=g, dtype=torch.float64) * 3 + 1
+    res0 = torch.randn((37, 8, 5), generator=g, dtype=torch.float64)
+    gy = torch.randn((37, 8, 5), generator=g, dtype=torch.float64)
+    results = []
+    for compiled in (True, False):
+        torch.manual_seed(1)
+        bn = MaskedBatchNorm2d(5).double().train()
+        with torch.no_grad():
+            bn.weight.uniform_(0.5, 1.5)
+            bn.bias.uniform_(-0.5, 0.5)
+        prelu = torch.nn.PReLU(init=0.3).double() if with_prelu else None
+        x = x0.clone().requires_grad_()
+        res = res0.clone().requires_grad_() if with_res else None
+        y = packed._batch_norm(x, bn, compiled, res=res, prelu=prelu)
+        y.backward(gy)
+        grads = [x.grad, bn.weight.grad, bn.bias.grad]
+        grads += [res.grad] if with_res else []
+        grads += [prelu.weight.grad] if with_prelu else []
+        results.append((y, grads, bn.running_mean.clone(), bn.running_var.clone(), int(bn.num_batches_tracked)))
+    (ya, ga, ma, va, na), (yb, gb, mb, vb, nb) = results
+    assert torch.allclose(ya, yb, atol=1e-12, rtol=1e-12)
+    for a, b in zip(ga, gb):
+        assert torch.allclose(a, b, atol=1e-11, rtol=1e-11)
+    assert torch.allclose(ma, mb, atol=1e-13) and torch.allclose(va, vb, atol=1e-13) and na == nb == 1
+
+
+def test_compiled_batch_norm_backward_against_a_hand_oracle():
+    """One channel, rows x = (0, 2): mean 1, biased variance 1, ``xhat = (−1, 1)·r`` with
+    ``r = 1/sqrt(1 + eps)``; y = xhat (w = 1, b = 0). With gy = (1, 0): Σgy = 1, Σgy·xhat = −r,
+    so ∂L/∂x = r/2·(2·gy − 1 − xhat·(−r)) = r/2·(1 − r², −(1 − r²)): only eps keeps it off 0
+    (a shift of both rows would not change the output)."""
+    eps = 1e-5
+    bn = MaskedBatchNorm2d(1, eps=eps).double().train()
+    x = torch.tensor([[[0.0]], [[2.0]]], dtype=torch.float64, requires_grad=True)  # (A=2, T=1, C=1)
+    y = packed._batch_norm(x, bn, True)
+    y.backward(torch.tensor([[[1.0]], [[0.0]]], dtype=torch.float64))
+    r = 1 / (1.0 + eps) ** 0.5
+    k = r / 2 * (1 - r * r)
+    assert torch.allclose(y.flatten(), torch.tensor([-r, r], dtype=torch.float64), atol=1e-15)
+    assert torch.allclose(x.grad.flatten(), torch.tensor([k, -k], dtype=torch.float64), atol=1e-15, rtol=1e-9)
+    assert torch.allclose(bn.weight.grad, torch.tensor([-r], dtype=torch.float64))
+    assert torch.allclose(bn.bias.grad, torch.tensor([1.0], dtype=torch.float64))
+    assert torch.allclose(bn.running_mean, torch.tensor([0.1], dtype=torch.float64))
+    assert torch.allclose(bn.running_var, torch.tensor([0.9 + 0.1 * 2.0], dtype=torch.float64))  # unbiased var 2
+
+
+@pytest.mark.parametrize("cfg", [SFEMGCNConfig(), SFEMGCNConfig(use_semantic_graph=False),
+                                 SFEMGCNConfig(use_position_graph=False, use_velocity_graph=False),
+                                 SFEMGCNConfig(interaction_radius=12.0)],
+                         ids=["paper", "w/o SG", "semantic only", "radius"])
+def test_compiled_fused_adjacency_equals_torch(cfg: SFEMGCNConfig):
+    torch.manual_seed(2)
+    model = SFEMGCN(cfg).double()
+    b = random_batch(B=5, N=10, seed=3)
+    prep = model.prepare(b.obs.double(), b.class_id, b.mask)
+    g = torch.randn((5, cfg.obs_len, 10, 10), dtype=torch.float64)
+    outs = []
+    for compiled in (True, False):
+        model.zero_grad()
+        adj = packed.fused_adjacency(model.graph, prep, compiled)
+        adj.backward(g)
+        outs.append((adj.detach(), {n: p.grad.clone() for n, p in model.graph.named_parameters() if p.grad is not None}))
+    (adj_a, grads_a), (adj_b, grads_b) = outs
+    assert torch.allclose(adj_a, adj_b, atol=1e-13, rtol=1e-12)
+    assert grads_a.keys() == grads_b.keys() and grads_a
+    for name in grads_a:
+        assert torch.allclose(grads_a[name], grads_b[name], atol=1e-11, rtol=1e-10), name
+
+
+def test_compiled_training_step_equals_the_torch_reference_in_float32():
+    """A whole training step of the paper model, float32 as training runs: outputs, loss,
+    every gradient and the running statistics, compiled against ``compiled=False``."""
+    torch.manual_seed(5)
+    model = SFEMGCN().train()
+    other = copy.deepcopy(model)
+    b = random_batch(B=16, N=12, seed=4, prefix_mask=True)
+    prep = model.prepare(b.obs, b.class_id, b.mask, b.fut)
+    losses = []
+    for net, compiled in ((model, True), (other, False)):
+        raw = packed.prepared_forward(net, prep, compiled)  # (A, T_pred, 5)
+        loss = F.mse_loss(raw, torch.cat([prep.target, prep.target, prep.target[..., :1]], dim=-1))
+        loss.backward()
+        losses.append((raw, loss))
+    (raw_a, loss_a), (raw_b, loss_b) = losses
+    assert torch.allclose(raw_a, raw_b, atol=1e-5, rtol=1e-4)
+    assert torch.allclose(loss_a, loss_b, rtol=1e-5)
+    for (name, pa), pb in zip(model.named_parameters(), other.parameters()):
+        scale = pb.grad.abs().max().clamp(min=1e-3)
+        assert (pa.grad - pb.grad).abs().max() <= 2e-3 * scale, name
+    for (name, ba), bb in zip(model.named_buffers(), other.buffers()):
+        assert torch.allclose(ba.double(), bb.double(), atol=1e-5, rtol=1e-4), name
