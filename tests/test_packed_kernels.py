@@ -18,11 +18,12 @@ from tests.test_packed import random_batch
 
 @pytest.mark.parametrize("with_res", [False, True])
 @pytest.mark.parametrize("with_prelu", [False, True])
-def test_compiled_batch_norm_equals_torch(with_res: bool, with_prelu: bool):
+@pytest.mark.parametrize("steps", [8, 3])  # 37·3 rows leave a tail after the last stretch of 8 rows
+def test_compiled_batch_norm_equals_torch(with_res: bool, with_prelu: bool, steps: int):
     g = torch.Generator().manual_seed(0)
-    x0 = torch.randn((37, 8, 5), generator=g, dtype=torch.float64) * 3 + 1
-    res0 = torch.randn((37, 8, 5), generator=g, dtype=torch.float64)
-    gy = torch.randn((37, 8, 5), generator=g, dtype=torch.float64)
+    x0 = torch.randn((37, steps, 5), generator=g, dtype=torch.float64) * 3 + 1
+    res0 = torch.randn((37, steps, 5), generator=g, dtype=torch.float64)
+    gy = torch.randn((37, steps, 5), generator=g, dtype=torch.float64)
     results = []
     for compiled in (True, False):
         torch.manual_seed(1)

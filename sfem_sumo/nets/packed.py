@@ -96,29 +96,27 @@ class _CompiledBatchNorm(torch.autograd.Function):
     def forward(ctx, x, weight, bias, eps, res, slope):
         x = x.contiguous()
         M, C = x.shape
-        y, xhat, pre = torch.empty_like(x), torch.empty_like(x), torch.empty_like(x)
+        res = x.new_empty((0, C)) if res is None else res.contiguous()
+        y = torch.empty_like(x)
         mean, var = x.new_empty(C), x.new_empty(C)
-        no_res = x.new_empty((0, C))
         slope_value = 1.0 if slope is None else float(slope)
-        packed_kernels.batch_norm_train(_numpy(x), _numpy(weight), _numpy(bias), float(eps),
-                                        _numpy(no_res if res is None else res.contiguous()), slope_value, _numpy(y),
-                                        _numpy(xhat), _numpy(pre), _numpy(mean), _numpy(var))
-        ctx.save_for_backward(xhat, pre, var, weight)
-        ctx.eps, ctx.slope_value = float(eps), slope_value
-        ctx.has_res, ctx.has_slope = res is not None, slope is not None
+        packed_kernels.batch_norm_train(_numpy(x), _numpy(weight), _numpy(bias), float(eps), _numpy(res), slope_value,
+                                        _numpy(y), _numpy(mean), _numpy(var))
+        ctx.save_for_backward(x, res, mean, var, weight, bias)
+        ctx.eps, ctx.slope_value, ctx.has_slope = float(eps), slope_value, slope is not None
         ctx.mark_non_differentiable(mean, var)
         return y, mean, var
 
     @staticmethod
     def backward(ctx, gy, _gmean, _gvar):
-        xhat, pre, var, weight = ctx.saved_tensors
+        x, res, mean, var, weight, bias = ctx.saved_tensors
         gy = gy.contiguous()
         gx, gpre = torch.empty_like(gy), torch.empty_like(gy)
         gw, gb = torch.empty_like(weight), torch.empty_like(weight)
-        gslope = packed_kernels.batch_norm_backward(_numpy(gy), _numpy(xhat), _numpy(pre), _numpy(var), _numpy(weight),
-                                                    ctx.eps, ctx.slope_value, _numpy(gx), _numpy(gpre), _numpy(gw),
-                                                    _numpy(gb))
-        g_res = gpre if ctx.has_res else None
+        gslope = packed_kernels.batch_norm_backward(
+            _numpy(gy), _numpy(x), _numpy(res), _numpy(mean), _numpy(var), _numpy(weight), _numpy(bias), ctx.eps,
+            ctx.slope_value, _numpy(gx), _numpy(gpre), _numpy(gw), _numpy(gb))
+        g_res = gpre if res.shape[0] else None
         g_slope = weight.new_full((1,), gslope) if ctx.has_slope else None
         return gx, gw, gb, None, g_res, g_slope
 

@@ -1,23 +1,27 @@
 """Compiled kernels of the packed training pass (numba, one thread), forward and backward.
 
 :mod:`sfem_sumo.nets.packed` keeps SFEM-GCN's per-agent tensors packed ``(A, T, C)`` with
-``C = 5`` channels. Two of its operations cost far more in torch than their arithmetic, because
-the tensors are thin (a few thousand agents, five channels):
+``C = 5`` channels, and its fused adjacency ``(B, T, N, N)``. Some of its operations cost far
+more in torch than their arithmetic, because the tensors are thin or the chain of elementwise
+operations is long:
 
-- the graph aggregation ``out[w] = Σ_v Â_t[v, w] h[v]`` within each scene: in torch a scatter
-  into ``(B·T, C, N)``, ``B·T`` tiny matrix products (``bmm`` with 5×N×N blocks runs at ~1
-  GFLOP/s) and a gather back, and twice that in the backward pass;
-  :func:`graph_aggregate` and :func:`graph_aggregate_backward` read the packed agents in place;
+- the fused adjacency's normalisation and the elementwise part of its backward pass (a dozen
+  torch passes over ``(B, T, N, N)`` each): :func:`normalise_adjacency`,
+  :func:`adjacency_backward` and :func:`prelu_backward` (the linear maps over time, the softplus
+  and the sigmoid stay in torch: its matrix products and vectorised ``exp``/``log1p`` are faster
+  than numba's scalar ones);
 - batch normalisation over ``(A·T, C)``: ``F.batch_norm`` on a 2-D input with 5 channels took
   ~250 µs forward and ~225 µs backward for 8,192 rows; :func:`batch_norm_train` and
-  :func:`batch_norm_backward` take one or two passes.
+  :func:`batch_norm_backward` (with the PReLU and the residual that follow it in a block) take
+  a few contiguous passes.
+
+The graph aggregation stays in torch (``bmm``): a numba version was about twice as slow.
 
 The kernels write into arrays the caller allocates (so they work for float32 and float64 alike:
 numba compiles one version per dtype) and sum in float64. ``tests/test_packed_kernels.py`` checks
-them against loop oracles and the torch reference pass (``prepared_forward(..., compiled=False)``).
-
-Scenes are given as ``starts`` (B + 1,) int64, the first packed agent of each scene (packed agents
-are in scene order), and ``slot`` (A,) int64, each agent's slot in its padded scene.
+them against a hand-computed case and the torch reference pass
+(``prepared_forward(..., compiled=False)``); ``tests/test_packed.py`` checks the compiled pass
+against the padded reference model.
 """
 
 from __future__ import annotations
@@ -26,74 +30,189 @@ import numpy as np
 from numba import njit
 
 
+# Batch norm over (M, C) rows with few channels (C = 5): a loop over channels strides through
+# memory and each per-channel sum is one long chain of dependent additions (~4 ns per element).
+# The kernels below read the rows ``ROWS_PER_LANE`` at a time as one contiguous stretch of
+# ``L = ROWS_PER_LANE·C`` numbers, keep one partial sum per position ``j`` of the stretch (the
+# channel of position j is ``j % C``), and fold the L partial sums into C at the end: the inner
+# loops are contiguous, independent and vectorise (~0.7 ns per element). Rows past the last full
+# stretch are done one by one.
+ROWS_PER_LANE = 8
+
+
 @njit(cache=True, nogil=True)
-def batch_norm_train(x, weight, bias, eps, res, slope, y, xhat, pre, mean, var):
+def _fold(partial, C):
+    """(L,) partial sums by stretch position -> (C,) sums by channel (position j is channel j % C)."""
+    out = np.zeros(C)
+    for j in range(partial.shape[0]):
+        out[j % C] += partial[j]
+    return out
+
+
+@njit(cache=True, nogil=True)
+def _lanes(per_channel, L, dtype):
+    """(C,) per-channel values -> (L,) per stretch position, in ``dtype``."""
+    C = per_channel.shape[0]
+    out = np.empty(L, dtype=dtype)
+    for j in range(L):
+        out[j] = per_channel[j % C]
+    return out
+
+
+@njit(cache=True, nogil=True, fastmath=True)
+def _channel_sums(x, centre):
+    """(C,) float64 ``Σ_rows (x − centre)`` and ``Σ_rows (x − centre)²`` of x (M, C)."""
+    M, C = x.shape
+    L = ROWS_PER_LANE * C
+    n_full = M // ROWS_PER_LANE
+    flat = x.reshape(M * C)
+    centre_l = _lanes(centre, L, np.float64)
+    s1 = np.zeros(L)
+    s2 = np.zeros(L)
+    for blk in range(n_full):
+        base = blk * L
+        for j in range(L):
+            d = flat[base + j] - centre_l[j]
+            s1[j] += d
+            s2[j] += d * d
+    t1, t2 = _fold(s1, C), _fold(s2, C)
+    for m in range(n_full * ROWS_PER_LANE, M):
+        for c in range(C):
+            d = x[m, c] - centre[c]
+            t1[c] += d
+            t2[c] += d * d
+    return t1, t2
+
+
+@njit(cache=True, nogil=True, fastmath=True)
+def batch_norm_train(x, weight, bias, eps, res, slope, y, mean, var):
     """Batch normalisation with batch statistics over the rows of ``x`` (M, C), then optionally a
-    residual and a PReLU: ``y = PReLU_slope(xhat·weight + bias + res)``.
+    residual and a PReLU: ``y = PReLU_slope((x − mean)/sqrt(var + eps)·weight + bias + res)``.
 
     Args:
-        x: (M, C); weight, bias: (C,); eps: the variance's offset.
+        x: (M, C) contiguous; weight, bias: (C,); eps: the variance's offset.
         res: (M, C) added before the PReLU, or (0, C) for none.
         slope: the PReLU's slope (1.0: no activation).
-        y, xhat, pre: (M, C), overwritten: the output, ``(x − mean)/sqrt(var + eps)`` and the
-            PReLU's input.
+        y: (M, C), overwritten with the output.
         mean, var: (C,), overwritten with the batch's mean and biased variance (the caller
             updates the running statistics).
+
+    The mean comes from a first pass and the variance from the second, centred on it (two
+    passes, as torch's batch norm), summed in float64.
     """
     M, C = x.shape
-    residual = res.shape[0] > 0
+    L = ROWS_PER_LANE * C
+    n_full = M // ROWS_PER_LANE
+    total, _ = _channel_sums(x, np.zeros(C))
+    mu = total / M
+    shift, square = _channel_sums(x, mu)
+    v = (square - shift * shift / M) / M  # the centred second moment (the shift term is ~0)
+    scale_c = np.empty(C)
+    offset_c = np.empty(C)
     for c in range(C):
-        s = 0.0
-        for m in range(M):
-            s += x[m, c]
-        mu = s / M
-        q = 0.0
-        for m in range(M):
-            d = x[m, c] - mu
-            q += d * d
-        v = q / M
-        inv = 1.0 / np.sqrt(v + eps)
-        mean[c] = mu
-        var[c] = v
-        w, b0 = weight[c], bias[c]
-        for m in range(M):
-            n = (x[m, c] - mu) * inv
-            xhat[m, c] = n
-            p = n * w + b0
+        mean[c] = mu[c]
+        var[c] = v[c]
+        inv = 1.0 / np.sqrt(v[c] + eps)
+        scale_c[c] = inv * weight[c]
+        offset_c[c] = bias[c] - mu[c] * inv * weight[c]
+    scale, offset = _lanes(scale_c, L, x.dtype), _lanes(offset_c, L, x.dtype)
+    residual = res.shape[0] > 0
+    flat, out = x.reshape(M * C), y.reshape(M * C)
+    res_flat = res.reshape(res.shape[0] * C)
+    zero = x.dtype.type(0.0)
+    for blk in range(n_full):
+        base = blk * L
+        for j in range(L):
+            p = flat[base + j] * scale[j] + offset[j]
+            if residual:
+                p += res_flat[base + j]
+            out[base + j] = max(p, zero) + slope * min(p, zero)
+    for m in range(n_full * ROWS_PER_LANE, M):
+        for c in range(C):
+            p = x[m, c] * scale[c] + offset[c]
             if residual:
                 p += res[m, c]
-            pre[m, c] = p
-            y[m, c] = p if p > 0 else p * slope
+            y[m, c] = max(p, zero) + slope * min(p, zero)
 
 
-@njit(cache=True, nogil=True)
-def batch_norm_backward(gy, xhat, pre, var, weight, eps, slope, grad_x, grad_pre, grad_weight, grad_bias):
+@njit(cache=True, nogil=True, fastmath=True)
+def batch_norm_backward(gy, x, res, mean, var, weight, bias, eps, slope, grad_x, grad_pre, grad_weight, grad_bias):
     """The gradients of :func:`batch_norm_train` for the upstream gradient ``gy`` (M, C).
 
-    Writes ``grad_pre`` (M, C) (the PReLU's input gradient, which is also the residual's),
-    ``grad_x = w·inv/M · (M·g − Σg − xhat·Σ(g·xhat))`` with ``g = grad_pre``,
-    ``grad_weight = Σ g·xhat``, ``grad_bias = Σ g`` (C,); returns the slope's gradient
-    ``Σ gy·pre`` where ``pre ≤ 0``.
+    Recomputes the PReLU's input ``pre`` and ``xhat = (x − mean)/sqrt(var + eps)`` from ``x``,
+    ``res`` and the statistics. Writes ``grad_pre`` (M, C) (``gy`` through the PReLU: also the
+    residual's gradient), ``grad_x = w·inv/M · (M·g − Σg − xhat·Σ(g·xhat))`` with
+    ``g = grad_pre``, ``grad_weight = Σ g·xhat`` and ``grad_bias = Σ g`` (C,); returns the slope's
+    gradient ``Σ gy·pre`` over ``pre ≤ 0``.
     """
-    M, C = gy.shape
-    gslope = 0.0
+    M, C = x.shape
+    L = ROWS_PER_LANE * C
+    n_full = M // ROWS_PER_LANE
+    inv_c = np.empty(C)
+    scale_c = np.empty(C)
+    offset_c = np.empty(C)
     for c in range(C):
-        sg = 0.0
-        sgx = 0.0
-        for m in range(M):
+        inv_c[c] = 1.0 / np.sqrt(var[c] + eps)
+        scale_c[c] = inv_c[c] * weight[c]
+        offset_c[c] = bias[c] - mean[c] * inv_c[c] * weight[c]
+    scale, offset = _lanes(scale_c, L, np.float64), _lanes(offset_c, L, np.float64)
+    inv, mu = _lanes(inv_c, L, np.float64), _lanes(mean.astype(np.float64), L, np.float64)
+    residual = res.shape[0] > 0
+    flat, gflat, pflat = x.reshape(M * C), gy.reshape(M * C), grad_pre.reshape(M * C)
+    res_flat = res.reshape(res.shape[0] * C)
+    s_g = np.zeros(L)
+    s_gx = np.zeros(L)
+    s_slope = np.zeros(L)
+    for blk in range(n_full):
+        base = blk * L
+        for j in range(L):
+            xv = flat[base + j]
+            p = xv * scale[j] + offset[j]
+            if residual:
+                p += res_flat[base + j]
+            g = gflat[base + j]
+            neg = p <= 0.0
+            s_slope[j] += g * p if neg else 0.0
+            g = g * slope if neg else g
+            pflat[base + j] = g
+            s_g[j] += g
+            s_gx[j] += g * (xv - mu[j]) * inv[j]
+    sg, sgx = _fold(s_g, C), _fold(s_gx, C)
+    gslope = 0.0
+    for j in range(L):
+        gslope += s_slope[j]
+    for m in range(n_full * ROWS_PER_LANE, M):
+        for c in range(C):
+            p = x[m, c] * scale_c[c] + offset_c[c]
+            if residual:
+                p += res[m, c]
             g = gy[m, c]
-            p = pre[m, c]
-            if p <= 0:
+            if p <= 0.0:
                 gslope += g * p
                 g = g * slope
             grad_pre[m, c] = g
-            sg += g
-            sgx += g * xhat[m, c]
-        grad_weight[c] = sgx
-        grad_bias[c] = sg
-        k = weight[c] / np.sqrt(var[c] + eps) / M
-        for m in range(M):
-            grad_x[m, c] = k * (M * grad_pre[m, c] - sg - xhat[m, c] * sgx)
+            sg[c] += g
+            sgx[c] += g * (x[m, c] - mean[c]) * inv_c[c]
+    # grad_x = k (M g − Σg − xhat Σg·xhat) = (kM) g + (−k inv Σg·xhat) x + k (inv Σg·xhat · mean − Σg)
+    a_c = np.empty(C)
+    b_c = np.empty(C)
+    d_c = np.empty(C)
+    for c in range(C):
+        grad_weight[c] = sgx[c]
+        grad_bias[c] = sg[c]
+        k = weight[c] * inv_c[c] / M
+        a_c[c] = k * M
+        b_c[c] = -k * inv_c[c] * sgx[c]
+        d_c[c] = k * (inv_c[c] * sgx[c] * mean[c] - sg[c])
+    a, b, d = _lanes(a_c, L, x.dtype), _lanes(b_c, L, x.dtype), _lanes(d_c, L, x.dtype)
+    out = grad_x.reshape(M * C)
+    for blk in range(n_full):
+        base = blk * L
+        for j in range(L):
+            out[base + j] = a[j] * pflat[base + j] + b[j] * flat[base + j] + d[j]
+    for m in range(n_full * ROWS_PER_LANE, M):
+        for c in range(C):
+            grad_x[m, c] = a_c[c] * grad_pre[m, c] + b_c[c] * x[m, c] + d_c[c]
     return gslope
 
 
