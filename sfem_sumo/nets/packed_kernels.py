@@ -29,7 +29,6 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-
 # Batch norm over (M, C) rows with few channels (C = 5): a loop over channels strides through
 # memory and each per-channel sum is one long chain of dependent additions (~4 ns per element).
 # The kernels below read the rows ``ROWS_PER_LANE`` at a time as one contiguous stretch of
