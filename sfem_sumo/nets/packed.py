@@ -213,9 +213,8 @@ class PreparedBatch:
     Attributes:
         scenes: the packed-agent index maps.
         vel: (A, T_obs, 2) packed per-step displacements, model units (first step 0).
-        kernels: (B, N, N, G, T_obs) the ``1/d`` kernels of the G distance graphs in use
-            (position, velocity; masked to real pairs within the radius), pair-major, or None
-            when G = 0.
+        kernels: (G, T_obs, B, N, N) the ``1/d`` kernels of the G distance graphs in use
+            (position, velocity; masked to real pairs within the radius), or None when G = 0.
         pair: (B, 1, N, N) float, 1 for real pairs (within the radius when one is set).
         class_id, mask: (B, N) the batch's class ids and agent mask.
         target: (A, T_pred, 2) packed true future displacements, model units, or None
@@ -296,8 +295,8 @@ def prepare_batch(
     return PreparedBatch(
         scenes=scenes,
         vel=scenes.pack(vel.permute(0, 2, 1, 3)),  # (A, T, 2)
-        # pair-major, so that the graphs' linear maps over time are single matrix products
-        kernels=torch.stack(kernels, dim=-1).permute(0, 2, 3, 4, 1).contiguous() if kernels else None,  # (B, N, N, G, T)
+        # time-major over all pairs, so that the graphs' linear maps over time are single matrix products
+        kernels=torch.stack(kernels).transpose(1, 2).contiguous() if kernels else None,  # (G, T, B, N, N)
         pair=pair.to(pos.dtype),
         class_id=class_id,
         mask=mask,
@@ -310,17 +309,19 @@ class _FusedAdjacency(torch.autograd.Function):
     ``f = Σ_g Wf_g PReLU_g(W_g k_g + b_g) + c·A^s + bf`` (all linear maps over the time axis),
     forward and analytic backward.
 
-    The pair-level tensors are pair-major, rows ``p = (b, i, j)`` (P = B·N·N): the G graphs'
-    linear maps are one product with the block-diagonal ``(G·T, G·T)`` matrix of the ``W_g``, the
-    fusion one product with ``Wf``, and their gradients single products too. The output is laid
-    out ``(B, T, N, N)`` for the graph aggregation.
+    The pair-level tensors are time-major over all pairs, ``(G·T, P)`` and ``(T, P)`` with
+    columns ``p = (b, i, j)`` (P = B·N·N): the G graphs' linear maps are one product with the
+    block-diagonal ``(G·T, G·T)`` matrix of the ``W_g``, the fusion one product with ``Wf``, and
+    their gradients single products too, all with the long axis where BLAS wants it (a
+    ``(P, 8) @ (8, 16)`` product ran ~3x slower than its transpose). The output is laid out
+    ``(B, T, N, N)`` for the graph aggregation.
 
-    Inputs: kernels (B, N, N, G, T) data or None; pair (B, 1, N, N) float; a_s (B, N, N) or None;
+    Inputs: kernels (G, T, B, N, N) data or None; pair (B, 1, N, N) float; a_s (B, N, N) or None;
     W (G, T, T), b (G, T), alpha (G,) the distance graphs' linear layers and PReLU slopes;
     Wf (T, G·T) their fusion columns; c (T,) the semantic column sums (``A^s`` is the same at
-    every step) or None; bf (T,); ``compiled``: the normalisation and the elementwise part of
-    the backward pass in compiled kernels (:mod:`~sfem_sumo.nets.packed_kernels`) instead of
-    torch. Output (B, T, N, N), ``[b, t, v, w] = Â_t[v, w]``.
+    every step) or None; bf (T,); ``compiled``: the PReLUs, the normalisation and the elementwise
+    part of the backward pass in compiled kernels (:mod:`~sfem_sumo.nets.packed_kernels`)
+    instead of torch. Output (B, T, N, N), ``[b, t, v, w] = Â_t[v, w]``.
 
     Backward, with ``g = ∂L/∂Â``, ``d = Λ^{-1/2}``, ``u_i = Σ_k (g∘Â)_{ik} + Σ_k (g∘Â)_{ki}``:
     ``∂L/∂a_{ij} = d_i (g_{ij} d_j - ½ d_i u_i)``; ``∂L/∂f = ∂L/∂a · σ(f) · pair``; then the
@@ -335,23 +336,27 @@ class _FusedAdjacency(torch.autograd.Function):
         Kf = z = h = alpha_t = None
         if kernels is not None:
             G = W.shape[0]
-            Kf = kernels.view(P, G * T)
-            alpha_t = alpha.repeat_interleave(T)  # (G·T,) each graph's slope on its T columns
-            z = torch.addmm(b.reshape(G * T), Kf, torch.block_diag(*W).t())  # (P, G·T)
-            h = F.prelu(z, alpha_t)
-            f = torch.addmm(bf, h, Wf.t())  # (P, T)
+            Kf = kernels.view(G * T, P)
+            alpha_t = alpha.repeat_interleave(T)  # (G·T,) each graph's slope on its T rows
+            z = torch.addmm(b.reshape(G * T, 1), torch.block_diag(*W), Kf)  # (G·T, P)
+            if compiled:
+                h = torch.empty_like(z)
+                packed_kernels.prelu_rows(_numpy(z), _numpy(alpha_t), _numpy(h))
+            else:
+                h = torch.where(z > 0, z, z * alpha_t[:, None])
+            f = torch.addmm(bf[:, None], Wf, h)  # (T, P)
         else:
-            f = bf.expand(P, T).clone()
+            f = bf[:, None].expand(T, P).clone()
         if a_s is not None:
-            f.addr_(a_s.reshape(P), c)
-        sig = torch.sigmoid(f)  # (P, T)
+            f.addr_(c, a_s.reshape(P))
+        sig = torch.sigmoid(f)  # (T, P)
         sp = F.softplus(f)
         if compiled:
             adj, d = sp.new_empty((B, T, N, N)), sp.new_empty((B, T, N))
-            packed_kernels.normalise_adjacency(_numpy(sp.view(B, N, N, T)), _numpy(pair.contiguous().view(B, N, N)),
+            packed_kernels.normalise_adjacency(_numpy(sp.view(T, B, N, N)), _numpy(pair.contiguous().view(B, N, N)),
                                                _numpy(adj), _numpy(d))
         else:
-            a = (sp * pair.reshape(P, 1)).view(B, N, N, T).permute(0, 3, 1, 2).contiguous()  # (B, T, N, N) >= 0
+            a = (sp.view(T, B, N, N) * pair.view(1, B, N, N)).transpose(0, 1).contiguous()  # (B, T, N, N) >= 0
             a.diagonal(dim1=-2, dim2=-1).add_(1.0)
             d = a.sum(-1).rsqrt_()  # (B, T, N)
             adj = a.mul_(d[..., :, None]).mul_(d[..., None, :])
@@ -365,39 +370,39 @@ class _FusedAdjacency(torch.autograd.Function):
         B, T, N, _ = adj.shape
         P = B * N * N
         if ctx.compiled:
-            gf, gbf, gc = g.new_empty((P, T)), g.new_empty(T), g.new_empty(T)
+            gf, gbf, gc = g.new_empty((T, P)), g.new_empty(T), g.new_empty(T)
             no_semantic = g.new_empty((0, 0, 0))
             packed_kernels.adjacency_backward(
-                _numpy(g.contiguous()), _numpy(adj), _numpy(d), _numpy(sig.view(B, N, N, T)),
+                _numpy(g.contiguous()), _numpy(adj), _numpy(d), _numpy(sig.view(T, B, N, N)),
                 _numpy(pair.contiguous().view(B, N, N)), _numpy(no_semantic if a_s is None else a_s.contiguous()),
-                _numpy(gf.view(B, N, N, T)), _numpy(gbf), _numpy(gc))
+                _numpy(gf.view(T, B, N, N)), _numpy(gbf), _numpy(gc))
         else:
             Gm = g * adj
             u = Gm.sum(-1).add_(Gm.sum(-2))  # (B, T, N)
             ga = (g * d[..., None, :]).sub_((0.5 * d * u)[..., :, None]).mul_(d[..., :, None])  # (B, T, N, N)
-            gf = ga.permute(0, 2, 3, 1).reshape(P, T).mul_(sig).mul_(pair.reshape(P, 1))  # (P, T) ∂L/∂f
-            gbf = gf.sum(0)
-            gc = None if a_s is None else torch.mv(gf.t(), a_s.reshape(P))
+            gf = ga.transpose(0, 1).reshape(T, P).mul_(sig).mul_(pair.view(1, P))  # (T, P) ∂L/∂f
+            gbf = gf.sum(1)
+            gc = None if a_s is None else torch.mv(gf, a_s.reshape(P))
         ga_s = gW = gb = galpha = gWf = None
         if a_s is not None:
-            ga_s = torch.mv(gf, c).view(B, N, N)
+            ga_s = torch.mv(gf.t(), c).view(B, N, N)
         else:
             gc = None
         if Kf is not None:
-            GT = Kf.shape[1]
+            GT = Kf.shape[0]
             G = GT // T
-            gWf = torch.mm(gf.t(), h)  # (T, G·T)
-            gh = torch.mm(gf, Wf)  # (P, G·T)
+            gWf = torch.mm(gf, h.t())  # (T, G·T)
+            gh = torch.mm(Wf.t(), gf)  # (G·T, P)
             if ctx.compiled:
                 gz, galpha, gb = torch.empty_like(gh), gh.new_empty(G), gh.new_empty(GT)
                 packed_kernels.prelu_backward(_numpy(gh), _numpy(z), _numpy(alpha_t), _numpy(gz), _numpy(galpha),
                                               _numpy(gb), T)
             else:
                 neg = z <= 0
-                galpha = (gh * z).masked_fill_(~neg, 0.0).sum(0).view(G, T).sum(1)  # (G,)
-                gz = torch.where(neg, gh * alpha_t, gh)
-                gb = gz.sum(0)  # (G·T,)
-            gW_full = torch.mm(gz.t(), Kf)  # (G·T, G·T): the diagonal blocks are the W_g's gradients
+                galpha = (gh * z).masked_fill_(~neg, 0.0).sum(1).view(G, T).sum(1)  # (G,)
+                gz = torch.where(neg, gh * alpha_t[:, None], gh)
+                gb = gz.sum(1)  # (G·T,)
+            gW_full = torch.mm(gz, Kf.t())  # (G·T, G·T): the diagonal blocks are the W_g's gradients
             gW = torch.stack([gW_full[k * T:(k + 1) * T, k * T:(k + 1) * T] for k in range(G)])  # (G, T, T)
             gb = gb.view(G, T)
         return None, None, ga_s, gW, gb, galpha, gWf, gc, gbf, None

@@ -215,31 +215,39 @@ def batch_norm_backward(gy, x, res, mean, var, weight, bias, eps, slope, grad_x,
     return gslope
 
 
+@njit(cache=True, nogil=True, fastmath=True)
+def prelu_rows(z, alpha_rows, h):
+    """``h = PReLU(z)`` with one slope per row: z, h (R, P); alpha_rows (R,)."""
+    R, P = z.shape
+    zero = z.dtype.type(0.0)
+    for r in range(R):
+        a = alpha_rows[r]
+        for p in range(P):
+            x = z[r, p]
+            h[r, p] = max(x, zero) + a * min(x, zero)
+
+
 @njit(cache=True, nogil=True)
 def normalise_adjacency(sp, pair, adj, d):
     """The fused adjacency's normalisation ``Â = Λ^{-1/2}(softplus(f)·pair + I)Λ^{-1/2}``.
 
     Args:
-        sp: (B, N, N, T) ``softplus(f)``, pair-major; pair: (B, N, N) 1 for real pairs, else 0.
+        sp: (T, B, N, N) ``softplus(f)``; pair: (B, N, N) 1 for real pairs, else 0.
         adj: (B, T, N, N), overwritten with ``Â``; d: (B, T, N), overwritten with
             ``Λ^{-1/2}`` (row sums of ``softplus(f)·pair + I`` to the power −½).
     """
-    B, N, _, T = sp.shape
+    T, B, N, _ = sp.shape
     for b in range(B):
-        for i in range(N):
-            for t in range(T):
-                d[b, t, i] = 1.0
-            for j in range(N):
-                m = pair[b, i, j]
-                for t in range(T):
-                    d[b, t, i] += sp[b, i, j, t] * m
-            for t in range(T):
-                d[b, t, i] = 1.0 / np.sqrt(d[b, t, i])
-        for t in range(T):  # written in the output's order (the reads stride by T, within cache)
+        for t in range(T):
+            for i in range(N):
+                s = 1.0
+                for j in range(N):
+                    s += sp[t, b, i, j] * pair[b, i, j]
+                d[b, t, i] = 1.0 / np.sqrt(s)
             for i in range(N):
                 di = d[b, t, i]
                 for j in range(N):
-                    a = sp[b, i, j, t] * pair[b, i, j]
+                    a = sp[t, b, i, j] * pair[b, i, j]
                     if i == j:
                         a += 1.0
                     adj[b, t, i, j] = a * di * d[b, t, j]
@@ -250,64 +258,63 @@ def adjacency_backward(g, adj, d, sig, pair, a_s, gf, gbf, gc):
     """The gradient of :func:`normalise_adjacency` (and the softplus before it) for ``g = ∂L/∂Â``.
 
     With ``u_i = Σ_k (g∘Â)_{ik} + Σ_k (g∘Â)_{ki}``: ``∂L/∂f_{ij} = d_i (g_{ij} d_j − ½ d_i u_i)
-    σ(f_{ij}) pair_{ij}``, written pair-major to ``gf`` (B, N, N, T). Also writes
-    ``gbf[t] = Σ ∂L/∂f`` (T,) and, when ``a_s`` (B, N, N) has rows (it is (0, 0, 0) without the
-    semantic graph), ``gc[t] = Σ ∂L/∂f · A^s`` (T,).
+    σ(f_{ij}) pair_{ij}``, written to ``gf`` (T, B, N, N). Also writes ``gbf[t] = Σ ∂L/∂f`` (T,)
+    and, when ``a_s`` (B, N, N) has rows (it is (0, 0, 0) without the semantic graph),
+    ``gc[t] = Σ ∂L/∂f · A^s`` (T,).
 
-    g, adj: (B, T, N, N); d: (B, T, N); sig: (B, N, N, T) ``σ(f)``; pair: (B, N, N).
+    g, adj: (B, T, N, N); d: (B, T, N); sig: (T, B, N, N) ``σ(f)``; pair: (B, N, N).
     """
     B, T, N, _ = g.shape
     semantic = a_s.shape[0] > 0
-    u = np.empty((T, N), dtype=np.float64)
-    sb = np.zeros(T, dtype=np.float64)
-    sc = np.zeros(T, dtype=np.float64)
-    for b in range(B):
-        u[:, :] = 0.0
-        for t in range(T):
+    u = np.empty(N, dtype=np.float64)
+    for t in range(T):
+        sb = 0.0
+        sc = 0.0
+        for b in range(B):
+            u[:] = 0.0
             for i in range(N):
                 for j in range(N):
                     m = g[b, t, i, j] * adj[b, t, i, j]
-                    u[t, i] += m
-                    u[t, j] += m
-        for i in range(N):
-            for j in range(N):
-                m = pair[b, i, j]
-                s_ij = a_s[b, i, j] if semantic else 0.0
-                for t in range(T):
-                    di = d[b, t, i]
-                    v = di * (g[b, t, i, j] * d[b, t, j] - 0.5 * di * u[t, i]) * sig[b, i, j, t] * m
-                    gf[b, i, j, t] = v
-                    sb[t] += v
-                    sc[t] += v * s_ij
-    for t in range(T):
-        gbf[t] = sb[t]
-        gc[t] = sc[t]
+                    u[i] += m
+                    u[j] += m
+            for i in range(N):
+                di = d[b, t, i]
+                half = 0.5 * di * u[i]
+                for j in range(N):
+                    v = di * (g[b, t, i, j] * d[b, t, j] - half) * sig[t, b, i, j] * pair[b, i, j]
+                    gf[t, b, i, j] = v
+                    sb += v
+                    if semantic:
+                        sc += v * a_s[b, i, j]
+        gbf[t] = sb
+        gc[t] = sc
 
 
 @njit(cache=True, nogil=True, fastmath=True)
-def prelu_backward(gh, z, alpha_t, gz, galpha, gb, T):
-    """The gradient through ``h = PReLU(z)`` with one slope per graph, pair-major.
+def prelu_backward(gh, z, alpha_rows, gz, galpha, gb, T):
+    """The gradient through :func:`prelu_rows` with one slope per graph (T rows each).
 
     Args:
-        gh, z: (P, G·T) upstream gradient and the PReLU's input (graph g on columns g·T..g·T+T−1).
-        alpha_t: (G·T,) each column's slope; T: steps per graph.
-        gz: (P, G·T), overwritten with ``∂L/∂z``; galpha: (G,) ``Σ gh·z`` where z ≤ 0;
+        gh, z: (G·T, P) upstream gradient and the PReLU's input (graph g on rows g·T..g·T+T−1).
+        alpha_rows: (G·T,) each row's slope; T: rows per graph.
+        gz: (G·T, P), overwritten with ``∂L/∂z``; galpha: (G,) ``Σ gh·z`` where z ≤ 0;
         gb: (G·T,) ``Σ_p ∂L/∂z`` (the linear layers' bias gradients).
     """
-    P, GT = gh.shape
-    s_alpha = np.zeros(GT)
-    s_b = np.zeros(GT)
-    for p in range(P):
-        for q in range(GT):
-            x = z[p, q]
-            y = gh[p, q]
-            neg = x <= 0
-            s_alpha[q] += y * x if neg else 0.0
-            v = y * alpha_t[q] if neg else y
-            gz[p, q] = v
-            s_b[q] += v
+    R, P = gh.shape
     for g in range(galpha.shape[0]):
         galpha[g] = 0.0
-    for q in range(GT):
-        galpha[q // T] += s_alpha[q]
-        gb[q] = s_b[q]
+    zero = z.dtype.type(0.0)
+    for r in range(R):
+        a = alpha_rows[r]
+        s_alpha = 0.0
+        s_b = 0.0
+        for p in range(P):
+            x = z[r, p]
+            y = gh[r, p]
+            neg = min(x, zero)  # z where z <= 0, else 0 (z = 0 contributes 0 either way)
+            v = y * a if x <= zero else y
+            s_alpha += y * neg
+            gz[r, p] = v
+            s_b += v
+        galpha[r // T] += s_alpha
+        gb[r] = s_b
