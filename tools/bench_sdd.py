@@ -7,8 +7,9 @@ Measures, in one process (so the ratios are fair on a noisy machine):
      weights, with the machine's load average before each epoch:
      - ``padded``: the padded reference pass (``SFEMGCN.forward_padded``), batches collated at
        each step (the training loop before pinned batches);
-     - ``previous``: the packed pass of ``--previous-rev`` (loaded from git), batches collated
-       at each step: training as it was at that revision;
+     - ``previous``: the packed pass of ``--previous-rev`` (loaded from git): training as it was
+       at that revision (on batches prepared once where that revision has ``prepare_batch``,
+       else collated at each step);
      - ``torch``: training as it is, but the packed pass all in torch
        (``prepared_forward(..., compiled=False)``: no compiled kernels), i.e. before 2026-12-18;
      - ``new``: training as it is (``sfem_sumo.train``): batches built once per run
@@ -22,7 +23,7 @@ Measures, in one process (so the ratios are fair on a noisy machine):
 
 Usage: .venv/bin/python tools/bench_sdd.py [--sdd ../shared/sdd] [--checkpoint model/sfem_gcn_sdd.pt]
                                            [--threads 1,2] [--rounds 1] [--scenes 300] [--skip-eval]
-                                           [--max-batches K] [--previous-rev 54b7b86]
+                                           [--max-batches K] [--previous-rev 005983d]
                                            [--paths padded,previous,torch,new]
 """
 
@@ -42,7 +43,7 @@ from sfem_sumo.checkpoint import load_checkpoint
 from sfem_sumo.data.batching import collate_windows, pinned_batches
 from sfem_sumo.data.windows import load_windows
 from sfem_sumo.evaluate import evaluate_predictions, predict_windows
-from sfem_sumo.nets.packed import prepared_forward
+from sfem_sumo.nets.packed import prepare_batch, prepared_forward
 from sfem_sumo.nets.sfem_gcn import SFEMGCN
 from sfem_sumo.predict import predict_batch
 from sfem_sumo.train import TrainBatches, TrainConfig, train_one_epoch
@@ -65,45 +66,54 @@ class OtherPass(torch.nn.Module):
         return self.fn(self.inner, obs, class_id, mask)
 
 
-class TorchKernels(torch.nn.Module):
-    """An SFEM-GCN trained as ``sfem_sumo.train`` does (prepared batches), whose packed pass runs
-    without the compiled kernels (``prepared_forward(..., compiled=False)``)."""
+class PreparedPass(torch.nn.Module):
+    """An SFEM-GCN trained as ``sfem_sumo.train`` does (batches prepared once), through another
+    pair of functions: ``prepare_fn(cfg, obs, class_id, mask, fut)`` and ``forward_fn(model, prep)``."""
 
-    def __init__(self, model: SFEMGCN) -> None:
+    def __init__(self, model: SFEMGCN, prepare_fn, forward_fn) -> None:
         super().__init__()
         self.inner = model
         self.cfg = model.cfg
+        self.prepare_fn, self.forward_fn = prepare_fn, forward_fn
 
     def prepare(self, *args):
-        return self.inner.prepare(*args)
+        return self.prepare_fn(self.cfg, *args)
 
     def forward_prepared(self, prep):
-        return prepared_forward(self.inner, prep, compiled=False)
+        return self.forward_fn(self.inner, prep)
 
 
-def previous_packed_forward(rev: str):
-    """``packed_forward`` of ``sfem_sumo/nets/packed.py`` at git revision ``rev``."""
-    return module_at(rev, "sfem_sumo/nets/packed.py").packed_forward
+def previous_packed(rev: str):
+    """``sfem_sumo/nets/packed.py`` at git revision ``rev``, as a module."""
+    return module_at(rev, "sfem_sumo/nets/packed.py")
 
 
 def epoch_seconds(path: str, train_ws, previous, seed: int = 0) -> tuple[float, float, float]:
-    """(wall s, CPU s, build wall s) of one training epoch from the same initial weights."""
+    """(wall s, CPU s, build wall s) of one training epoch from the same initial weights.
+
+    ``previous``: the module :func:`previous_packed` returned (``path`` "previous"); a revision
+    with ``prepare_batch`` trains on prepared batches, an older one collates at each step."""
     torch.manual_seed(seed)
     model = SFEMGCN()
     cfg = TrainConfig(epochs=1)
-    if path in ("new", "torch"):
-        net, build, per_epoch = (model if path == "new" else TorchKernels(model)), None, False
+    if path == "new":
+        net = model
+    elif path == "torch":
+        net = PreparedPass(model, prepare_batch, lambda m, prep: prepared_forward(m, prep, compiled=False))
+    elif path == "previous" and hasattr(previous, "prepare_batch"):
+        net = PreparedPass(model, previous.prepare_batch, previous.prepared_forward)
     else:
-        fn = previous if path == "previous" else (lambda m, *a: m.forward_padded(*a))
-        net, build, per_epoch = OtherPass(model, fn), 0.0, True
+        fn = previous.packed_forward if path == "previous" else (lambda m, *a: m.forward_padded(*a))
+        net = OtherPass(model, fn)
+    prepared = hasattr(net, "prepare")
     opt = torch.optim.SGD(net.parameters(), lr=0.01)
-    batches = None
-    if path in ("new", "torch"):
+    batches, build = None, 0.0
+    if prepared:
         t0 = time.perf_counter()
         batches = TrainBatches(net, train_ws, cfg)
         build = time.perf_counter() - t0
     t0, c0 = time.perf_counter(), time.process_time()
-    train_one_epoch(net, opt, train_ws, cfg, 0, progress=False, batches=batches, per_epoch_batches=per_epoch)
+    train_one_epoch(net, opt, train_ws, cfg, 0, progress=False, batches=batches, per_epoch_batches=not prepared)
     return time.perf_counter() - t0, time.process_time() - c0, build
 
 
@@ -119,7 +129,7 @@ def main() -> None:
     ap.add_argument("--skip-eval", action="store_true", help="training epochs only")
     ap.add_argument("--max-batches", type=int, default=0,
                     help="train on this many of the 128-window batches only (spread over scene sizes); 0 = all")
-    ap.add_argument("--previous-rev", default="54b7b86",
+    ap.add_argument("--previous-rev", default="005983d",
                     help="git revision whose sfem_sumo/nets/packed.py is the 'previous' path")
     ap.add_argument("--paths", default=",".join(PATHS), help=f"comma-separated subset of {', '.join(PATHS)}")
     args = ap.parse_args()
@@ -137,7 +147,7 @@ def main() -> None:
         picks = np.linspace(0, len(all_batches) - 1, min(args.max_batches, len(all_batches))).round().astype(int)
         train_ws = train_ws.subset(np.concatenate([all_batches[i] for i in picks]))
     print(f"training windows: {train_ws.n_windows:,} ({train_ws.n_agents:,} agents); previous = {args.previous_rev}")
-    previous = previous_packed_forward(args.previous_rev) if "previous" in paths else None
+    previous = previous_packed(args.previous_rev) if "previous" in paths else None
     if "new" in paths:  # compile (or load from numba's cache) the kernels before any timing
         warm = train_ws.subset(np.arange(min(256, train_ws.n_windows)))
         epoch_seconds("new", warm, previous)
