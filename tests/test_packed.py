@@ -11,7 +11,7 @@ import pytest
 import torch
 
 from sfem_sumo.data.batching import Batch
-from sfem_sumo.nets.packed import PackedScenes, _shift_matrices
+from sfem_sumo.nets.packed import PackedScenes, _banded
 from sfem_sumo.nets.sfem_gcn import SFEMGCN, SFEMGCNConfig
 from sfem_sumo.predict import batch_nll
 
@@ -57,12 +57,25 @@ def random_batch(B: int = 6, N: int = 9, seed: int = 0, prefix_mask: bool = Fals
     )
 
 
-def test_shift_matrices_read_the_right_neighbour():
-    S = _shift_matrices(4, 3, torch.float64, torch.device("cpu"))  # offsets -1, 0, +1
-    x = torch.tensor([1.0, 2.0, 3.0, 4.0], dtype=torch.float64)
-    assert torch.equal(S[0] @ x, torch.tensor([0.0, 1.0, 2.0, 3.0], dtype=torch.float64))  # reads i - 1
-    assert torch.equal(S[1] @ x, x)
-    assert torch.equal(S[2] @ x, torch.tensor([2.0, 3.0, 4.0, 0.0], dtype=torch.float64))  # reads i + 1
+def test_banded_matrix_against_a_loop_oracle():
+    """``M[(i, o), (j, c)] = W[o, c, j − i + k//2]`` inside the band, 0 outside (zero padding),
+    and its gradient sums each weight over the places it appears."""
+    W = torch.arange(2 * 3 * 3, dtype=torch.float64).reshape(2, 3, 3).requires_grad_()  # (C_out, C_in, k)
+    n = 4
+    M = _banded(W, n)
+    assert M.shape == (n * 2, n * 3)
+    for i in range(n):
+        for o in range(2):
+            for j in range(n):
+                for c in range(3):
+                    tap = j - i + 1
+                    want = W[o, c, tap].item() if 0 <= tap < 3 else 0.0
+                    assert M[i * 2 + o, j * 3 + c].item() == want
+    M.sum().backward()
+    # tap 1 (the centre) appears at every i, taps 0 and 2 at n − 1 of them
+    assert torch.equal(W.grad[..., 1], torch.full((2, 3), float(n), dtype=torch.float64))
+    assert torch.equal(W.grad[..., 0], torch.full((2, 3), float(n - 1), dtype=torch.float64))
+    assert torch.equal(W.grad[..., 2], torch.full((2, 3), float(n - 1), dtype=torch.float64))
 
 
 def test_packed_neighbours_stay_inside_their_scene():

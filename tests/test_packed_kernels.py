@@ -9,11 +9,11 @@ import copy
 import pytest
 import torch
 import torch.nn.functional as F
+from test_packed import random_batch  # tests/, this file's folder
 
 from sfem_sumo.nets import packed
 from sfem_sumo.nets.layers import MaskedBatchNorm2d
 from sfem_sumo.nets.sfem_gcn import SFEMGCN, SFEMGCNConfig
-from tests.test_packed import random_batch
 
 
 @pytest.mark.parametrize("with_res", [False, True])

@@ -37,6 +37,7 @@ agent kernel, and the running statistics after a training step.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -53,21 +54,28 @@ def _numpy(t: torch.Tensor) -> np.ndarray:
     return t.detach().numpy()
 
 
-def _shift_matrices(n: int, width: int, dtype: torch.dtype, device: torch.device) -> torch.Tensor:
-    """(width, n, n) with ``S[k, i, i + k - width//2] = 1``: output ``i`` reads input
-    ``i + k - width//2`` (zero beyond the ends, i.e. zero padding)."""
-    half = width // 2
-    eye = torch.eye(n + 2 * half, dtype=dtype, device=device)
-    return torch.stack([eye[k : k + n, half : half + n] for k in range(width)])
+@functools.lru_cache(maxsize=64)
+def _band_index(c_out: int, c_in: int, k: int, n: int, device: torch.device) -> torch.Tensor:
+    """(n·C_out·n·C_in,) int64: for entry ``[(i, o), (j, c)]`` of :func:`_banded`'s matrix, the
+    position of ``W[o, c, j − i + k//2]`` in ``W.flatten()``, or ``C_out·C_in·k`` (an appended
+    zero) outside the band. Cached: it depends on the shapes only."""
+    i = np.arange(n)[:, None, None, None]
+    o = np.arange(c_out)[None, :, None, None]
+    j = np.arange(n)[None, None, :, None]
+    c = np.arange(c_in)[None, None, None, :]
+    tap = j - i + k // 2  # (n, 1, n, 1)
+    index = np.where((tap >= 0) & (tap < k), (o * c_in + c) * k + tap, c_out * c_in * k)  # (n, C_out, n, C_in)
+    return torch.from_numpy(index.reshape(-1)).to(device)
 
 
 def _banded(W: torch.Tensor, n: int) -> torch.Tensor:
-    """``Σ_k S_k ⊗ W_k`` for a kernel ``W: (C_out, C_in, k)`` along an axis of length ``n``:
-    ``(n·C_out, n·C_in)`` with ``M[(i, o), (j, c)] = W[o, c, j - i + k//2]`` (zero outside the band)."""
+    """``Σ_k S_k ⊗ W_k`` for a kernel ``W: (C_out, C_in, k)`` along an axis of length ``n``, with
+    ``S_k`` the shift by ``k − k//2`` (zero beyond the ends, i.e. zero padding):
+    ``(n·C_out, n·C_in)`` with ``M[(i, o), (j, c)] = W[o, c, j - i + k//2]`` (zero outside the
+    band). One gather from ``W`` (its gradient one scatter-add back)."""
     c_out, c_in, k = W.shape
-    S = _shift_matrices(n, k, W.dtype, W.device).reshape(k, n * n)  # (k, n·n)
-    M = (S.t() @ W.permute(2, 0, 1).reshape(k, c_out * c_in)).view(n, n, c_out, c_in)  # (i, j, o, c)
-    return M.permute(0, 2, 1, 3).reshape(n * c_out, n * c_in)
+    flat = torch.cat([W.reshape(-1), W.new_zeros(1)])  # the last entry is the zero outside the band
+    return flat.index_select(0, _band_index(c_out, c_in, k, n, W.device)).view(n * c_out, n * c_in)
 
 
 def _temporal_apply(x: torch.Tensor, conv: torch.nn.Conv2d) -> torch.Tensor:
