@@ -68,6 +68,23 @@ def _band_index(c_out: int, c_in: int, k: int, n: int, device: torch.device) -> 
     return torch.from_numpy(index.reshape(-1)).to(device)
 
 
+@functools.lru_cache(maxsize=64)
+def _txp_index(t_out: int, t_in: int, k_c: int, k_a: int, channels: int, device: torch.device) -> torch.Tensor:
+    """(T_out·C·k_a·T_in·C,) int64: for entry ``[(o, c), (d, i, c')]`` of a TXP-CNN convolution's
+    matrix (:func:`_txp_conv`), the position of ``W[o, i, c' − c + k_c//2, d]`` in
+    ``W.flatten()`` (W: (T_out, T_in, k_c, k_a)), or ``W.numel()`` (an appended zero) outside the
+    band over channels. Cached: it depends on the shapes only."""
+    o = np.arange(t_out)[:, None, None, None, None]
+    c = np.arange(channels)[None, :, None, None, None]
+    d = np.arange(k_a)[None, None, :, None, None]
+    i = np.arange(t_in)[None, None, None, :, None]
+    c2 = np.arange(channels)[None, None, None, None, :]
+    tap = c2 - c + k_c // 2  # (1, C, 1, 1, C)
+    position = ((o * t_in + i) * k_c + tap) * k_a + d
+    index = np.where((tap >= 0) & (tap < k_c), position, t_out * t_in * k_c * k_a)  # (T_out, C, k_a, T_in, C)
+    return torch.from_numpy(index.reshape(-1)).to(device)
+
+
 def _banded(W: torch.Tensor, n: int) -> torch.Tensor:
     """``Σ_k S_k ⊗ W_k`` for a kernel ``W: (C_out, C_in, k)`` along an axis of length ``n``, with
     ``S_k`` the shift by ``k − k//2`` (zero beyond the ends, i.e. zero padding):
@@ -477,10 +494,9 @@ def _txp_conv(conv: torch.nn.Conv2d, x: torch.Tensor, scenes: PackedScenes) -> t
     A, T_in, C = x.shape
     W = conv.weight  # (T_out, T_in, k_c, k_a)
     T_out, _, k_c, k_a = W.shape
-    # banded over the feature axis, one block per agent offset: (C·(k_a·T_out), C·T_in)
-    Wk = W.permute(3, 0, 1, 2).reshape(k_a * T_out, T_in, k_c)  # ((d, o), i, k)
-    M = _banded(Wk, C).view(C, k_a, T_out, C, T_in)  # (c, d, o, c', i)
-    M = M.permute(2, 0, 1, 4, 3).reshape(T_out * C, k_a * T_in * C)  # ((o, c), (d, i, c'))
+    # banded over the feature axis, one block per agent offset: (T_out·C, k_a·T_in·C)
+    flat_w = torch.cat([W.reshape(-1), W.new_zeros(1)])  # the last entry is the zero outside the band
+    M = flat_w.index_select(0, _txp_index(T_out, T_in, k_c, k_a, C, W.device)).view(T_out * C, k_a * T_in * C)
     flat = x.reshape(A, T_in * C)
     if k_a == 1:
         stacked = flat
