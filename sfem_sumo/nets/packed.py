@@ -40,6 +40,7 @@ from __future__ import annotations
 import functools
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 import torch
 import torch.nn.functional as F
@@ -47,6 +48,11 @@ import torch.nn.functional as F
 from sfem_sumo.nets import packed_kernels
 from sfem_sumo.nets.graphs import within_radius
 from sfem_sumo.nets.layers import TXPCNN, MaskedBatchNorm2d, STGCNBlock, residual_base
+
+
+def _kernel_threads() -> None:
+    """Let numba's parallel kernels use as many threads as torch may (``torch.set_num_threads``)."""
+    numba.set_num_threads(max(1, min(torch.get_num_threads(), numba.config.NUMBA_NUM_THREADS)))
 
 
 def _numpy(t: torch.Tensor) -> np.ndarray:
@@ -377,6 +383,7 @@ class _FusedAdjacency(torch.autograd.Function):
         sig = torch.sigmoid(f)  # (T, P)
         sp = F.softplus(f)
         if compiled:
+            _kernel_threads()
             adj, d = sp.new_empty((B, T, N, N)), sp.new_empty((B, T, N))
             packed_kernels.normalise_adjacency(_numpy(sp.view(T, B, N, N)), _numpy(pair.contiguous().view(B, N, N)),
                                                _numpy(adj), _numpy(d))
@@ -395,6 +402,7 @@ class _FusedAdjacency(torch.autograd.Function):
         B, T, N, _ = adj.shape
         P = B * N * N
         if ctx.compiled:
+            _kernel_threads()
             gf, gbf, gc = g.new_empty((T, P)), g.new_empty(T), g.new_empty(T)
             no_semantic = g.new_empty((0, 0, 0))
             packed_kernels.adjacency_backward(

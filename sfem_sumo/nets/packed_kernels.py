@@ -27,7 +27,7 @@ against the padded reference model.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 # Batch norm over (M, C) rows with few channels (C = 5): a loop over channels strides through
 # memory and each per-channel sum is one long chain of dependent additions (~4 ns per element).
@@ -227,7 +227,7 @@ def prelu_rows(z, alpha_rows, h):
             h[r, p] = max(x, zero) + a * min(x, zero)
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, parallel=True)
 def normalise_adjacency(sp, pair, adj, d):
     """The fused adjacency's normalisation ``Â = Λ^{-1/2}(softplus(f)·pair + I)Λ^{-1/2}``.
 
@@ -237,7 +237,7 @@ def normalise_adjacency(sp, pair, adj, d):
             ``Λ^{-1/2}`` (row sums of ``softplus(f)·pair + I`` to the power −½).
     """
     T, B, N, _ = sp.shape
-    for b in range(B):
+    for b in prange(B):  # scenes in parallel (numba's threads: see the caller)
         for t in range(T):
             for i in range(N):
                 s = 1.0
@@ -253,7 +253,7 @@ def normalise_adjacency(sp, pair, adj, d):
                     adj[b, t, i, j] = a * di * d[b, t, j]
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, parallel=True)
 def adjacency_backward(g, adj, d, sig, pair, a_s, gf, gbf, gc):
     """The gradient of :func:`normalise_adjacency` (and the softplus before it) for ``g = ∂L/∂Â``.
 
@@ -263,20 +263,23 @@ def adjacency_backward(g, adj, d, sig, pair, a_s, gf, gbf, gc):
     ``gc[t] = Σ ∂L/∂f · A^s`` (T,).
 
     g, adj: (B, T, N, N); d: (B, T, N); sig: (T, B, N, N) ``σ(f)``; pair: (B, N, N).
+    Scenes run in parallel (numba's threads); their sums are added in scene order.
     """
     B, T, N, _ = g.shape
     semantic = a_s.shape[0] > 0
-    u = np.empty(N, dtype=np.float64)
-    for t in range(T):
-        sb = 0.0
-        sc = 0.0
-        for b in range(B):
+    sums_b = np.zeros((B, T))
+    sums_c = np.zeros((B, T))
+    for b in prange(B):
+        u = np.empty(N, dtype=np.float64)
+        for t in range(T):
             u[:] = 0.0
             for i in range(N):
                 for j in range(N):
                     m = g[b, t, i, j] * adj[b, t, i, j]
                     u[i] += m
                     u[j] += m
+            sb = 0.0
+            sc = 0.0
             for i in range(N):
                 di = d[b, t, i]
                 half = 0.5 * di * u[i]
@@ -286,6 +289,14 @@ def adjacency_backward(g, adj, d, sig, pair, a_s, gf, gbf, gc):
                     sb += v
                     if semantic:
                         sc += v * a_s[b, i, j]
+            sums_b[b, t] = sb
+            sums_c[b, t] = sc
+    for t in range(T):
+        sb = 0.0
+        sc = 0.0
+        for b in range(B):
+            sb += sums_b[b, t]
+            sc += sums_c[b, t]
         gbf[t] = sb
         gc[t] = sc
 
