@@ -120,26 +120,26 @@ def _pointwise(x: torch.Tensor, conv: torch.nn.Conv2d) -> torch.Tensor:
 class _CompiledBatchNorm(torch.autograd.Function):
     """Training batch normalisation of (M, C) rows, then optionally a residual (M, C) and a
     PReLU with one slope, forward and backward in compiled kernels
-    (:func:`~sfem_sumo.nets.packed_kernels.batch_norm_train`). Returns the output and, without
-    gradient, the batch mean and biased variance (C,)."""
+    (:func:`~sfem_sumo.nets.packed_kernels.batch_norm_train`), which also update the running
+    statistics ``running_mean``, ``running_var`` (C,) in place as ``F.batch_norm`` does."""
 
     @staticmethod
-    def forward(ctx, x, weight, bias, eps, res, slope):
+    def forward(ctx, x, weight, bias, res, slope, running_mean, running_var, momentum, eps):
         x = x.contiguous()
         M, C = x.shape
         res = x.new_empty((0, C)) if res is None else res.contiguous()
         y = torch.empty_like(x)
         mean, var = x.new_empty(C), x.new_empty(C)
-        slope_value = 1.0 if slope is None else float(slope)
-        packed_kernels.batch_norm_train(_numpy(x), _numpy(weight), _numpy(bias), float(eps), _numpy(res), slope_value,
-                                        _numpy(y), _numpy(mean), _numpy(var))
+        slope_value = 1.0 if slope is None else slope.item()
+        packed_kernels.batch_norm_train(_numpy(x), _numpy(weight), _numpy(bias), eps, _numpy(res), slope_value,
+                                        _numpy(y), _numpy(mean), _numpy(var), running_mean.numpy(),
+                                        running_var.numpy(), momentum)
         ctx.save_for_backward(x, res, mean, var, weight, bias)
-        ctx.eps, ctx.slope_value, ctx.has_slope = float(eps), slope_value, slope is not None
-        ctx.mark_non_differentiable(mean, var)
-        return y, mean, var
+        ctx.eps, ctx.slope_value, ctx.has_slope = eps, slope_value, slope is not None
+        return y
 
     @staticmethod
-    def backward(ctx, gy, _gmean, _gvar):
+    def backward(ctx, gy):
         x, res, mean, var, weight, bias = ctx.saved_tensors
         gy = gy.contiguous()
         gx, gpre = torch.empty_like(gy), torch.empty_like(gy)
@@ -149,7 +149,7 @@ class _CompiledBatchNorm(torch.autograd.Function):
             ctx.slope_value, _numpy(gx), _numpy(gpre), _numpy(gw), _numpy(gb))
         g_res = gpre if res.shape[0] else None
         g_slope = weight.new_full((1,), gslope) if ctx.has_slope else None
-        return gx, gw, gb, None, g_res, g_slope
+        return gx, gw, gb, g_res, g_slope, None, None, None, None
 
 
 def _batch_norm(
@@ -164,17 +164,13 @@ def _batch_norm(
     else ``F.batch_norm`` and torch (the reference)."""
     A, T, C = x.shape
     if bn.training:
-        with torch.no_grad():
-            bn.num_batches_tracked += 1
+        bn.num_batches_tracked.add_(1)  # a buffer: no gradient to record
     n = A * T
     single_slope = prelu is None or prelu.weight.numel() == 1
     if compiled and bn.training and x.device.type == "cpu" and n > 1 and single_slope:
-        y, mean, var = _CompiledBatchNorm.apply(
-            x.reshape(n, C), bn.weight, bn.bias, bn.eps, None if res is None else res.reshape(n, C),
-            None if prelu is None else prelu.weight)
-        with torch.no_grad():  # the unbiased variance goes into the running estimate
-            bn.running_mean.mul_(1 - bn.momentum).add_(mean, alpha=bn.momentum)
-            bn.running_var.mul_(1 - bn.momentum).add_(var, alpha=bn.momentum * n / (n - 1))
+        y = _CompiledBatchNorm.apply(
+            x.reshape(n, C), bn.weight, bn.bias, None if res is None else res.reshape(n, C),
+            None if prelu is None else prelu.weight, bn.running_mean, bn.running_var, float(bn.momentum), float(bn.eps))
         return y.view(A, T, C)
     y = F.batch_norm(
         x.reshape(n, C), bn.running_mean, bn.running_var, bn.weight, bn.bias,

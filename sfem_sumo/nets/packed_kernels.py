@@ -84,7 +84,7 @@ def _channel_sums(x, centre):
 
 
 @njit(cache=True, nogil=True, fastmath=True)
-def batch_norm_train(x, weight, bias, eps, res, slope, y, mean, var):
+def batch_norm_train(x, weight, bias, eps, res, slope, y, mean, var, running_mean, running_var, momentum):
     """Batch normalisation with batch statistics over the rows of ``x`` (M, C), then optionally a
     residual and a PReLU: ``y = PReLU_slope((x − mean)/sqrt(var + eps)·weight + bias + res)``.
 
@@ -93,8 +93,10 @@ def batch_norm_train(x, weight, bias, eps, res, slope, y, mean, var):
         res: (M, C) added before the PReLU, or (0, C) for none.
         slope: the PReLU's slope (1.0: no activation).
         y: (M, C), overwritten with the output.
-        mean, var: (C,), overwritten with the batch's mean and biased variance (the caller
-            updates the running statistics).
+        mean, var: (C,), overwritten with the batch's mean and biased variance.
+        running_mean, running_var, momentum: the running statistics (C,), updated in place as
+            ``F.batch_norm`` does: ``r ← (1 − momentum)·r + momentum·batch``, with the unbiased
+            variance ``var·M/(M − 1)``.
 
     The mean comes from a first pass and the variance from the second, centred on it (two
     passes, as torch's batch norm), summed in float64.
@@ -108,9 +110,12 @@ def batch_norm_train(x, weight, bias, eps, res, slope, y, mean, var):
     v = (square - shift * shift / M) / M  # the centred second moment (the shift term is ~0)
     scale_c = np.empty(C)
     offset_c = np.empty(C)
+    unbias = M / (M - 1) if M > 1 else 1.0
     for c in range(C):
         mean[c] = mu[c]
         var[c] = v[c]
+        running_mean[c] = (1.0 - momentum) * running_mean[c] + momentum * mu[c]
+        running_var[c] = (1.0 - momentum) * running_var[c] + momentum * v[c] * unbias
         inv = 1.0 / np.sqrt(v[c] + eps)
         scale_c[c] = inv * weight[c]
         offset_c[c] = bias[c] - mu[c] * inv * weight[c]
