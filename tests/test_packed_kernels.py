@@ -112,3 +112,32 @@ def test_compiled_training_step_equals_the_torch_reference_in_float32():
         assert (pa.grad - pb.grad).abs().max() <= 2e-3 * scale, name
     for (name, ba), bb in zip(model.named_buffers(), other.buffers()):
         assert torch.allclose(ba.double(), bb.double(), atol=1e-5, rtol=1e-4), name
+
+
+def test_serial_and_parallel_adjacency_kernels_give_the_same_numbers():
+    """The per-scene kernels' two drivers (one thread; scenes on numba's threads) agree bit for bit."""
+    import numpy as np
+
+    from sfem_sumo.nets import packed_kernels as K
+
+    rng = np.random.default_rng(0)
+    T, B, N = 8, 7, 6
+    sp = rng.random((T, B, N, N)).astype(np.float32)
+    pair = (rng.random((B, N, N)) > 0.3).astype(np.float32)
+    outs = []
+    for normalise in (K.normalise_adjacency, K.normalise_adjacency_parallel):
+        adj, d = np.empty((B, T, N, N), np.float32), np.empty((B, T, N), np.float32)
+        normalise(sp, pair, adj, d)
+        outs.append((adj, d))
+    assert np.array_equal(outs[0][0], outs[1][0]) and np.array_equal(outs[0][1], outs[1][1])
+    adj, d = outs[0]
+    g = rng.standard_normal((B, T, N, N)).astype(np.float32)
+    sig = rng.random((T, B, N, N)).astype(np.float32)
+    a_s = rng.random((B, N, N)).astype(np.float32)
+    grads = []
+    for backward in (K.adjacency_backward, K.adjacency_backward_parallel):
+        gf, gbf, gc = np.empty((T, B, N, N), np.float32), np.empty(T, np.float32), np.empty(T, np.float32)
+        backward(g, adj, d, sig, pair, a_s, gf, gbf, gc)
+        grads.append((gf, gbf, gc))
+    for a, b in zip(*grads):
+        assert np.array_equal(a, b)

@@ -50,9 +50,15 @@ from sfem_sumo.nets.graphs import within_radius
 from sfem_sumo.nets.layers import TXPCNN, MaskedBatchNorm2d, STGCNBlock, residual_base
 
 
-def _kernel_threads() -> None:
-    """Let numba's parallel kernels use as many threads as torch may (``torch.set_num_threads``)."""
-    numba.set_num_threads(max(1, min(torch.get_num_threads(), numba.config.NUMBA_NUM_THREADS)))
+def _per_scene_kernel(serial, parallel):
+    """``parallel`` (the scenes on numba's threads, as many as torch may use) where torch runs
+    more than one thread, else ``serial``: the same numbers, and one thread means one thread
+    (numba's OpenMP threads would spin on the other core)."""
+    threads = min(torch.get_num_threads(), numba.config.NUMBA_NUM_THREADS)
+    if threads <= 1:
+        return serial
+    numba.set_num_threads(threads)
+    return parallel
 
 
 def _numpy(t: torch.Tensor) -> np.ndarray:
@@ -379,9 +385,9 @@ class _FusedAdjacency(torch.autograd.Function):
         sig = torch.sigmoid(f)  # (T, P)
         sp = F.softplus(f)
         if compiled:
-            _kernel_threads()
             adj, d = sp.new_empty((B, T, N, N)), sp.new_empty((B, T, N))
-            packed_kernels.normalise_adjacency(_numpy(sp.view(T, B, N, N)), _numpy(pair.contiguous().view(B, N, N)),
+            normalise = _per_scene_kernel(packed_kernels.normalise_adjacency, packed_kernels.normalise_adjacency_parallel)
+            normalise(_numpy(sp.view(T, B, N, N)), _numpy(pair.contiguous().view(B, N, N)),
                                                _numpy(adj), _numpy(d))
         else:
             a = (sp.view(T, B, N, N) * pair.view(1, B, N, N)).transpose(0, 1).contiguous()  # (B, T, N, N) >= 0
@@ -398,10 +404,10 @@ class _FusedAdjacency(torch.autograd.Function):
         B, T, N, _ = adj.shape
         P = B * N * N
         if ctx.compiled:
-            _kernel_threads()
             gf, gbf, gc = g.new_empty((T, P)), g.new_empty(T), g.new_empty(T)
             no_semantic = g.new_empty((0, 0, 0))
-            packed_kernels.adjacency_backward(
+            backward = _per_scene_kernel(packed_kernels.adjacency_backward, packed_kernels.adjacency_backward_parallel)
+            backward(
                 _numpy(g.contiguous()), _numpy(adj), _numpy(d), _numpy(sig.view(T, B, N, N)),
                 _numpy(pair.contiguous().view(B, N, N)), _numpy(no_semantic if a_s is None else a_s.contiguous()),
                 _numpy(gf.view(T, B, N, N)), _numpy(gbf), _numpy(gc))

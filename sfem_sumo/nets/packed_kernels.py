@@ -232,7 +232,26 @@ def prelu_rows(z, alpha_rows, h):
             h[r, p] = max(x, zero) + a * min(x, zero)
 
 
-@njit(cache=True, nogil=True, parallel=True)
+@njit(cache=True, nogil=True)
+def _normalise_scene(sp, pair, adj, d, b):
+    """:func:`normalise_adjacency` for scene ``b``."""
+    T, _, N, _ = sp.shape
+    for t in range(T):
+        for i in range(N):
+            s = 1.0
+            for j in range(N):
+                s += sp[t, b, i, j] * pair[b, i, j]
+            d[b, t, i] = 1.0 / np.sqrt(s)
+        for i in range(N):
+            di = d[b, t, i]
+            for j in range(N):
+                a = sp[t, b, i, j] * pair[b, i, j]
+                if i == j:
+                    a += 1.0
+                adj[b, t, i, j] = a * di * d[b, t, j]
+
+
+@njit(cache=True, nogil=True)
 def normalise_adjacency(sp, pair, adj, d):
     """The fused adjacency's normalisation ``Â = Λ^{-1/2}(softplus(f)·pair + I)Λ^{-1/2}``.
 
@@ -241,24 +260,61 @@ def normalise_adjacency(sp, pair, adj, d):
         adj: (B, T, N, N), overwritten with ``Â``; d: (B, T, N), overwritten with
             ``Λ^{-1/2}`` (row sums of ``softplus(f)·pair + I`` to the power −½).
     """
-    T, B, N, _ = sp.shape
-    for b in prange(B):  # scenes in parallel (numba's threads: see the caller)
-        for t in range(T):
-            for i in range(N):
-                s = 1.0
-                for j in range(N):
-                    s += sp[t, b, i, j] * pair[b, i, j]
-                d[b, t, i] = 1.0 / np.sqrt(s)
-            for i in range(N):
-                di = d[b, t, i]
-                for j in range(N):
-                    a = sp[t, b, i, j] * pair[b, i, j]
-                    if i == j:
-                        a += 1.0
-                    adj[b, t, i, j] = a * di * d[b, t, j]
+    for b in range(sp.shape[1]):
+        _normalise_scene(sp, pair, adj, d, b)
 
 
 @njit(cache=True, nogil=True, parallel=True)
+def normalise_adjacency_parallel(sp, pair, adj, d):
+    """:func:`normalise_adjacency` with the scenes on numba's threads (the same numbers)."""
+    for b in prange(sp.shape[1]):
+        _normalise_scene(sp, pair, adj, d, b)
+
+
+@njit(cache=True, nogil=True)
+def _adjacency_backward_scene(g, adj, d, sig, pair, a_s, gf, sums_b, sums_c, b):
+    """:func:`adjacency_backward` for scene ``b``: writes its ``gf`` and its sums
+    ``sums_b[b, t]``, ``sums_c[b, t]``."""
+    _, T, N, _ = g.shape
+    semantic = a_s.shape[0] > 0
+    u = np.empty(N, dtype=np.float64)
+    for t in range(T):
+        u[:] = 0.0
+        for i in range(N):
+            for j in range(N):
+                m = g[b, t, i, j] * adj[b, t, i, j]
+                u[i] += m
+                u[j] += m
+        sb = 0.0
+        sc = 0.0
+        for i in range(N):
+            di = d[b, t, i]
+            half = 0.5 * di * u[i]
+            for j in range(N):
+                v = di * (g[b, t, i, j] * d[b, t, j] - half) * sig[t, b, i, j] * pair[b, i, j]
+                gf[t, b, i, j] = v
+                sb += v
+                if semantic:
+                    sc += v * a_s[b, i, j]
+        sums_b[b, t] = sb
+        sums_c[b, t] = sc
+
+
+@njit(cache=True, nogil=True)
+def _fold_scenes(sums_b, sums_c, gbf, gc):
+    """gbf[t] = Σ_b sums_b[b, t], gc[t] = Σ_b sums_c[b, t], in scene order."""
+    B, T = sums_b.shape
+    for t in range(T):
+        sb = 0.0
+        sc = 0.0
+        for b in range(B):
+            sb += sums_b[b, t]
+            sc += sums_c[b, t]
+        gbf[t] = sb
+        gc[t] = sc
+
+
+@njit(cache=True, nogil=True)
 def adjacency_backward(g, adj, d, sig, pair, a_s, gf, gbf, gc):
     """The gradient of :func:`normalise_adjacency` (and the softplus before it) for ``g = ∂L/∂Â``.
 
@@ -268,42 +324,25 @@ def adjacency_backward(g, adj, d, sig, pair, a_s, gf, gbf, gc):
     ``gc[t] = Σ ∂L/∂f · A^s`` (T,).
 
     g, adj: (B, T, N, N); d: (B, T, N); sig: (T, B, N, N) ``σ(f)``; pair: (B, N, N).
-    Scenes run in parallel (numba's threads); their sums are added in scene order.
     """
-    B, T, N, _ = g.shape
-    semantic = a_s.shape[0] > 0
+    B, T = g.shape[0], g.shape[1]
+    sums_b = np.zeros((B, T))
+    sums_c = np.zeros((B, T))
+    for b in range(B):
+        _adjacency_backward_scene(g, adj, d, sig, pair, a_s, gf, sums_b, sums_c, b)
+    _fold_scenes(sums_b, sums_c, gbf, gc)
+
+
+@njit(cache=True, nogil=True, parallel=True)
+def adjacency_backward_parallel(g, adj, d, sig, pair, a_s, gf, gbf, gc):
+    """:func:`adjacency_backward` with the scenes on numba's threads (the same numbers: the sums
+    are still added in scene order)."""
+    B, T = g.shape[0], g.shape[1]
     sums_b = np.zeros((B, T))
     sums_c = np.zeros((B, T))
     for b in prange(B):
-        u = np.empty(N, dtype=np.float64)
-        for t in range(T):
-            u[:] = 0.0
-            for i in range(N):
-                for j in range(N):
-                    m = g[b, t, i, j] * adj[b, t, i, j]
-                    u[i] += m
-                    u[j] += m
-            sb = 0.0
-            sc = 0.0
-            for i in range(N):
-                di = d[b, t, i]
-                half = 0.5 * di * u[i]
-                for j in range(N):
-                    v = di * (g[b, t, i, j] * d[b, t, j] - half) * sig[t, b, i, j] * pair[b, i, j]
-                    gf[t, b, i, j] = v
-                    sb += v
-                    if semantic:
-                        sc += v * a_s[b, i, j]
-            sums_b[b, t] = sb
-            sums_c[b, t] = sc
-    for t in range(T):
-        sb = 0.0
-        sc = 0.0
-        for b in range(B):
-            sb += sums_b[b, t]
-            sc += sums_c[b, t]
-        gbf[t] = sb
-        gc[t] = sc
+        _adjacency_backward_scene(g, adj, d, sig, pair, a_s, gf, sums_b, sums_c, b)
+    _fold_scenes(sums_b, sums_c, gbf, gc)
 
 
 @njit(cache=True, nogil=True, fastmath=True)
