@@ -85,6 +85,11 @@ def test_packed_neighbours_stay_inside_their_scene():
     assert scenes.flat.tolist() == [0, 2, 3, 4, 5]
     assert scenes.neighbour[0].tolist() == [5, 5, 1, 5, 3]  # slot - 1: padding at (0,1) reads zero
     assert scenes.neighbour[2].tolist() == [5, 2, 5, 4, 5]  # slot + 1: never into the next scene
+    assert scenes.neighbours_adjacent  # one slot away is one packed row away
+    assert scenes.neighbour_exists[0, :, 0].tolist() == [0.0, 0.0, 1.0, 0.0, 1.0]
+    # two slots away across the padding at (0, 1): (0, 0) -> (0, 2) is packed row 1, not 2
+    assert not PackedScenes(mask, half_width=2).neighbours_adjacent
+    assert PackedScenes(torch.tensor([[True, True, True, False]]), half_width=2).neighbours_adjacent
 
 
 @pytest.mark.parametrize("name", list(CONFIGS))

@@ -214,6 +214,13 @@ class PackedScenes:
             rows.append(torch.where(ok, where[idx], torch.full_like(idx, A)))
         self.neighbour = torch.stack(rows)  # (2h+1, A)
         self.neighbour_t = self.neighbour.t().contiguous()  # (A, 2h+1)
+        offsets = torch.arange(-half_width, half_width + 1, device=mask.device)[:, None]  # (2h+1, 1)
+        exists = self.neighbour < A  # (2h+1, A)
+        #: whether every neighbour sits ``d - h`` places away in packed order too (always for
+        #: agent kernel 3; for wider kernels, when no padding lies between agents of a scene),
+        #: so that the TXP-CNN can shift rows instead of gathering them
+        self.neighbours_adjacent = bool((self.neighbour == torch.arange(A, device=mask.device) + offsets)[exists].all())
+        self.neighbour_exists = exists[..., None].float()  # (2h+1, A, 1)
         self._spread: dict[tuple[int, int], torch.Tensor] = {}
 
     def spread_index(self, T: int, C: int) -> torch.Tensor:
@@ -274,6 +281,8 @@ class PreparedBatch:
             moved.B, moved.N, moved.A = scenes.B, scenes.N, scenes.A
             moved.flat, moved.neighbour = scenes.flat.to(device), scenes.neighbour.to(device)
             moved.neighbour_t, moved._spread = scenes.neighbour_t.to(device), {}
+            moved.neighbours_adjacent = scenes.neighbours_adjacent
+            moved.neighbour_exists = scenes.neighbour_exists.to(device)
             scenes = moved
 
         def move(t):
@@ -495,11 +504,14 @@ def _stgcn_block(
     return _batch_norm(_temporal_apply(h, block.tconv), block.bn2, compiled, res=res, prelu=block.prelu_out)
 
 
-def _txp_conv(conv: torch.nn.Conv2d, x: torch.Tensor, scenes: PackedScenes) -> torch.Tensor:
+def _txp_conv(conv: torch.nn.Conv2d, x: torch.Tensor, scenes: PackedScenes, compiled: bool) -> torch.Tensor:
     """One TXP-CNN convolution on packed features. x: (A, T_in, C) -> (A, T_out, C).
 
     The weight ``(T_out, T_in, 3, k_a)`` becomes, per agent offset, a banded map over
     (time channel, feature): ``(T_out·C, k_a·T_in·C)`` against ``[x_{a-h}, ..., x_{a+h}]``.
+    With ``compiled`` and neighbours adjacent in packed order, those rows are the packed rows
+    shifted (``torch.roll``, masked where a neighbour does not exist) instead of gathered: the
+    same numbers, with cheaper gradients than indexing's scatter-add.
     """
     A, T_in, C = x.shape
     W = conv.weight  # (T_out, T_in, k_c, k_a)
@@ -510,6 +522,11 @@ def _txp_conv(conv: torch.nn.Conv2d, x: torch.Tensor, scenes: PackedScenes) -> t
     flat = x.reshape(A, T_in * C)
     if k_a == 1:
         stacked = flat
+    elif compiled and scenes.neighbours_adjacent:  # each neighbour's row shifted into place, 0 where none
+        h = k_a // 2
+        exists = scenes.neighbour_exists.to(flat.dtype)  # (k_a, A, 1)
+        parts = [flat if d == h else torch.roll(flat, h - d, 0) * exists[d] for d in range(k_a)]
+        stacked = torch.cat(parts, dim=1)  # (A, k_a·T_in·C)
     else:
         ext = torch.cat([flat, flat.new_zeros((1, T_in * C))])  # (A + 1, T_in·C): row A is zero
         stacked = ext[scenes.neighbour_t].view(A, k_a * T_in * C)  # (A, k_a·T_in·C)
@@ -517,12 +534,13 @@ def _txp_conv(conv: torch.nn.Conv2d, x: torch.Tensor, scenes: PackedScenes) -> t
     return out.view(A, T_out, C)
 
 
-def _txpcnn(txp: TXPCNN, x: torch.Tensor, scenes: PackedScenes) -> torch.Tensor:
-    """:class:`TXPCNN` on packed features. x: (A, T_obs, C) -> (A, T_pred, C)."""
-    v = txp.prelus[0](_txp_conv(txp.convs[0], x, scenes))
+def _txpcnn(txp: TXPCNN, x: torch.Tensor, scenes: PackedScenes, compiled: bool) -> torch.Tensor:
+    """:class:`TXPCNN` on packed features. x: (A, T_obs, C) -> (A, T_pred, C). ``compiled``: see
+    :func:`_txp_conv`."""
+    v = txp.prelus[0](_txp_conv(txp.convs[0], x, scenes, compiled))
     for conv, prelu in zip(txp.convs[1:], txp.prelus[1:]):
-        v = prelu(_txp_conv(conv, v, scenes)) + v
-    return _txp_conv(txp.out, v, scenes)
+        v = prelu(_txp_conv(conv, v, scenes, compiled)) + v
+    return _txp_conv(txp.out, v, scenes, compiled)
 
 
 def prepared_forward(model, prep: PreparedBatch, compiled: bool = True) -> torch.Tensor:
@@ -536,7 +554,7 @@ def prepared_forward(model, prep: PreparedBatch, compiled: bool = True) -> torch
     x = prep.vel  # (A, T, 2)
     for block in model.stgcn:
         x = _stgcn_block(block, x, adj, prep.scenes, compiled)  # (A, T, 5)
-    v = _txpcnn(model.txp, x, prep.scenes)  # (A, T_pred, 5)
+    v = _txpcnn(model.txp, x, prep.scenes, compiled)  # (A, T_pred, 5)
     if model.cfg.velocity_residual:  # + constant velocity (or the kinematic prior), every future step
         base = residual_base(prep.vel, prep.scenes.pack(prep.class_id), model.cfg, model.prior_net)  # (A, T_pred or 1, 2)
         if not model.cfg.graph_mean:  # the mean is the base's alone
