@@ -14,21 +14,27 @@ eval mode, with autograd, on the real agents only. It has two halves:
 
   - per-agent tensors are packed ``(A, T, C)`` (A = real agents of the batch, time-major);
   - the 1×1 convolutions are one matrix product over ``(A·T, C)``; the temporal convolution
-    (kernel ``k_t`` along time) is one product with a banded ``(T·C_out, T·C_in)`` matrix built
-    from the conv weight (``Σ_k shift_k ⊗ W_k``, itself one small matrix product), so gradients
-    reach the same weight;
-  - masked batch norm over real agents is plain ``F.batch_norm`` on ``(A·T, C)`` (same batch
-    statistics, same unbiased running-variance update, ``num_batches_tracked`` incremented);
-  - the fused adjacency ``Â`` is one autograd function (:class:`_FusedAdjacency`) in the layout
-    ``(B, T, N, N)`` that the aggregation reads, with its backward written out (the chain of the
-    linear layers over time, PReLU, fusion, softplus and the symmetric normalisation), so no
-    permuted copies and few saved intermediates;
+    (kernel ``k_t`` along time) is one product with a banded ``(T·C_out, T·C_in)`` matrix
+    gathered from the conv weight (:func:`_banded`: ``Σ_k shift_k ⊗ W_k``), so gradients reach
+    the same weight;
+  - masked batch norm over real agents is batch norm on ``(A·T, C)`` (same batch statistics,
+    same unbiased running-variance update, ``num_batches_tracked`` incremented): ``F.batch_norm``,
+    or in training a compiled kernel fused with the PReLU and residual after it;
+  - the fused adjacency ``Â`` is one autograd function (:class:`_FusedAdjacency`) with its
+    backward written out (the chain of the linear layers over time, PReLU, fusion, softplus and
+    the symmetric normalisation): its pair tensors are time-major over all pairs, so its linear
+    maps are single matrix products, and its output is laid out ``(B, T, N, N)`` for the
+    aggregation;
   - the graph aggregation scatters the packed features straight into ``(B·T, C, N)`` and uses
     one batched product ``H^T Â`` per step and scene;
   - the TXP-CNN's ``(3, k_a)`` kernels over (channels, agents) become one product with
     ``[x_{a-k}, ..., x_{a+k}]`` (the agents beside ``a`` in its scene's slot order, zero beyond
     the scene, as the padded model's zero padding), each against a banded ``(T_out·C, T_in·C)``
     matrix.
+
+``compiled=True`` (the default; CPU tensors) runs the elementwise parts named above in the
+numba kernels of :mod:`~sfem_sumo.nets.packed_kernels`; ``compiled=False`` runs them in torch
+(the reference; ``tests/test_packed_kernels.py`` compares the two).
 
 The padded pass (:meth:`SFEMGCN.forward_padded`) stays the reference: ``tests/test_packed.py``
 checks outputs, loss and gradients of both to float tolerance for every ablation switch and
