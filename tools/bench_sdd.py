@@ -11,7 +11,7 @@ Measures, in one process (so the ratios are fair on a noisy machine):
        at that revision (on batches prepared once where that revision has ``prepare_batch``,
        else collated at each step);
      - ``torch``: training as it is, but the packed pass all in torch
-       (``prepared_forward(..., compiled=False)``: no compiled kernels), i.e. before 2026-12-18;
+       (``prepared_forward(..., compiled=False)``: the same layouts without the compiled kernels);
      - ``new``: training as it is (``sfem_sumo.train``): batches built once per run
        (``TrainBatches``: kernels, masks, index maps, targets) and the packed pass on them, with
        its compiled kernels (``sfem_sumo.nets.packed_kernels``, warmed up before the first
