@@ -47,6 +47,24 @@ def test_compiled_batch_norm_equals_torch(with_res: bool, with_prelu: bool, step
     assert torch.allclose(ma, mb, atol=1e-13) and torch.allclose(va, vb, atol=1e-13) and na == nb == 1
 
 
+def test_compiled_batch_norm_propagates_nan_as_torch_does():
+    """A diverged training (a NaN in the features) gives NaN in that channel, as torch's batch
+    norm does, instead of an exception from the compiled kernel (fastmath once turned the NaN
+    into a ZeroDivisionError)."""
+    x = torch.randn((20, 8, 5), generator=torch.Generator().manual_seed(0), dtype=torch.float64)
+    x[3, 2, 1] = float("nan")
+    outs = []
+    for compiled in (True, False):
+        bn = MaskedBatchNorm2d(5).double().train()
+        y = packed._batch_norm(x.clone().requires_grad_(), bn, compiled)
+        y.sum().backward()
+        outs.append((y.detach(), bn.running_mean.clone()))
+    (ya, ma), (yb, mb) = outs
+    assert torch.equal(torch.isnan(ya), torch.isnan(yb)) and torch.isnan(ya[..., 1]).all()
+    assert torch.allclose(ya[..., [0, 2, 3, 4]], yb[..., [0, 2, 3, 4]], atol=1e-12)
+    assert torch.equal(torch.isnan(ma), torch.isnan(mb))
+
+
 def test_compiled_batch_norm_backward_against_a_hand_oracle():
     """One channel, rows x = (0, 2): mean 1, biased variance 1, ``xhat = (−1, 1)·r`` with
     ``r = 1/sqrt(1 + eps)``; y = xhat (w = 1, b = 0). With gy = (1, 0): Σgy = 1, Σgy·xhat = −r,

@@ -37,7 +37,7 @@ import numpy as np
 from numba import njit
 
 
-@njit(cache=True, nogil=True, fastmath=True)
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=True)
 def edge_kernels(pos, vel, src, dst, eps):
     """The bounded inverse-distance kernels of every edge and step, positions and velocities.
 
@@ -67,7 +67,7 @@ def edge_kernels(pos, vel, src, dst, eps):
     return out
 
 
-@njit(cache=True, nogil=True, fastmath=True)
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=True)
 def semantic_edges(class_id, src, dst, row, col, bias, slope):
     """The semantic graph per edge, (E,) float32: ``prelu(row[c_src] + col[c_dst] + bias)``."""
     E = src.shape[0]
@@ -78,7 +78,7 @@ def semantic_edges(class_id, src, dst, row, col, bias, slope):
     return out
 
 
-@njit(cache=True, nogil=True, fastmath=True)
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=True)
 def normalise_adjacency(adj, src, dst, n_agents):
     """In place: ``adj[t, e] ← d_t(src)^{-1/2} adj[t, e] d_t(dst)^{-1/2}``, ``d_t`` the sums of
     ``adj[t]`` over each source's edges (every self pair included, so ``d > 0``); returns adj.
@@ -97,7 +97,7 @@ def normalise_adjacency(adj, src, dst, n_agents):
     return adj
 
 
-@njit(cache=True, nogil=True, fastmath=True)
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=True)
 def graph_conv(h, adj, src, dst, n_agents, shift, slope):
     """The graph convolution of an ST-GCNN block, then its shift and PReLU.
 
@@ -139,7 +139,7 @@ def graph_conv(h, adj, src, dst, n_agents, shift, slope):
     return out
 
 
-@njit(cache=True, nogil=True, fastmath=False)
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=False)
 def prior_inputs(vel, class_id, mean_steps, damping, lag, pred_len, base_steps, n_classes):
     """The kinematic base path and the learned prior's inputs, per agent in one pass.
 
@@ -217,7 +217,7 @@ def prior_inputs(vel, class_id, mean_steps, damping, lag, pred_len, base_steps, 
     return base, feats, frames
 
 
-@njit(cache=True, nogil=True, fastmath=True)
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=True)
 def add_rotated_back(base, frames, corr):
     """``base + Rᵀ corr`` per agent and step: the learned prior's correction back in world
     axes. base, corr: (A, T, 2); frames: (A, 2, 2) rows (forward, left). Returns (A, T, 2)."""
@@ -232,7 +232,7 @@ def add_rotated_back(base, frames, corr):
     return out
 
 
-@njit(cache=True, nogil=True, fastmath=True)
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=True)
 def correlated_paths(mean, f11, f21, f22, e0, e1):
     """K sampled paths from one normal pair per path: ``mean + (f11 ε0, f21 ε0 + f22 ε1)``.
 
@@ -256,7 +256,7 @@ def correlated_paths(mean, f11, f21, f22, e0, e1):
     return out
 
 
-@njit(cache=True, nogil=True, fastmath=True)
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=True)
 def calibrated_paths(mean, f11, f21, f22, e0, e1, u, class_id, rows2, steps2, n_levels):
     """:func:`correlated_paths` with each path's radius moved to its calibrated quantile, step
     by step: offset_t = ``R_t(u) · ε / |ε|`` through the path factors.
@@ -295,7 +295,7 @@ def calibrated_paths(mean, f11, f21, f22, e0, e1, u, class_id, rows2, steps2, n_
     return out
 
 
-@njit(cache=True, nogil=True, fastmath=False)
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=False)
 def path_errors(samples, truth, valid):
     """Each sampled path's average and final displacement error over the first ``valid`` steps.
 
@@ -324,7 +324,7 @@ def path_errors(samples, truth, valid):
     return ade, fde
 
 
-@njit(cache=True, nogil=True, fastmath=False)
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=False)
 def grid_pairs(xy, radius, key, order, sorted_key, offsets):
     """The close pairs of :func:`sfem_sumo.partition.close_pairs` from its cell grid, in its order.
 
@@ -389,7 +389,7 @@ def grid_pairs(xy, radius, key, order, sorted_key, offsets):
     return src[:m].copy(), dst[:m].copy()
 
 
-@njit(cache=True, nogil=True, fastmath=False)
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=False)
 def shifted_uniforms(points, shift):
     """One shifted Sobol set per agent, as ``2u − 1`` ready for ``erfinv``: (2, K, A) float64.
 

@@ -39,7 +39,7 @@ from numba import njit, prange
 ROWS_PER_LANE = 8
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def _fold(partial, C):
     """(L,) partial sums by stretch position -> (C,) sums by channel (position j is channel j % C)."""
     out = np.zeros(C)
@@ -48,7 +48,7 @@ def _fold(partial, C):
     return out
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def _lanes(per_channel, L, dtype):
     """(C,) per-channel values -> (L,) per stretch position, in ``dtype``."""
     C = per_channel.shape[0]
@@ -58,7 +58,7 @@ def _lanes(per_channel, L, dtype):
     return out
 
 
-@njit(cache=True, nogil=True, fastmath=True)
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=True)
 def _channel_sums(x, centre):
     """(C,) float64 ``Σ_rows (x − centre)`` and ``Σ_rows (x − centre)²`` of x (M, C)."""
     M, C = x.shape
@@ -83,7 +83,7 @@ def _channel_sums(x, centre):
     return t1, t2
 
 
-@njit(cache=True, nogil=True, fastmath=True)
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=True)
 def batch_norm_train(x, weight, bias, eps, res, slope, y, mean, var, running_mean, running_var, momentum):
     """Batch normalisation with batch statistics over the rows of ``x`` (M, C), then optionally a
     residual and a PReLU: ``y = PReLU_slope((x − mean)/sqrt(var + eps)·weight + bias + res)``.
@@ -139,7 +139,7 @@ def batch_norm_train(x, weight, bias, eps, res, slope, y, mean, var, running_mea
             y[m, c] = max(p, zero) + slope * min(p, zero)
 
 
-@njit(cache=True, nogil=True, fastmath=True)
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=True)
 def batch_norm_backward(gy, x, res, mean, var, weight, bias, eps, slope, grad_x, grad_pre, grad_weight, grad_bias):
     """The gradients of :func:`batch_norm_train` for the upstream gradient ``gy`` (M, C).
 
@@ -220,7 +220,7 @@ def batch_norm_backward(gy, x, res, mean, var, weight, bias, eps, slope, grad_x,
     return gslope
 
 
-@njit(cache=True, nogil=True, fastmath=True)
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=True)
 def prelu_rows(z, alpha_rows, h):
     """``h = PReLU(z)`` with one slope per row: z, h (R, P); alpha_rows (R,)."""
     R, P = z.shape
@@ -232,7 +232,7 @@ def prelu_rows(z, alpha_rows, h):
             h[r, p] = max(x, zero) + a * min(x, zero)
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def _normalise_scene(sp, pair, adj, d, b):
     """:func:`normalise_adjacency` for scene ``b``."""
     T, _, N, _ = sp.shape
@@ -251,7 +251,7 @@ def _normalise_scene(sp, pair, adj, d, b):
                 adj[b, t, i, j] = a * di * d[b, t, j]
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def normalise_adjacency(sp, pair, adj, d):
     """The fused adjacency's normalisation ``Â = Λ^{-1/2}(softplus(f)·pair + I)Λ^{-1/2}``.
 
@@ -264,14 +264,14 @@ def normalise_adjacency(sp, pair, adj, d):
         _normalise_scene(sp, pair, adj, d, b)
 
 
-@njit(cache=True, nogil=True, parallel=True)
+@njit(cache=True, nogil=True, error_model="numpy", parallel=True)
 def normalise_adjacency_parallel(sp, pair, adj, d):
     """:func:`normalise_adjacency` with the scenes on numba's threads (the same numbers)."""
     for b in prange(sp.shape[1]):
         _normalise_scene(sp, pair, adj, d, b)
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def _adjacency_backward_scene(g, adj, d, sig, pair, a_s, gf, sums_b, sums_c, b):
     """:func:`adjacency_backward` for scene ``b``: writes its ``gf`` and its sums
     ``sums_b[b, t]``, ``sums_c[b, t]``."""
@@ -300,7 +300,7 @@ def _adjacency_backward_scene(g, adj, d, sig, pair, a_s, gf, sums_b, sums_c, b):
         sums_c[b, t] = sc
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def _fold_scenes(sums_b, sums_c, gbf, gc):
     """gbf[t] = Σ_b sums_b[b, t], gc[t] = Σ_b sums_c[b, t], in scene order."""
     B, T = sums_b.shape
@@ -314,7 +314,7 @@ def _fold_scenes(sums_b, sums_c, gbf, gc):
         gc[t] = sc
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def adjacency_backward(g, adj, d, sig, pair, a_s, gf, gbf, gc):
     """The gradient of :func:`normalise_adjacency` (and the softplus before it) for ``g = ∂L/∂Â``.
 
@@ -333,7 +333,7 @@ def adjacency_backward(g, adj, d, sig, pair, a_s, gf, gbf, gc):
     _fold_scenes(sums_b, sums_c, gbf, gc)
 
 
-@njit(cache=True, nogil=True, parallel=True)
+@njit(cache=True, nogil=True, error_model="numpy", parallel=True)
 def adjacency_backward_parallel(g, adj, d, sig, pair, a_s, gf, gbf, gc):
     """:func:`adjacency_backward` with the scenes on numba's threads (the same numbers: the sums
     are still added in scene order)."""
@@ -345,7 +345,7 @@ def adjacency_backward_parallel(g, adj, d, sig, pair, a_s, gf, gbf, gc):
     _fold_scenes(sums_b, sums_c, gbf, gc)
 
 
-@njit(cache=True, nogil=True, fastmath=True)
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=True)
 def prelu_backward(gh, z, alpha_rows, gz, galpha, gb, T):
     """The gradient through :func:`prelu_rows` with one slope per graph (T rows each).
 
