@@ -36,23 +36,13 @@ import numpy as np
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
+from machine import reference_ms  # noqa: E402  (tools/, this script's folder)
+
 from sfem_sumo.closed_loop import ClosedLoop, RunConfig, prepare_out, run_closed_loop  # noqa: E402
 from sfem_sumo.predict import Predictor  # noqa: E402
 from sfem_sumo.sim.snapshot import Snapshot  # noqa: E402
 
 SCENARIOS = ("crossroads", "roundabout", "campus", "bus_corridor")
-
-
-def reference_ms() -> float:
-    """A fixed single-thread numpy workload (256² matmul ×20), to compare machines/loads."""
-    a = np.random.default_rng(0).random((256, 256))
-    best = 1e9
-    for _ in range(5):
-        t = time.perf_counter()
-        for _ in range(20):
-            a @ a
-        best = min(best, time.perf_counter() - t)
-    return best * 1000
 
 
 def synthetic_snapshots(n: int, ticks: int, density_per_ha: float, seed: int = 0):
@@ -225,40 +215,57 @@ class RssSampler:
         self._thread.join()
 
 
-def sumo_alone(cfg_path: Path, seconds: float, seed: int, sumo_args=()) -> dict:
+def sumo_alone(cfg_path: Path, seconds: float, seed: int, sumo_args=(), gap_ms: float = 0.0,
+               block: int = 25) -> dict:
     """SUMO by itself in this process: the same command line ``run`` starts (outputs switched
-    off), a plain ``simulationStep`` loop to each 0.4 s tick; ms per tick and agents per tick."""
+    off), a plain ``simulationStep`` loop to each 0.4 s tick; ms per tick and agents per tick.
+
+    ``gap_ms`` > 0: in alternate blocks of ``block`` ticks, the process busy-waits that long
+    between two steps on a 32 KB array (no memory traffic of its own; not timed), as the loop's
+    own work separates SUMO's steps; ``gapped`` marks the ticks whose step came after a gap.
+    Both kinds of tick come from the same run, interleaved, so the machine's drift hits both.
+    On the development machine a step after a 10 ms gap took about twice as long as one right
+    after the previous step, whatever filled the gap (docs/run.md, "SUMO's step inside the loop").
+    """
     import libsumo
 
     from sfem_sumo.sim import SimConfig, Simulator
     from sfem_sumo.sim.config import plan_outputs
 
+    small = np.ones(4096)  # 32 KB, about one core's first-level data cache
     sim = Simulator(SimConfig(str(cfg_path), seed=seed, extra_args=tuple(sumo_args)))
     with tempfile.TemporaryDirectory() as tmp:
         libsumo.start(sim.command() + list(plan_outputs(sim.info, Path(tmp)).args))
         try:
             t0 = libsumo.simulation.getTime()
-            ms, agents = [], []
+            ms, agents, gapped = [], [], []
             for k in range(int(round(seconds / 0.4))):
+                gap = gap_ms > 0 and (k // block) % 2 == 1
+                if gap:
+                    until = time.perf_counter() + gap_ms / 1000.0
+                    while time.perf_counter() < until:
+                        small.sum()
                 t = time.perf_counter()
                 libsumo.simulationStep(round(t0 + (k + 1) * 0.4, 6))
                 ms.append((time.perf_counter() - t) * 1000.0)
                 agents.append(libsumo.vehicle.getIDCount() + libsumo.person.getIDCount())
+                gapped.append(gap)
         finally:
             libsumo.close()
-    return {"ms": np.array(ms), "agents": np.array(agents)}
+    return {"ms": np.array(ms), "agents": np.array(agents), "gapped": np.array(gapped, dtype=bool)}
 
 
 def bench_city(cfg_path: Path, checkpoint: Path, scales, seconds: float, samples: int, threads: int = 1,
-               seed: int = 0) -> list[dict]:
+               seed: int = 0, gap_ms: float = 10.0) -> list[dict]:
     """A real city config at each SUMO ``--scale``: SUMO alone, then ``sfem-sumo run`` (prediction,
     scoring, writing) on the same seed and seconds, in this process; per stage p50/p99 ms per tick
     over the busiest ticks (>= 90 % of the run's most agents), real-time factors, close pairs per
-    agent and resident memory."""
+    agent and resident memory. ``gap_ms``: SUMO alone is also timed with that long a gap between
+    its steps (:func:`sumo_alone`), as inside the loop."""
     rows = []
     for scale in scales:
         extra = () if float(scale) == 1 else ("--scale", str(scale))
-        alone = sumo_alone(cfg_path, seconds, seed, extra)
+        alone = sumo_alone(cfg_path, seconds, seed, extra, gap_ms)
         with tempfile.TemporaryDirectory() as tmp:
             out = Path(tmp) / "run"
             prepare_out(out, force=False)
@@ -272,7 +279,8 @@ def bench_city(cfg_path: Path, checkpoint: Path, scales, seconds: float, samples
         busiest = doc["stages_ms_busiest"]
         stages = busiest["stages"]
         busy_alone = alone["agents"] >= 0.9 * alone["agents"].max()
-        sumo_ms = float(np.mean(alone["ms"][busy_alone]))
+        sumo_ms = float(np.mean(alone["ms"][busy_alone & ~alone["gapped"]]))
+        gapped_ms = float(np.mean(alone["ms"][busy_alone & alone["gapped"]])) if alone["gapped"].any() else None
         tick_ms = sum(v["mean"] for v in stages.values())
         outside = sum(v["mean"] for k, v in stages.items() if k not in ("sumo", "model"))
         mem = np.array([m for _, m in rss.samples])
@@ -282,7 +290,9 @@ def bench_city(cfg_path: Path, checkpoint: Path, scales, seconds: float, samples
             "busiest_ticks": busiest["ticks"], "busiest_min_agents": busiest["min_agents"],
             "close_pairs_per_agent": pairs,
             "sumo_alone_ms": sumo_ms, "sumo_alone_rtf_busiest": 400.0 / sumo_ms,
-            "sumo_alone_rtf_run": seconds / (alone["ms"].sum() / 1000.0),
+            "sumo_alone_after_gap_ms": gapped_ms, "gap_ms": gap_ms,
+            "ratio_to_sumo_alone_after_gap": None if gapped_ms is None else tick_ms / gapped_ms,
+            "sumo_alone_rtf_run": 400.0 / float(np.mean(alone["ms"][~alone["gapped"]])),
             "tick_ms": tick_ms, "rtf_busiest": 400.0 / tick_ms, "rtf_run": doc["real_time_factor"],
             "ratio_to_sumo_alone": tick_ms / sumo_ms, "outside_model_and_sumo_share": outside / tick_ms,
             "stages": stages, "stages_all_ticks": doc["stages_ms"],
@@ -297,6 +307,10 @@ def bench_city(cfg_path: Path, checkpoint: Path, scales, seconds: float, samples
         print(f"    SUMO alone {sumo_ms:.2f} ms/tick = {r['sumo_alone_rtf_busiest']:.0f}x | full loop {tick_ms:.2f} ms/tick "
               f"= {r['rtf_busiest']:.1f}x (whole run {r['rtf_run']:.1f}x), {r['ratio_to_sumo_alone']:.1f}x SUMO alone; "
               f"outside model and SUMO {100 * r['outside_model_and_sumo_share']:.0f} %", flush=True)
+        if gapped_ms is not None:
+            print(f"    SUMO alone with {gap_ms:g} ms between steps: {gapped_ms:.2f} ms/tick = {400.0 / gapped_ms:.0f}x; "
+                  f"full loop {tick_ms / gapped_ms:.1f}x that (the loop's SUMO stage: p50 {stages['sumo']['p50']:.2f} ms)",
+                  flush=True)
         print("    " + " | ".join(f"{k} {v['p50']:.2f}/{v['p99']:.2f}" for k, v in stages.items()) + "  (p50/p99 ms)")
         print(f"    RSS {r['rss_before_mb']:.0f} MB before, peak {r['rss_peak_mb']:.0f} MB "
               f"({r['rss_per_1000_agents_mb']:.0f} MB per 1,000 agents above the start); "
@@ -383,6 +397,9 @@ def main() -> int:
                          "every variant interleaved on them")
     ap.add_argument("--scale", default="1,2,4", help="SUMO demand scales for --city (default 1,2,4)")
     ap.add_argument("--city-seconds", type=float, default=300.0, help="simulated seconds per --city run (default 300)")
+    ap.add_argument("--gap-ms", type=float, default=10.0,
+                    help="--city: SUMO alone is also timed with this long a busy wait between its steps, in "
+                         "alternate blocks of 25 ticks, as the loop's own work separates them (default 10; 0 to skip)")
     ap.add_argument("--memory", type=int, default=0, metavar="TICKS",
                     help="only the memory benchmark: 900 synthetic agents for TICKS ticks (9000 = 1 h simulated)")
     ap.add_argument("--json", type=Path, default=None)
@@ -413,7 +430,7 @@ def main() -> int:
     if args.city is not None:
         print(f"city scale ({args.city}):", flush=True)
         result["city"] = bench_city(args.city, args.checkpoint, args.scale.split(","), args.city_seconds,
-                                    args.samples, args.threads)
+                                    args.samples, args.threads, gap_ms=args.gap_ms)
         if args.json:
             args.json.write_text(json.dumps(result, indent=1))
         return 0

@@ -37,7 +37,8 @@ from pathlib import Path
 
 import numpy as np
 import torch
-from revision import module_at  # tools/, this script's folder
+from machine import reference_ms  # tools/, this script's folder
+from revision import module_at
 
 from sfem_sumo.checkpoint import load_checkpoint
 from sfem_sumo.data.batching import collate_windows, pinned_batches
@@ -140,7 +141,8 @@ def main() -> None:
         from sfem_sumo.allocator import retain_freed_memory
 
         retain_freed_memory()
-    print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} CPUs, torch {torch.__version__}")
+    print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} CPUs, torch {torch.__version__}; "
+          f"reference workload {reference_ms():.1f} ms (tools/machine.py; lower = faster, quieter)", flush=True)
     train_ws = load_windows(args.sdd / "train")
     if args.max_batches:  # a spread of whole batches across scene sizes, the same for every path
         all_batches = pinned_batches(train_ws.window_sizes, 128, seed=0)
@@ -170,6 +172,7 @@ def main() -> None:
               + ", ".join(f"{p} {med[p][0] / med['new'][0]:.2f}x; {med[p][1] / med['new'][1]:.2f}x"
                           for p in paths if p != "new")
               + " | | | |", flush=True)
+    print(f"\nreference workload after the epochs: {reference_ms():.1f} ms", flush=True)
     if args.skip_eval:
         return
 
