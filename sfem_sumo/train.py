@@ -319,6 +319,17 @@ def train(
         t0 = time.perf_counter()
         train_nll = train_one_epoch(model, optimizer, train_ws, cfg, epoch, progress, batches, per_epoch_batches)
         t_train = time.perf_counter() - t0
+        if not math.isfinite(train_nll):  # NaN weights from here on: every later epoch would be lost time
+            if history and math.isfinite(best):
+                kept = f"kept: the best checkpoint so far, {out} (val {cfg.select_on} {best:.4g}), and the state after epoch {epoch}"
+            elif history:
+                kept = f"kept: the state after epoch {epoch}"
+            else:
+                kept = "nothing was saved"
+            raise UserError(
+                f"training diverged in epoch {epoch + 1}: its mean training NLL is {train_nll} ({kept}). "
+                f"Start a new run with a lower --lr (now {_lr_at(cfg, epoch)}) or a gradient clip "
+                f"(--clip-grad, now {cfg.clip_grad}); resuming this one repeats the same steps")
         val = validate(model, val_ws, cfg)
         row = {
             "epoch": epoch + 1,

@@ -174,3 +174,40 @@ def test_set_overrides_are_typed_by_the_config():
     for bad in ("prior_mean_steps=4", "prior_mean_steps=[4,", "residual_steps=x", "nope=1"):
         with pytest.raises(UserError, match="--set"):
             parse_overrides(SFEMGCNConfig, [bad])
+
+
+def test_a_diverged_training_stops_with_a_clear_error(tmp_path, sdd_slice, capsys):
+    """A learning rate far too high turns the weights to NaN: the run stops in that epoch with
+    a one-line error (exit 2) naming the epoch and what to change, instead of training on."""
+    tr, va = sdd_slice
+    out = tmp_path / "diverged.pt"
+    code = main(["train", "--data", str(tr), "--val", str(va), "--out", str(out), "--quiet", "--cache-dir",
+                 str(tmp_path / "c"), "--epochs", "3", "--lr", "1e9", "--clip-grad", "0"])
+    err = capsys.readouterr().err
+    assert code == 2
+    assert "training diverged in epoch " in err and "--lr" in err and "Traceback" not in err
+    logged = out.with_name("diverged.log.json")
+    assert not logged.exists() or len(json.loads(logged.read_text())) < 3  # stopped, not trained on
+
+
+def test_divergence_after_good_epochs_keeps_the_best_checkpoint(tmp_path, sdd_slice, capsys):
+    import sfem_sumo.train as train_mod
+
+    tr, va = sdd_slice
+    out = tmp_path / "m.pt"
+    real, calls = train_mod.train_one_epoch, {"n": 0}
+
+    def nan_in_epoch_2(*a, **k):
+        calls["n"] += 1
+        loss = real(*a, **k)
+        return float("nan") if calls["n"] == 2 else loss
+
+    train_mod.train_one_epoch = nan_in_epoch_2
+    try:
+        code = main(["train", "--data", str(tr), "--val", str(va), "--out", str(out), "--quiet", "--cache-dir",
+                     str(tmp_path / "c"), "--epochs", "3"])
+    finally:
+        train_mod.train_one_epoch = real
+    err = capsys.readouterr().err
+    assert code == 2 and "training diverged in epoch 2" in err and f"{out}" in err and "after epoch 1" in err
+    assert out.exists() and [r["epoch"] for r in json.loads(out.with_name("m.log.json").read_text())] == [1]
