@@ -183,6 +183,17 @@ def _step_loss(model: torch.nn.Module, item, cfg: TrainConfig) -> tuple[torch.Te
     return loss, n
 
 
+def make_optimizer(model: torch.nn.Module, cfg: TrainConfig) -> torch.optim.Optimizer:
+    """The training optimiser: SGD at ``cfg.lr`` with ``cfg.momentum`` over the parameters that
+    require gradients (the learning rate is set per epoch by :func:`train`).
+
+    ``foreach``: one update per kind of operation over all tensors instead of one per parameter,
+    the same arithmetic element by element (torch's default on the CPU is the per-parameter loop).
+    """
+    params = [p for p in model.parameters() if p.requires_grad]
+    return torch.optim.SGD(params, lr=cfg.lr, momentum=cfg.momentum, foreach=True)
+
+
 def train_one_epoch(
     model: torch.nn.Module,
     optimizer: torch.optim.Optimizer,
@@ -209,6 +220,7 @@ def train_one_epoch(
         batches = TrainBatches(model, ws, cfg) if batches is None else batches
         steps = (batches.items[i] for i in epoch_order(len(batches), cfg.seed, epoch))
         n_steps = len(batches)
+    params = list(model.parameters())  # walked once, not at every step's clipping
     total, count = 0.0, 0
     bar = tqdm(steps, total=n_steps, desc=f"epoch {epoch + 1}/{cfg.epochs}", leave=False, disable=not progress,
                unit="batch")
@@ -217,7 +229,7 @@ def train_one_epoch(
         optimizer.zero_grad(set_to_none=True)
         loss.backward()
         if cfg.clip_grad > 0:
-            torch.nn.utils.clip_grad_norm_(model.parameters(), cfg.clip_grad)
+            torch.nn.utils.clip_grad_norm_(params, cfg.clip_grad)
         optimizer.step()
         total += loss.item() * n
         count += n
@@ -265,7 +277,7 @@ def train(
     prior_net = getattr(model, "prior_net", None)
     if prior_net is not None:  # fitted in its own stage below, frozen while the rest trains
         prior_net.requires_grad_(False)
-    optimizer = torch.optim.SGD([p for p in model.parameters() if p.requires_grad], lr=cfg.lr, momentum=cfg.momentum)
+    optimizer = make_optimizer(model, cfg)
     history: list[dict] = []
     best = float("inf")
     start_epoch = 0

@@ -47,7 +47,7 @@ from sfem_sumo.evaluate import evaluate_predictions, predict_windows
 from sfem_sumo.nets.packed import prepare_batch, prepared_forward
 from sfem_sumo.nets.sfem_gcn import SFEMGCN
 from sfem_sumo.predict import predict_batch
-from sfem_sumo.train import TrainBatches, TrainConfig, train_one_epoch
+from sfem_sumo.train import TrainBatches, TrainConfig, make_optimizer, train_one_epoch
 
 REPO = Path(__file__).resolve().parents[1]
 PATHS = ("padded", "previous", "torch", "new")
@@ -107,7 +107,7 @@ def epoch_seconds(path: str, train_ws, previous, seed: int = 0) -> tuple[float, 
         fn = previous.packed_forward if path == "previous" else (lambda m, *a: m.forward_padded(*a))
         net = OtherPass(model, fn)
     prepared = hasattr(net, "prepare")
-    opt = torch.optim.SGD(net.parameters(), lr=0.01)
+    opt = make_optimizer(net, cfg)  # as sfem-sumo train makes it
     batches, build = None, 0.0
     if prepared:
         t0 = time.perf_counter()
