@@ -13,7 +13,7 @@ import torch
 
 from sfem_sumo.data.batching import bucketed_batches, collate_windows
 from sfem_sumo.data.windows import WindowSet
-from sfem_sumo.metrics import agent_metrics, mean_and_spread, summarise
+from sfem_sumo.metrics import METRIC_KEYS, agent_metrics, mean_and_spread, summarise
 from sfem_sumo.nets.gaussian import DEFAULT_SAMPLING
 from sfem_sumo.predict import batch_nll, predict_batch
 
@@ -72,10 +72,11 @@ def predict_windows(
     return WindowPredictions(samples=samples, mean=mean, nll=nll)
 
 
-def evaluate_predictions(ws: WindowSet, pred: WindowPredictions) -> dict:
-    """Metric summary (overall and per class) of one set of predictions."""
+def evaluate_predictions(ws: WindowSet, pred: WindowPredictions, keys: tuple[str, ...] = METRIC_KEYS) -> dict:
+    """Metric summary (overall and per class) of one set of predictions: the metric ``keys``
+    (default all, :data:`~sfem_sumo.metrics.METRIC_KEYS`)."""
     truth = ws.traj[:, ws.config.obs_len :]
-    per_agent = agent_metrics(pred.samples, pred.mean, truth, ws.agent_window, pred.nll)
+    per_agent = agent_metrics(pred.samples, pred.mean, truth, ws.agent_window, pred.nll, keys)
     return summarise(per_agent, ws.class_id)
 
 

@@ -15,12 +15,17 @@ Definitions (all in data units; pixels for SDD):
   every sample on the median) and mADE (rewarded by spreading them), it is a *proper* scoring
   rule: its expectation is lowest when the samples come from the true distribution. NaN for K < 2.
 
-Everything is computed on whole arrays: no Python loop over agents or windows.
+Everything is computed on whole arrays: no Python loop over agents or windows. The energy
+score's K(K−1)/2 sample pairs run in a compiled kernel (numba), one agent at a time; the numpy
+version stays as its reference (``energy_scores(..., compiled=False)``).
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
+from numba import njit
 
 from sfem_sumo.classes import CLASS_NAMES
 
@@ -33,13 +38,42 @@ def sample_errors(samples: np.ndarray, truth: np.ndarray) -> tuple[np.ndarray, n
     return err.mean(-1), err[..., -1]
 
 
-def energy_scores(samples: np.ndarray, truth: np.ndarray, chunk: int = 2048) -> np.ndarray:
+@njit(cache=True, nogil=True, error_model="numpy")
+def _energy_scores_kernel(samples, truth, out):
+    """:func:`energy_scores` into ``out`` (A,), sums in float64. samples (K, A, T, 2), truth (A, T, 2)."""
+    K, A, T, _ = samples.shape
+    n_pairs = K * (K - 1) / 2.0
+    xs = np.empty(K)
+    ys = np.empty(K)
+    for a in range(A):
+        total = 0.0
+        for t in range(T):
+            for k in range(K):
+                xs[k] = samples[k, a, t, 0]
+                ys[k] = samples[k, a, t, 1]
+            to_truth = 0.0
+            between = 0.0
+            for k in range(K):
+                to_truth += math.sqrt((xs[k] - truth[a, t, 0]) ** 2 + (ys[k] - truth[a, t, 1]) ** 2)
+                for m in range(k + 1, K):
+                    between += math.sqrt((xs[k] - xs[m]) ** 2 + (ys[k] - ys[m]) ** 2)
+            total += to_truth / K - 0.5 * between / n_pairs
+        out[a] = total / T
+
+
+def energy_scores(samples: np.ndarray, truth: np.ndarray, chunk: int = 2048, compiled: bool = True) -> np.ndarray:
     """Energy score per agent, averaged over steps. samples (K, A, T, 2), truth (A, T, 2) -> (A,).
 
-    ``mean_k |s_k − y| − ½ · 2/(K(K−1)) Σ_{k<l} |s_k − s_l|`` at each step; NaN when K < 2."""
+    ``mean_k |s_k − y| − ½ · 2/(K(K−1)) Σ_{k<l} |s_k − s_l|`` at each step; NaN when K < 2.
+    ``compiled``: the numba kernel (float64 sums); else numpy on ``chunk`` agents at a time (the
+    reference)."""
     K, A = samples.shape[:2]
     if K < 2:
         return np.full(A, np.nan)
+    if compiled:
+        out = np.empty(A, dtype=np.float64)
+        _energy_scores_kernel(np.ascontiguousarray(samples), np.ascontiguousarray(truth, dtype=np.float64), out)
+        return out
     first, second = np.triu_indices(K, 1)  # the K(K-1)/2 pairs
     out = np.empty(A, dtype=np.float64)
     for a in range(0, A, chunk):  # bounded memory: (pairs, chunk, T) at a time
@@ -68,8 +102,9 @@ def agent_metrics(
     truth: np.ndarray,
     window_of_agent: np.ndarray,
     nll: np.ndarray | None = None,
+    keys: tuple[str, ...] = METRIC_KEYS,
 ) -> dict[str, np.ndarray]:
-    """Per-agent values of every metric key.
+    """Per-agent values of the metric ``keys`` (default: every key of :data:`METRIC_KEYS`).
 
     Args:
         samples: (K, A, T, 2) sampled future positions.
@@ -77,27 +112,32 @@ def agent_metrics(
         truth: (A, T, 2) true future.
         window_of_agent: (A,) window index (scene) of each agent.
         nll: (A,) mean NLL per agent (model units), or ``None`` (then NaN).
+        keys: the metrics to compute, in :data:`METRIC_KEYS`'s order in the result; the others
+            are not computed (training's validation needs five of them, and the energy score
+            costs more than all the rest together).
 
     Returns:
         dict key -> (A,) array.
     """
-    window_of_agent = np.asarray(window_of_agent)
-    _, dense_w = np.unique(window_of_agent, return_inverse=True)
-    n_w = int(dense_w.max()) + 1 if len(dense_w) else 0
-    ade_k, fde_k = sample_errors(samples, truth)
-    mean_err = np.sqrt(((mean_pred - truth) ** 2).sum(-1))  # (A, T)
-    return {
-        "mADE": ade_k.min(0),
-        "mFDE": fde_k.min(0),
-        "aADE": ade_k.mean(0),
-        "aFDE": fde_k.mean(0),
-        "joint_mADE": joint_best(ade_k, dense_w, n_w),
-        "joint_mFDE": joint_best(fde_k, dense_w, n_w),
-        "ADE": mean_err.mean(-1),
-        "FDE": mean_err[:, -1],
-        "NLL": np.full(truth.shape[0], np.nan) if nll is None else np.asarray(nll, dtype=np.float64),
-        "ES": energy_scores(samples, truth),
-    }
+    unknown = set(keys) - set(METRIC_KEYS)
+    if unknown:
+        raise ValueError(f"unknown metric keys {sorted(unknown)}; known: {', '.join(METRIC_KEYS)}")
+    out: dict[str, np.ndarray] = {}
+    if {"mADE", "mFDE", "aADE", "aFDE", "joint_mADE", "joint_mFDE"} & set(keys):
+        ade_k, fde_k = sample_errors(samples, truth)  # (K, A) each
+        out |= {"mADE": ade_k.min(0), "mFDE": fde_k.min(0), "aADE": ade_k.mean(0), "aFDE": fde_k.mean(0)}
+        if {"joint_mADE", "joint_mFDE"} & set(keys):
+            _, dense_w = np.unique(np.asarray(window_of_agent), return_inverse=True)
+            n_w = int(dense_w.max()) + 1 if len(dense_w) else 0
+            out |= {"joint_mADE": joint_best(ade_k, dense_w, n_w), "joint_mFDE": joint_best(fde_k, dense_w, n_w)}
+    if {"ADE", "FDE"} & set(keys):
+        mean_err = np.sqrt(((mean_pred - truth) ** 2).sum(-1))  # (A, T)
+        out |= {"ADE": mean_err.mean(-1), "FDE": mean_err[:, -1]}
+    if "NLL" in keys:
+        out["NLL"] = np.full(truth.shape[0], np.nan) if nll is None else np.asarray(nll, dtype=np.float64)
+    if "ES" in keys:
+        out["ES"] = energy_scores(samples, truth)
+    return {k: out[k] for k in METRIC_KEYS if k in keys}
 
 
 def summarise(per_agent: dict[str, np.ndarray], class_id: np.ndarray) -> dict:

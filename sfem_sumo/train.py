@@ -237,11 +237,15 @@ def train_one_epoch(
     return total / max(count, 1)
 
 
+#: the metrics an epoch's validation computes: those its log row and the selection use
+VALIDATION_KEYS = ("mADE", "mFDE", "ADE", "FDE", "NLL")
+
+
 def validate(model: torch.nn.Module, ws: WindowSet, cfg: TrainConfig) -> dict:
     """Val metrics with a fixed sampling seed: NLL, ADE/FDE of the mean, mADE/mFDE at K samples."""
     # the paper's independent sampling, so val mADE stays comparable across checkpoints' logs
     pred = predict_windows(model, ws, cfg.val_samples, seed=12345, device=cfg.device, sampling="independent")
-    return evaluate_predictions(ws, pred)["overall"]
+    return evaluate_predictions(ws, pred, VALIDATION_KEYS)["overall"]
 
 
 def _with_config_defaults(stored_id, model_cfg):

@@ -204,12 +204,19 @@ def energy_oracle(samples: np.ndarray, truth: np.ndarray) -> np.ndarray:
 def test_energy_score_hand_cases_and_loop_oracle():
     """Two samples at x = ±1: truth at 0 scores 1 − ½·2 = 0, truth at (3, 0) scores 3 − 1 = 2."""
     s = np.array([[[[1.0, 0.0]]], [[[-1.0, 0.0]]]])  # (K=2, A=1, T=1, 2)
-    assert energy_scores(s, np.zeros((1, 1, 2)))[0] == pytest.approx(0.0)
-    assert energy_scores(s, np.array([[[3.0, 0.0]]]))[0] == pytest.approx(2.0)
     rng = np.random.default_rng(3)
     samples, truth = rng.normal(size=(5, 7, 3, 2)), rng.normal(size=(7, 3, 2))
-    np.testing.assert_allclose(energy_scores(samples, truth, chunk=3), energy_oracle(samples, truth), rtol=1e-10)
-    assert np.isnan(energy_scores(samples[:1], truth)).all()
+    for compiled in (True, False):  # the numba kernel and its numpy reference
+        assert energy_scores(s, np.zeros((1, 1, 2)), compiled=compiled)[0] == pytest.approx(0.0)
+        assert energy_scores(s, np.array([[[3.0, 0.0]]]), compiled=compiled)[0] == pytest.approx(2.0)
+        np.testing.assert_allclose(energy_scores(samples, truth, chunk=3, compiled=compiled),
+                                   energy_oracle(samples, truth), rtol=1e-10)
+        assert np.isnan(energy_scores(samples[:1], truth, compiled=compiled)).all()
+    # float32 samples (as predictions are): the kernel sums in float64, the reference in float32
+    s32 = (rng.normal(size=(20, 50, 12, 2)) * 30).astype(np.float32)
+    y = rng.normal(size=(50, 12, 2)) * 30
+    np.testing.assert_allclose(energy_scores(s32, y), energy_oracle(s32.astype(np.float64), y), rtol=1e-9)
+    np.testing.assert_allclose(energy_scores(s32, y), energy_scores(s32, y, compiled=False), rtol=1e-5)
 
 
 def test_energy_score_prefers_the_true_distribution():

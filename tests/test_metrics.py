@@ -56,3 +56,24 @@ def test_summary_per_class_and_seeds():
     c = mean_and_spread([s, s2])
     assert c["overall"]["mADE"]["mean"] == pytest.approx((7 / 3 + 3) / 2)
     assert c["per_class"]["Pedestrian"]["mADE"]["std"] == pytest.approx(np.std([1.5, 2.5], ddof=1))
+
+
+def test_a_subset_of_keys_gives_the_same_values_and_nothing_else():
+    """``keys`` skips the metrics not asked for (training's validation skips the energy score)
+    and leaves the others as the full computation gives them, in METRIC_KEYS order."""
+    from sfem_sumo.metrics import METRIC_KEYS
+    from sfem_sumo.train import VALIDATION_KEYS
+
+    rng = np.random.default_rng(3)
+    K, A, T = 6, 9, 12
+    samples, mean, truth = rng.normal(size=(K, A, T, 2)), rng.normal(size=(A, T, 2)), rng.normal(size=(A, T, 2))
+    window, nll = rng.integers(0, 4, A), rng.normal(size=A)
+    full = agent_metrics(samples, mean, truth, window, nll)
+    assert tuple(full) == METRIC_KEYS
+    for keys in (VALIDATION_KEYS, ("ES",), ("joint_mFDE", "NLL"), ("FDE",)):
+        part = agent_metrics(samples, mean, truth, window, nll, keys)
+        assert tuple(part) == tuple(k for k in METRIC_KEYS if k in keys)
+        for k in keys:
+            assert np.array_equal(part[k], full[k])
+    with pytest.raises(ValueError, match="unknown metric keys"):
+        agent_metrics(samples, mean, truth, window, nll, ("mADE", "brier"))

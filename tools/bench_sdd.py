@@ -44,10 +44,11 @@ from sfem_sumo.checkpoint import load_checkpoint
 from sfem_sumo.data.batching import collate_windows, pinned_batches
 from sfem_sumo.data.windows import load_windows
 from sfem_sumo.evaluate import evaluate_predictions, predict_windows
+from sfem_sumo.metrics import METRIC_KEYS, agent_metrics, energy_scores, summarise
 from sfem_sumo.nets.packed import prepare_batch, prepared_forward
 from sfem_sumo.nets.sfem_gcn import SFEMGCN
 from sfem_sumo.predict import predict_batch
-from sfem_sumo.train import TrainBatches, TrainConfig, make_optimizer, train_one_epoch
+from sfem_sumo.train import TrainBatches, TrainConfig, make_optimizer, train_one_epoch, validate
 
 REPO = Path(__file__).resolve().parents[1]
 PATHS = ("padded", "previous", "torch", "new")
@@ -118,6 +119,17 @@ def epoch_seconds(path: str, train_ws, previous, seed: int = 0) -> tuple[float, 
     return time.perf_counter() - t0, time.process_time() - c0, build
 
 
+def validation_before_2026_12_20(model, ws) -> dict:
+    """An epoch's validation as :func:`~sfem_sumo.train.validate` made it before 2026-12-20: the
+    same predictions, then every metric, the energy score by its numpy reference."""
+    pred = predict_windows(model, ws, TrainConfig().val_samples, seed=12345, sampling="independent")
+    truth = ws.traj[:, ws.config.obs_len :]
+    per_agent = agent_metrics(pred.samples, pred.mean, truth, ws.agent_window, pred.nll,
+                              tuple(k for k in METRIC_KEYS if k != "ES"))
+    per_agent["ES"] = energy_scores(pred.samples, truth, compiled=False)
+    return summarise(per_agent, ws.class_id)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--sdd", type=Path, default=REPO.parent / "shared" / "sdd")
@@ -180,6 +192,7 @@ def main() -> None:
     test_ws = load_windows(args.sdd / "test")
     rows = []
     model = load_checkpoint(args.checkpoint).model if args.checkpoint.is_file() else SFEMGCN().eval()
+    energy_scores(np.zeros((2, 1, 12, 2), np.float32), np.zeros((1, 12, 2)))  # its kernel compiled (or loaded) first
     t0 = time.perf_counter()
     pred = predict_windows(model, test_ws, 20, seed=0)
     t_pred = time.perf_counter() - t0
@@ -187,6 +200,21 @@ def main() -> None:
     t_all = time.perf_counter() - t0
     rows.append(("test evaluation, K=20 (predict)", f"{test_ws.n_windows:,} windows", t_pred, "s"))
     rows.append(("test evaluation, K=20 (predict + metrics)", f"{test_ws.n_agents:,} agents", t_all, "s"))
+    truth = test_ws.traj[:, test_ws.config.obs_len :]
+    for compiled in (True, False):  # the energy score's kernel against its numpy reference, same samples
+        t0 = time.perf_counter()
+        energy_scores(pred.samples, truth, compiled=compiled)
+        rows.append((f"energy score, {'compiled' if compiled else 'numpy reference'}", f"{test_ws.n_agents:,} agents",
+                     time.perf_counter() - t0, "s"))
+    val_ws = load_windows(args.sdd / "val")
+    t0 = time.perf_counter()
+    validate(model, val_ws, TrainConfig())
+    rows.append(("an epoch's validation (predict + its 5 metrics), SDD val", f"{val_ws.n_agents:,} agents",
+                 time.perf_counter() - t0, "s"))
+    t0 = time.perf_counter()
+    validation_before_2026_12_20(model, val_ws)
+    rows.append(("the same as before 2026-12-20 (every metric, numpy energy score)", f"{val_ws.n_agents:,} agents",
+                 time.perf_counter() - t0, "s"))
 
     rng = np.random.default_rng(0)
     picks = rng.choice(test_ws.n_windows, size=min(args.scenes, test_ws.n_windows), replace=False)
