@@ -4,7 +4,9 @@
 Measures, in one process (so the ratios are fair on a noisy machine):
   1. one training epoch of SFEM-GCN (paper model) on SDD train (batch 128, the paper's optimiser)
      through three paths, alternating them, at each ``--threads`` count, from the same initial
-     weights, with the machine's load average before each epoch:
+     weights, with the machine's load average before each epoch and the reference workload
+     (``tools/machine.py``) just before and after it, so that epochs run while the machine was
+     fast can be told from those it was slowed in:
      - ``padded``: the padded reference pass (``SFEMGCN.forward_padded``), batches collated at
        each step (the training loop before pinned batches);
      - ``previous``: the packed pass of ``--previous-rev`` (loaded from git): training as it was
@@ -18,7 +20,9 @@ Measures, in one process (so the ratios are fair on a noisy machine):
        epoch); the one-off build is timed apart (``build``) and is not part of the epoch.
      Each epoch is reported in wall seconds and in CPU seconds of this process (which a loaded
      machine inflates much less; with one thread it estimates the epoch on a quiet machine).
-  2. a full evaluation of the test split at K=20 (prediction + all metrics, one seed);
+  2. a full evaluation of the test split at K=20 (prediction + all metrics, one seed), the
+     energy score compiled against its numpy reference, and an epoch's validation now and as
+     it was before 2026-12-20;
   3. per-scene inference latency (one window per forward pass, median and p90 over scenes).
 
 Usage: .venv/bin/python tools/bench_sdd.py [--sdd ../shared/sdd] [--checkpoint model/sfem_gcn_sdd.pt]
@@ -166,24 +170,25 @@ def main() -> None:
         warm = train_ws.subset(np.arange(min(256, train_ws.n_windows)))
         epoch_seconds("new", warm, previous)
 
-    print("\n| threads | path | epoch wall (s) | epoch CPU (s) | batch build, once (s) | load avg (1 min) before |"
-          "\n|---|---|---|---|---|---|")
+    print("\n| threads | path | epoch wall (s) | epoch CPU (s) | batch build, once (s) | load avg (1 min) before "
+          "| reference workload before / after (ms) |\n|---|---|---|---|---|---|---|")
     for threads in (int(t) for t in args.threads.split(",")):
         torch.set_num_threads(threads)
         wall: dict[str, list[float]] = {p: [] for p in paths}
         cpu: dict[str, list[float]] = {p: [] for p in paths}
         for _ in range(args.rounds):
             for path in paths:  # alternating, so drift hits every path
-                load = os.getloadavg()[0]
+                load, ref_before = os.getloadavg()[0], reference_ms()
                 w, c, build = epoch_seconds(path, train_ws, previous)
                 wall[path].append(w)
                 cpu[path].append(c)
-                print(f"| {threads} | {path} | {w:.2f} | {c:.2f} | {build:.2f} | {load:.2f} |", flush=True)
+                print(f"| {threads} | {path} | {w:.2f} | {c:.2f} | {build:.2f} | {load:.2f} "
+                      f"| {ref_before:.1f} / {reference_ms():.1f} |", flush=True)
         med = {p: (float(np.median(wall[p])), float(np.median(cpu[p]))) for p in paths}
         print(f"| {threads} | median of {args.rounds}: ratio to new (wall; CPU) | "
               + ", ".join(f"{p} {med[p][0] / med['new'][0]:.2f}x; {med[p][1] / med['new'][1]:.2f}x"
                           for p in paths if p != "new")
-              + " | | | |", flush=True)
+              + " | | | | |", flush=True)
     print(f"\nreference workload after the epochs: {reference_ms():.1f} ms", flush=True)
     if args.skip_eval:
         return
