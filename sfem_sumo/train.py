@@ -369,7 +369,7 @@ def train(
             )
         log(
             f"epoch {epoch + 1:4d}  lr {row['lr']:.4f}  train NLL {train_nll:7.3f}  val NLL {val['NLL']:7.3f}  "
-            f"val ADE {val['ADE']:7.2f}  val mADE {val['mADE']:7.2f}  {row['epoch_seconds']:5.1f}s"
+            f"val ADE {val['ADE']:7.2f}  val mADE {val['mADE']:7.2f}  {row['epoch_seconds']:5.1f}s (train {t_train:.1f}s)"
             + ("  *best" if improved else "")
         )
         state = {
