@@ -23,6 +23,7 @@ from __future__ import annotations
 import json
 import logging
 import math
+import sys
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -572,6 +573,13 @@ def default_out(scenario: str | Path) -> Path:
     return Path("runs") / f"{stem}-{time.strftime('%Y%m%d-%H%M%S')}"
 
 
+def _say(cfg: RunConfig, text: str) -> None:
+    """A line on the console (stderr) about what the run does now, unless ``cfg.quiet``: the
+    finishing steps of a long run take seconds to minutes after the progress bar is full."""
+    if not cfg.quiet:
+        print(text, file=sys.stderr, flush=True)
+
+
 def _write_report(out: Path) -> Path | None:
     try:
         from sfem_sumo.report import write_report
@@ -801,7 +809,10 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
             if state.loop is not None:
                 state.loop.finish()
             if writer is not None:
+                t_close = time.perf_counter()
+                _say(cfg, "finishing: the last rows, and the parts merged into predictions.parquet and tracks.parquet ...")
                 writer.close()
+                logger.info("run folder finished in %.1f s", time.perf_counter() - t_close)
             doc = state.doc()
             write_json(out / "metrics.json", doc)
             if state.loop is not None:
@@ -816,7 +827,11 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
                     state.sim.close()
                 except Exception:
                     logger.exception("closing SUMO failed")
+            t_report = time.perf_counter()
+            if writer is not None:  # a run that got going (not one refused before its first tick)
+                _say(cfg, "writing report.html ...")
             _write_report(out)
+            logger.info("report written in %.1f s", time.perf_counter() - t_report)
             root.removeHandler(handler)
             root.setLevel(old_level)
             handler.close()
