@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 from pathlib import Path
 
@@ -258,6 +259,20 @@ def test_interrupt_or_error_still_leaves_valid_outputs(tmp_path, exc, status):
     assert len(pd.read_parquet(out / "predictions.parquet")) == 12 * m["counts"]["predictions_made"]
     assert (out / "config.json").is_file() and (out / "run.log").read_text()
     assert sim.closed
+
+
+@pytest.mark.parametrize("quiet", [False, True])
+def test_the_finishing_steps_are_announced_unless_quiet(tmp_path, capsys, quiet):
+    """After the progress bar, merging the parts and writing the report can take minutes: the
+    console says so (not with --quiet), and run.log times both."""
+    cfg = dataclasses.replace(_cfg(tmp_path, duration=4.0), quiet=quiet)
+    run_closed_loop(cfg, simulator=FakeSim(scripted_snapshots()), predictor=FakePredictor())
+    err = capsys.readouterr().err
+    said = [line for line in err.splitlines() if line.startswith(("finishing:", "writing report.html"))]
+    assert said == ([] if quiet else ["finishing: the last rows, and the parts merged into predictions.parquet and "
+                                      "tracks.parquet ...", "writing report.html ..."])
+    log = (Path(cfg.out) / "run.log").read_text()
+    assert "run folder finished in" in log and "report written in" in log
 
 
 def test_completed_run_with_gui_bookkeeping(tmp_path):
