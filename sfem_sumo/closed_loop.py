@@ -811,7 +811,15 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
             if writer is not None:
                 t_close = time.perf_counter()
                 _say(cfg, "finishing: the last rows, and the parts merged into predictions.parquet and tracks.parquet ...")
-                writer.close()
+                # the final state goes with the last part: a stop during the merge leaves a
+                # folder that `sfem-sumo report` completes
+                try:
+                    writer.close(state.doc(), metrics_path=out / "metrics.json")
+                except (KeyboardInterrupt, Terminated):  # a second Ctrl-C / SIGTERM while finishing
+                    logger.warning("stopped while finishing the run folder; `sfem-sumo report %s` completes it", out)
+                    print(f"stopped while finishing: `sfem-sumo report {out}` completes the run folder",
+                          file=sys.stderr, flush=True)
+                    raise
                 logger.info("run folder finished in %.1f s", time.perf_counter() - t_close)
             doc = state.doc()
             write_json(out / "metrics.json", doc)

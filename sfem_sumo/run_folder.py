@@ -419,16 +419,21 @@ class RunWriter:
             if m and int(m.group(1)) < k:
                 old.unlink(missing_ok=True)
 
-    def close(self) -> None:
-        """Commit what is buffered and merge the parts (one file per table)."""
+    def close(self, state: dict | None = None, metrics_path: Path | None = None) -> None:
+        """Commit what is buffered and merge the parts (one file per table).
+
+        ``state``, ``metrics_path``: the run's final ``metrics.json``, committed with the last
+        part as :meth:`commit` stores it. The side files (states, pending rows) stay in the
+        parts' folder until the merged file is in place and go with the folder, so a stop
+        during the merge (a second Ctrl-C, ``kill -9``) leaves a folder that :func:`recover`
+        completes with every row; before 2026-12-20 they were deleted first, and such a folder
+        could not be recovered."""
         try:
             self.wait()
         finally:
-            self.commit()
+            self.commit(state, metrics_path=metrics_path)
             self.wait()
         for sink in (self.predictions, self.tracks):
-            for side in sink.folder.glob("_*"):
-                side.unlink()
             merge_parts(sink.folder)
 
 
@@ -464,6 +469,8 @@ def recover(run_dir: Path, force: bool = False) -> dict:
         _undo_half_merge(p)
     metrics_path = run_dir / "metrics.json"
     if not preds.is_dir():
+        if tracks.is_dir() and preds.is_file():  # stopped between the two merges of a finishing run
+            merge_parts(tracks)  # its parts are all there: the predictions were merged after the last commit
         if not metrics_path.is_file():
             raise UserError(f"{run_dir}: not a run folder (no metrics.json and no predictions.parquet)")
         try:

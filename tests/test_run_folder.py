@@ -240,3 +240,49 @@ def test_string_columns_from_coded_blocks_read_back_as_the_strings():
     assert pa.types.is_dictionary(col.type)
     assert col.cast(pa.string()).to_pylist() == ["b", "b", "a", "b", "c", "a", "b", "7"]
     assert _string_column([]).to_pylist() == []
+
+
+@pytest.mark.parametrize("stop_in", ["predictions", "tracks"])
+def test_a_stop_during_the_final_merge_leaves_a_folder_recover_completes(tmp_path, monkeypatch, stop_in):
+    """A second Ctrl-C (or kill -9) while a finished run merges its parts: the final state was
+    committed with the last part, so :func:`recover` completes the folder with every row and the
+    run's own status. (Before 2026-12-20 the states were deleted before the merge, and recover
+    answered "stopped before its first commit".)"""
+    import sfem_sumo.run_folder as rf
+
+    def run(out, interrupt):
+        writer = RunWriter(out)
+        loop = ClosedLoop(FakePredictor(), writer)
+        for i, s in enumerate(scripted_snapshots(), start=1):
+            loop.process(s)
+            if i % 5 == 0:
+                writer.commit(_commit_state(loop), loop.scorer.pending)
+        loop.finish()
+        final = {"status": "completed", "counts": loop.scorer.counts(), "ticks": list(loop.ticks)}
+        if interrupt:
+            real = rf.merge_parts
+
+            def stopping(path, *a, **k):
+                path = Path(path)
+                if path.name.startswith(stop_in):  # a second Ctrl-C while the merged file is half written
+                    path.with_name(f".{path.name}.tmp").write_bytes(b"PAR1 half")
+                    raise KeyboardInterrupt
+                return real(path, *a, **k)
+
+            monkeypatch.setattr(rf, "merge_parts", stopping)
+            with pytest.raises(KeyboardInterrupt):
+                writer.close(final, metrics_path=out / "metrics.json")
+            monkeypatch.setattr(rf, "merge_parts", real)
+        else:
+            writer.close(final, metrics_path=out / "metrics.json")
+        return final
+
+    final = run(tmp_path / "full", interrupt=False)
+    run(tmp_path / "stopped", interrupt=True)
+    assert json.loads((tmp_path / "stopped" / "metrics.json").read_text())["status"] == "completed"
+    doc = recover(tmp_path / "stopped")
+    assert doc["status"] == "completed" and doc["counts"] == final["counts"]
+    for table in ("predictions.parquet", "tracks.parquet"):
+        assert (tmp_path / "stopped" / table).is_file()
+        got, want = pd.read_parquet(tmp_path / "stopped" / table), pd.read_parquet(tmp_path / "full" / table)
+        assert got.equals(want)
