@@ -164,7 +164,7 @@ def _step_input(model: torch.nn.Module, ws: WindowSet, idx: np.ndarray, device: 
     return batch.to(device)
 
 
-def _step_loss(model: torch.nn.Module, item, cfg: TrainConfig) -> tuple[torch.Tensor, int]:
+def step_loss(model: torch.nn.Module, item, cfg: TrainConfig) -> tuple[torch.Tensor, int]:
     """Training loss of one batch and its number of agents: the mean NLL per agent-step, plus
     ``cfg.mean_loss_weight`` times the mean-path ADE (model units)."""
     if isinstance(item, Batch):
@@ -225,7 +225,7 @@ def train_one_epoch(
     bar = tqdm(steps, total=n_steps, desc=f"epoch {epoch + 1}/{cfg.epochs}", leave=False, disable=not progress,
                unit="batch")
     for item in bar:
-        loss, n = _step_loss(model, item, cfg)
+        loss, n = step_loss(model, item, cfg)
         optimizer.zero_grad(set_to_none=True)
         loss.backward()
         if cfg.clip_grad > 0:

@@ -163,8 +163,8 @@ def test_packed_agent_kernel_3_depends_on_agent_order_and_kernel_1_does_not():
 @pytest.mark.parametrize("mean_loss_weight", [0.0, 0.5])
 def test_training_step_on_a_prepared_batch_equals_the_padded_loss(name: str, mean_loss_weight: float):
     """The training step's loss on a prepared batch (packed NLL and mean-path ADE, see
-    ``sfem_sumo.train._step_loss``) and its gradients equal the padded pass's (float64)."""
-    from sfem_sumo.train import TrainConfig, _step_loss, mean_path_ade
+    ``sfem_sumo.train.step_loss``) and its gradients equal the padded pass's (float64)."""
+    from sfem_sumo.train import TrainConfig, mean_path_ade, step_loss
 
     torch.manual_seed(6)
     cfg = CONFIGS[name]
@@ -177,7 +177,7 @@ def test_training_step_on_a_prepared_batch_equals_the_padded_loss(name: str, mea
     b = random_batch(seed=3)
     batch = Batch(b.obs.double(), b.fut.double(), b.class_id, b.mask, b.agent_index)
     prep = model.prepare(batch.obs, batch.class_id, batch.mask, batch.fut).to("cpu")
-    loss_a, n = _step_loss(model, prep, TrainConfig(mean_loss_weight=mean_loss_weight))
+    loss_a, n = step_loss(model, prep, TrainConfig(mean_loss_weight=mean_loss_weight))
     loss_a.backward()
     raw = padded.forward_padded(batch.obs, batch.class_id, batch.mask)
     m = batch.mask.sum()

@@ -23,12 +23,16 @@ Measures, in one process (so the ratios are fair on a noisy machine):
   2. a full evaluation of the test split at K=20 (prediction + all metrics, one seed), the
      energy score compiled against its numpy reference, and an epoch's validation now and as
      it was before 2026-12-20;
-  3. per-scene inference latency (one window per forward pass, median and p90 over scenes).
+  3. per-scene inference latency (one window per forward pass, median and p90 over scenes);
+  4. with ``--step-phases``: where a training step of ``new`` goes, phase by phase (forward and
+     loss, zero_grad, backward, gradient clipping, optimiser step): wall ms per step timed around
+     each phase over an epoch's batches, and the operator calls per step that ``torch.profiler``
+     counts in each phase over a few batches (the fixed per-step cost that a fused block would cut).
 
 Usage: .venv/bin/python tools/bench_sdd.py [--sdd ../shared/sdd] [--checkpoint model/sfem_gcn_sdd.pt]
                                            [--threads 1,2] [--rounds 1] [--scenes 300] [--skip-eval]
                                            [--max-batches K] [--previous-rev 005983d]
-                                           [--paths padded,previous,torch,new]
+                                           [--paths padded,previous,torch,new] [--step-phases]
 """
 
 from __future__ import annotations
@@ -52,7 +56,14 @@ from sfem_sumo.metrics import METRIC_KEYS, agent_metrics, energy_scores, summari
 from sfem_sumo.nets.packed import prepare_batch, prepared_forward
 from sfem_sumo.nets.sfem_gcn import SFEMGCN
 from sfem_sumo.predict import predict_batch
-from sfem_sumo.train import TrainBatches, TrainConfig, make_optimizer, train_one_epoch, validate
+from sfem_sumo.train import (
+    TrainBatches,
+    TrainConfig,
+    make_optimizer,
+    step_loss,
+    train_one_epoch,
+    validate,
+)
 
 REPO = Path(__file__).resolve().parents[1]
 PATHS = ("padded", "previous", "torch", "new")
@@ -123,6 +134,77 @@ def epoch_seconds(path: str, train_ws, previous, seed: int = 0) -> tuple[float, 
     return time.perf_counter() - t0, time.process_time() - c0, build
 
 
+PHASES = ("forward and loss", "zero_grad", "backward", "clip", "optimiser step")
+
+
+def step_phases(train_ws, threads: int, profiled_steps: int = 10, seed: int = 0) -> None:
+    """Print where a training step of the ``new`` path goes: per phase, the mean wall ms per step
+    over the epoch's batches (timed around each phase, no profiler; the batches' sizes vary, so
+    the mean times the steps is the epoch), its share of the step, the phase's seconds an epoch,
+    and the operator calls per step ``torch.profiler`` counts in it over ``profiled_steps``
+    batches (after the timed pass). The step is ``sfem_sumo.train.train_one_epoch``'s."""
+    from torch.profiler import ProfilerActivity, profile, record_function
+
+    torch.set_num_threads(threads)
+    torch.manual_seed(seed)
+    model = SFEMGCN()
+    cfg = TrainConfig(epochs=1)
+    opt = make_optimizer(model, cfg)
+    batches = TrainBatches(model, train_ws, cfg)
+    params = list(model.parameters())
+    model.train()
+
+    def step(item, mark) -> None:
+        mark(0)
+        loss, _ = step_loss(model, item, cfg)
+        mark(1)
+        opt.zero_grad(set_to_none=True)
+        mark(2)
+        loss.backward()
+        mark(3)
+        torch.nn.utils.clip_grad_norm_(params, cfg.clip_grad)
+        mark(4)
+        opt.step()
+        mark(5)
+
+    times = np.zeros((len(batches), len(PHASES)))  # (steps, phases) seconds
+    for i, item in enumerate(batches.items):
+        stamps = [0.0] * (len(PHASES) + 1)
+
+        def mark(k, stamps=stamps):
+            stamps[k] = time.perf_counter()
+
+        step(item, mark)
+        times[i] = np.diff(stamps)
+    calls = dict.fromkeys(PHASES, 0)
+    with profile(activities=[ProfilerActivity.CPU]) as prof:
+        ranges: list = [None]
+
+        def labelled(k):  # phase k ends, phase k + 1 starts
+            if ranges[0] is not None:
+                ranges[0].__exit__(None, None, None)
+            ranges[0] = record_function(PHASES[k]).__enter__() if k < len(PHASES) else None
+
+        for item in batches.items[:profiled_steps]:
+            step(item, labelled)
+    labels = [e for e in prof.events() if e.name in calls]
+    for e in prof.events():
+        if e.name.startswith("aten::"):
+            for lab in labels:
+                if lab.time_range.start <= e.time_range.start and e.time_range.end <= lab.time_range.end:
+                    calls[lab.name] += 1
+                    break
+    n_prof = min(profiled_steps, len(batches))
+    mean, total = times.mean(axis=0), times.sum(axis=0)
+    print(f"\n| step phase ({threads} threads, {len(batches)} steps) | ms per step, mean | share | s per epoch "
+          f"| operator calls per step (profiled, {n_prof} steps) |\n|---|---|---|---|---|")
+    for k, name in enumerate(PHASES):
+        print(f"| {name} | {mean[k] * 1000:.2f} | {mean[k] / mean.sum():.0%} | {total[k]:.2f} "
+              f"| {calls[name] / n_prof:.0f} |")
+    print(f"| step | {mean.sum() * 1000:.2f} | 100% | {total.sum():.2f} | {sum(calls.values()) / n_prof:.0f} |",
+          flush=True)
+
+
 def validation_before_2026_12_20(model, ws) -> dict:
     """An epoch's validation as :func:`~sfem_sumo.train.validate` made it before 2026-12-20: the
     same predictions, then every metric, the energy score by its numpy reference."""
@@ -149,6 +231,8 @@ def main() -> None:
     ap.add_argument("--previous-rev", default="005983d",
                     help="git revision whose sfem_sumo/nets/packed.py is the 'previous' path")
     ap.add_argument("--paths", default=",".join(PATHS), help=f"comma-separated subset of {', '.join(PATHS)}")
+    ap.add_argument("--step-phases", action="store_true",
+                    help="also print where a training step of new goes, phase by phase, at each --threads count")
     args = ap.parse_args()
     paths = tuple(p for p in PATHS if p in args.paths.split(","))
     if "new" not in paths:
@@ -190,6 +274,9 @@ def main() -> None:
                           for p in paths if p != "new")
               + " | | | | |", flush=True)
     print(f"\nreference workload after the epochs: {reference_ms():.1f} ms", flush=True)
+    if args.step_phases:
+        for threads in (int(t) for t in args.threads.split(",")):
+            step_phases(train_ws, threads)
     if args.skip_eval:
         return
 
