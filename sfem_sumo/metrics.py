@@ -119,25 +119,26 @@ def agent_metrics(
     Returns:
         dict key -> (A,) array.
     """
-    unknown = set(keys) - set(METRIC_KEYS)
+    wanted = set(keys)
+    unknown = wanted - set(METRIC_KEYS)
     if unknown:
         raise ValueError(f"unknown metric keys {sorted(unknown)}; known: {', '.join(METRIC_KEYS)}")
     out: dict[str, np.ndarray] = {}
-    if {"mADE", "mFDE", "aADE", "aFDE", "joint_mADE", "joint_mFDE"} & set(keys):
+    if {"mADE", "mFDE", "aADE", "aFDE", "joint_mADE", "joint_mFDE"} & wanted:
         ade_k, fde_k = sample_errors(samples, truth)  # (K, A) each
         out |= {"mADE": ade_k.min(0), "mFDE": fde_k.min(0), "aADE": ade_k.mean(0), "aFDE": fde_k.mean(0)}
-        if {"joint_mADE", "joint_mFDE"} & set(keys):
+        if {"joint_mADE", "joint_mFDE"} & wanted:
             _, dense_w = np.unique(np.asarray(window_of_agent), return_inverse=True)
             n_w = int(dense_w.max()) + 1 if len(dense_w) else 0
             out |= {"joint_mADE": joint_best(ade_k, dense_w, n_w), "joint_mFDE": joint_best(fde_k, dense_w, n_w)}
-    if {"ADE", "FDE"} & set(keys):
+    if {"ADE", "FDE"} & wanted:
         mean_err = np.sqrt(((mean_pred - truth) ** 2).sum(-1))  # (A, T)
         out |= {"ADE": mean_err.mean(-1), "FDE": mean_err[:, -1]}
-    if "NLL" in keys:
+    if "NLL" in wanted:
         out["NLL"] = np.full(truth.shape[0], np.nan) if nll is None else np.asarray(nll, dtype=np.float64)
-    if "ES" in keys:
+    if "ES" in wanted:
         out["ES"] = energy_scores(samples, truth)
-    return {k: out[k] for k in METRIC_KEYS if k in keys}
+    return {k: out[k] for k in METRIC_KEYS if k in wanted}
 
 
 def summarise(per_agent: dict[str, np.ndarray], class_id: np.ndarray) -> dict:

@@ -26,19 +26,10 @@ import numpy as np
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
-from machine import reference_ms  # noqa: E402  (tools/, this script's folder)
+from machine import busy_wait, reference_ms  # noqa: E402  (tools/, this script's folder)
 
 from sfem_sumo.sim import SimConfig, Simulator  # noqa: E402
 from sfem_sumo.sim.config import plan_outputs  # noqa: E402
-
-SMALL = np.ones(4096)  # 32 KB, about one core's first-level data cache
-
-
-def busy_wait(ms: float) -> None:
-    """Keep the core busy for ``ms`` without touching more than :data:`SMALL`."""
-    until = time.perf_counter() + ms / 1000.0
-    while time.perf_counter() < until:
-        SMALL.sum()
 
 
 def sumo_steps(cfg_path: Path, gaps: list[float], ticks: int, warm: int, block: int) -> dict[float, np.ndarray]:

@@ -36,7 +36,7 @@ import numpy as np
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
-from machine import reference_ms  # noqa: E402  (tools/, this script's folder)
+from machine import busy_wait, reference_ms  # noqa: E402  (tools/, this script's folder)
 
 from sfem_sumo.closed_loop import ClosedLoop, RunConfig, prepare_out, run_closed_loop  # noqa: E402
 from sfem_sumo.predict import Predictor  # noqa: E402
@@ -232,7 +232,6 @@ def sumo_alone(cfg_path: Path, seconds: float, seed: int, sumo_args=(), gap_ms: 
     from sfem_sumo.sim import SimConfig, Simulator
     from sfem_sumo.sim.config import plan_outputs
 
-    small = np.ones(4096)  # 32 KB, about one core's first-level data cache
     sim = Simulator(SimConfig(str(cfg_path), seed=seed, extra_args=tuple(sumo_args)))
     with tempfile.TemporaryDirectory() as tmp:
         libsumo.start(sim.command() + list(plan_outputs(sim.info, Path(tmp)).args))
@@ -242,9 +241,7 @@ def sumo_alone(cfg_path: Path, seconds: float, seed: int, sumo_args=(), gap_ms: 
             for k in range(int(round(seconds / 0.4))):
                 gap = gap_ms > 0 and (k // block) % 2 == 1
                 if gap:
-                    until = time.perf_counter() + gap_ms / 1000.0
-                    while time.perf_counter() < until:
-                        small.sum()
+                    busy_wait(gap_ms)
                 t = time.perf_counter()
                 libsumo.simulationStep(round(t0 + (k + 1) * 0.4, 6))
                 ms.append((time.perf_counter() - t) * 1000.0)

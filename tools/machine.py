@@ -1,6 +1,7 @@
 """How fast the machine is right now: one fixed workload that the benchmarks time before and
 after their runs, so runs on a drifting, shared machine can be told apart (fast and quiet, or
-slowed by other tenants)."""
+slowed by other tenants); and a busy wait that keeps a core working without memory traffic of
+its own, for timing code that runs after a gap of other work (the caches)."""
 
 from __future__ import annotations
 
@@ -20,3 +21,13 @@ def reference_ms() -> float:
             a @ a
         best = min(best, time.perf_counter() - t)
     return best * 1000
+
+
+_SMALL = np.ones(4096)  # 32 KB, about one core's first-level data cache
+
+
+def busy_wait(ms: float) -> None:
+    """Keep the core busy for ``ms`` milliseconds while touching no more than 32 KB."""
+    until = time.perf_counter() + ms / 1000.0
+    while time.perf_counter() < until:
+        _SMALL.sum()
