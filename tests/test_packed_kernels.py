@@ -159,3 +159,71 @@ def test_serial_and_parallel_adjacency_kernels_give_the_same_numbers():
         grads.append((gf, gbf, gc))
     for a, b in zip(*grads):
         assert np.array_equal(a, b)
+
+
+def _graph_conv_case(dtype=torch.float64):
+    """Four scenes of 3, 0, 6 and 1 agents in their first slots (N = 6), features, a 1×1 conv and
+    an adjacency with entries at padded slots too (which the result must ignore)."""
+    g = torch.Generator().manual_seed(7)
+    mask = torch.arange(6)[None] < torch.tensor([3, 0, 6, 1])[:, None]  # (B, N)
+    scenes = packed.PackedScenes(mask, half_width=1)
+    x = torch.randn((scenes.A, 8, 2), generator=g, dtype=dtype)  # (A, T, C_in)
+    conv = torch.nn.Conv2d(2, 5, kernel_size=1).to(dtype)
+    adj = torch.rand((4, 8, 6, 6), generator=g, dtype=dtype)  # (B, T, N, N)
+    return scenes, x, conv, adj
+
+
+def test_compiled_graph_conv_equals_torch_and_passes_gradcheck():
+    scenes, x0, conv, adj0 = _graph_conv_case()
+    assert scenes.slots_leading and list(scenes.start) == [0, 3, 3, 9, 10]
+    gy = torch.randn((scenes.A, 8, 5), generator=torch.Generator().manual_seed(8), dtype=torch.float64)
+    results = []
+    for compiled in (True, False):
+        conv.zero_grad()
+        x, adj = x0.clone().requires_grad_(), adj0.clone().requires_grad_()
+        y = packed._pointwise_graph_conv(x, conv, adj, scenes, compiled)
+        y.backward(gy)
+        results.append((y.detach(), x.grad, adj.grad, conv.weight.grad.clone(), conv.bias.grad.clone()))
+    for a, b in zip(*results):
+        assert torch.allclose(a, b, atol=1e-12, rtol=1e-12)
+    grad_adj = results[0][2]
+    # padded slots get no gradient: scene 0's slots 3-5, all of scene 1, scene 3's slots 1-5
+    assert grad_adj[0, :, 3:].abs().max() == grad_adj[0, :, :, 3:].abs().max() == grad_adj[1].abs().max() == 0
+    assert grad_adj[3, :, 1:].abs().max() == grad_adj[3, :, :, 1:].abs().max() == 0 < grad_adj[0, :, :3, :3].abs().min()
+    weight = conv.weight[:, :, 0, 0].detach().clone().requires_grad_()
+    bias = conv.bias.detach().clone().requires_grad_()
+    assert torch.autograd.gradcheck(
+        lambda x, w, b, a: packed._CompiledGraphConv.apply(x, w, b, a, scenes.start),
+        (x0.clone().requires_grad_(), weight, bias, adj0.clone().requires_grad_()))
+
+
+def test_graph_conv_falls_back_to_torch_where_padding_lies_between_agents():
+    mask = torch.tensor([[True, False, True, True], [True, True, False, False]])
+    scenes = packed.PackedScenes(mask, half_width=1)
+    assert not scenes.slots_leading
+    x = torch.randn((scenes.A, 8, 2), dtype=torch.float64, requires_grad=True)
+    conv = torch.nn.Conv2d(2, 5, kernel_size=1).double()
+    adj = torch.rand((2, 8, 4, 4), dtype=torch.float64)
+    y = packed._pointwise_graph_conv(x, conv, adj, scenes, compiled=True)
+    assert torch.allclose(y, packed._graph_conv(packed._pointwise(x, conv), adj, scenes), atol=1e-14)
+
+
+def test_serial_and_parallel_graph_conv_kernels_give_the_same_numbers():
+    import numpy as np
+
+    from sfem_sumo.nets import packed_kernels as K
+
+    scenes, x, conv, adj = _graph_conv_case(torch.float32)
+    x, adj = x.numpy(), adj.numpy()
+    w, b = conv.weight[:, :, 0, 0].detach().numpy().copy(), conv.bias.detach().numpy()
+    g = np.random.default_rng(0).standard_normal((scenes.A, 8, 5)).astype(np.float32)
+    runs = []
+    for forward, backward in ((K.graph_conv, K.graph_conv_backward),
+                              (K.graph_conv_parallel, K.graph_conv_backward_parallel)):
+        out, gx, gadj = np.empty((scenes.A, 8, 5), np.float32), np.empty_like(x), np.empty_like(adj)
+        gw, gb = np.empty_like(w), np.empty_like(b)
+        forward(x, w, b, adj, scenes.start, out)
+        backward(g, x, w, b, adj, scenes.start, gx, gadj, gw, gb)
+        runs.append((out, gx, gadj, gw, gb))
+    for a, c in zip(*runs):
+        assert np.array_equal(a, c)

@@ -228,6 +228,14 @@ class PackedScenes:
         self.neighbours_adjacent = bool((self.neighbour == torch.arange(A, device=mask.device) + offsets)[exists].all())
         self.neighbour_exists = exists[..., None].float()  # (2h+1, A, 1)
         self._spread: dict[tuple[int, int], torch.Tensor] = {}
+        scene, slot = self.flat // N, self.flat % N  # (A,)
+        counts = torch.bincount(scene, minlength=B)  # (B,)
+        #: (B + 1,) int64 numpy: scene b's agents are the packed rows ``start[b]..start[b+1]−1``
+        self.start = np.concatenate([[0], counts.cumsum(0).cpu().numpy()]).astype(np.int64)
+        #: whether every scene's agents sit in its first slots (no padding between them), so that
+        #: the compiled graph convolution can work on each scene's ``(n, n)`` corner of ``Â``
+        self.slots_leading = bool((slot == torch.arange(A, device=mask.device) - torch.from_numpy(
+            self.start[:-1]).to(mask.device)[scene]).all())
 
     def spread_index(self, T: int, C: int) -> torch.Tensor:
         """(A·T·C,) int64: where packed ``(A, T, C)`` element ``[a, t, c]`` sits in a flattened
@@ -288,6 +296,7 @@ class PreparedBatch:
             moved.flat, moved.neighbour = scenes.flat.to(device), scenes.neighbour.to(device)
             moved.neighbour_t, moved._spread = scenes.neighbour_t.to(device), {}
             moved.neighbours_adjacent = scenes.neighbours_adjacent
+            moved.start, moved.slots_leading = scenes.start, scenes.slots_leading
             moved.neighbour_exists = scenes.neighbour_exists.to(device)
             scenes = moved
 
@@ -500,12 +509,58 @@ def _graph_conv(h: torch.Tensor, adj: torch.Tensor, scenes: PackedScenes) -> tor
     return out.view(-1).index_select(0, idx).view(A, T, C)
 
 
+class _CompiledGraphConv(torch.autograd.Function):
+    """The 1×1 convolution and graph aggregation of an ST-GCNN block,
+    ``out[w] = Σ_v Â[v, w]·(W x[v] + b)`` per scene and step, forward and backward in compiled
+    kernels (:func:`~sfem_sumo.nets.packed_kernels.graph_conv`) on the packed rows: no scatter
+    into padded scenes, no batched product of tiny matrices. Needs every scene's agents in its
+    first slots (:attr:`PackedScenes.slots_leading`).
+
+    Inputs: x (A, T, C_in); W (C_out, C_in), bias (C_out,); adj (B, T, N, N); start (B + 1,)
+    int64 numpy (:attr:`PackedScenes.start`). Output (A, T, C_out)."""
+
+    @staticmethod
+    def forward(ctx, x, weight, bias, adj, start):
+        x, weight, adj = x.contiguous(), weight.contiguous(), adj.contiguous()
+        out = x.new_empty((x.shape[0], x.shape[1], weight.shape[0]))
+        kernel = _per_scene_kernel(packed_kernels.graph_conv, packed_kernels.graph_conv_parallel)
+        kernel(_numpy(x), _numpy(weight), _numpy(bias), _numpy(adj), start, _numpy(out))
+        ctx.save_for_backward(x, weight, bias, adj)
+        ctx.start = start
+        return out
+
+    @staticmethod
+    def backward(ctx, g):
+        x, weight, bias, adj = ctx.saved_tensors
+        g = g.contiguous()
+        gx, gadj = torch.empty_like(x), torch.empty_like(adj)
+        gw, gb = torch.empty_like(weight), torch.empty_like(bias)
+        kernel = _per_scene_kernel(packed_kernels.graph_conv_backward, packed_kernels.graph_conv_backward_parallel)
+        kernel(_numpy(g), _numpy(x), _numpy(weight), _numpy(bias), _numpy(adj), ctx.start, _numpy(gx), _numpy(gadj),
+               _numpy(gw), _numpy(gb))
+        return gx, gw, gb, gadj, None
+
+
+def _pointwise_graph_conv(
+    x: torch.Tensor, conv: torch.nn.Conv2d, adj: torch.Tensor, scenes: PackedScenes, compiled: bool
+) -> torch.Tensor:
+    """``_graph_conv(_pointwise(x, conv), adj, scenes)``. x: (A, T, C_in) -> (A, T, C_out).
+
+    ``compiled``: while gradients are recorded on the CPU and each scene's agents sit in its
+    first slots, one :class:`_CompiledGraphConv` (training's path); else torch (the reference,
+    and inference, whose forward pass alone torch's batched product serves as well)."""
+    if (compiled and torch.is_grad_enabled() and x.device.type == "cpu" and scenes.slots_leading
+            and scenes.A > 0 and (x.requires_grad or adj.requires_grad or conv.weight.requires_grad)):
+        return _CompiledGraphConv.apply(x, conv.weight[:, :, 0, 0], conv.bias, adj, scenes.start)
+    return _graph_conv(_pointwise(x, conv), adj, scenes)
+
+
 def _stgcn_block(
     block: STGCNBlock, x: torch.Tensor, adj: torch.Tensor, scenes: PackedScenes, compiled: bool
 ) -> torch.Tensor:
     """:class:`STGCNBlock` on packed features. x: (A, T, C_in) -> (A, T, C_out)."""
     res = x if block.res_conv is None else _batch_norm(_pointwise(x, block.res_conv), block.res_bn, compiled)
-    h = _graph_conv(_pointwise(x, block.gcn), adj, scenes)  # (A, T, C_out)
+    h = _pointwise_graph_conv(x, block.gcn, adj, scenes, compiled)  # (A, T, C_out)
     h = _batch_norm(h, block.bn1, compiled, prelu=block.prelu1)
     return _batch_norm(_temporal_apply(h, block.tconv), block.bn2, compiled, res=res, prelu=block.prelu_out)
 

@@ -373,3 +373,153 @@ def prelu_backward(gh, z, alpha_rows, gz, galpha, gb, T):
             s_b += v
         galpha[r // T] += s_alpha
         gb[r] = s_b
+
+
+# The graph convolution of an ST-GCNN block, on packed agents: ``out[w] = Σ_v Â[v, w]·(W x[v] + b)``
+# per scene and step. Agents of scene ``b`` are the packed rows ``start[b]..start[b+1]−1`` and sit
+# in its first slots (the caller checks), so one scene's step is a small dense product with the
+# ``(n, n)`` corner of its ``Â``; the loops keep a row of ``Â`` innermost (contiguous, vectorised).
+# torch needed a scatter into ``(B·T, C, N)``, a batched product of tiny matrices and a gather
+# back, and as many again for the gradients.
+
+
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=True)
+def _pointwise_rows(x, W, bias, s0, n, t, y):
+    """y[i] = W x[s0 + i, t] + bias for the n agents of a scene at step t. y: (n, C_out)."""
+    c_out, c_in = W.shape
+    for i in range(n):
+        for c in range(c_out):
+            acc = bias[c]
+            for k in range(c_in):
+                acc += W[c, k] * x[s0 + i, t, k]
+            y[i, c] = acc
+
+
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=True)
+def _graph_conv_scene(x, W, bias, adj, start, out, b):
+    """:func:`graph_conv` for scene ``b``."""
+    T = x.shape[1]
+    c_out = W.shape[0]
+    s0 = start[b]
+    n = start[b + 1] - s0
+    y = np.empty((n, c_out), dtype=x.dtype)
+    out_t = np.empty((c_out, n), dtype=x.dtype)  # the output transposed: rows of Â innermost
+    for t in range(T):
+        _pointwise_rows(x, W, bias, s0, n, t, y)
+        out_t[:, :] = 0.0
+        for v in range(n):
+            row = adj[b, t, v]
+            for c in range(c_out):
+                yc = y[v, c]
+                for w in range(n):
+                    out_t[c, w] += yc * row[w]
+        for w in range(n):
+            for c in range(c_out):
+                out[s0 + w, t, c] = out_t[c, w]
+
+
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=True)
+def graph_conv(x, W, bias, adj, start, out):
+    """The pointwise map and graph aggregation of an ST-GCNN block on packed agents.
+
+    Args:
+        x: (A, T, C_in) packed features; W: (C_out, C_in), bias: (C_out,) the 1×1 convolution.
+        adj: (B, T, N, N) with ``[b, t, v, w] = Â_t[v, w]``.
+        start: (B + 1,) int64, scene b's agents are packed rows ``start[b]..start[b+1]−1``, in
+            its slots ``0..n_b−1``.
+        out: (A, T, C_out), overwritten with ``out[w, t] = Σ_v Â_t[v, w]·(W x[v, t] + bias)``.
+    """
+    for b in range(start.shape[0] - 1):
+        _graph_conv_scene(x, W, bias, adj, start, out, b)
+
+
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=True, parallel=True)
+def graph_conv_parallel(x, W, bias, adj, start, out):
+    """:func:`graph_conv` with the scenes on numba's threads (the same numbers)."""
+    for b in prange(start.shape[0] - 1):
+        _graph_conv_scene(x, W, bias, adj, start, out, b)
+
+
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=True)
+def _graph_conv_backward_scene(g, x, W, bias, adj, start, grad_x, grad_adj, grad_w_part, grad_b_part, b):
+    """:func:`graph_conv_backward` for scene ``b``: its rows of ``grad_x``, its ``grad_adj[b]`` and
+    its shares ``grad_w_part[b]``, ``grad_b_part[b]`` of the parameters' gradients."""
+    T = x.shape[1]
+    c_out, c_in = W.shape
+    s0 = start[b]
+    n = start[b + 1] - s0
+    y = np.empty((n, c_out), dtype=x.dtype)
+    g_t = np.empty((c_out, n), dtype=x.dtype)  # the upstream gradient transposed
+    gy = np.empty(c_out, dtype=np.float64)
+    for t in range(T):
+        grad_adj[b, t] = 0.0  # padded slots get no gradient
+        for w in range(n):
+            for c in range(c_out):
+                g_t[c, w] = g[s0 + w, t, c]
+        _pointwise_rows(x, W, bias, s0, n, t, y)
+        for v in range(n):
+            row = adj[b, t, v]
+            grad_row = grad_adj[b, t, v]
+            for c in range(c_out):
+                acc = 0.0
+                yc = y[v, c]
+                for w in range(n):
+                    acc += row[w] * g_t[c, w]
+                    grad_row[w] += yc * g_t[c, w]
+                gy[c] = acc
+            for k in range(c_in):
+                acc = 0.0
+                for c in range(c_out):
+                    acc += W[c, k] * gy[c]
+                grad_x[s0 + v, t, k] = acc
+            for c in range(c_out):
+                grad_b_part[b, c] += gy[c]
+                for k in range(c_in):
+                    grad_w_part[b, c, k] += gy[c] * x[s0 + v, t, k]
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _fold_parameter_parts(grad_w_part, grad_b_part, grad_w, grad_b):
+    """grad_w = Σ_b grad_w_part[b], grad_b = Σ_b grad_b_part[b], in scene order."""
+    B, c_out, c_in = grad_w_part.shape
+    for c in range(c_out):
+        s = 0.0
+        for b in range(B):
+            s += grad_b_part[b, c]
+        grad_b[c] = s
+        for k in range(c_in):
+            s = 0.0
+            for b in range(B):
+                s += grad_w_part[b, c, k]
+            grad_w[c, k] = s
+
+
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=True)
+def graph_conv_backward(g, x, W, bias, adj, start, grad_x, grad_adj, grad_w, grad_b):
+    """The gradients of :func:`graph_conv` for the upstream gradient ``g`` (A, T, C_out).
+
+    With ``y[v] = W x[v] + bias``: ``∂L/∂y[v] = Σ_w Â[v, w] g[w]``, written through ``W`` to
+    ``grad_x`` (A, T, C_in); ``grad_adj[b, t, v, w] = y[v]·g[w]`` (B, T, N, N), 0 at padded
+    slots; ``grad_w = Σ ∂L/∂y ⊗ x`` (C_out, C_in) and ``grad_b = Σ ∂L/∂y`` (C_out,), summed per
+    scene in float64, then over scenes in order.
+    """
+    B = start.shape[0] - 1
+    c_out, c_in = W.shape
+    grad_w_part = np.zeros((B, c_out, c_in))
+    grad_b_part = np.zeros((B, c_out))
+    for b in range(B):
+        _graph_conv_backward_scene(g, x, W, bias, adj, start, grad_x, grad_adj, grad_w_part, grad_b_part, b)
+    _fold_parameter_parts(grad_w_part, grad_b_part, grad_w, grad_b)
+
+
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=True, parallel=True)
+def graph_conv_backward_parallel(g, x, W, bias, adj, start, grad_x, grad_adj, grad_w, grad_b):
+    """:func:`graph_conv_backward` with the scenes on numba's threads (the same numbers)."""
+    B = start.shape[0] - 1
+    c_out, c_in = W.shape
+    grad_w_part = np.zeros((B, c_out, c_in))
+    grad_b_part = np.zeros((B, c_out))
+    for b in prange(B):
+        _graph_conv_backward_scene(g, x, W, bias, adj, start, grad_x, grad_adj, grad_w_part, grad_b_part, b)
+    _fold_parameter_parts(grad_w_part, grad_b_part, grad_w, grad_b)
+
