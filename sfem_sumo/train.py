@@ -177,7 +177,7 @@ def step_loss(model: torch.nn.Module, item, cfg: TrainConfig) -> tuple[torch.Ten
         return loss, int(n)
     raw = model.forward_prepared(item)  # (A, T, 5) packed real agents
     n = item.n_agents
-    loss = gaussian_nll(raw, item.target).mean(1).sum() / n
+    loss = gaussian_nll(raw, item.target, compiled=True).mean(1).sum() / n  # (A, T) NLL -> scalar
     if cfg.mean_loss_weight > 0:
         loss = loss + cfg.mean_loss_weight * (_packed_mean_path_ade(raw, item.target).sum() / n)
     return loss, n

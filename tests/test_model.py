@@ -105,6 +105,7 @@ def test_gaussian_nll_matches_torch_distribution():
     cov = torch.stack([torch.stack([sx * sx, rho * sx * sy], -1), torch.stack([rho * sx * sy, sy * sy], -1)], -2)
     ref = -torch.distributions.MultivariateNormal(raw[:, :2], cov).log_prob(target)
     assert torch.allclose(gaussian_nll(raw, target), ref, atol=1e-5)
+    assert torch.allclose(gaussian_nll(raw, target, compiled=True), ref, atol=1e-5)
     samples = sample_displacements(raw[None, None, None].expand(1, 1, 1, 4, 5).clone()[0], 20000, torch.Generator().manual_seed(0))
     emp_cov = torch.cov(samples[:, 0, 0, 1].T)
     assert torch.allclose(emp_cov, cov[1], rtol=0.1, atol=0.02)
@@ -299,3 +300,30 @@ def test_improved_configuration_is_agent_order_independent():
             a = model(obs, cls, mask)[:, :, perm]
             b = model(obs[:, :, perm], cls[:, perm], mask)
         assert torch.allclose(a, b, atol=1e-5) == invariant
+
+
+def test_compiled_gaussian_nll_equals_torch_with_its_gradient_at_the_bounds():
+    """Training's loss (``compiled=True``) against the torch reference in float64: values and
+    gradients, with log σ beyond, at and inside the clamp's bounds (torch's clamp passes the
+    gradient at the bound itself), a correlation near ±1, and NaN where the output diverged."""
+    g = torch.Generator().manual_seed(0)
+    raw0 = torch.randn((40, 12, 5), generator=g, dtype=torch.float64) * 2
+    raw0[0, 0, 2], raw0[0, 1, 3], raw0[0, 2, 2], raw0[0, 3, 3] = 12.0, -11.0, 10.0, -10.0
+    raw0[0, 4, 4], raw0[0, 5, 4] = 8.0, -8.0
+    target = torch.randn((40, 12, 2), generator=g, dtype=torch.float64)
+    upstream = torch.randn((40, 12), generator=g, dtype=torch.float64)
+    results = []
+    for compiled in (True, False):
+        raw = raw0.clone().requires_grad_()
+        nll = gaussian_nll(raw, target, compiled=compiled)
+        nll.backward(upstream)
+        results.append((nll.detach(), raw.grad))
+    (nll_a, grad_a), (nll_b, grad_b) = results
+    assert torch.allclose(nll_a, nll_b, rtol=1e-12, atol=1e-12)
+    assert torch.allclose(grad_a, grad_b, rtol=1e-10, atol=1e-12)
+    assert grad_a[0, 0, 2] == grad_a[0, 1, 3] == 0 and grad_a[0, 2, 2] != 0 and grad_a[0, 3, 3] != 0
+    raw = raw0[1:3].clone().requires_grad_()
+    assert torch.autograd.gradcheck(lambda r: gaussian_nll(r, target[1:3], compiled=True), (raw,))
+    diverged = raw0.clone()
+    diverged[5, 6, 4] = float("nan")
+    assert torch.equal(torch.isnan(gaussian_nll(diverged, target, compiled=True)), torch.isnan(gaussian_nll(diverged, target)))

@@ -227,3 +227,44 @@ def test_serial_and_parallel_graph_conv_kernels_give_the_same_numbers():
         runs.append((out, gx, gadj, gw, gb))
     for a, c in zip(*runs):
         assert np.array_equal(a, c)
+
+
+@pytest.mark.parametrize("half_width", [1, 2])
+def test_neighbour_rows_gather_and_its_gradient_equal_torch_indexing(half_width: int):
+    """The compiled TXP-CNN's side-by-side neighbour rows against ``torch`` indexing (zero where a
+    neighbour is missing), and its scatter against the indexing's gradient, with padding between
+    agents (neighbours not adjacent in packed order)."""
+    import numpy as np
+
+    from sfem_sumo.nets import packed_kernels as K
+
+    mask = torch.tensor([[True, False, True, True, True], [True, True, False, False, False], [False] * 5,
+                         [True] * 5])
+    scenes = packed.PackedScenes(mask, half_width=half_width)
+    K_ = 2 * half_width + 1
+    x = torch.randn((scenes.A, 7), dtype=torch.float64, requires_grad=True)
+    ext = torch.cat([x, x.new_zeros((1, 7))])
+    expected = ext[scenes.neighbour_t].view(scenes.A, K_ * 7)  # (A, K·F)
+    g = torch.randn_like(expected)
+    expected.backward(g)
+    out = np.empty((scenes.A, K_ * 7))
+    K.gather_neighbour_rows(x.detach().numpy(), scenes.neighbour_t_numpy, out)
+    assert np.array_equal(out, expected.detach().numpy())
+    grad = np.empty((scenes.A, 7))
+    K.scatter_neighbour_rows(g.numpy(), scenes.neighbour_t_numpy, grad)
+    assert np.allclose(grad, x.grad.numpy(), rtol=1e-14, atol=1e-14)
+
+
+@pytest.mark.parametrize("residual", [False, True])
+def test_compiled_txp_conv_passes_gradcheck(residual: bool):
+    """:class:`~sfem_sumo.nets.packed._CompiledTXPConv` (product, PReLU, residual) in float64."""
+    mask = torch.tensor([[True, True, True, False], [True, False, True, True]])
+    scenes = packed.PackedScenes(mask, half_width=1)
+    g = torch.Generator().manual_seed(3)
+    x = torch.randn((scenes.A, 6), generator=g, dtype=torch.float64, requires_grad=True)
+    M = torch.randn((6, 18), generator=g, dtype=torch.float64, requires_grad=True)
+    bias = torch.randn(6, generator=g, dtype=torch.float64, requires_grad=True)
+    slope = torch.tensor([0.25], dtype=torch.float64, requires_grad=True)
+    assert torch.autograd.gradcheck(
+        lambda x, M, b, a: packed._CompiledTXPConv.apply(x, M, b, a, residual, scenes.neighbour_t_numpy),
+        (x, M, bias, slope))

@@ -31,6 +31,8 @@ import math
 
 import torch
 
+from sfem_sumo.nets import packed_kernels
+
 LOG_SIGMA_BOUND = 10.0  # exp(±10): keeps σ finite whatever the raw output
 RHO_BOUND = 0.999
 
@@ -43,8 +45,46 @@ def split_params(raw: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.T
     return mu, sigma, rho
 
 
-def gaussian_nll(raw: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
-    """Elementwise NLL of ``target`` (…, 2) under the bivariate Gaussian ``raw`` (…, 5). Returns (…)."""
+class _CompiledGaussianNLL(torch.autograd.Function):
+    """:func:`gaussian_nll` of (M, 5) raw rows and (M, 2) targets (no gradient to the target):
+    the clamp, ``exp``, ``tanh`` and ``log`` in torch, the arithmetic around them and the whole
+    gradient in compiled kernels (:func:`~sfem_sumo.nets.packed_kernels.gaussian_nll_quadratic`,
+    :func:`~sfem_sumo.nets.packed_kernels.gaussian_nll_backward`). Returns (M,)."""
+
+    @staticmethod
+    def forward(ctx, raw, target):
+        raw, target = raw.detach().contiguous(), target.detach().contiguous()
+        s_raw = raw[:, 2:4]  # (M, 2) log σ before the clamp
+        s = s_raw.clamp(-LOG_SIGMA_BOUND, LOG_SIGMA_BOUND)
+        inv_sigma = torch.exp(-s)  # (M, 2)
+        tanh_r = torch.tanh(raw[:, 4])  # (M,)
+        quadratic, q = raw.new_empty(raw.shape[0]), raw.new_empty(raw.shape[0])
+        packed_kernels.gaussian_nll_quadratic(raw.numpy(), target.numpy(), inv_sigma.numpy(), tanh_r.numpy(),
+                                              RHO_BOUND, quadratic.numpy(), q.numpy())
+        nll = quadratic.add_(s.sum(1)).add_(q.log_(), alpha=0.5).add_(math.log(2.0 * math.pi))
+        inside = (s_raw >= -LOG_SIGMA_BOUND) & (s_raw <= LOG_SIGMA_BOUND)  # where the clamp passes gradients
+        ctx.save_for_backward(raw, target, inv_sigma, tanh_r, inside)
+        return nll
+
+    @staticmethod
+    def backward(ctx, g):
+        raw, target, inv_sigma, tanh_r, inside = ctx.saved_tensors
+        grad = torch.empty_like(raw)
+        packed_kernels.gaussian_nll_backward(g.detach().contiguous().numpy(), raw.numpy(), target.numpy(),
+                                             inv_sigma.numpy(), tanh_r.numpy(), inside.numpy(), RHO_BOUND,
+                                             grad.numpy())
+        return grad, None
+
+
+def gaussian_nll(raw: torch.Tensor, target: torch.Tensor, compiled: bool = False) -> torch.Tensor:
+    """Elementwise NLL of ``target`` (…, 2) under the bivariate Gaussian ``raw`` (…, 5). Returns (…).
+
+    ``compiled`` (CPU tensors, no gradient to the target): :class:`_CompiledGaussianNLL`, the
+    training loss's path (a few passes instead of about thirty torch operations forward and
+    backward); else torch (the reference; the same function to float rounding)."""
+    if compiled and raw.device.type == "cpu" and not target.requires_grad and raw.numel():
+        lead = raw.shape[:-1]
+        return _CompiledGaussianNLL.apply(raw.reshape(-1, 5), target.reshape(-1, 2)).view(lead)
     mu, sigma, rho = split_params(raw)
     d = (target - mu) / sigma  # (…, 2)
     one_minus = 1.0 - rho * rho

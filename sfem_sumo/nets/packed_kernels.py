@@ -523,3 +523,124 @@ def graph_conv_backward_parallel(g, x, W, bias, adj, start, grad_x, grad_adj, gr
         _graph_conv_backward_scene(g, x, W, bias, adj, start, grad_x, grad_adj, grad_w_part, grad_b_part, b)
     _fold_parameter_parts(grad_w_part, grad_b_part, grad_w, grad_b)
 
+
+
+# The TXP-CNN's convolutions on packed agents: each output row is one product with the rows of the
+# agent and its scene neighbours side by side (sfem_sumo.nets.packed._txp_conv). The kernels below
+# build those side-by-side rows, take their gradient back to the agents, and apply the PReLU and
+# residual after the product, each in one pass (torch took a roll, a mask and a concatenation per
+# neighbour, and as many again for the gradients).
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def gather_neighbour_rows(x, neighbour, out):
+    """out[a, d·F:(d+1)·F] = x[neighbour[a, d]], 0 where ``neighbour[a, d] == A`` (none).
+
+    x: (A, F); neighbour: (A, K) int64 packed indices; out: (A, K·F)."""
+    A, F = x.shape
+    K = neighbour.shape[1]
+    for a in range(A):
+        for d in range(K):
+            n = neighbour[a, d]
+            if n < A:
+                for f in range(F):
+                    out[a, d * F + f] = x[n, f]
+            else:
+                for f in range(F):
+                    out[a, d * F + f] = 0.0
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def scatter_neighbour_rows(g, neighbour, out):
+    """The gradient of :func:`gather_neighbour_rows`: ``out[n] = Σ_{(a, d): neighbour[a, d] = n}
+    g[a, d·F:(d+1)·F]`` (A, F), from g (A, K·F).
+
+    Neighbours are slot offsets ``d − h`` within a scene (K = 2h + 1), so agent a is the d-th
+    neighbour of exactly its own neighbour ``K − 1 − d``: a gather again, in a fixed order."""
+    A, F = out.shape
+    K = neighbour.shape[1]
+    for a in range(A):
+        for f in range(F):
+            out[a, f] = 0.0
+        for d in range(K):
+            src = neighbour[a, K - 1 - d]
+            if src < A:
+                for f in range(F):
+                    out[a, f] += g[src, d * F + f]
+
+
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=True)
+def prelu_residual(pre, slope, res, y):
+    """y = PReLU_slope(pre) + res (res (0, F) for none). pre, y: (A, F)."""
+    A, F = pre.shape
+    residual = res.shape[0] > 0
+    zero = pre.dtype.type(0.0)
+    for a in range(A):
+        for f in range(F):
+            p = pre[a, f]
+            v = max(p, zero) + slope * min(p, zero)
+            y[a, f] = v + res[a, f] if residual else v
+
+
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=True)
+def prelu_single_backward(g, pre, slope, grad_pre):
+    """The gradient through ``PReLU_slope(pre)`` (one slope): writes ``grad_pre`` (A, F) and
+    returns the slope's gradient ``Σ g·pre`` over ``pre ≤ 0`` (float64)."""
+    A, F = pre.shape
+    zero = pre.dtype.type(0.0)
+    total = 0.0
+    for a in range(A):
+        for f in range(F):
+            p = pre[a, f]
+            v = g[a, f]
+            total += v * min(p, zero)
+            grad_pre[a, f] = v * slope if p <= zero else v
+    return total
+
+
+# The training loss, the bivariate Gaussian NLL of each agent-step (sfem_sumo.nets.gaussian): torch
+# computes its transcendental parts (exp, tanh, log: vectorised there, scalar calls in numba), these
+# kernels the arithmetic around them and the whole gradient, one pass each, instead of about thirty
+# torch operations. Not fastmath: a diverged raw output must give NaN or inf as torch's does.
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def gaussian_nll_quadratic(raw, target, inv_sigma, tanh_r, rho_bound, quadratic, q):
+    """The NLL's quadratic term per row: ``quadratic = z / (2q)``, ``q = 1 − ρ²``, with
+    ``ρ = rho_bound·tanh_r``, ``d = (target − μ)·inv_sigma``, ``z = dx² + dy² − 2ρ dx dy``.
+
+    raw: (M, 5) ``μx, μy, s_x, s_y, r``; target, inv_sigma: (M, 2); tanh_r: (M,);
+    quadratic, q: (M,) overwritten."""
+    for m in range(raw.shape[0]):
+        rho = tanh_r[m] * rho_bound
+        one_minus = 1.0 - rho * rho
+        dx = (target[m, 0] - raw[m, 0]) * inv_sigma[m, 0]
+        dy = (target[m, 1] - raw[m, 1]) * inv_sigma[m, 1]
+        quadratic[m] = (dx * dx + dy * dy - 2.0 * rho * dx * dy) / (2.0 * one_minus)
+        q[m] = one_minus
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def gaussian_nll_backward(g, raw, target, inv_sigma, tanh_r, inside, rho_bound, grad_raw):
+    """The gradient of the NLL ``s'_x + s'_y + ½ log q + z/(2q)`` (+ const) for the upstream
+    gradient ``g`` (M,): grad_raw (M, 5).
+
+    ``∂/∂dx = (dx − ρ dy)/q``, ``∂/∂μx = −∂/∂dx·inv_sigma_x``, ``∂/∂s_x = 1 − dx·∂/∂dx`` where
+    ``inside[m, 0]`` (the clamp passes the raw value), else 0; ``∂/∂ρ = −ρ/q − dx dy/q + zρ/q²``,
+    ``∂ρ/∂r = rho_bound (1 − tanh² r)``. inside: (M, 2) bool.
+    """
+    for m in range(raw.shape[0]):
+        t = tanh_r[m]
+        rho = t * rho_bound
+        q = 1.0 - rho * rho
+        dx = (target[m, 0] - raw[m, 0]) * inv_sigma[m, 0]
+        dy = (target[m, 1] - raw[m, 1]) * inv_sigma[m, 1]
+        z = dx * dx + dy * dy - 2.0 * rho * dx * dy
+        gm = g[m]
+        g_dx = (dx - rho * dy) / q
+        g_dy = (dy - rho * dx) / q
+        grad_raw[m, 0] = -gm * g_dx * inv_sigma[m, 0]
+        grad_raw[m, 1] = -gm * g_dy * inv_sigma[m, 1]
+        grad_raw[m, 2] = gm * (1.0 - dx * g_dx) if inside[m, 0] else 0.0
+        grad_raw[m, 3] = gm * (1.0 - dy * g_dy) if inside[m, 1] else 0.0
+        grad_raw[m, 4] = gm * (-rho / q - dx * dy / q + z * rho / (q * q)) * rho_bound * (1.0 - t * t)
