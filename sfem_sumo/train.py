@@ -229,11 +229,11 @@ def train_one_epoch(
         optimizer.zero_grad(set_to_none=True)
         loss.backward()
         if cfg.clip_grad > 0:
-            torch.nn.utils.clip_grad_norm_(params, cfg.clip_grad)
+            torch.nn.utils.clip_grad_norm_(params, cfg.clip_grad, foreach=True)  # one norm over all grads
         optimizer.step()
         total += loss.item() * n
         count += n
-        bar.set_postfix(nll=f"{total / count:.3f}")
+        bar.set_postfix(nll=f"{total / count:.3f}", refresh=False)  # shown at the bar's own pace
     return total / max(count, 1)
 
 

@@ -369,11 +369,12 @@ class _FusedAdjacency(torch.autograd.Function):
     forward and analytic backward.
 
     The pair-level tensors are time-major over all pairs, ``(G·T, P)`` and ``(T, P)`` with
-    columns ``p = (b, i, j)`` (P = B·N·N): the G graphs' linear maps are one product with the
-    block-diagonal ``(G·T, G·T)`` matrix of the ``W_g``, the fusion one product with ``Wf``, and
-    their gradients single products too, all with the long axis where BLAS wants it (a
-    ``(P, 8) @ (8, 16)`` product ran ~3x slower than its transpose). The output is laid out
-    ``(B, T, N, N)`` for the graph aggregation.
+    columns ``p = (b, i, j)`` (P = B·N·N): the G graphs' linear maps are one batched product
+    ``(G, T, T) @ (G, T, P)`` (a block-diagonal ``(G·T, G·T)`` matrix would multiply zeros for
+    half its products), the fusion one product with ``Wf``, and their gradients single products
+    too, all with the long axis where BLAS wants it (a ``(P, 8) @ (8, 16)`` product ran ~3x
+    slower than its transpose). The output is laid out ``(B, T, N, N)`` for the graph
+    aggregation.
 
     Inputs: kernels (G, T, B, N, N) data or None; pair (B, 1, N, N) float; a_s (B, N, N) or None;
     W (G, T, T), b (G, T), alpha (G,) the distance graphs' linear layers and PReLU slopes;
@@ -397,7 +398,7 @@ class _FusedAdjacency(torch.autograd.Function):
             G = W.shape[0]
             Kf = kernels.view(G * T, P)
             alpha_t = alpha.repeat_interleave(T)  # (G·T,) each graph's slope on its T rows
-            z = torch.addmm(b.reshape(G * T, 1), torch.block_diag(*W), Kf)  # (G·T, P)
+            z = torch.baddbmm(b[:, :, None], W, kernels.view(G, T, P)).view(G * T, P)  # each graph's W_g k_g + b_g
             if compiled:
                 h = torch.empty_like(z)
                 packed_kernels.prelu_rows(_numpy(z), _numpy(alpha_t), _numpy(h))
@@ -463,8 +464,7 @@ class _FusedAdjacency(torch.autograd.Function):
                 galpha = (gh * z).masked_fill_(~neg, 0.0).sum(1).view(G, T).sum(1)  # (G,)
                 gz = torch.where(neg, gh * alpha_t[:, None], gh)
                 gb = gz.sum(1)  # (G·T,)
-            gW_full = torch.mm(gz, Kf.t())  # (G·T, G·T): the diagonal blocks are the W_g's gradients
-            gW = torch.stack([gW_full[k * T:(k + 1) * T, k * T:(k + 1) * T] for k in range(G)])  # (G, T, T)
+            gW = torch.bmm(gz.view(G, T, P), Kf.view(G, T, P).transpose(1, 2))  # (G, T, T)
             gb = gb.view(G, T)
         return None, None, ga_s, gW, gb, galpha, gWf, gc, gbf, None
 

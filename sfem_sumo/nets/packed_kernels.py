@@ -450,9 +450,11 @@ def _graph_conv_backward_scene(g, x, W, bias, adj, start, grad_x, grad_adj, grad
     n = start[b + 1] - s0
     y = np.empty((n, c_out), dtype=x.dtype)
     g_t = np.empty((c_out, n), dtype=x.dtype)  # the upstream gradient transposed
-    gy = np.empty(c_out, dtype=np.float64)
+    gy = np.empty(c_out, dtype=x.dtype)
+    zero = x.dtype.type(0.0)
     for t in range(T):
-        grad_adj[b, t] = 0.0  # padded slots get no gradient
+        if n < adj.shape[2]:
+            grad_adj[b, t] = 0.0  # padded slots get no gradient
         for w in range(n):
             for c in range(c_out):
                 g_t[c, w] = g[s0 + w, t, c]
@@ -460,15 +462,18 @@ def _graph_conv_backward_scene(g, x, W, bias, adj, start, grad_x, grad_adj, grad
         for v in range(n):
             row = adj[b, t, v]
             grad_row = grad_adj[b, t, v]
-            for c in range(c_out):
-                acc = 0.0
-                yc = y[v, c]
+            for w in range(n):  # ∂L/∂Â[v, w] = y[v]·g[w]
+                acc = zero
+                for c in range(c_out):
+                    acc += y[v, c] * g_t[c, w]
+                grad_row[w] = acc
+            for c in range(c_out):  # ∂L/∂y[v] = Σ_w Â[v, w] g[w]
+                acc = zero
                 for w in range(n):
                     acc += row[w] * g_t[c, w]
-                    grad_row[w] += yc * g_t[c, w]
                 gy[c] = acc
             for k in range(c_in):
-                acc = 0.0
+                acc = zero
                 for c in range(c_out):
                     acc += W[c, k] * gy[c]
                 grad_x[s0 + v, t, k] = acc
