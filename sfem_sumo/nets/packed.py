@@ -220,7 +220,6 @@ class PackedScenes:
             rows.append(torch.where(ok, where[idx], torch.full_like(idx, A)))
         self.neighbour = torch.stack(rows)  # (2h+1, A)
         self.neighbour_t = self.neighbour.t().contiguous()  # (A, 2h+1)
-        self.neighbour_t_numpy = self.neighbour_t.cpu().numpy()  # for the compiled TXP-CNN
         offsets = torch.arange(-half_width, half_width + 1, device=mask.device)[:, None]  # (2h+1, 1)
         exists = self.neighbour < A  # (2h+1, A)
         #: whether every neighbour sits ``d - h`` places away in packed order too (always for
@@ -298,7 +297,6 @@ class PreparedBatch:
             moved.neighbour_t, moved._spread = scenes.neighbour_t.to(device), {}
             moved.neighbours_adjacent = scenes.neighbours_adjacent
             moved.start, moved.slots_leading = scenes.start, scenes.slots_leading
-            moved.neighbour_t_numpy = scenes.neighbour_t_numpy
             moved.neighbour_exists = scenes.neighbour_exists.to(device)
             scenes = moved
 
@@ -567,55 +565,6 @@ def _stgcn_block(
     return _batch_norm(_temporal_apply(h, block.tconv), block.bn2, compiled, res=res, prelu=block.prelu_out)
 
 
-class _CompiledTXPConv(torch.autograd.Function):
-    """A TXP-CNN convolution as one product, then optionally its PReLU (one slope) and the
-    residual, with the side-by-side neighbour rows built and taken back to the agents in compiled
-    kernels (:func:`~sfem_sumo.nets.packed_kernels.gather_neighbour_rows`, its scatter, the PReLU
-    and its gradient): ``y = PReLU(stack(x) Mᵀ + bias) (+ x)``.
-
-    Inputs: x (A, F_in) packed rows; M (F_out, K·F_in) the banded weight map; bias (F_out,);
-    slope (1,) or None (no PReLU, no residual); residual: add x (F_in = F_out); neighbour (A, K)
-    int64 numpy (:attr:`PackedScenes.neighbour_t`). Output (A, F_out).
-    """
-
-    @staticmethod
-    def forward(ctx, x, M, bias, slope, residual, neighbour):
-        x = x.contiguous()
-        A, F_in = x.shape
-        stacked = x.new_empty((A, neighbour.shape[1] * F_in))  # (A, K·F_in)
-        packed_kernels.gather_neighbour_rows(_numpy(x), neighbour, _numpy(stacked))
-        pre = torch.addmm(bias, stacked, M.t())  # (A, F_out)
-        if slope is None:
-            y = pre
-        else:
-            y = torch.empty_like(pre)
-            res = x if residual else x.new_empty((0, pre.shape[1]))
-            packed_kernels.prelu_residual(_numpy(pre), slope.item(), _numpy(res), _numpy(y))
-        ctx.save_for_backward(stacked, pre, M, slope)
-        ctx.residual, ctx.neighbour, ctx.has_slope = residual, neighbour, slope is not None
-        return y
-
-    @staticmethod
-    def backward(ctx, g):
-        stacked, pre, M, slope = ctx.saved_tensors
-        g = g.contiguous()
-        g_slope = None
-        if ctx.has_slope:
-            g_pre = torch.empty_like(g)
-            total = packed_kernels.prelu_single_backward(_numpy(g), _numpy(pre), slope.item(), _numpy(g_pre))
-            g_slope = slope.new_full((1,), total)
-        else:
-            g_pre = g
-        g_stacked = torch.mm(g_pre, M)  # (A, K·F_in)
-        g_M = torch.mm(g_pre.t(), stacked)  # (F_out, K·F_in)
-        g_bias = g_pre.sum(0)
-        gx = g.new_empty((g.shape[0], M.shape[1] // ctx.neighbour.shape[1]))  # (A, F_in)
-        packed_kernels.scatter_neighbour_rows(_numpy(g_stacked), ctx.neighbour, _numpy(gx))
-        if ctx.residual:
-            gx += g
-        return gx, g_M, g_bias, g_slope, None, None
-
-
 def _txp_matrix(conv: torch.nn.Conv2d, C: int) -> torch.Tensor:
     """A TXP-CNN convolution's weight ``(T_out, T_in, k_c, k_a)`` as the banded map over (time
     channel, feature), one block per agent offset: ``(T_out·C, k_a·T_in·C)`` (one gather, its
@@ -624,26 +573,6 @@ def _txp_matrix(conv: torch.nn.Conv2d, C: int) -> torch.Tensor:
     T_out, T_in, k_c, k_a = W.shape
     flat_w = torch.cat([W.reshape(-1), W.new_zeros(1)])  # the last entry is the zero outside the band
     return flat_w.index_select(0, _txp_index(T_out, T_in, k_c, k_a, C, W.device)).view(T_out * C, k_a * T_in * C)
-
-
-def _compiled_txp_layer(
-    conv: torch.nn.Conv2d, x: torch.Tensor, scenes: PackedScenes, prelu: torch.nn.PReLU | None, residual: bool
-) -> torch.Tensor:
-    """``prelu(_txp_conv(conv, x)) (+ x)`` (``prelu`` None: the conv alone) as one
-    :class:`_CompiledTXPConv`. x: (A, T_in, C) -> (A, T_out, C)."""
-    A, T_in, C = x.shape
-    T_out = conv.weight.shape[0]
-    out = _CompiledTXPConv.apply(
-        x.reshape(A, T_in * C), _txp_matrix(conv, C), conv.bias.repeat_interleave(C),
-        None if prelu is None else prelu.weight, residual, scenes.neighbour_t_numpy)
-    return out.view(A, T_out, C)
-
-
-def _txp_compiled_applies(txp: TXPCNN, x: torch.Tensor, scenes: PackedScenes, compiled: bool) -> bool:
-    """Whether :func:`_txpcnn` runs its layers as :class:`_CompiledTXPConv`: compiled, recording
-    gradients on the CPU (training), one slope per PReLU, agents in the batch."""
-    return (compiled and torch.is_grad_enabled() and x.device.type == "cpu" and scenes.A > 0
-            and all(p.weight.numel() == 1 for p in txp.prelus))
 
 
 def _txp_conv(conv: torch.nn.Conv2d, x: torch.Tensor, scenes: PackedScenes, compiled: bool) -> torch.Tensor:
@@ -656,8 +585,7 @@ def _txp_conv(conv: torch.nn.Conv2d, x: torch.Tensor, scenes: PackedScenes, comp
     same numbers, with cheaper gradients than indexing's scatter-add.
     """
     A, T_in, C = x.shape
-    W = conv.weight  # (T_out, T_in, k_c, k_a)
-    T_out, _, k_c, k_a = W.shape
+    T_out, _, _, k_a = conv.weight.shape  # (T_out, T_in, k_c, k_a)
     M = _txp_matrix(conv, C)  # (T_out·C, k_a·T_in·C)
     flat = x.reshape(A, T_in * C)
     if k_a == 1:
@@ -677,11 +605,6 @@ def _txp_conv(conv: torch.nn.Conv2d, x: torch.Tensor, scenes: PackedScenes, comp
 def _txpcnn(txp: TXPCNN, x: torch.Tensor, scenes: PackedScenes, compiled: bool) -> torch.Tensor:
     """:class:`TXPCNN` on packed features. x: (A, T_obs, C) -> (A, T_pred, C). ``compiled``: see
     :func:`_txp_conv`."""
-    if _txp_compiled_applies(txp, x, scenes, compiled):
-        v = _compiled_txp_layer(txp.convs[0], x, scenes, txp.prelus[0], residual=False)
-        for conv, prelu in zip(txp.convs[1:], txp.prelus[1:]):
-            v = _compiled_txp_layer(conv, v, scenes, prelu, residual=True)
-        return _compiled_txp_layer(txp.out, v, scenes, None, residual=False)
     v = txp.prelus[0](_txp_conv(txp.convs[0], x, scenes, compiled))
     for conv, prelu in zip(txp.convs[1:], txp.prelus[1:]):
         v = prelu(_txp_conv(conv, v, scenes, compiled)) + v
