@@ -20,6 +20,12 @@ Measures, in one process (so the ratios are fair on a noisy machine):
        epoch); the one-off build is timed apart (``build``) and is not part of the epoch.
      Each epoch is reported in wall seconds and in CPU seconds of this process (which a loaded
      machine inflates much less; with one thread it estimates the epoch on a quiet machine).
+     With ``--paired``, the paths are instead interleaved chunk by chunk within each epoch
+     (8 batches through every path in turn, the first path rotating; each path its own model and
+     optimiser from the same weights), and the table gives each path's seconds an epoch, its
+     ratio to new, and the median and quartiles of the per-chunk ratios: a slowdown of the
+     machine lasting seconds then hits every path alike (whole epochs one after another
+     differed by up to 20 % between neighbours on the same path on 2026-12-20).
   2. a full evaluation of the test split at K=20 (prediction + all metrics, one seed), the
      energy score compiled against its numpy reference, and an epoch's validation now and as
      it was before 2026-12-20;
@@ -32,7 +38,7 @@ Measures, in one process (so the ratios are fair on a noisy machine):
 Usage: .venv/bin/python tools/bench_sdd.py [--sdd ../shared/sdd] [--checkpoint model/sfem_gcn_sdd.pt]
                                            [--threads 1,2] [--rounds 1] [--scenes 300] [--skip-eval]
                                            [--max-batches K] [--previous-rev 005983d]
-                                           [--paths padded,previous,torch,new] [--step-phases]
+                                           [--paths padded,previous,torch,new] [--paired] [--step-phases]
 """
 
 from __future__ import annotations
@@ -49,7 +55,7 @@ from machine import reference_ms  # tools/, this script's folder
 from revision import module_at
 
 from sfem_sumo.checkpoint import load_checkpoint
-from sfem_sumo.data.batching import collate_windows, pinned_batches
+from sfem_sumo.data.batching import collate_windows, epoch_order, pinned_batches
 from sfem_sumo.data.windows import load_windows
 from sfem_sumo.evaluate import evaluate_predictions, predict_windows
 from sfem_sumo.metrics import METRIC_KEYS, agent_metrics, energy_scores, summarise
@@ -105,23 +111,28 @@ def previous_packed(rev: str):
     return module_at(rev, "sfem_sumo/nets/packed.py")
 
 
-def epoch_seconds(path: str, train_ws, previous, seed: int = 0) -> tuple[float, float, float]:
-    """(wall s, CPU s, build wall s) of one training epoch from the same initial weights.
-
-    ``previous``: the module :func:`previous_packed` returned (``path`` "previous"); a revision
-    with ``prepare_batch`` trains on prepared batches, an older one collates at each step."""
+def path_net(path: str, previous, seed: int = 0) -> torch.nn.Module:
+    """A fresh SFEM-GCN (weights from ``seed``, the same for every path) training through
+    ``path``. ``previous``: the module :func:`previous_packed` returned (``path`` "previous"); a
+    revision with ``prepare_batch`` trains on prepared batches, an older one collates at each
+    step. Nets without ``prepare`` take collated batches."""
     torch.manual_seed(seed)
     model = SFEMGCN()
-    cfg = TrainConfig(epochs=1)
     if path == "new":
-        net = model
-    elif path == "torch":
-        net = PreparedPass(model, prepare_batch, lambda m, prep: prepared_forward(m, prep, compiled=False))
-    elif path == "previous" and hasattr(previous, "prepare_batch"):
-        net = PreparedPass(model, previous.prepare_batch, previous.prepared_forward)
-    else:
-        fn = previous.packed_forward if path == "previous" else (lambda m, *a: m.forward_padded(*a))
-        net = OtherPass(model, fn)
+        return model
+    if path == "torch":
+        return PreparedPass(model, prepare_batch, lambda m, prep: prepared_forward(m, prep, compiled=False))
+    if path == "previous" and hasattr(previous, "prepare_batch"):
+        return PreparedPass(model, previous.prepare_batch, previous.prepared_forward)
+    fn = previous.packed_forward if path == "previous" else (lambda m, *a: m.forward_padded(*a))
+    return OtherPass(model, fn)
+
+
+def epoch_seconds(path: str, train_ws, previous, seed: int = 0) -> tuple[float, float, float]:
+    """(wall s, CPU s, build wall s) of one training epoch through ``path`` (:func:`path_net`)
+    from the same initial weights."""
+    net = path_net(path, previous, seed)
+    cfg = TrainConfig(epochs=1)
     prepared = hasattr(net, "prepare")
     opt = make_optimizer(net, cfg)  # as sfem-sumo train makes it
     batches, build = None, 0.0
@@ -132,6 +143,60 @@ def epoch_seconds(path: str, train_ws, previous, seed: int = 0) -> tuple[float, 
     t0, c0 = time.perf_counter(), time.process_time()
     train_one_epoch(net, opt, train_ws, cfg, 0, progress=False, batches=batches, per_epoch_batches=not prepared)
     return time.perf_counter() - t0, time.process_time() - c0, build
+
+
+def paired_epochs(train_ws, previous, paths: tuple[str, ...], threads: int, rounds: int, chunk: int = 8) -> None:
+    """Print each path's training time an epoch with the paths interleaved chunk by chunk: every
+    epoch visits the batches in ``epoch_order``, and each run of ``chunk`` consecutive batches is
+    stepped through every path in turn (the first path rotating), so that a slowdown of the
+    machine lasting seconds hits all paths alike. Reports per path the seconds an epoch (its
+    chunks summed, mean over ``rounds``), the ratio of its total to new's, and the median and
+    quartiles of the per-chunk ratios (how much the comparison itself varies). Each path has its
+    own model and optimiser from the same initial weights; prepared paths step on batches built
+    once (not timed), padded and older paths on batches collated at the step (timed)."""
+    torch.set_num_threads(threads)
+    cfg = TrainConfig(epochs=1)
+    pinned = pinned_batches(train_ws.window_sizes, cfg.batch_size, cfg.seed)
+    steps = {}
+    for path in paths:
+        net = path_net(path, previous)
+        net.train()
+        items = TrainBatches(net, train_ws, cfg).items if hasattr(net, "prepare") else None
+        steps[path] = (net, make_optimizer(net, cfg), list(net.parameters()), items)
+
+    def run(path: str, batch_ids) -> float:
+        net, opt, params, items = steps[path]
+        t0 = time.perf_counter()
+        for i in batch_ids:
+            item = items[i] if items is not None else collate_windows(train_ws, pinned[i])
+            loss, _ = step_loss(net, item, cfg)
+            opt.zero_grad(set_to_none=True)
+            loss.backward()
+            torch.nn.utils.clip_grad_norm_(params, cfg.clip_grad, foreach=True)
+            opt.step()
+        return time.perf_counter() - t0
+
+    for path in paths:  # warm-up: first-call caches and compilations out of the timing
+        run(path, range(min(4, len(pinned))))
+    total = dict.fromkeys(paths, 0.0)
+    ratios: dict[str, list[float]] = {p: [] for p in paths}
+    k = 0
+    for epoch in range(rounds):
+        order = epoch_order(len(pinned), cfg.seed, epoch)
+        for start in range(0, len(order), chunk):
+            batch_ids = order[start:start + chunk]
+            turn = paths[k % len(paths):] + paths[:k % len(paths)]
+            k += 1
+            seconds = {p: run(p, batch_ids) for p in turn}
+            for p in paths:
+                total[p] += seconds[p]
+                ratios[p].append(seconds[p] / seconds["new"])
+    print(f"\n| threads | path, paired ({len(pinned)} batches in chunks of {chunk}, {rounds} epochs) | s per epoch "
+          f"| ratio to new (totals) | per-chunk ratio to new: median (quartiles) |\n|---|---|---|---|---|")
+    for p in paths:
+        q1, q2, q3 = np.percentile(ratios[p], [25, 50, 75])
+        print(f"| {threads} | {p} | {total[p] / rounds:.2f} | {total[p] / total['new']:.2f}x | {q2:.2f}x ({q1:.2f}-{q3:.2f}) |",
+              flush=True)
 
 
 PHASES = ("forward and loss", "zero_grad", "backward", "clip", "optimiser step")
@@ -205,6 +270,31 @@ def step_phases(train_ws, threads: int, profiled_steps: int = 10, seed: int = 0)
           flush=True)
 
 
+def epoch_table(train_ws, previous, paths: tuple[str, ...], threads_arg: str, rounds: int) -> None:
+    """Print one whole training epoch per path, alternating the paths, ``rounds`` times at each
+    thread count of ``threads_arg`` (comma-separated), with the machine's load and the reference
+    workload around each epoch, and the ratios of the medians to new."""
+    print("\n| threads | path | epoch wall (s) | epoch CPU (s) | batch build, once (s) | load avg (1 min) before "
+          "| reference workload before / after (ms) |\n|---|---|---|---|---|---|---|")
+    for threads in (int(t) for t in threads_arg.split(",")):
+        torch.set_num_threads(threads)
+        wall: dict[str, list[float]] = {p: [] for p in paths}
+        cpu: dict[str, list[float]] = {p: [] for p in paths}
+        for _ in range(rounds):
+            for path in paths:  # alternating, so drift hits every path
+                load, ref_before = os.getloadavg()[0], reference_ms()
+                w, c, build = epoch_seconds(path, train_ws, previous)
+                wall[path].append(w)
+                cpu[path].append(c)
+                print(f"| {threads} | {path} | {w:.2f} | {c:.2f} | {build:.2f} | {load:.2f} "
+                      f"| {ref_before:.1f} / {reference_ms():.1f} |", flush=True)
+        med = {p: (float(np.median(wall[p])), float(np.median(cpu[p]))) for p in paths}
+        print(f"| {threads} | median of {rounds}: ratio to new (wall; CPU) | "
+              + ", ".join(f"{p} {med[p][0] / med['new'][0]:.2f}x; {med[p][1] / med['new'][1]:.2f}x"
+                          for p in paths if p != "new")
+              + " | | | | |", flush=True)
+
+
 def validation_before_2026_12_20(model, ws) -> dict:
     """An epoch's validation as :func:`~sfem_sumo.train.validate` made it before 2026-12-20: the
     same predictions, then every metric, the energy score by its numpy reference."""
@@ -231,6 +321,9 @@ def main() -> None:
     ap.add_argument("--previous-rev", default="005983d",
                     help="git revision whose sfem_sumo/nets/packed.py is the 'previous' path")
     ap.add_argument("--paths", default=",".join(PATHS), help=f"comma-separated subset of {', '.join(PATHS)}")
+    ap.add_argument("--paired", action="store_true",
+                    help="time the paths interleaved chunk by chunk within each epoch (tighter ratios on a noisy "
+                         "machine) instead of whole epochs one after another")
     ap.add_argument("--step-phases", action="store_true",
                     help="also print where a training step of new goes, phase by phase, at each --threads count")
     args = ap.parse_args()
@@ -254,25 +347,11 @@ def main() -> None:
         warm = train_ws.subset(np.arange(min(256, train_ws.n_windows)))
         epoch_seconds("new", warm, previous)
 
-    print("\n| threads | path | epoch wall (s) | epoch CPU (s) | batch build, once (s) | load avg (1 min) before "
-          "| reference workload before / after (ms) |\n|---|---|---|---|---|---|---|")
-    for threads in (int(t) for t in args.threads.split(",")):
-        torch.set_num_threads(threads)
-        wall: dict[str, list[float]] = {p: [] for p in paths}
-        cpu: dict[str, list[float]] = {p: [] for p in paths}
-        for _ in range(args.rounds):
-            for path in paths:  # alternating, so drift hits every path
-                load, ref_before = os.getloadavg()[0], reference_ms()
-                w, c, build = epoch_seconds(path, train_ws, previous)
-                wall[path].append(w)
-                cpu[path].append(c)
-                print(f"| {threads} | {path} | {w:.2f} | {c:.2f} | {build:.2f} | {load:.2f} "
-                      f"| {ref_before:.1f} / {reference_ms():.1f} |", flush=True)
-        med = {p: (float(np.median(wall[p])), float(np.median(cpu[p]))) for p in paths}
-        print(f"| {threads} | median of {args.rounds}: ratio to new (wall; CPU) | "
-              + ", ".join(f"{p} {med[p][0] / med['new'][0]:.2f}x; {med[p][1] / med['new'][1]:.2f}x"
-                          for p in paths if p != "new")
-              + " | | | | |", flush=True)
+    if args.paired:
+        for threads in (int(t) for t in args.threads.split(",")):
+            paired_epochs(train_ws, previous, paths, threads, args.rounds)
+    else:
+        epoch_table(train_ws, previous, paths, args.threads, args.rounds)
     print(f"\nreference workload after the epochs: {reference_ms():.1f} ms", flush=True)
     if args.step_phases:
         for threads in (int(t) for t in args.threads.split(",")):

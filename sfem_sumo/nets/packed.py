@@ -26,15 +26,18 @@ eval mode, with autograd, on the real agents only. It has two halves:
     maps are single matrix products, and its output is laid out ``(B, T, N, N)`` for the
     aggregation;
   - the graph aggregation scatters the packed features straight into ``(B·T, C, N)`` and uses
-    one batched product ``H^T Â`` per step and scene;
+    one batched product ``H^T Â`` per step and scene; in training (``compiled``, each scene's
+    agents in its first slots) the 1×1 convolution before it and the aggregation are one
+    autograd function whose forward and backward run scene by scene on the packed rows in
+    compiled kernels (:class:`_CompiledGraphConv`: no scatter, no product of tiny matrices);
   - the TXP-CNN's ``(3, k_a)`` kernels over (channels, agents) become one product with
     ``[x_{a-k}, ..., x_{a+k}]`` (the agents beside ``a`` in its scene's slot order, zero beyond
     the scene, as the padded model's zero padding), each against a banded ``(T_out·C, T_in·C)``
     matrix.
 
-``compiled=True`` (the default; CPU tensors) runs the elementwise parts named above in the
-numba kernels of :mod:`~sfem_sumo.nets.packed_kernels`; ``compiled=False`` runs them in torch
-(the reference; ``tests/test_packed_kernels.py`` compares the two).
+``compiled=True`` (the default; CPU tensors) runs the parts named above in the numba kernels
+of :mod:`~sfem_sumo.nets.packed_kernels`; ``compiled=False`` runs them in torch (the reference;
+``tests/test_packed_kernels.py`` compares the two).
 
 The padded pass (:meth:`SFEMGCN.forward_padded`) stays the reference: ``tests/test_packed.py``
 checks outputs, loss and gradients of both to float tolerance for every ablation switch and
@@ -56,10 +59,10 @@ from sfem_sumo.nets.graphs import within_radius
 from sfem_sumo.nets.layers import TXPCNN, MaskedBatchNorm2d, STGCNBlock, residual_base
 
 
-def _per_scene_kernel(serial, parallel):
-    """``parallel`` (the scenes on numba's threads, as many as torch may use) where torch runs
-    more than one thread, else ``serial``: the same numbers, and one thread means one thread
-    (numba's OpenMP threads would spin on the other core)."""
+def _kernel_for_threads(serial, parallel):
+    """``parallel`` (scenes or row ranges on numba's threads, as many as torch may use) where
+    torch runs more than one thread, else ``serial``: the same numbers, and one thread means one
+    thread (numba's OpenMP threads would spin on the other core)."""
     threads = min(torch.get_num_threads(), numba.config.NUMBA_NUM_THREADS)
     if threads <= 1:
         return serial
@@ -143,9 +146,9 @@ class _CompiledBatchNorm(torch.autograd.Function):
         y = torch.empty_like(x)
         mean, var = x.new_empty(C), x.new_empty(C)
         slope_value = 1.0 if slope is None else slope.item()
-        packed_kernels.batch_norm_train(_numpy(x), _numpy(weight), _numpy(bias), eps, _numpy(res), slope_value,
-                                        _numpy(y), _numpy(mean), _numpy(var), running_mean.numpy(),
-                                        running_var.numpy(), momentum)
+        kernel = _kernel_for_threads(packed_kernels.batch_norm_train, packed_kernels.batch_norm_train_parallel)
+        kernel(_numpy(x), _numpy(weight), _numpy(bias), eps, _numpy(res), slope_value, _numpy(y), _numpy(mean),
+               _numpy(var), running_mean.numpy(), running_var.numpy(), momentum)
         ctx.save_for_backward(x, res, mean, var, weight, bias)
         ctx.eps, ctx.slope_value, ctx.has_slope = eps, slope_value, slope is not None
         return y
@@ -156,9 +159,9 @@ class _CompiledBatchNorm(torch.autograd.Function):
         gy = gy.contiguous()
         gx, gpre = torch.empty_like(gy), torch.empty_like(gy)
         gw, gb = torch.empty_like(weight), torch.empty_like(weight)
-        gslope = packed_kernels.batch_norm_backward(
-            _numpy(gy), _numpy(x), _numpy(res), _numpy(mean), _numpy(var), _numpy(weight), _numpy(bias), ctx.eps,
-            ctx.slope_value, _numpy(gx), _numpy(gpre), _numpy(gw), _numpy(gb))
+        kernel = _kernel_for_threads(packed_kernels.batch_norm_backward, packed_kernels.batch_norm_backward_parallel)
+        gslope = kernel(_numpy(gy), _numpy(x), _numpy(res), _numpy(mean), _numpy(var), _numpy(weight), _numpy(bias),
+                        ctx.eps, ctx.slope_value, _numpy(gx), _numpy(gpre), _numpy(gw), _numpy(gb))
         g_res = gpre if res.shape[0] else None
         g_slope = weight.new_full((1,), gslope) if ctx.has_slope else None
         return gx, gw, gb, g_res, g_slope, None, None, None, None
@@ -411,7 +414,7 @@ class _FusedAdjacency(torch.autograd.Function):
         sp = F.softplus(f)
         if compiled:
             adj, d = sp.new_empty((B, T, N, N)), sp.new_empty((B, T, N))
-            normalise = _per_scene_kernel(packed_kernels.normalise_adjacency, packed_kernels.normalise_adjacency_parallel)
+            normalise = _kernel_for_threads(packed_kernels.normalise_adjacency, packed_kernels.normalise_adjacency_parallel)
             normalise(_numpy(sp.view(T, B, N, N)), _numpy(pair.contiguous().view(B, N, N)),
                                                _numpy(adj), _numpy(d))
         else:
@@ -431,7 +434,7 @@ class _FusedAdjacency(torch.autograd.Function):
         if ctx.compiled:
             gf, gbf, gc = g.new_empty((T, P)), g.new_empty(T), g.new_empty(T)
             no_semantic = g.new_empty((0, 0, 0))
-            backward = _per_scene_kernel(packed_kernels.adjacency_backward, packed_kernels.adjacency_backward_parallel)
+            backward = _kernel_for_threads(packed_kernels.adjacency_backward, packed_kernels.adjacency_backward_parallel)
             backward(
                 _numpy(g.contiguous()), _numpy(adj), _numpy(d), _numpy(sig.view(T, B, N, N)),
                 _numpy(pair.contiguous().view(B, N, N)), _numpy(no_semantic if a_s is None else a_s.contiguous()),
@@ -523,7 +526,7 @@ class _CompiledGraphConv(torch.autograd.Function):
     def forward(ctx, x, weight, bias, adj, start):
         x, weight, adj = x.contiguous(), weight.contiguous(), adj.contiguous()
         out = x.new_empty((x.shape[0], x.shape[1], weight.shape[0]))
-        kernel = _per_scene_kernel(packed_kernels.graph_conv, packed_kernels.graph_conv_parallel)
+        kernel = _kernel_for_threads(packed_kernels.graph_conv, packed_kernels.graph_conv_parallel)
         kernel(_numpy(x), _numpy(weight), _numpy(bias), _numpy(adj), start, _numpy(out))
         ctx.save_for_backward(x, weight, bias, adj)
         ctx.start = start
@@ -535,7 +538,7 @@ class _CompiledGraphConv(torch.autograd.Function):
         g = g.contiguous()
         gx, gadj = torch.empty_like(x), torch.empty_like(adj)
         gw, gb = torch.empty_like(weight), torch.empty_like(bias)
-        kernel = _per_scene_kernel(packed_kernels.graph_conv_backward, packed_kernels.graph_conv_backward_parallel)
+        kernel = _kernel_for_threads(packed_kernels.graph_conv_backward, packed_kernels.graph_conv_backward_parallel)
         kernel(_numpy(g), _numpy(x), _numpy(weight), _numpy(bias), _numpy(adj), ctx.start, _numpy(gx), _numpy(gadj),
                _numpy(gw), _numpy(gb))
         return gx, gw, gb, gadj, None
