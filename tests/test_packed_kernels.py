@@ -227,28 +227,3 @@ def test_serial_and_parallel_graph_conv_kernels_give_the_same_numbers():
         runs.append((out, gx, gadj, gw, gb))
     for a, c in zip(*runs):
         assert np.array_equal(a, c)
-
-
-
-@pytest.mark.parametrize("rows", [1000, 37])  # 37 rows: fewer stretches than chunks, and a tail
-def test_serial_and_parallel_batch_norm_kernels_give_the_same_numbers(rows: int):
-    import numpy as np
-
-    from sfem_sumo.nets import packed_kernels as K
-
-    rng = np.random.default_rng(1)
-    x = (rng.standard_normal((rows, 5)) * 2 + 1).astype(np.float32)
-    res = rng.standard_normal((rows, 5)).astype(np.float32)
-    gy = rng.standard_normal((rows, 5)).astype(np.float32)
-    w, b = rng.uniform(0.5, 1.5, 5).astype(np.float32), rng.uniform(-0.5, 0.5, 5).astype(np.float32)
-    runs = []
-    for forward, backward in ((K.batch_norm_train, K.batch_norm_backward),
-                              (K.batch_norm_train_parallel, K.batch_norm_backward_parallel)):
-        y, mean, var = np.empty_like(x), np.empty(5, np.float32), np.empty(5, np.float32)
-        running_mean, running_var = np.zeros(5, np.float32), np.ones(5, np.float32)
-        forward(x, w, b, 1e-5, res, 0.25, y, mean, var, running_mean, running_var, 0.1)
-        gx, gpre, gw, gb = np.empty_like(x), np.empty_like(x), np.empty_like(w), np.empty_like(b)
-        slope = backward(gy, x, res, mean, var, w, b, 1e-5, 0.25, gx, gpre, gw, gb)
-        runs.append((y, mean, var, running_mean, running_var, gx, gpre, gw, gb, np.array([slope])))
-    for a, c in zip(*runs):
-        assert np.array_equal(a, c)

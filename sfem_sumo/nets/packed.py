@@ -146,9 +146,9 @@ class _CompiledBatchNorm(torch.autograd.Function):
         y = torch.empty_like(x)
         mean, var = x.new_empty(C), x.new_empty(C)
         slope_value = 1.0 if slope is None else slope.item()
-        kernel = _kernel_for_threads(packed_kernels.batch_norm_train, packed_kernels.batch_norm_train_parallel)
-        kernel(_numpy(x), _numpy(weight), _numpy(bias), eps, _numpy(res), slope_value, _numpy(y), _numpy(mean),
-               _numpy(var), running_mean.numpy(), running_var.numpy(), momentum)
+        packed_kernels.batch_norm_train(_numpy(x), _numpy(weight), _numpy(bias), eps, _numpy(res), slope_value,
+                                        _numpy(y), _numpy(mean), _numpy(var), running_mean.numpy(),
+                                        running_var.numpy(), momentum)
         ctx.save_for_backward(x, res, mean, var, weight, bias)
         ctx.eps, ctx.slope_value, ctx.has_slope = eps, slope_value, slope is not None
         return y
@@ -159,9 +159,9 @@ class _CompiledBatchNorm(torch.autograd.Function):
         gy = gy.contiguous()
         gx, gpre = torch.empty_like(gy), torch.empty_like(gy)
         gw, gb = torch.empty_like(weight), torch.empty_like(weight)
-        kernel = _kernel_for_threads(packed_kernels.batch_norm_backward, packed_kernels.batch_norm_backward_parallel)
-        gslope = kernel(_numpy(gy), _numpy(x), _numpy(res), _numpy(mean), _numpy(var), _numpy(weight), _numpy(bias),
-                        ctx.eps, ctx.slope_value, _numpy(gx), _numpy(gpre), _numpy(gw), _numpy(gb))
+        gslope = packed_kernels.batch_norm_backward(
+            _numpy(gy), _numpy(x), _numpy(res), _numpy(mean), _numpy(var), _numpy(weight), _numpy(bias), ctx.eps,
+            ctx.slope_value, _numpy(gx), _numpy(gpre), _numpy(gw), _numpy(gb))
         g_res = gpre if res.shape[0] else None
         g_slope = weight.new_full((1,), gslope) if ctx.has_slope else None
         return gx, gw, gb, g_res, g_slope, None, None, None, None

@@ -26,7 +26,8 @@ operations is long:
 
 Not everything gained: a compiled TXP-CNN layer (neighbour rows gathered, PReLU and residual
 fused around torch's product) was 5-10 % slower than torch's roll, mask and concatenation on all
-but the smallest batches, and stayed out.
+but the smallest batches, and stayed out; so did batch norm split into row ranges for numba's
+threads (each range's sums in its own row of a shared array: 4-5x slower per call, 2026-12-20).
 
 The kernels write into arrays the caller allocates (so they work for float32 and float64 alike:
 numba compiles one version per dtype) and sum in float64. ``tests/test_packed_kernels.py`` checks
@@ -69,96 +70,29 @@ def _lanes(per_channel, L, dtype):
     return out
 
 
-#: the fixed number of row ranges ("chunks") the batch-norm kernels split each pass into; the
-#: serial and the parallel drivers add the same partial sums in the same order, so they give the
-#: same bits whatever the thread count
-BN_CHUNKS = 4
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def _chunk(n_full, k):
-    """The stretches ``[lo, hi)`` of chunk k of :data:`BN_CHUNKS` over ``n_full`` stretches."""
-    return n_full * k // BN_CHUNKS, n_full * (k + 1) // BN_CHUNKS
-
-
 @njit(cache=True, nogil=True, error_model="numpy", fastmath=True)
-def _sums_chunk(flat, centre_l, L, lo, hi, s1, s2):
-    """Stretches lo..hi−1 of ``flat``: ``s1[j] = Σ (x − centre)``, ``s2[j] = Σ (x − centre)²`` per
-    stretch position j (L,), float64."""
-    for j in range(L):
-        s1[j] = 0.0
-        s2[j] = 0.0
-    for blk in range(lo, hi):
+def _channel_sums(x, centre):
+    """(C,) float64 ``Σ_rows (x − centre)`` and ``Σ_rows (x − centre)²`` of x (M, C)."""
+    M, C = x.shape
+    L = ROWS_PER_LANE * C
+    n_full = M // ROWS_PER_LANE
+    flat = x.reshape(M * C)
+    centre_l = _lanes(centre, L, np.float64)
+    s1 = np.zeros(L)
+    s2 = np.zeros(L)
+    for blk in range(n_full):
         base = blk * L
         for j in range(L):
             d = flat[base + j] - centre_l[j]
             s1[j] += d
             s2[j] += d * d
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def _fold_chunks(x, centre, s1, s2):
-    """(C,) ``Σ (x − centre)`` and ``Σ (x − centre)²`` by channel of x (M, C): the chunks' partial
-    sums s1, s2 (BN_CHUNKS, L) in chunk order, then the rows past the last full stretch."""
-    M, C = x.shape
-    t1 = np.zeros(C)
-    t2 = np.zeros(C)
-    for k in range(s1.shape[0]):
-        t1 += _fold(s1[k], C)
-        t2 += _fold(s2[k], C)
-    for m in range((M // ROWS_PER_LANE) * ROWS_PER_LANE, M):
+    t1, t2 = _fold(s1, C), _fold(s2, C)
+    for m in range(n_full * ROWS_PER_LANE, M):
         for c in range(C):
             d = x[m, c] - centre[c]
             t1[c] += d
             t2[c] += d * d
     return t1, t2
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def _bn_statistics(M, mu, shift, square, weight, bias, eps, mean, var, running_mean, running_var, momentum):
-    """The batch's mean and biased variance into ``mean``, ``var``, the running statistics updated,
-    and the per-channel ``(scale, offset)`` of ``x·scale + offset``. shift, square: the sums
-    centred on ``mu``."""
-    C = mu.shape[0]
-    v = (square - shift * shift / M) / M  # the centred second moment (the shift term is ~0)
-    scale_c = np.empty(C)
-    offset_c = np.empty(C)
-    unbias = M / (M - 1) if M > 1 else 1.0
-    for c in range(C):
-        mean[c] = mu[c]
-        var[c] = v[c]
-        running_mean[c] = (1.0 - momentum) * running_mean[c] + momentum * mu[c]
-        running_var[c] = (1.0 - momentum) * running_var[c] + momentum * v[c] * unbias
-        inv = 1.0 / np.sqrt(v[c] + eps)
-        scale_c[c] = inv * weight[c]
-        offset_c[c] = bias[c] - mu[c] * inv * weight[c]
-    return scale_c, offset_c
-
-
-@njit(cache=True, nogil=True, error_model="numpy", fastmath=True)
-def _apply_chunk(flat, res_flat, residual, scale, offset, slope, L, lo, hi, out):
-    """Stretches lo..hi−1: ``out = PReLU_slope(x·scale + offset (+ res))``."""
-    zero = flat.dtype.type(0.0)
-    for blk in range(lo, hi):
-        base = blk * L
-        for j in range(L):
-            p = flat[base + j] * scale[j] + offset[j]
-            if residual:
-                p += res_flat[base + j]
-            out[base + j] = max(p, zero) + slope * min(p, zero)
-
-
-@njit(cache=True, nogil=True, error_model="numpy", fastmath=True)
-def _apply_tail(x, res, residual, scale_c, offset_c, slope, y):
-    """:func:`_apply_chunk` for the rows past the last full stretch."""
-    M, C = x.shape
-    zero = x.dtype.type(0.0)
-    for m in range((M // ROWS_PER_LANE) * ROWS_PER_LANE, M):
-        for c in range(C):
-            p = x[m, c] * scale_c[c] + offset_c[c]
-            if residual:
-                p += res[m, c]
-            y[m, c] = max(p, zero) + slope * min(p, zero)
 
 
 @njit(cache=True, nogil=True, error_model="numpy", fastmath=True)
@@ -177,77 +111,75 @@ def batch_norm_train(x, weight, bias, eps, res, slope, y, mean, var, running_mea
             variance ``var·M/(M − 1)``.
 
     The mean comes from a first pass and the variance from the second, centred on it (two
-    passes, as torch's batch norm), summed in float64, each pass in :data:`BN_CHUNKS` row ranges
-    (:func:`batch_norm_train_parallel` runs them on numba's threads: the same numbers).
+    passes, as torch's batch norm), summed in float64.
     """
     M, C = x.shape
     L = ROWS_PER_LANE * C
     n_full = M // ROWS_PER_LANE
-    flat, out, res_flat = x.reshape(M * C), y.reshape(M * C), res.reshape(res.shape[0] * C)
-    s1, s2 = np.empty((BN_CHUNKS, L)), np.empty((BN_CHUNKS, L))
-    zero_c = np.zeros(C)
-    zero_l = _lanes(zero_c, L, np.float64)
-    for k in range(BN_CHUNKS):
-        lo, hi = _chunk(n_full, k)
-        _sums_chunk(flat, zero_l, L, lo, hi, s1[k], s2[k])
-    total, _ = _fold_chunks(x, zero_c, s1, s2)
+    total, _ = _channel_sums(x, np.zeros(C))
     mu = total / M
-    mu_l = _lanes(mu, L, np.float64)
-    for k in range(BN_CHUNKS):
-        lo, hi = _chunk(n_full, k)
-        _sums_chunk(flat, mu_l, L, lo, hi, s1[k], s2[k])
-    shift, square = _fold_chunks(x, mu, s1, s2)
-    scale_c, offset_c = _bn_statistics(M, mu, shift, square, weight, bias, eps, mean, var, running_mean,
-                                       running_var, momentum)
+    shift, square = _channel_sums(x, mu)
+    v = (square - shift * shift / M) / M  # the centred second moment (the shift term is ~0)
+    scale_c = np.empty(C)
+    offset_c = np.empty(C)
+    unbias = M / (M - 1) if M > 1 else 1.0
+    for c in range(C):
+        mean[c] = mu[c]
+        var[c] = v[c]
+        running_mean[c] = (1.0 - momentum) * running_mean[c] + momentum * mu[c]
+        running_var[c] = (1.0 - momentum) * running_var[c] + momentum * v[c] * unbias
+        inv = 1.0 / np.sqrt(v[c] + eps)
+        scale_c[c] = inv * weight[c]
+        offset_c[c] = bias[c] - mu[c] * inv * weight[c]
     scale, offset = _lanes(scale_c, L, x.dtype), _lanes(offset_c, L, x.dtype)
     residual = res.shape[0] > 0
-    for k in range(BN_CHUNKS):
-        lo, hi = _chunk(n_full, k)
-        _apply_chunk(flat, res_flat, residual, scale, offset, slope, L, lo, hi, out)
-    _apply_tail(x, res, residual, scale_c, offset_c, slope, y)
-
-
-@njit(cache=True, nogil=True, error_model="numpy", fastmath=True, parallel=True)
-def batch_norm_train_parallel(x, weight, bias, eps, res, slope, y, mean, var, running_mean, running_var, momentum):
-    """:func:`batch_norm_train` with its row ranges on numba's threads (the same numbers)."""
-    M, C = x.shape
-    L = ROWS_PER_LANE * C
-    n_full = M // ROWS_PER_LANE
-    flat, out, res_flat = x.reshape(M * C), y.reshape(M * C), res.reshape(res.shape[0] * C)
-    s1, s2 = np.empty((BN_CHUNKS, L)), np.empty((BN_CHUNKS, L))
-    zero_c = np.zeros(C)
-    zero_l = _lanes(zero_c, L, np.float64)
-    for k in prange(BN_CHUNKS):
-        lo, hi = _chunk(n_full, k)
-        _sums_chunk(flat, zero_l, L, lo, hi, s1[k], s2[k])
-    total, _ = _fold_chunks(x, zero_c, s1, s2)
-    mu = total / M
-    mu_l = _lanes(mu, L, np.float64)
-    for k in prange(BN_CHUNKS):
-        lo, hi = _chunk(n_full, k)
-        _sums_chunk(flat, mu_l, L, lo, hi, s1[k], s2[k])
-    shift, square = _fold_chunks(x, mu, s1, s2)
-    scale_c, offset_c = _bn_statistics(M, mu, shift, square, weight, bias, eps, mean, var, running_mean,
-                                       running_var, momentum)
-    scale, offset = _lanes(scale_c, L, x.dtype), _lanes(offset_c, L, x.dtype)
-    residual = res.shape[0] > 0
-    for k in prange(BN_CHUNKS):
-        lo, hi = _chunk(n_full, k)
-        _apply_chunk(flat, res_flat, residual, scale, offset, slope, L, lo, hi, out)
-    _apply_tail(x, res, residual, scale_c, offset_c, slope, y)
+    flat, out = x.reshape(M * C), y.reshape(M * C)
+    res_flat = res.reshape(res.shape[0] * C)
+    zero = x.dtype.type(0.0)
+    for blk in range(n_full):
+        base = blk * L
+        for j in range(L):
+            p = flat[base + j] * scale[j] + offset[j]
+            if residual:
+                p += res_flat[base + j]
+            out[base + j] = max(p, zero) + slope * min(p, zero)
+    for m in range(n_full * ROWS_PER_LANE, M):
+        for c in range(C):
+            p = x[m, c] * scale[c] + offset[c]
+            if residual:
+                p += res[m, c]
+            y[m, c] = max(p, zero) + slope * min(p, zero)
 
 
 @njit(cache=True, nogil=True, error_model="numpy", fastmath=True)
-def _grad_sums_chunk(flat, gflat, res_flat, residual, scale, offset, mu, inv, slope, L, lo, hi, pflat, s_g, s_gx,
-                     s_slope):
-    """Stretches lo..hi−1 of the backward pass's first sweep: the PReLU's input recomputed, the
-    gradient through it into ``pflat``, and per stretch position (L,) ``s_g = Σ g``,
-    ``s_gx = Σ g·xhat``, ``s_slope = Σ gy·pre`` over ``pre ≤ 0``."""
-    for j in range(L):
-        s_g[j] = 0.0
-        s_gx[j] = 0.0
-        s_slope[j] = 0.0
-    for blk in range(lo, hi):
+def batch_norm_backward(gy, x, res, mean, var, weight, bias, eps, slope, grad_x, grad_pre, grad_weight, grad_bias):
+    """The gradients of :func:`batch_norm_train` for the upstream gradient ``gy`` (M, C).
+
+    Recomputes the PReLU's input ``pre`` and ``xhat = (x − mean)/sqrt(var + eps)`` from ``x``,
+    ``res`` and the statistics. Writes ``grad_pre`` (M, C) (``gy`` through the PReLU: also the
+    residual's gradient), ``grad_x = w·inv/M · (M·g − Σg − xhat·Σ(g·xhat))`` with
+    ``g = grad_pre``, ``grad_weight = Σ g·xhat`` and ``grad_bias = Σ g`` (C,); returns the slope's
+    gradient ``Σ gy·pre`` over ``pre ≤ 0``.
+    """
+    M, C = x.shape
+    L = ROWS_PER_LANE * C
+    n_full = M // ROWS_PER_LANE
+    inv_c = np.empty(C)
+    scale_c = np.empty(C)
+    offset_c = np.empty(C)
+    for c in range(C):
+        inv_c[c] = 1.0 / np.sqrt(var[c] + eps)
+        scale_c[c] = inv_c[c] * weight[c]
+        offset_c[c] = bias[c] - mean[c] * inv_c[c] * weight[c]
+    scale, offset = _lanes(scale_c, L, np.float64), _lanes(offset_c, L, np.float64)
+    inv, mu = _lanes(inv_c, L, np.float64), _lanes(mean.astype(np.float64), L, np.float64)
+    residual = res.shape[0] > 0
+    flat, gflat, pflat = x.reshape(M * C), gy.reshape(M * C), grad_pre.reshape(M * C)
+    res_flat = res.reshape(res.shape[0] * C)
+    s_g = np.zeros(L)
+    s_gx = np.zeros(L)
+    s_slope = np.zeros(L)
+    for blk in range(n_full):
         base = blk * L
         for j in range(L):
             xv = flat[base + j]
@@ -261,48 +193,11 @@ def _grad_sums_chunk(flat, gflat, res_flat, residual, scale, offset, mu, inv, sl
             pflat[base + j] = g
             s_g[j] += g
             s_gx[j] += g * (xv - mu[j]) * inv[j]
-
-
-@njit(cache=True, nogil=True, error_model="numpy", fastmath=True)
-def _grad_x_chunk(pflat, flat, a, b, d, L, lo, hi, out):
-    """Stretches lo..hi−1: ``grad_x = a·grad_pre + b·x + d`` per stretch position."""
-    for blk in range(lo, hi):
-        base = blk * L
-        for j in range(L):
-            out[base + j] = a[j] * pflat[base + j] + b[j] * flat[base + j] + d[j]
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def _grad_setup(x, mean, var, weight, bias, eps):
-    """Per channel (C,) ``inv = 1/sqrt(var + eps)``, the forward's ``scale``, ``offset``."""
-    C = x.shape[1]
-    inv_c = np.empty(C)
-    scale_c = np.empty(C)
-    offset_c = np.empty(C)
-    for c in range(C):
-        inv_c[c] = 1.0 / np.sqrt(var[c] + eps)
-        scale_c[c] = inv_c[c] * weight[c]
-        offset_c[c] = bias[c] - mean[c] * inv_c[c] * weight[c]
-    return inv_c, scale_c, offset_c
-
-
-@njit(cache=True, nogil=True, error_model="numpy", fastmath=True)
-def _grad_fold(gy, x, res, residual, mean, weight, slope, inv_c, scale_c, offset_c, s_g, s_gx, s_slope, grad_pre,
-               grad_weight, grad_bias):
-    """The chunks' sums folded in chunk order, the rows past the last full stretch added (their
-    ``grad_pre`` written), ``grad_weight``, ``grad_bias`` written; returns the slope's gradient and
-    the per-channel coefficients ``(a, b, d)`` of ``grad_x = a·grad_pre + b·x + d``:
-    ``grad_x = k (M g − Σg − xhat Σg·xhat)``, ``k = w·inv/M``."""
-    M, C = x.shape
-    sg = np.zeros(C)
-    sgx = np.zeros(C)
+    sg, sgx = _fold(s_g, C), _fold(s_gx, C)
     gslope = 0.0
-    for k in range(s_g.shape[0]):
-        sg += _fold(s_g[k], C)
-        sgx += _fold(s_gx[k], C)
-        for j in range(s_slope.shape[1]):
-            gslope += s_slope[k, j]
-    for m in range((M // ROWS_PER_LANE) * ROWS_PER_LANE, M):
+    for j in range(L):
+        gslope += s_slope[j]
+    for m in range(n_full * ROWS_PER_LANE, M):
         for c in range(C):
             p = x[m, c] * scale_c[c] + offset_c[c]
             if residual:
@@ -314,6 +209,7 @@ def _grad_fold(gy, x, res, residual, mean, weight, slope, inv_c, scale_c, offset
             grad_pre[m, c] = g
             sg[c] += g
             sgx[c] += g * (x[m, c] - mean[c]) * inv_c[c]
+    # grad_x = k (M g − Σg − xhat Σg·xhat) = (kM) g + (−k inv Σg·xhat) x + k (inv Σg·xhat · mean − Σg)
     a_c = np.empty(C)
     b_c = np.empty(C)
     d_c = np.empty(C)
@@ -324,80 +220,15 @@ def _grad_fold(gy, x, res, residual, mean, weight, slope, inv_c, scale_c, offset
         a_c[c] = k * M
         b_c[c] = -k * inv_c[c] * sgx[c]
         d_c[c] = k * (inv_c[c] * sgx[c] * mean[c] - sg[c])
-    return gslope, a_c, b_c, d_c
-
-
-@njit(cache=True, nogil=True, error_model="numpy", fastmath=True)
-def _grad_x_tail(grad_pre, x, a_c, b_c, d_c, grad_x):
-    """:func:`_grad_x_chunk` for the rows past the last full stretch."""
-    M, C = x.shape
-    for m in range((M // ROWS_PER_LANE) * ROWS_PER_LANE, M):
+    a, b, d = _lanes(a_c, L, x.dtype), _lanes(b_c, L, x.dtype), _lanes(d_c, L, x.dtype)
+    out = grad_x.reshape(M * C)
+    for blk in range(n_full):
+        base = blk * L
+        for j in range(L):
+            out[base + j] = a[j] * pflat[base + j] + b[j] * flat[base + j] + d[j]
+    for m in range(n_full * ROWS_PER_LANE, M):
         for c in range(C):
             grad_x[m, c] = a_c[c] * grad_pre[m, c] + b_c[c] * x[m, c] + d_c[c]
-
-
-@njit(cache=True, nogil=True, error_model="numpy", fastmath=True)
-def batch_norm_backward(gy, x, res, mean, var, weight, bias, eps, slope, grad_x, grad_pre, grad_weight, grad_bias):
-    """The gradients of :func:`batch_norm_train` for the upstream gradient ``gy`` (M, C).
-
-    Recomputes the PReLU's input ``pre`` and ``xhat = (x − mean)/sqrt(var + eps)`` from ``x``,
-    ``res`` and the statistics. Writes ``grad_pre`` (M, C) (``gy`` through the PReLU: also the
-    residual's gradient), ``grad_x = w·inv/M · (M·g − Σg − xhat·Σ(g·xhat))`` with
-    ``g = grad_pre``, ``grad_weight = Σ g·xhat`` and ``grad_bias = Σ g`` (C,); returns the slope's
-    gradient ``Σ gy·pre`` over ``pre ≤ 0``. Each sweep in :data:`BN_CHUNKS` row ranges
-    (:func:`batch_norm_backward_parallel` runs them on numba's threads: the same numbers).
-    """
-    M, C = x.shape
-    L = ROWS_PER_LANE * C
-    n_full = M // ROWS_PER_LANE
-    inv_c, scale_c, offset_c = _grad_setup(x, mean, var, weight, bias, eps)
-    scale, offset = _lanes(scale_c, L, np.float64), _lanes(offset_c, L, np.float64)
-    inv, mu = _lanes(inv_c, L, np.float64), _lanes(mean.astype(np.float64), L, np.float64)
-    residual = res.shape[0] > 0
-    flat, gflat, pflat = x.reshape(M * C), gy.reshape(M * C), grad_pre.reshape(M * C)
-    res_flat = res.reshape(res.shape[0] * C)
-    s_g, s_gx, s_slope = np.empty((BN_CHUNKS, L)), np.empty((BN_CHUNKS, L)), np.empty((BN_CHUNKS, L))
-    for k in range(BN_CHUNKS):
-        lo, hi = _chunk(n_full, k)
-        _grad_sums_chunk(flat, gflat, res_flat, residual, scale, offset, mu, inv, slope, L, lo, hi, pflat, s_g[k],
-                         s_gx[k], s_slope[k])
-    gslope, a_c, b_c, d_c = _grad_fold(gy, x, res, residual, mean, weight, slope, inv_c, scale_c, offset_c, s_g, s_gx,
-                                       s_slope, grad_pre, grad_weight, grad_bias)
-    a, b, d = _lanes(a_c, L, x.dtype), _lanes(b_c, L, x.dtype), _lanes(d_c, L, x.dtype)
-    out = grad_x.reshape(M * C)
-    for k in range(BN_CHUNKS):
-        lo, hi = _chunk(n_full, k)
-        _grad_x_chunk(pflat, flat, a, b, d, L, lo, hi, out)
-    _grad_x_tail(grad_pre, x, a_c, b_c, d_c, grad_x)
-    return gslope
-
-
-@njit(cache=True, nogil=True, error_model="numpy", fastmath=True, parallel=True)
-def batch_norm_backward_parallel(gy, x, res, mean, var, weight, bias, eps, slope, grad_x, grad_pre, grad_weight,
-                                 grad_bias):
-    """:func:`batch_norm_backward` with its row ranges on numba's threads (the same numbers)."""
-    M, C = x.shape
-    L = ROWS_PER_LANE * C
-    n_full = M // ROWS_PER_LANE
-    inv_c, scale_c, offset_c = _grad_setup(x, mean, var, weight, bias, eps)
-    scale, offset = _lanes(scale_c, L, np.float64), _lanes(offset_c, L, np.float64)
-    inv, mu = _lanes(inv_c, L, np.float64), _lanes(mean.astype(np.float64), L, np.float64)
-    residual = res.shape[0] > 0
-    flat, gflat, pflat = x.reshape(M * C), gy.reshape(M * C), grad_pre.reshape(M * C)
-    res_flat = res.reshape(res.shape[0] * C)
-    s_g, s_gx, s_slope = np.empty((BN_CHUNKS, L)), np.empty((BN_CHUNKS, L)), np.empty((BN_CHUNKS, L))
-    for k in prange(BN_CHUNKS):
-        lo, hi = _chunk(n_full, k)
-        _grad_sums_chunk(flat, gflat, res_flat, residual, scale, offset, mu, inv, slope, L, lo, hi, pflat, s_g[k],
-                         s_gx[k], s_slope[k])
-    gslope, a_c, b_c, d_c = _grad_fold(gy, x, res, residual, mean, weight, slope, inv_c, scale_c, offset_c, s_g, s_gx,
-                                       s_slope, grad_pre, grad_weight, grad_bias)
-    a, b, d = _lanes(a_c, L, x.dtype), _lanes(b_c, L, x.dtype), _lanes(d_c, L, x.dtype)
-    out = grad_x.reshape(M * C)
-    for k in prange(BN_CHUNKS):
-        lo, hi = _chunk(n_full, k)
-        _grad_x_chunk(pflat, flat, a, b, d, L, lo, hi, out)
-    _grad_x_tail(grad_pre, x, a_c, b_c, d_c, grad_x)
     return gslope
 
 
