@@ -27,6 +27,7 @@ import csv
 import json
 import math
 import time
+from copy import deepcopy
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
@@ -237,6 +238,21 @@ def train_one_epoch(
     return total / max(count, 1)
 
 
+def warm_up_training(model: torch.nn.Module, batches: TrainBatches, cfg: TrainConfig) -> float:
+    """One training step's loss and backward pass on a copy of ``model`` (on its smallest
+    batch), so that the compiled kernels of the training pass are compiled (about 30 s on a
+    machine's first run; numba caches them) or loaded before the first epoch, not inside its
+    first step. ``model`` itself is left as it was. Returns the seconds it took."""
+    t0 = time.perf_counter()
+    if batches.items:
+        scratch = deepcopy(model)
+        scratch.train()
+        smallest = min(batches.items, key=lambda item: getattr(item, "n_agents", 0))
+        loss, _ = step_loss(scratch, smallest, cfg)
+        loss.backward()
+    return time.perf_counter() - t0
+
+
 #: the metrics an epoch's validation computes: those its log row and the selection use
 VALIDATION_KEYS = ("mADE", "mFDE", "ADE", "FDE", "NLL")
 
@@ -326,6 +342,10 @@ def train(
         prior_fit = fit_learned_prior(model, train_ws, val_ws, cfg.prior_epochs, cfg.prior_lr, seed=cfg.seed,
                                       device=cfg.device, progress=progress, log=log)
     batches = None if per_epoch_batches else TrainBatches(model, train_ws, cfg)  # built once, reused every epoch
+    if batches is not None and start_epoch < cfg.epochs:
+        warm = warm_up_training(model, batches, cfg)
+        if warm > 2.0:
+            log(f"compiled the training kernels in {warm:.0f} s (once per machine: numba caches them)")
     info_base = {"train_config": asdict(cfg), "data": data_info or {}}
     if prior_fit is not None:
         info_base["prior_fit"] = prior_fit
