@@ -60,9 +60,9 @@ from sfem_sumo.nets.layers import TXPCNN, MaskedBatchNorm2d, STGCNBlock, residua
 
 
 def _kernel_for_threads(serial, parallel):
-    """``parallel`` (scenes or row ranges on numba's threads, as many as torch may use) where
-    torch runs more than one thread, else ``serial``: the same numbers, and one thread means one
-    thread (numba's OpenMP threads would spin on the other core)."""
+    """``parallel`` (the scenes on numba's threads, as many as torch may use) where torch runs
+    more than one thread, else ``serial``: the same numbers, and one thread means one thread
+    (numba's OpenMP threads would spin on the other core)."""
     threads = min(torch.get_num_threads(), numba.config.NUMBA_NUM_THREADS)
     if threads <= 1:
         return serial
