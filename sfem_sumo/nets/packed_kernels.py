@@ -26,7 +26,8 @@ operations is long:
 
 Not everything gained: a compiled TXP-CNN layer (neighbour rows gathered, PReLU and residual
 fused around torch's product) was 5-10 % slower than torch's roll, mask and concatenation on all
-but the smallest batches, and stayed out; so did batch norm split into row ranges for numba's
+but the smallest batches (about 3 % faster with its kernels on numba's threads), and stayed out;
+so did batch norm split into row ranges for numba's
 threads (each range's sums in its own row of a shared array: 4-5x slower per call, 2026-12-20).
 
 The kernels write into arrays the caller allocates (so they work for float32 and float64 alike:
