@@ -530,15 +530,17 @@ class StopSignals:
     main thread it does nothing (signals can only be handled there).
     """
 
-    def __init__(self):
+    def __init__(self, when: str = "after this tick"):
+        """``when``: how the warning on the first signal says when the stop takes effect."""
         self.requested: int | None = None
+        self.when = when
         self._saved: dict[int, object] = {}
 
     def _handle(self, signum, frame):  # noqa: ARG002 - signal handler signature
         if self.requested is not None:
             self._raise(signum)
         self.requested = signum
-        logger.warning("%s received: stopping after this tick", signal.Signals(signum).name)
+        logger.warning("%s received: stopping %s", signal.Signals(signum).name, self.when)
 
     @staticmethod
     def _raise(signum: int):

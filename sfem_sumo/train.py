@@ -48,6 +48,7 @@ from sfem_sumo.errors import UserError
 from sfem_sumo.evaluate import evaluate_predictions, predict_windows
 from sfem_sumo.nets.gaussian import gaussian_nll
 from sfem_sumo.predict import batch_nll, future_displacements
+from sfem_sumo.run_folder import StopSignals
 
 
 @dataclass(frozen=True)
@@ -343,7 +344,11 @@ def train(
                                       device=cfg.device, progress=progress, log=log)
     batches = None if per_epoch_batches else TrainBatches(model, train_ws, cfg)  # built once, reused every epoch
     if batches is not None and start_epoch < cfg.epochs:
-        warm = warm_up_training(model, batches, cfg)
+        # numba's compiler swallows a KeyboardInterrupt raised inside it (a Ctrl-C during a first
+        # run's compile was lost): the signals are held and take effect once the kernels are ready
+        with StopSignals(when="once the training kernels are compiled") as stop:
+            warm = warm_up_training(model, batches, cfg)
+        stop.check()
         if warm > 2.0:
             log(f"compiled the training kernels in {warm:.0f} s (once per machine: numba caches them)")
     info_base = {"train_config": asdict(cfg), "data": data_info or {}}

@@ -211,3 +211,39 @@ def test_divergence_after_good_epochs_keeps_the_best_checkpoint(tmp_path, sdd_sl
     err = capsys.readouterr().err
     assert code == 2 and "training diverged in epoch 2" in err and f"{out}" in err and "after epoch 1" in err
     assert out.exists() and [r["epoch"] for r in json.loads(out.with_name("m.log.json").read_text())] == [1]
+
+
+def test_a_ctrl_c_while_the_kernels_compile_stops_before_the_first_epoch(tmp_path, sdd_slice, capsys):
+    """numba's compiler swallows a KeyboardInterrupt raised inside it, so a Ctrl-C during a first
+    run's compile used to be lost and the training went on. The signal is now held through the
+    warm-up and stops the run once it ends: exit 130, no epoch trained, no traceback."""
+    import os
+    import signal
+
+    import sfem_sumo.train as train_mod
+
+    real = train_mod.warm_up_training
+    epochs = {"n": 0}
+    real_epoch = train_mod.train_one_epoch
+
+    def compiling(*a, **k):  # a Ctrl-C arrives mid-compile, and the compiler swallows what it raises
+        try:
+            os.kill(os.getpid(), signal.SIGINT)
+        except KeyboardInterrupt:
+            pass
+        return real(*a, **k)
+
+    def counted(*a, **k):
+        epochs["n"] += 1
+        return real_epoch(*a, **k)
+
+    train_mod.warm_up_training, train_mod.train_one_epoch = compiling, counted
+    try:
+        code = main(["train", "--data", str(sdd_slice[0]), "--val", str(sdd_slice[1]), "--out",
+                     str(tmp_path / "m.pt"), "--quiet", "--cache-dir", str(tmp_path / "c"), "--epochs", "2"])
+    finally:
+        train_mod.warm_up_training, train_mod.train_one_epoch = real, real_epoch
+    err = capsys.readouterr().err
+    assert code == 130 and "interrupted" in err and "Traceback" not in err
+    assert epochs["n"] == 0
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # the handlers are put back
