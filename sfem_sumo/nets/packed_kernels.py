@@ -13,8 +13,7 @@ operations is long:
 - batch normalisation over ``(A·T, C)``: ``F.batch_norm`` on a 2-D input with 5 channels took
   ~250 µs forward and ~225 µs backward for 8,192 rows; :func:`batch_norm_train` and
   :func:`batch_norm_backward` (with the PReLU and the residual that follow it in a block) take
-  a few contiguous passes.
-
+  a few contiguous passes;
 - the ST-GCNN blocks' 1×1 convolution and graph aggregation in training (:func:`graph_conv`,
   :func:`graph_conv_backward`): scene by scene on the packed rows, where torch scattered them
   into padded scenes for a batched product of tiny matrices and gathered them back (an earlier
@@ -27,11 +26,13 @@ operations is long:
 Not everything gained: a compiled TXP-CNN layer (neighbour rows gathered, PReLU and residual
 fused around torch's product) was 5-10 % slower than torch's roll, mask and concatenation on all
 but the smallest batches (about 3 % faster with its kernels on numba's threads), and stayed out;
-so did batch norm split into row ranges for numba's
-threads (each range's sums in its own row of a shared array: 4-5x slower per call, 2026-12-20).
+so did batch norm split into row ranges for numba's threads (each range's sums in its own row of
+a shared array: 4-5x slower per call, 2026-12-20).
 
 The kernels write into arrays the caller allocates (so they work for float32 and float64 alike:
-numba compiles one version per dtype) and sum in float64. ``tests/test_packed_kernels.py`` checks
+numba compiles one version per dtype) and sum in float64, except the graph convolution's sums
+over one scene's few agents or channels, which stay in the input's dtype (so they vectorise);
+its parameters' gradients, summed over the whole batch, are float64. ``tests/test_packed_kernels.py`` checks
 them against a hand-computed case and the torch reference pass
 (``prepared_forward(..., compiled=False)``); ``tests/test_packed.py`` checks the compiled pass
 against the padded reference model.
