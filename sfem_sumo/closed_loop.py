@@ -838,10 +838,16 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
             t_report = time.perf_counter()
             if writer is not None:  # a run that got going (not one refused before its first tick)
                 _say(cfg, "writing report.html ...")
-            _write_report(out)
-            logger.info("report written in %.1f s", time.perf_counter() - t_report)
-            root.removeHandler(handler)
-            root.setLevel(old_level)
-            handler.close()
-            torch.set_num_threads(threads_before)
+            try:
+                _write_report(out)
+                logger.info("report written in %.1f s", time.perf_counter() - t_report)
+            except (KeyboardInterrupt, Terminated):  # the run folder is complete; only the report is missing
+                print(f"stopped while writing the report: `sfem-sumo report {out}` writes it", file=sys.stderr,
+                      flush=True)
+                raise
+            finally:
+                root.removeHandler(handler)
+                root.setLevel(old_level)
+                handler.close()
+                torch.set_num_threads(threads_before)
     return doc

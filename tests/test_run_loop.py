@@ -275,6 +275,27 @@ def test_the_finishing_steps_are_announced_unless_quiet(tmp_path, capsys, quiet)
     assert "run folder finished in" in log and "report written in" in log
 
 
+def test_a_stop_while_the_report_is_written_says_how_to_write_it(tmp_path, capsys, monkeypatch):
+    """SIGTERM (``timeout``) or Ctrl-C while report.html is written: the run folder is complete,
+    so the command says that ``sfem-sumo report OUT`` writes the report, and it does."""
+    import sfem_sumo.closed_loop as closed_loop
+    from sfem_sumo.errors import Terminated
+
+    def stopped(out):
+        raise Terminated()
+
+    cfg = _cfg(tmp_path, duration=4.0)
+    monkeypatch.setattr(closed_loop, "_write_report", stopped)
+    with pytest.raises(Terminated):
+        run_closed_loop(cfg, simulator=FakeSim(scripted_snapshots()), predictor=FakePredictor())
+    assert f"stopped while writing the report: `sfem-sumo report {cfg.out}` writes it" in capsys.readouterr().err
+    assert not (Path(cfg.out) / "report.html").exists()
+    monkeypatch.undo()
+    from sfem_sumo.cli import main
+
+    assert main(["report", str(cfg.out)]) == 0
+    assert (Path(cfg.out) / "report.html").is_file()
+
 def test_completed_run_with_gui_bookkeeping(tmp_path):
     snaps = scripted_snapshots()
     sim = FakeSim(snaps)
