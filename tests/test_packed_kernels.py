@@ -227,3 +227,81 @@ def test_serial_and_parallel_graph_conv_kernels_give_the_same_numbers():
         runs.append((out, gx, gadj, gw, gb))
     for a, c in zip(*runs):
         assert np.array_equal(a, c)
+
+
+def _block_case(c_in: int, dtype=torch.float64):
+    """Five scenes of 3, 0, 6, 1 and 2 agents in their first slots (N = 6), an ST-GCNN block with
+    perturbed parameters (so that no weight is 1 and no bias 0), its input and an adjacency."""
+    from sfem_sumo.nets.layers import STGCNBlock
+
+    g = torch.Generator().manual_seed(11)
+    mask = torch.arange(6)[None] < torch.tensor([3, 0, 6, 1, 2])[:, None]  # (B, N)
+    scenes = packed.PackedScenes(mask, half_width=1)
+    block = STGCNBlock(c_in, 5).to(dtype).train()
+    with torch.no_grad():
+        for p in block.parameters():
+            p.add_(0.3 * torch.randn(p.shape, generator=g, dtype=dtype))
+    x = torch.randn((scenes.A, 8, c_in), generator=g, dtype=dtype)  # (A, T, C_in)
+    adj = torch.rand((5, 8, 6, 6), generator=g, dtype=dtype)  # (B, T, N, N)
+    gy = torch.randn((scenes.A, 8, 5), generator=g, dtype=dtype)
+    return scenes, block, x, adj, gy
+
+
+@pytest.mark.parametrize("c_in", [2, 5])  # with a residual branch (the first block) and the identity
+@pytest.mark.parametrize("dtype", [torch.float32, torch.float64])
+def test_fused_stgcn_block_gives_the_bits_of_its_parts(c_in: int, dtype, monkeypatch):
+    """One autograd node for the block (:class:`_CompiledSTGCNBlock`) against the same compiled
+    parts chained by autograd: output, every gradient and the running statistics bit for bit."""
+    scenes, block, x0, adj0, gy = _block_case(c_in, dtype)
+    other = copy.deepcopy(block)
+    assert packed._fused_block_applies(block, x0, scenes, compiled=True)
+    runs = []
+    for net, fused in ((block, True), (other, False)):
+        if not fused:
+            monkeypatch.setattr(packed, "_fused_block_applies", lambda *args: False)
+        x, adj = x0.clone().requires_grad_(), adj0.clone().requires_grad_()
+        y = packed._stgcn_block(net, x, adj, scenes, compiled=True)
+        y.backward(gy)
+        runs.append([y.detach(), x.grad, adj.grad] + [p.grad for p in net.parameters()] + list(net.buffers()))
+    names = ["output", "x.grad", "adj.grad"] + [n for n, _ in block.named_parameters()] + [n for n, _ in block.named_buffers()]
+    for name, a, b in zip(names, *runs):
+        assert torch.equal(a, b), name
+
+
+def test_fused_stgcn_block_equals_torch_and_passes_gradcheck():
+    scenes, block, x0, adj0, gy = _block_case(5)
+    other = copy.deepcopy(block)
+    outs = []
+    for net, compiled in ((block, True), (other, False)):
+        x, adj = x0.clone().requires_grad_(), adj0.clone().requires_grad_()
+        y = packed._stgcn_block(net, x, adj, scenes, compiled)
+        y.backward(gy)
+        outs.append([y.detach(), x.grad, adj.grad] + [p.grad for p in net.parameters()] + list(net.buffers()))
+    for a, b in zip(*outs):
+        assert torch.allclose(a, b, atol=1e-10, rtol=1e-10)
+    norms = packed._BlockNorms(block.bn1.running_mean.clone(), block.bn1.running_var.clone(), 0.1, 1e-5,
+                               block.bn2.running_mean.clone(), block.bn2.running_var.clone(), 0.1, 1e-5)
+    params = [block.gcn.weight[:, :, 0, 0], block.gcn.bias, block.bn1.weight, block.bn1.bias, block.prelu1.weight,
+              block.tconv.weight[..., 0], block.tconv.bias, block.bn2.weight, block.bn2.bias, block.prelu_out.weight]
+    params = [p.detach().clone().requires_grad_() for p in params]
+    res0 = torch.randn(x0.shape, generator=torch.Generator().manual_seed(3), dtype=x0.dtype)
+
+    def block_fn(x, res, adj, gw, gb, w1, b1, s1, tw, tb, w2, b2, s2):
+        return packed._CompiledSTGCNBlock.apply(x, res, gw, gb, adj, w1, b1, s1, tw, tb, w2, b2, s2, scenes.start, norms)
+
+    inputs = (x0.clone().requires_grad_(), res0.requires_grad_(), adj0.clone().requires_grad_(), *params)
+    assert torch.autograd.gradcheck(block_fn, inputs)
+
+
+def test_fused_stgcn_block_is_left_to_the_parts_where_it_does_not_apply():
+    scenes, block, x, adj, _ = _block_case(5)
+    assert packed._fused_block_applies(block, x, scenes, compiled=True)
+    assert not packed._fused_block_applies(block, x, scenes, compiled=False)
+    with torch.no_grad():
+        assert not packed._fused_block_applies(block, x, scenes, compiled=True)
+    assert not packed._fused_block_applies(copy.deepcopy(block).eval(), x, scenes, compiled=True)
+    wide = copy.deepcopy(block)
+    wide.prelu1 = torch.nn.PReLU(5).double()
+    assert not packed._fused_block_applies(wide, x, scenes, compiled=True)
+    gapped = packed.PackedScenes(torch.tensor([[True, False, True]]), half_width=1)
+    assert not packed._fused_block_applies(block, x[:2], gapped, compiled=True)

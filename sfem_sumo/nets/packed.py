@@ -30,6 +30,9 @@ eval mode, with autograd, on the real agents only. It has two halves:
     agents in its first slots) the 1×1 convolution before it and the aggregation are one
     autograd function whose forward and backward run scene by scene on the packed rows in
     compiled kernels (:class:`_CompiledGraphConv`: no scatter, no product of tiny matrices);
+  - in training (``compiled``, the same conditions) each ST-GCNN block after its residual
+    branch is a single autograd node (:class:`_CompiledSTGCNBlock`) that chains those kernels,
+    the batch norms' and the temporal product, with the backward pass written out;
   - the TXP-CNN's ``(3, k_a)`` kernels over (channels, agents) become one product with
     ``[x_{a-k}, ..., x_{a+k}]`` (the agents beside ``a`` in its scene's slot order, zero beyond
     the scene, as the padded model's zero padding), each against a banded ``(T_out·C, T_in·C)``
@@ -558,11 +561,138 @@ def _pointwise_graph_conv(
     return _graph_conv(_pointwise(x, conv), adj, scenes)
 
 
+@dataclass(frozen=True)
+class _BlockNorms:
+    """What :class:`_CompiledSTGCNBlock` needs of a block's two batch norms besides their
+    affine parameters: the running statistics it updates in place (C_out,) and their settings."""
+
+    running_mean1: torch.Tensor
+    running_var1: torch.Tensor
+    momentum1: float
+    eps1: float
+    running_mean2: torch.Tensor
+    running_var2: torch.Tensor
+    momentum2: float
+    eps2: float
+
+
+class _CompiledSTGCNBlock(torch.autograd.Function):
+    """A whole :class:`STGCNBlock` in training after its residual branch,
+    ``PReLU₂(BN₂(TCN(PReLU₁(BN₁(GCN(x, Â))))) + res)``, as one autograd node: the graph
+    convolution and both batch norms (with their PReLUs and the residual) in the compiled kernels
+    of :class:`_CompiledGraphConv` and :class:`_CompiledBatchNorm`, the temporal convolution as
+    torch's banded product (:func:`_temporal_apply`), and the backward pass written out: one
+    autograd node instead of a dozen, and fewer operator calls. The same bits as those parts
+    chained (``tests/test_packed_kernels.py``). Measured 2026-12-20: the four blocks' forward and
+    backward took 1.36 ms instead of 1.58 ms on a two-agent batch (Python's share), and 5.7 %
+    less over an epoch's batches (per-batch ratio quartiles 1.02-1.11).
+
+    Inputs: x (A, T, C_in); res (A, T, C_out) the residual (``x`` itself for the identity);
+    gcn_w (C_out, C_in), gcn_b (C_out,); adj (B, T, N, N); the batch norms' weights and biases
+    (C_out,), the PReLUs' single slopes (1,); tconv_w (C_out, C_out, k_t), tconv_b (C_out,);
+    start (B + 1,) int64 numpy (:attr:`PackedScenes.start`); norms (:class:`_BlockNorms`).
+    Output (A, T, C_out)."""
+
+    @staticmethod
+    def forward(ctx, x, res, gcn_w, gcn_b, adj, bn1_w, bn1_b, slope1, tconv_w, tconv_b, bn2_w, bn2_b, slope2,
+                start, norms):
+        x, res, gcn_w, adj, tconv_w = x.contiguous(), res.contiguous(), gcn_w.contiguous(), adj.contiguous(), tconv_w.contiguous()
+        A, T, _ = x.shape
+        C = gcn_w.shape[0]
+        M = A * T
+        h = x.new_empty((A, T, C))  # the graph convolution, BN₁'s input
+        graph_conv = _kernel_for_threads(packed_kernels.graph_conv, packed_kernels.graph_conv_parallel)
+        graph_conv(_numpy(x), _numpy(gcn_w), _numpy(gcn_b), _numpy(adj), start, _numpy(h))
+        no_res = x.new_empty((0, C))
+        y1 = torch.empty_like(h)  # PReLU₁(BN₁(h)), the temporal convolution's input
+        mean1, var1, mean2, var2 = x.new_empty(C), x.new_empty(C), x.new_empty(C), x.new_empty(C)
+        s1, s2 = slope1.item(), slope2.item()
+        packed_kernels.batch_norm_train(
+            _numpy(h).reshape(M, C), _numpy(bn1_w), _numpy(bn1_b), norms.eps1, _numpy(no_res), s1,
+            _numpy(y1).reshape(M, C), _numpy(mean1), _numpy(var1), norms.running_mean1.numpy(),
+            norms.running_var1.numpy(), norms.momentum1)
+        band = _banded(tconv_w, T)  # (T·C, T·C)
+        z = torch.addmm(tconv_b.repeat(T), y1.view(A, T * C), band.t())  # (A, T·C), BN₂'s input
+        out = torch.empty_like(h)
+        packed_kernels.batch_norm_train(
+            _numpy(z).reshape(M, C), _numpy(bn2_w), _numpy(bn2_b), norms.eps2, _numpy(res).reshape(M, C), s2,
+            _numpy(out).reshape(M, C), _numpy(mean2), _numpy(var2), norms.running_mean2.numpy(),
+            norms.running_var2.numpy(), norms.momentum2)
+        ctx.save_for_backward(x, res, gcn_w, gcn_b, adj, h, y1, z, band, mean1, var1, mean2, var2, bn1_w, bn1_b,
+                              bn2_w, bn2_b, tconv_w)
+        ctx.start, ctx.norms, ctx.slopes = start, norms, (s1, s2)
+        return out
+
+    @staticmethod
+    def backward(ctx, g):
+        (x, res, gcn_w, gcn_b, adj, h, y1, z, band, mean1, var1, mean2, var2, bn1_w, bn1_b, bn2_w, bn2_b,
+         tconv_w) = ctx.saved_tensors
+        norms, (s1, s2) = ctx.norms, ctx.slopes
+        A, T, C = h.shape
+        M = A * T
+        g = g.contiguous()
+        # BN₂, the residual and PReLU₂: g -> gz, g_res
+        gz, g_res = torch.empty_like(h), torch.empty_like(h)
+        g_bn2_w, g_bn2_b = torch.empty_like(bn2_w), torch.empty_like(bn2_b)
+        g_slope2 = packed_kernels.batch_norm_backward(
+            _numpy(g).reshape(M, C), _numpy(z).reshape(M, C), _numpy(res).reshape(M, C), _numpy(mean2),
+            _numpy(var2), _numpy(bn2_w), _numpy(bn2_b), norms.eps2, s2, _numpy(gz).reshape(M, C),
+            _numpy(g_res).reshape(M, C), _numpy(g_bn2_w), _numpy(g_bn2_b))
+        # the temporal convolution z = y1 bandᵀ + bias: -> g_y1, the band's gradient folded onto the kernel
+        gz_rows = gz.view(A, T * C)
+        g_y1 = gz_rows.mm(band)  # (A, T·C)
+        g_band = gz_rows.t().mm(y1.view(A, T * C))  # (T·C, T·C)
+        c_out, c_in, k = tconv_w.shape
+        index = _band_index(c_out, c_in, k, T, tconv_w.device)
+        g_tconv_w = tconv_w.new_zeros(tconv_w.numel() + 1).index_add_(0, index, g_band.view(-1))[:-1].view_as(tconv_w)
+        g_tconv_b = gz_rows.sum(0).view(T, C).sum(0)  # as autograd sums it: over agents, then steps
+        # BN₁ and PReLU₁: g_y1 -> gh
+        gh, g_pre1 = torch.empty_like(h), torch.empty_like(h)
+        g_bn1_w, g_bn1_b = torch.empty_like(bn1_w), torch.empty_like(bn1_b)
+        g_slope1 = packed_kernels.batch_norm_backward(
+            _numpy(g_y1).reshape(M, C), _numpy(h).reshape(M, C), _numpy(x.new_empty((0, C))), _numpy(mean1),
+            _numpy(var1), _numpy(bn1_w), _numpy(bn1_b), norms.eps1, s1, _numpy(gh).reshape(M, C),
+            _numpy(g_pre1).reshape(M, C), _numpy(g_bn1_w), _numpy(g_bn1_b))
+        # the graph convolution: gh -> gx, g_adj, its weight and bias
+        gx, g_adj = torch.empty_like(x), torch.empty_like(adj)
+        g_gcn_w, g_gcn_b = torch.empty_like(gcn_w), torch.empty_like(gcn_b)
+        backward = _kernel_for_threads(packed_kernels.graph_conv_backward, packed_kernels.graph_conv_backward_parallel)
+        backward(_numpy(gh), _numpy(x), _numpy(gcn_w), _numpy(gcn_b), _numpy(adj), ctx.start, _numpy(gx),
+                 _numpy(g_adj), _numpy(g_gcn_w), _numpy(g_gcn_b))
+        return (gx, g_res, g_gcn_w, g_gcn_b, g_adj, g_bn1_w, g_bn1_b, bn1_w.new_full((1,), g_slope1), g_tconv_w,
+                g_tconv_b, g_bn2_w, g_bn2_b, bn2_w.new_full((1,), g_slope2), None, None)
+
+
+def _fused_block_applies(block: STGCNBlock, x: torch.Tensor, scenes: PackedScenes, compiled: bool) -> bool:
+    """Whether :class:`_CompiledSTGCNBlock` can run ``block``: ``compiled``, recording gradients
+    on the CPU, both batch norms training with a momentum, single-slope PReLUs, and each scene's
+    agents in its first slots (what its kernels need)."""
+    return (compiled and torch.is_grad_enabled() and x.device.type == "cpu" and scenes.slots_leading
+            and scenes.A > 0 and x.shape[0] * x.shape[1] > 1
+            and block.bn1.training and block.bn2.training
+            and block.bn1.momentum is not None and block.bn2.momentum is not None
+            and block.prelu1.weight.numel() == 1 and block.prelu_out.weight.numel() == 1)
+
+
 def _stgcn_block(
     block: STGCNBlock, x: torch.Tensor, adj: torch.Tensor, scenes: PackedScenes, compiled: bool
 ) -> torch.Tensor:
-    """:class:`STGCNBlock` on packed features. x: (A, T, C_in) -> (A, T, C_out)."""
+    """:class:`STGCNBlock` on packed features. x: (A, T, C_in) -> (A, T, C_out).
+
+    ``compiled`` in training on the CPU: all but the residual branch in one
+    :class:`_CompiledSTGCNBlock` (where :func:`_fused_block_applies`); else the parts one by
+    one (their compiled kernels where they apply, else torch: the reference)."""
     res = x if block.res_conv is None else _batch_norm(_pointwise(x, block.res_conv), block.res_bn, compiled)
+    if _fused_block_applies(block, x, scenes, compiled):
+        bn1, bn2 = block.bn1, block.bn2
+        bn1.num_batches_tracked.add_(1)  # buffers: no gradient to record
+        bn2.num_batches_tracked.add_(1)
+        norms = _BlockNorms(bn1.running_mean, bn1.running_var, float(bn1.momentum), float(bn1.eps),
+                            bn2.running_mean, bn2.running_var, float(bn2.momentum), float(bn2.eps))
+        return _CompiledSTGCNBlock.apply(
+            x, res, block.gcn.weight[:, :, 0, 0], block.gcn.bias, adj, bn1.weight, bn1.bias, block.prelu1.weight,
+            block.tconv.weight[..., 0], block.tconv.bias, bn2.weight, bn2.bias, block.prelu_out.weight,
+            scenes.start, norms)
     h = _pointwise_graph_conv(x, block.gcn, adj, scenes, compiled)  # (A, T, C_out)
     h = _batch_norm(h, block.bn1, compiled, prelu=block.prelu1)
     return _batch_norm(_temporal_apply(h, block.tconv), block.bn2, compiled, res=res, prelu=block.prelu_out)
