@@ -151,7 +151,9 @@ def paired_epochs(train_ws, previous, paths: tuple[str, ...], threads: int, roun
     stepped through every path in turn (the first path rotating), so that a slowdown of the
     machine lasting seconds hits all paths alike. Reports per path the seconds an epoch (its
     chunks summed, mean over ``rounds``), the ratio of its total to new's, and the median and
-    quartiles of the per-chunk ratios (how much the comparison itself varies). Each path has its
+    quartiles of the per-chunk ratios (how much the comparison itself varies), and the least time
+    of each batch over the epochs, summed: an estimate of the epoch on a quiet machine (another
+    tenant only adds time; needs ``rounds`` ≥ 2 to mean more than one epoch). Each path has its
     own model and optimiser from the same initial weights; prepared paths step on batches built
     once (not timed), padded and older paths on batches collated at the step (timed)."""
     torch.set_num_threads(threads)
@@ -164,16 +166,21 @@ def paired_epochs(train_ws, previous, paths: tuple[str, ...], threads: int, roun
         items = TrainBatches(net, train_ws, cfg).items if hasattr(net, "prepare") else None
         steps[path] = (net, make_optimizer(net, cfg), list(net.parameters()), items)
 
+    least: dict[str, dict[int, float]] = {p: {} for p in paths}  # path -> batch -> least seconds
+
     def run(path: str, batch_ids) -> float:
         net, opt, params, items = steps[path]
         t0 = time.perf_counter()
         for i in batch_ids:
+            t_batch = time.perf_counter()
             item = items[i] if items is not None else collate_windows(train_ws, pinned[i])
             loss, _ = step_loss(net, item, cfg)
             opt.zero_grad(set_to_none=True)
             loss.backward()
             torch.nn.utils.clip_grad_norm_(params, cfg.clip_grad, foreach=True)
             opt.step()
+            seconds = time.perf_counter() - t_batch
+            least[path][i] = min(seconds, least[path].get(i, seconds))
         return time.perf_counter() - t0
 
     for path in paths:  # warm-up: first-call caches and compilations out of the timing
@@ -192,11 +199,14 @@ def paired_epochs(train_ws, previous, paths: tuple[str, ...], threads: int, roun
                 total[p] += seconds[p]
                 ratios[p].append(seconds[p] / seconds["new"])
     print(f"\n| threads | path, paired ({len(pinned)} batches in chunks of {chunk}, {rounds} epochs) | s per epoch "
-          f"| ratio to new (totals) | per-chunk ratio to new: median (quartiles) |\n|---|---|---|---|---|")
+          f"| ratio to new (totals) | per-chunk ratio to new: median (quartiles) "
+          f"| least of each batch over the epochs, summed (s) | its ratio to new |\n|---|---|---|---|---|---|---|")
+    quiet_new = sum(least["new"].values())
     for p in paths:
         q1, q2, q3 = np.percentile(ratios[p], [25, 50, 75])
-        print(f"| {threads} | {p} | {total[p] / rounds:.2f} | {total[p] / total['new']:.2f}x | {q2:.2f}x ({q1:.2f}-{q3:.2f}) |",
-              flush=True)
+        quiet = sum(least[p].values())
+        print(f"| {threads} | {p} | {total[p] / rounds:.2f} | {total[p] / total['new']:.2f}x | {q2:.2f}x ({q1:.2f}-{q3:.2f}) "
+              f"| {quiet:.2f} | {quiet / quiet_new:.2f}x |", flush=True)
 
 
 PHASES = ("forward and loss", "zero_grad", "backward", "clip", "optimiser step")
