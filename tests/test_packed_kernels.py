@@ -305,3 +305,63 @@ def test_fused_stgcn_block_is_left_to_the_parts_where_it_does_not_apply():
     assert not packed._fused_block_applies(wide, x, scenes, compiled=True)
     gapped = packed.PackedScenes(torch.tensor([[True, False, True]]), half_width=1)
     assert not packed._fused_block_applies(block, x[:2], gapped, compiled=True)
+
+
+@pytest.mark.parametrize("k_a,n_layers", [(3, 2), (3, 1), (1, 2), (5, 3)])
+def test_fused_txpcnn_equals_its_parts_and_passes_gradcheck(k_a: int, n_layers: int):
+    """The TXP-CNN as one autograd node (:class:`_CompiledTXPCNN`) against its convolutions,
+    PReLUs and residuals chained by autograd: the same output bits, gradients to rounding; and
+    ``gradcheck`` in float64."""
+    from sfem_sumo.nets.layers import TXPCNN
+
+    g = torch.Generator().manual_seed(13)
+    mask = torch.arange(7)[None] < torch.tensor([3, 0, 7, 1, 2])[:, None]  # (B, N): a scene of one agent too
+    scenes = packed.PackedScenes(mask, half_width=k_a // 2)
+    txp = TXPCNN(8, 12, n_layers, k_a).double()
+    with torch.no_grad():
+        for p in txp.parameters():
+            p.add_(0.3 * torch.randn(p.shape, generator=g, dtype=p.dtype))
+    x0 = torch.randn((scenes.A, 8, 5), generator=g, dtype=torch.float64)
+    gy = torch.randn((scenes.A, 12, 5), generator=g, dtype=torch.float64)
+
+    def chained(x):
+        v = txp.prelus[0](packed._txp_conv(txp.convs[0], x, scenes, True))
+        for conv, prelu in zip(txp.convs[1:], txp.prelus[1:]):
+            v = prelu(packed._txp_conv(conv, v, scenes, True)) + v
+        return packed._txp_conv(txp.out, v, scenes, True)
+
+    runs = []
+    for forward in (lambda x: packed._txpcnn(txp, x, scenes, True), chained):
+        txp.zero_grad()
+        x = x0.clone().requires_grad_()
+        y = forward(x)
+        y.backward(gy)
+        runs.append([y.detach(), x.grad] + [p.grad.clone() for p in txp.parameters()])
+    assert type(packed._txpcnn(txp, x0.clone().requires_grad_(), scenes, True).grad_fn).__name__ == "_CompiledTXPCNNBackward"
+    (y_a, *grads_a), (y_b, *grads_b) = runs
+    assert torch.equal(y_a, y_b)
+    for a, b in zip(grads_a, grads_b):
+        assert torch.allclose(a, b, atol=1e-13, rtol=1e-12)
+    params = [p.detach().clone().requires_grad_() for p in txp.parameters()]  # convs' weight, bias; prelus; out
+    n = len(txp.convs)
+    weights, slopes, out = params[: 2 * n], params[2 * n: 3 * n], params[3 * n:]
+    ordered = [t for i in range(n) for t in (weights[2 * i], weights[2 * i + 1], slopes[i])] + out
+    exists = scenes.neighbour_exists.double()
+    assert torch.autograd.gradcheck(lambda x, *ps: packed._CompiledTXPCNN.apply(n, x, exists, *ps),
+                                    (x0.clone().requires_grad_(), *ordered))
+
+
+def test_fused_txpcnn_is_left_to_the_parts_without_gradients_or_with_gathered_neighbours():
+    from sfem_sumo.nets.layers import TXPCNN
+
+    txp = TXPCNN(8, 12, 2, 3)
+    adjacent = packed.PackedScenes(torch.tensor([[True, True, False], [True, False, False]]), half_width=1)
+    x = torch.randn(adjacent.A, 8, 5, requires_grad=True)
+    assert type(packed._txpcnn(txp, x, adjacent, True).grad_fn).__name__ == "_CompiledTXPCNNBackward"
+    assert type(packed._txpcnn(txp, x, adjacent, False).grad_fn).__name__ != "_CompiledTXPCNNBackward"
+    with torch.no_grad():
+        assert packed._txpcnn(txp, x, adjacent, True).grad_fn is None
+    wide = packed.PackedScenes(torch.tensor([[True, False, True, True, True]]), half_width=2)
+    assert not wide.neighbours_adjacent
+    y = packed._txpcnn(TXPCNN(8, 12, 2, 5), torch.randn(wide.A, 8, 5, requires_grad=True), wide, True)
+    assert type(y.grad_fn).__name__ != "_CompiledTXPCNNBackward"

@@ -36,7 +36,8 @@ eval mode, with autograd, on the real agents only. It has two halves:
   - the TXP-CNN's ``(3, k_a)`` kernels over (channels, agents) become one product with
     ``[x_{a-k}, ..., x_{a+k}]`` (the agents beside ``a`` in its scene's slot order, zero beyond
     the scene, as the padded model's zero padding), each against a banded ``(T_out·C, T_in·C)``
-    matrix.
+    matrix; in training (``compiled``, neighbours adjacent in packed order) the whole TXP-CNN is
+    one autograd node (:class:`_CompiledTXPCNN`) with its backward pass written out.
 
 ``compiled=True`` (the default; CPU tensors) runs the parts named above in the numba kernels
 of :mod:`~sfem_sumo.nets.packed_kernels`; ``compiled=False`` runs them in torch (the reference;
@@ -698,11 +699,10 @@ def _stgcn_block(
     return _batch_norm(_temporal_apply(h, block.tconv), block.bn2, compiled, res=res, prelu=block.prelu_out)
 
 
-def _txp_matrix(conv: torch.nn.Conv2d, C: int) -> torch.Tensor:
-    """A TXP-CNN convolution's weight ``(T_out, T_in, k_c, k_a)`` as the banded map over (time
+def _txp_matrix(W: torch.Tensor, C: int) -> torch.Tensor:
+    """A TXP-CNN convolution's weight ``W: (T_out, T_in, k_c, k_a)`` as the banded map over (time
     channel, feature), one block per agent offset: ``(T_out·C, k_a·T_in·C)`` (one gather, its
     gradient one scatter-add back)."""
-    W = conv.weight
     T_out, T_in, k_c, k_a = W.shape
     flat_w = torch.cat([W.reshape(-1), W.new_zeros(1)])  # the last entry is the zero outside the band
     return flat_w.index_select(0, _txp_index(T_out, T_in, k_c, k_a, C, W.device)).view(T_out * C, k_a * T_in * C)
@@ -719,15 +719,12 @@ def _txp_conv(conv: torch.nn.Conv2d, x: torch.Tensor, scenes: PackedScenes, comp
     """
     A, T_in, C = x.shape
     T_out, _, _, k_a = conv.weight.shape  # (T_out, T_in, k_c, k_a)
-    M = _txp_matrix(conv, C)  # (T_out·C, k_a·T_in·C)
+    M = _txp_matrix(conv.weight, C)  # (T_out·C, k_a·T_in·C)
     flat = x.reshape(A, T_in * C)
     if k_a == 1:
         stacked = flat
     elif compiled and scenes.neighbours_adjacent:  # each neighbour's row shifted into place, 0 where none
-        h = k_a // 2
-        exists = scenes.neighbour_exists.to(flat.dtype)  # (k_a, A, 1)
-        parts = [flat if d == h else torch.roll(flat, h - d, 0) * exists[d] for d in range(k_a)]
-        stacked = torch.cat(parts, dim=1)  # (A, k_a·T_in·C)
+        stacked = _stack_neighbours(flat, scenes.neighbour_exists.to(flat.dtype))  # (A, k_a·T_in·C)
     else:
         ext = torch.cat([flat, flat.new_zeros((1, T_in * C))])  # (A + 1, T_in·C): row A is zero
         stacked = ext[scenes.neighbour_t].view(A, k_a * T_in * C)  # (A, k_a·T_in·C)
@@ -735,9 +732,99 @@ def _txp_conv(conv: torch.nn.Conv2d, x: torch.Tensor, scenes: PackedScenes, comp
     return out.view(A, T_out, C)
 
 
+def _stack_neighbours(flat: torch.Tensor, exists: torch.Tensor) -> torch.Tensor:
+    """``[x_{a-h}, ..., x_{a+h}]`` per packed row, each neighbour's row shifted into place and
+    zero where it does not exist (neighbours adjacent in packed order, :func:`_txp_conv`).
+    flat: (A, F); exists: (k_a, A, 1) -> (A, k_a·F)."""
+    k_a = exists.shape[0]
+    h = k_a // 2
+    return torch.cat([flat if d == h else torch.roll(flat, h - d, 0) * exists[d] for d in range(k_a)], dim=1)
+
+
+def _unstack_neighbours(g_stacked: torch.Tensor, exists: torch.Tensor) -> torch.Tensor:
+    """The gradient of :func:`_stack_neighbours` for its input: (A, k_a·F) -> (A, F)."""
+    k_a = exists.shape[0]
+    h = k_a // 2
+    parts = g_stacked.view(g_stacked.shape[0], k_a, -1)  # (A, k_a, F)
+    g = parts[:, h].clone()
+    for d in range(k_a):
+        if d != h:
+            g += torch.roll(parts[:, d] * exists[d], d - h, 0)
+    return g
+
+
+class _CompiledTXPCNN(torch.autograd.Function):
+    """A whole :class:`TXPCNN` in training as one autograd node: each convolution as
+    :func:`_txp_conv` computes it (neighbour rows shifted into place, one product with the banded
+    matrix), the PReLUs and residuals between them, and the backward pass written out (the same
+    products' transposes, the band folded back onto each kernel, the shifts undone), instead of
+    some sixty autograd nodes. The same forward bits as :func:`_txp_conv` chained, gradients to
+    float rounding (``tests/test_packed_kernels.py``).
+
+    Inputs: n_layers (the residual stack's depth); x (A, T_obs, C); exists (k_a, A, 1)
+    (:attr:`PackedScenes.neighbour_exists`); then per layer its weight (T_out, T_in, k_c, k_a),
+    bias (T_out,) and PReLU slope (1,), and last the output convolution's weight and bias.
+    Output (A, T_pred, C)."""
+
+    @staticmethod
+    def forward(ctx, n_layers, x, exists, *params):
+        A, _, C = x.shape
+        v = x.reshape(A, -1)  # (A, T·C)
+        saved = []
+        for layer in range(n_layers + 1):
+            last = layer == n_layers
+            W, b = params[3 * layer], params[3 * layer + 1]
+            T_out, T_in, k_c, k_a = W.shape
+            stacked = _stack_neighbours(v, exists)  # (A, k_a·T_in·C)
+            M = _txp_matrix(W, C)  # (T_out·C, k_a·T_in·C)
+            u = torch.addmm(b.repeat_interleave(C), stacked, M.t())  # (A, T_out·C)
+            saved += [stacked, M, u]
+            if last:
+                v = u
+            else:
+                act = F.prelu(u, params[3 * layer + 2])
+                v = act if layer == 0 else act + v
+        ctx.save_for_backward(exists, *saved, *params)
+        ctx.n_layers, ctx.C = n_layers, C
+        return v.view(A, -1, C)
+
+    @staticmethod
+    def backward(ctx, g):
+        n_layers, C = ctx.n_layers, ctx.C
+        exists, *rest = ctx.saved_tensors
+        saved, params = rest[: 3 * (n_layers + 1)], rest[3 * (n_layers + 1):]
+        A = g.shape[0]
+        g_v = g.reshape(A, -1)  # ∂L/∂(the current layer's output), (A, T·C)
+        grads: list[torch.Tensor | None] = [None] * len(params)
+        for layer in range(n_layers, -1, -1):
+            stacked, M, u = saved[3 * layer: 3 * layer + 3]
+            W = params[3 * layer]
+            T_out, T_in, k_c, k_a = W.shape
+            if layer == n_layers:
+                g_u = g_v
+            else:  # v = PReLU(u) (+ the layer's input, for layer > 0)
+                g_u, g_slope = torch.ops.aten._prelu_kernel_backward(g_v, u, params[3 * layer + 2])  # as autograd's
+                grads[3 * layer + 2] = g_slope.sum().view(1)
+            g_M = g_u.t().mm(stacked)  # (T_out·C, k_a·T_in·C)
+            index = _txp_index(T_out, T_in, k_c, k_a, C, W.device)
+            grads[3 * layer] = W.new_zeros(W.numel() + 1).index_add_(0, index, g_M.view(-1))[:-1].view_as(W)
+            grads[3 * layer + 1] = g_u.sum(0).view(T_out, C).sum(1)
+            g_in = _unstack_neighbours(g_u.mm(M), exists)  # (A, T_in·C)
+            g_v = g_in if layer == 0 or layer == n_layers else g_in + g_v
+        return (None, g_v.view(A, -1, C), None, *grads)
+
+
 def _txpcnn(txp: TXPCNN, x: torch.Tensor, scenes: PackedScenes, compiled: bool) -> torch.Tensor:
     """:class:`TXPCNN` on packed features. x: (A, T_obs, C) -> (A, T_pred, C). ``compiled``: see
-    :func:`_txp_conv`."""
+    :func:`_txp_conv`; while gradients are recorded on the CPU, with neighbours adjacent and
+    single-slope PReLUs, the whole of it as one :class:`_CompiledTXPCNN`."""
+    if (compiled and torch.is_grad_enabled() and x.device.type == "cpu" and scenes.neighbours_adjacent
+            and scenes.A > 0 and all(p.weight.numel() == 1 for p in txp.prelus)):
+        params = []
+        for conv, prelu in zip(txp.convs, txp.prelus):
+            params += [conv.weight, conv.bias, prelu.weight]
+        params += [txp.out.weight, txp.out.bias]
+        return _CompiledTXPCNN.apply(len(txp.convs), x, scenes.neighbour_exists.to(x.dtype), *params)
     v = txp.prelus[0](_txp_conv(txp.convs[0], x, scenes, compiled))
     for conv, prelu in zip(txp.convs[1:], txp.prelus[1:]):
         v = prelu(_txp_conv(conv, v, scenes, compiled)) + v
