@@ -54,24 +54,21 @@ class _CompiledGaussianNLL(torch.autograd.Function):
     @staticmethod
     def forward(ctx, raw, target):
         raw, target = raw.detach().contiguous(), target.detach().contiguous()
-        s_raw = raw[:, 2:4]  # (M, 2) log σ before the clamp
-        s = s_raw.clamp(-LOG_SIGMA_BOUND, LOG_SIGMA_BOUND)
-        inv_sigma = torch.exp(-s)  # (M, 2)
+        inv_sigma = raw[:, 2:4].clamp(-LOG_SIGMA_BOUND, LOG_SIGMA_BOUND).neg_().exp_()  # (M, 2) 1/σ
         tanh_r = torch.tanh(raw[:, 4])  # (M,)
-        quadratic, q = raw.new_empty(raw.shape[0]), raw.new_empty(raw.shape[0])
+        nll, q = raw.new_empty(raw.shape[0]), raw.new_empty(raw.shape[0])
         packed_kernels.gaussian_nll_quadratic(raw.numpy(), target.numpy(), inv_sigma.numpy(), tanh_r.numpy(),
-                                              RHO_BOUND, quadratic.numpy(), q.numpy())
-        nll = quadratic.add_(s.sum(1)).add_(q.log_(), alpha=0.5).add_(math.log(2.0 * math.pi))
-        inside = (s_raw >= -LOG_SIGMA_BOUND) & (s_raw <= LOG_SIGMA_BOUND)  # where the clamp passes gradients
-        ctx.save_for_backward(raw, target, inv_sigma, tanh_r, inside)
+                                              RHO_BOUND, LOG_SIGMA_BOUND, nll.numpy(), q.numpy())
+        nll.add_(q.log_(), alpha=0.5).add_(math.log(2.0 * math.pi))
+        ctx.save_for_backward(raw, target, inv_sigma, tanh_r)
         return nll
 
     @staticmethod
     def backward(ctx, g):
-        raw, target, inv_sigma, tanh_r, inside = ctx.saved_tensors
+        raw, target, inv_sigma, tanh_r = ctx.saved_tensors
         grad = torch.empty_like(raw)
         packed_kernels.gaussian_nll_backward(g.detach().contiguous().numpy(), raw.numpy(), target.numpy(),
-                                             inv_sigma.numpy(), tanh_r.numpy(), inside.numpy(), RHO_BOUND,
+                                             inv_sigma.numpy(), tanh_r.numpy(), RHO_BOUND, LOG_SIGMA_BOUND,
                                              grad.numpy())
         return grad, None
 

@@ -574,29 +574,38 @@ def graph_conv_backward_parallel(g, x, W, bias, adj, start, grad_x, grad_adj, gr
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def gaussian_nll_quadratic(raw, target, inv_sigma, tanh_r, rho_bound, quadratic, q):
-    """The NLL's quadratic term per row: ``quadratic = z / (2q)``, ``q = 1 − ρ²``, with
-    ``ρ = rho_bound·tanh_r``, ``d = (target − μ)·inv_sigma``, ``z = dx² + dy² − 2ρ dx dy``.
+def gaussian_nll_quadratic(raw, target, inv_sigma, tanh_r, rho_bound, log_sigma_bound, partial, q):
+    """The NLL per row but for its ``½ log q`` and constant: ``partial = z/(2q) + s'_x + s'_y``,
+    ``q = 1 − ρ²``, with ``s' = clamp(s, ±log_sigma_bound)`` (NaN stays NaN), ``ρ =
+    rho_bound·tanh_r``, ``d = (target − μ)·inv_sigma``, ``z = dx² + dy² − 2ρ dx dy``.
 
     raw: (M, 5) ``μx, μy, s_x, s_y, r``; target, inv_sigma: (M, 2); tanh_r: (M,);
-    quadratic, q: (M,) overwritten."""
+    partial, q: (M,) overwritten."""
     for m in range(raw.shape[0]):
         rho = tanh_r[m] * rho_bound
         one_minus = 1.0 - rho * rho
         dx = (target[m, 0] - raw[m, 0]) * inv_sigma[m, 0]
         dy = (target[m, 1] - raw[m, 1]) * inv_sigma[m, 1]
-        quadratic[m] = (dx * dx + dy * dy - 2.0 * rho * dx * dy) / (2.0 * one_minus)
+        log_sigmas = 0.0
+        for j in (2, 3):
+            s = raw[m, j]
+            if s < -log_sigma_bound:
+                s = -log_sigma_bound
+            elif s > log_sigma_bound:
+                s = log_sigma_bound
+            log_sigmas += s
+        partial[m] = (dx * dx + dy * dy - 2.0 * rho * dx * dy) / (2.0 * one_minus) + log_sigmas
         q[m] = one_minus
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def gaussian_nll_backward(g, raw, target, inv_sigma, tanh_r, inside, rho_bound, grad_raw):
+def gaussian_nll_backward(g, raw, target, inv_sigma, tanh_r, rho_bound, log_sigma_bound, grad_raw):
     """The gradient of the NLL ``s'_x + s'_y + ½ log q + z/(2q)`` (+ const) for the upstream
     gradient ``g`` (M,): grad_raw (M, 5).
 
     ``∂/∂dx = (dx − ρ dy)/q``, ``∂/∂μx = −∂/∂dx·inv_sigma_x``, ``∂/∂s_x = 1 − dx·∂/∂dx`` where
-    ``inside[m, 0]`` (the clamp passes the raw value), else 0; ``∂/∂ρ = −ρ/q − dx dy/q + zρ/q²``,
-    ``∂ρ/∂r = rho_bound (1 − tanh² r)``. inside: (M, 2) bool.
+    the clamp passes the raw value (``|s_x| ≤ log_sigma_bound``; not for NaN), else 0;
+    ``∂/∂ρ = −ρ/q − dx dy/q + zρ/q²``, ``∂ρ/∂r = rho_bound (1 − tanh² r)``.
     """
     for m in range(raw.shape[0]):
         t = tanh_r[m]
@@ -608,8 +617,10 @@ def gaussian_nll_backward(g, raw, target, inv_sigma, tanh_r, inside, rho_bound, 
         gm = g[m]
         g_dx = (dx - rho * dy) / q
         g_dy = (dy - rho * dx) / q
+        inside_x = -log_sigma_bound <= raw[m, 2] <= log_sigma_bound
+        inside_y = -log_sigma_bound <= raw[m, 3] <= log_sigma_bound
         grad_raw[m, 0] = -gm * g_dx * inv_sigma[m, 0]
         grad_raw[m, 1] = -gm * g_dy * inv_sigma[m, 1]
-        grad_raw[m, 2] = gm * (1.0 - dx * g_dx) if inside[m, 0] else 0.0
-        grad_raw[m, 3] = gm * (1.0 - dy * g_dy) if inside[m, 1] else 0.0
+        grad_raw[m, 2] = gm * (1.0 - dx * g_dx) if inside_x else 0.0
+        grad_raw[m, 3] = gm * (1.0 - dy * g_dy) if inside_y else 0.0
         grad_raw[m, 4] = gm * (-rho / q - dx * dy / q + z * rho / (q * q)) * rho_bound * (1.0 - t * t)
