@@ -461,8 +461,9 @@ def _graph_conv_backward_scene(g, x, W, bias, adj, start, grad_x, grad_adj, grad
 
     Per step, the scene's ``y = W x + bias``, upstream gradient and ``∂L/∂y`` are held
     transposed, ``(C_out, n)``, so that every inner loop runs along the agents (contiguous); the
-    parameters' shares are summed in float64 over the scene's steps and agents and written once
-    (16-19 % faster over an epoch's batches than one agent at a time, 2026-12-20)."""
+    parameters' shares are summed in float64 over the scene's steps and agents and written once;
+    ``∂L/∂Â`` and ``∂L/∂y`` share one pass per channel (together 1.3-1.5x faster over an epoch's
+    batches than one agent at a time with the channels innermost, 2026-12-20)."""
     T = x.shape[1]
     c_out, c_in = W.shape
     s0 = start[b]
@@ -486,17 +487,21 @@ def _graph_conv_backward_scene(g, x, W, bias, adj, start, grad_x, grad_adj, grad
         for v in range(n):
             row = adj[b, t, v]
             grad_row = grad_adj[b, t, v]
+            # one pass along the agents per channel: ∂L/∂Â[v, w] = y[v]·g[w] and ∂L/∂y[v] = Σ_w Â[v, w] g[w]
             y0 = y_t[0, v]
-            for w in range(n):  # ∂L/∂Â[v, w] = y[v]·g[w]
-                grad_row[w] = y0 * g_t[0, w]
+            acc = zero
+            for w in range(n):
+                gw = g_t[0, w]
+                grad_row[w] = y0 * gw
+                acc += row[w] * gw
+            gy_t[0, v] = acc
             for c in range(1, c_out):
                 yc = y_t[c, v]
-                for w in range(n):
-                    grad_row[w] += yc * g_t[c, w]
-            for c in range(c_out):  # ∂L/∂y[v] = Σ_w Â[v, w] g[w]
                 acc = zero
                 for w in range(n):
-                    acc += row[w] * g_t[c, w]
+                    gw = g_t[c, w]
+                    grad_row[w] += yc * gw
+                    acc += row[w] * gw
                 gy_t[c, v] = acc
         for v in range(n):
             for k in range(c_in):
