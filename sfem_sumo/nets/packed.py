@@ -758,7 +758,7 @@ class _CompiledTXPCNN(torch.autograd.Function):
     :func:`_txp_conv` computes it (neighbour rows shifted into place, one product with the banded
     matrix), the PReLUs and residuals between them, and the backward pass written out (the same
     products' transposes, the band folded back onto each kernel, the shifts undone), instead of
-    some sixty autograd nodes. The same forward bits as :func:`_txp_conv` chained, gradients to
+    some forty autograd nodes. The same forward bits as :func:`_txp_conv` chained, gradients to
     float rounding (``tests/test_packed_kernels.py``).
 
     Inputs: n_layers (the residual stack's depth); x (A, T_obs, C); exists (k_a, A, 1)
