@@ -136,6 +136,30 @@ def _pointwise(x: torch.Tensor, conv: torch.nn.Conv2d) -> torch.Tensor:
     return F.linear(x, conv.weight[:, :, 0, 0], conv.bias)
 
 
+def _batch_norm_forward(x, weight, bias, eps, res, slope, running_mean, running_var, momentum):
+    """:func:`~sfem_sumo.nets.packed_kernels.batch_norm_train` on contiguous (M, C) rows ``x``:
+    ``PReLU_slope(BN(x) + res)`` with ``res`` (M, C), or (0, C) for none, and ``slope`` a float
+    (1.0: no PReLU). Returns y (M, C) and the batch's mean and variance (C,); updates the running
+    statistics in place."""
+    C = x.shape[1]
+    y = torch.empty_like(x)
+    mean, var = x.new_empty(C), x.new_empty(C)
+    packed_kernels.batch_norm_train(_numpy(x), _numpy(weight), _numpy(bias), eps, _numpy(res), slope, _numpy(y),
+                                    _numpy(mean), _numpy(var), running_mean.numpy(), running_var.numpy(), momentum)
+    return y, mean, var
+
+
+def _batch_norm_grads(gy, x, res, mean, var, weight, bias, eps, slope):
+    """The gradients of :func:`_batch_norm_forward` for ``gy`` (M, C), contiguous: those of x and
+    of the residual (M, C), of the weight and bias (C,), and of the slope (a float)."""
+    gx, g_res = torch.empty_like(gy), torch.empty_like(gy)
+    gw, gb = torch.empty_like(weight), torch.empty_like(bias)
+    g_slope = packed_kernels.batch_norm_backward(
+        _numpy(gy), _numpy(x), _numpy(res), _numpy(mean), _numpy(var), _numpy(weight), _numpy(bias), eps, slope,
+        _numpy(gx), _numpy(g_res), _numpy(gw), _numpy(gb))
+    return gx, g_res, gw, gb, g_slope
+
+
 class _CompiledBatchNorm(torch.autograd.Function):
     """Training batch normalisation of (M, C) rows, then optionally a residual (M, C) and a
     PReLU with one slope, forward and backward in compiled kernels
@@ -147,12 +171,8 @@ class _CompiledBatchNorm(torch.autograd.Function):
         x = x.contiguous()
         M, C = x.shape
         res = x.new_empty((0, C)) if res is None else res.contiguous()
-        y = torch.empty_like(x)
-        mean, var = x.new_empty(C), x.new_empty(C)
         slope_value = 1.0 if slope is None else slope.item()
-        packed_kernels.batch_norm_train(_numpy(x), _numpy(weight), _numpy(bias), eps, _numpy(res), slope_value,
-                                        _numpy(y), _numpy(mean), _numpy(var), running_mean.numpy(),
-                                        running_var.numpy(), momentum)
+        y, mean, var = _batch_norm_forward(x, weight, bias, eps, res, slope_value, running_mean, running_var, momentum)
         ctx.save_for_backward(x, res, mean, var, weight, bias)
         ctx.eps, ctx.slope_value, ctx.has_slope = eps, slope_value, slope is not None
         return y
@@ -160,12 +180,8 @@ class _CompiledBatchNorm(torch.autograd.Function):
     @staticmethod
     def backward(ctx, gy):
         x, res, mean, var, weight, bias = ctx.saved_tensors
-        gy = gy.contiguous()
-        gx, gpre = torch.empty_like(gy), torch.empty_like(gy)
-        gw, gb = torch.empty_like(weight), torch.empty_like(weight)
-        gslope = packed_kernels.batch_norm_backward(
-            _numpy(gy), _numpy(x), _numpy(res), _numpy(mean), _numpy(var), _numpy(weight), _numpy(bias), ctx.eps,
-            ctx.slope_value, _numpy(gx), _numpy(gpre), _numpy(gw), _numpy(gb))
+        gx, gpre, gw, gb, gslope = _batch_norm_grads(gy.contiguous(), x, res, mean, var, weight, bias, ctx.eps,
+                                                     ctx.slope_value)
         g_res = gpre if res.shape[0] else None
         g_slope = weight.new_full((1,), gslope) if ctx.has_slope else None
         return gx, gw, gb, g_res, g_slope, None, None, None, None
@@ -516,6 +532,27 @@ def _graph_conv(h: torch.Tensor, adj: torch.Tensor, scenes: PackedScenes) -> tor
     return out.view(-1).index_select(0, idx).view(A, T, C)
 
 
+def _graph_conv_forward(x, weight, bias, adj, start) -> torch.Tensor:
+    """:func:`~sfem_sumo.nets.packed_kernels.graph_conv` on contiguous x (A, T, C_in), weight
+    (C_out, C_in), bias, adj (B, T, N, N) and ``start`` (:attr:`PackedScenes.start`), on numba's
+    threads where torch has more than one. Returns (A, T, C_out)."""
+    out = x.new_empty((x.shape[0], x.shape[1], weight.shape[0]))
+    kernel = _kernel_for_threads(packed_kernels.graph_conv, packed_kernels.graph_conv_parallel)
+    kernel(_numpy(x), _numpy(weight), _numpy(bias), _numpy(adj), start, _numpy(out))
+    return out
+
+
+def _graph_conv_grads(g, x, weight, bias, adj, start):
+    """The gradients of :func:`_graph_conv_forward` for ``g`` (A, T, C_out), contiguous: those of
+    x, the weight, the bias and adj (0 at padded slots)."""
+    gx, gadj = torch.empty_like(x), torch.empty_like(adj)
+    gw, gb = torch.empty_like(weight), torch.empty_like(bias)
+    kernel = _kernel_for_threads(packed_kernels.graph_conv_backward, packed_kernels.graph_conv_backward_parallel)
+    kernel(_numpy(g), _numpy(x), _numpy(weight), _numpy(bias), _numpy(adj), start, _numpy(gx), _numpy(gadj),
+           _numpy(gw), _numpy(gb))
+    return gx, gw, gb, gadj
+
+
 class _CompiledGraphConv(torch.autograd.Function):
     """The 1×1 convolution and graph aggregation of an ST-GCNN block,
     ``out[w] = Σ_v Â[v, w]·(W x[v] + b)`` per scene and step, forward and backward in compiled
@@ -529,9 +566,7 @@ class _CompiledGraphConv(torch.autograd.Function):
     @staticmethod
     def forward(ctx, x, weight, bias, adj, start):
         x, weight, adj = x.contiguous(), weight.contiguous(), adj.contiguous()
-        out = x.new_empty((x.shape[0], x.shape[1], weight.shape[0]))
-        kernel = _kernel_for_threads(packed_kernels.graph_conv, packed_kernels.graph_conv_parallel)
-        kernel(_numpy(x), _numpy(weight), _numpy(bias), _numpy(adj), start, _numpy(out))
+        out = _graph_conv_forward(x, weight, bias, adj, start)
         ctx.save_for_backward(x, weight, bias, adj)
         ctx.start = start
         return out
@@ -539,13 +574,7 @@ class _CompiledGraphConv(torch.autograd.Function):
     @staticmethod
     def backward(ctx, g):
         x, weight, bias, adj = ctx.saved_tensors
-        g = g.contiguous()
-        gx, gadj = torch.empty_like(x), torch.empty_like(adj)
-        gw, gb = torch.empty_like(weight), torch.empty_like(bias)
-        kernel = _kernel_for_threads(packed_kernels.graph_conv_backward, packed_kernels.graph_conv_backward_parallel)
-        kernel(_numpy(g), _numpy(x), _numpy(weight), _numpy(bias), _numpy(adj), ctx.start, _numpy(gx), _numpy(gadj),
-               _numpy(gw), _numpy(gb))
-        return gx, gw, gb, gadj, None
+        return (*_graph_conv_grads(g.contiguous(), x, weight, bias, adj, ctx.start), None)
 
 
 def _pointwise_graph_conv(
@@ -601,28 +630,20 @@ class _CompiledSTGCNBlock(torch.autograd.Function):
         A, T, _ = x.shape
         C = gcn_w.shape[0]
         M = A * T
-        h = x.new_empty((A, T, C))  # the graph convolution, BN₁'s input
-        graph_conv = _kernel_for_threads(packed_kernels.graph_conv, packed_kernels.graph_conv_parallel)
-        graph_conv(_numpy(x), _numpy(gcn_w), _numpy(gcn_b), _numpy(adj), start, _numpy(h))
-        no_res = x.new_empty((0, C))
-        y1 = torch.empty_like(h)  # PReLU₁(BN₁(h)), the temporal convolution's input
-        mean1, var1, mean2, var2 = x.new_empty(C), x.new_empty(C), x.new_empty(C), x.new_empty(C)
+        h = _graph_conv_forward(x, gcn_w, gcn_b, adj, start)  # (A, T, C), BN₁'s input
         s1, s2 = slope1.item(), slope2.item()
-        packed_kernels.batch_norm_train(
-            _numpy(h).reshape(M, C), _numpy(bn1_w), _numpy(bn1_b), norms.eps1, _numpy(no_res), s1,
-            _numpy(y1).reshape(M, C), _numpy(mean1), _numpy(var1), norms.running_mean1.numpy(),
-            norms.running_var1.numpy(), norms.momentum1)
+        y1, mean1, var1 = _batch_norm_forward(  # PReLU₁(BN₁(h)), the temporal convolution's input
+            h.view(M, C), bn1_w, bn1_b, norms.eps1, x.new_empty((0, C)), s1, norms.running_mean1, norms.running_var1,
+            norms.momentum1)
         band = _banded(tconv_w, T)  # (T·C, T·C)
         z = torch.addmm(tconv_b.repeat(T), y1.view(A, T * C), band.t())  # (A, T·C), BN₂'s input
-        out = torch.empty_like(h)
-        packed_kernels.batch_norm_train(
-            _numpy(z).reshape(M, C), _numpy(bn2_w), _numpy(bn2_b), norms.eps2, _numpy(res).reshape(M, C), s2,
-            _numpy(out).reshape(M, C), _numpy(mean2), _numpy(var2), norms.running_mean2.numpy(),
-            norms.running_var2.numpy(), norms.momentum2)
+        out, mean2, var2 = _batch_norm_forward(
+            z.view(M, C), bn2_w, bn2_b, norms.eps2, res.view(M, C), s2, norms.running_mean2, norms.running_var2,
+            norms.momentum2)
         ctx.save_for_backward(x, res, gcn_w, gcn_b, adj, h, y1, z, band, mean1, var1, mean2, var2, bn1_w, bn1_b,
                               bn2_w, bn2_b, tconv_w)
         ctx.start, ctx.norms, ctx.slopes = start, norms, (s1, s2)
-        return out
+        return out.view(A, T, C)
 
     @staticmethod
     def backward(ctx, g):
@@ -631,36 +652,22 @@ class _CompiledSTGCNBlock(torch.autograd.Function):
         norms, (s1, s2) = ctx.norms, ctx.slopes
         A, T, C = h.shape
         M = A * T
-        g = g.contiguous()
         # BN₂, the residual and PReLU₂: g -> gz, g_res
-        gz, g_res = torch.empty_like(h), torch.empty_like(h)
-        g_bn2_w, g_bn2_b = torch.empty_like(bn2_w), torch.empty_like(bn2_b)
-        g_slope2 = packed_kernels.batch_norm_backward(
-            _numpy(g).reshape(M, C), _numpy(z).reshape(M, C), _numpy(res).reshape(M, C), _numpy(mean2),
-            _numpy(var2), _numpy(bn2_w), _numpy(bn2_b), norms.eps2, s2, _numpy(gz).reshape(M, C),
-            _numpy(g_res).reshape(M, C), _numpy(g_bn2_w), _numpy(g_bn2_b))
+        gz, g_res, g_bn2_w, g_bn2_b, g_slope2 = _batch_norm_grads(
+            g.contiguous().view(M, C), z.view(M, C), res.view(M, C), mean2, var2, bn2_w, bn2_b, norms.eps2, s2)
         # the temporal convolution z = y1 bandᵀ + bias: -> g_y1, the band's gradient folded onto the kernel
         gz_rows = gz.view(A, T * C)
         g_y1 = gz_rows.mm(band)  # (A, T·C)
         g_band = gz_rows.t().mm(y1.view(A, T * C))  # (T·C, T·C)
         c_out, c_in, k = tconv_w.shape
-        index = _band_index(c_out, c_in, k, T, tconv_w.device)
-        g_tconv_w = tconv_w.new_zeros(tconv_w.numel() + 1).index_add_(0, index, g_band.view(-1))[:-1].view_as(tconv_w)
+        g_tconv_w = _band_weight_gradient(g_band, tconv_w, _band_index(c_out, c_in, k, T, tconv_w.device))
         g_tconv_b = gz_rows.sum(0).view(T, C).sum(0)  # as autograd sums it: over agents, then steps
         # BN₁ and PReLU₁: g_y1 -> gh
-        gh, g_pre1 = torch.empty_like(h), torch.empty_like(h)
-        g_bn1_w, g_bn1_b = torch.empty_like(bn1_w), torch.empty_like(bn1_b)
-        g_slope1 = packed_kernels.batch_norm_backward(
-            _numpy(g_y1).reshape(M, C), _numpy(h).reshape(M, C), _numpy(x.new_empty((0, C))), _numpy(mean1),
-            _numpy(var1), _numpy(bn1_w), _numpy(bn1_b), norms.eps1, s1, _numpy(gh).reshape(M, C),
-            _numpy(g_pre1).reshape(M, C), _numpy(g_bn1_w), _numpy(g_bn1_b))
+        gh, _, g_bn1_w, g_bn1_b, g_slope1 = _batch_norm_grads(
+            g_y1.view(M, C), h.view(M, C), x.new_empty((0, C)), mean1, var1, bn1_w, bn1_b, norms.eps1, s1)
         # the graph convolution: gh -> gx, g_adj, its weight and bias
-        gx, g_adj = torch.empty_like(x), torch.empty_like(adj)
-        g_gcn_w, g_gcn_b = torch.empty_like(gcn_w), torch.empty_like(gcn_b)
-        backward = _kernel_for_threads(packed_kernels.graph_conv_backward, packed_kernels.graph_conv_backward_parallel)
-        backward(_numpy(gh), _numpy(x), _numpy(gcn_w), _numpy(gcn_b), _numpy(adj), ctx.start, _numpy(gx),
-                 _numpy(g_adj), _numpy(g_gcn_w), _numpy(g_gcn_b))
-        return (gx, g_res, g_gcn_w, g_gcn_b, g_adj, g_bn1_w, g_bn1_b, bn1_w.new_full((1,), g_slope1), g_tconv_w,
+        gx, g_gcn_w, g_gcn_b, g_adj = _graph_conv_grads(gh.view(A, T, C), x, gcn_w, gcn_b, adj, ctx.start)
+        return (gx, g_res.view(A, T, C), g_gcn_w, g_gcn_b, g_adj, g_bn1_w, g_bn1_b, bn1_w.new_full((1,), g_slope1), g_tconv_w,
                 g_tconv_b, g_bn2_w, g_bn2_b, bn2_w.new_full((1,), g_slope2), None, None)
 
 
@@ -697,6 +704,13 @@ def _stgcn_block(
     h = _pointwise_graph_conv(x, block.gcn, adj, scenes, compiled)  # (A, T, C_out)
     h = _batch_norm(h, block.bn1, compiled, prelu=block.prelu1)
     return _batch_norm(_temporal_apply(h, block.tconv), block.bn2, compiled, res=res, prelu=block.prelu_out)
+
+
+def _band_weight_gradient(g_band: torch.Tensor, W: torch.Tensor, index: torch.Tensor) -> torch.Tensor:
+    """The gradient of a kernel ``W`` from that of the banded matrix gathered from it with
+    ``index`` (:func:`_banded`, :func:`_txp_matrix`: one entry past ``W``'s is the zero outside
+    the band): the gather's scatter-add back, as autograd computes it."""
+    return W.new_zeros(W.numel() + 1).index_add_(0, index, g_band.reshape(-1))[:-1].view_as(W)
 
 
 def _txp_matrix(W: torch.Tensor, C: int) -> torch.Tensor:
@@ -774,7 +788,6 @@ class _CompiledTXPCNN(torch.autograd.Function):
         for layer in range(n_layers + 1):
             last = layer == n_layers
             W, b = params[3 * layer], params[3 * layer + 1]
-            T_out, T_in, k_c, k_a = W.shape
             stacked = _stack_neighbours(v, exists)  # (A, k_a·T_in·C)
             M = _txp_matrix(W, C)  # (T_out·C, k_a·T_in·C)
             u = torch.addmm(b.repeat_interleave(C), stacked, M.t())  # (A, T_out·C)
@@ -807,7 +820,7 @@ class _CompiledTXPCNN(torch.autograd.Function):
                 grads[3 * layer + 2] = g_slope.sum().view(1)
             g_M = g_u.t().mm(stacked)  # (T_out·C, k_a·T_in·C)
             index = _txp_index(T_out, T_in, k_c, k_a, C, W.device)
-            grads[3 * layer] = W.new_zeros(W.numel() + 1).index_add_(0, index, g_M.view(-1))[:-1].view_as(W)
+            grads[3 * layer] = _band_weight_gradient(g_M, W, index)
             grads[3 * layer + 1] = g_u.sum(0).view(T_out, C).sum(1)
             g_in = _unstack_neighbours(g_u.mm(M), exists)  # (A, T_in·C)
             g_v = g_in if layer == 0 or layer == n_layers else g_in + g_v
