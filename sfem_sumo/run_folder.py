@@ -312,7 +312,8 @@ def track_rows(snap) -> dict[str, np.ndarray]:
 
 
 def prediction_rows(slot, truth: np.ndarray | None = None) -> dict[str, np.ndarray]:
-    """``predictions.parquet`` rows of one tick's predictions (``truth`` (A, T, 2) default the slot's)."""
+    """``predictions.parquet`` rows of one tick's predictions, a
+    :class:`~sfem_sumo.scoring.PendingPredictions` (``truth`` (A, T, 2) default the slot's)."""
     A, T = slot.mean.shape[:2]
     truth = slot.truth if truth is None else truth
     agent = np.repeat(np.arange(A), T)  # (A·T,) row -> agent
