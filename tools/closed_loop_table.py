@@ -1,5 +1,5 @@
 #!/usr/bin/env python
-"""Closed-loop table for docs/results.md: ``sfem-sumo sweep`` over the bundled scenarios, as Markdown.
+"""Closed-loop table for docs/closed_loop.md: ``sfem-sumo sweep`` over the bundled scenarios, as Markdown.
 
     OMP_NUM_THREADS=1 .venv/bin/python tools/closed_loop_table.py                 # seed 9, 300 s
     OMP_NUM_THREADS=1 .venv/bin/python tools/closed_loop_table.py --seeds 9,0     # + a seed-0 check
@@ -13,7 +13,7 @@ exactly what ran; resumable, finished cells are kept)
 
 and each cell equals ``sfem-sumo run sumo_scenarios/<s>/<s>.sumocfg --duration D --seed N
 --samples K`` (``tests/test_sweep.py`` checks it). This script reads the cells' results
-(``runs/closed_loop/sweep/results/*.json``) and writes a Markdown section into ``docs/results.md``
+(``runs/closed_loop/sweep/results/*.json``) and writes a Markdown section into ``docs/closed_loop.md``
 between ``<!-- closed-loop:begin -->`` and ``<!-- closed-loop:end -->`` (the markers are
 appended at the end of the file when absent; text outside them is never touched). The sweep's
 own report (``runs/closed_loop/sweep/report.html``) has the same numbers with 95 % intervals.
@@ -280,7 +280,7 @@ def main() -> int:
     ap.add_argument("--checkpoint", default=None, help="default: sfem-sumo run's default (model/sfem_gcn_sumo.pt)")
     ap.add_argument("--out-root", type=Path, default=Path("runs/closed_loop"), help="the sweep goes into OUT_ROOT/sweep")
     ap.add_argument("--jobs", type=int, default=1, help="parallel runs of the sweep (default 1: timings as one run alone)")
-    ap.add_argument("--doc", type=Path, default=REPO / "docs" / "results.md")
+    ap.add_argument("--doc", type=Path, default=REPO / "docs" / "closed_loop.md")
     ap.add_argument("--render-only", action="store_true", help="read the existing sweep results, run nothing")
     ap.add_argument("--json", type=Path, default=None, help="also write the collected numbers here")
     args = ap.parse_args()

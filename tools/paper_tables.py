@@ -17,7 +17,7 @@ Training goes through :func:`sfem_sumo.train.train` with exactly the settings of
 ``model/``. The SFEM-GCN main checkpoint (``--sfem``) is never trained here.
 
 Numbers are stored in ``docs/paper_tables.json`` (with each checkpoint's SHA-256, so an unchanged
-checkpoint is not evaluated again) and rendered into ``docs/results.md`` between
+checkpoint is not evaluated again) and rendered into ``docs/paper_tables.md`` between
 ``<!-- paper-tables:begin -->`` and ``<!-- paper-tables:end -->``; the rest of that file is
 left untouched. The kinematic search is kept in ``docs/kinematic_search.json``.
 """
@@ -797,7 +797,7 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     p.add_argument("--force-eval", action="store_true", help="re-evaluate unchanged checkpoints")
     p.add_argument("--threads", type=int, default=1, help="torch CPU threads")
     p.add_argument("--device", default="cpu")
-    p.add_argument("--results", type=Path, default=Path("docs/results.md"))
+    p.add_argument("--results", type=Path, default=Path("docs/paper_tables.md"))
     p.add_argument("--store", type=Path, default=Path("docs/paper_tables.json"))
     p.add_argument("--search-json", type=Path, default=Path("docs/kinematic_search.json"))
     p.add_argument("--cache-dir", type=Path, default=None)
