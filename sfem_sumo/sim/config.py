@@ -47,6 +47,8 @@ class SimConfig:
             per-agent subscriptions (the same snapshots; SUMO's step is 2-5 ms faster at 660
             agents without the subscriptions to update). TraCI always subscribes: a getter
             there is a socket round trip.
+        road_context: read each tick's observable road context (lanes, continuations, signals,
+            blinkers, leaders; :mod:`sfem_sumo.sim.road`) into :attr:`Snapshot.road`.
     """
 
     sumocfg: str | Path
@@ -59,6 +61,7 @@ class SimConfig:
     person_jump_limit_m: float = 3.0
     output_dir: str | Path | None = None
     libsumo_getters: bool = True
+    road_context: bool = False
 
     def __post_init__(self):
         if self.backend not in BACKENDS:

@@ -33,6 +33,7 @@ from sfem_sumo.sim.config import (
     resolve_step_length,
 )
 from sfem_sumo.sim.environment import sumo_binary
+from sfem_sumo.sim.road import RoadNetwork
 from sfem_sumo.sim.snapshot import Snapshot
 from sfem_sumo.stages import StageClock
 
@@ -151,6 +152,8 @@ class Simulator:
         self._track_rows = np.empty((0, 3))  # (N, 3) track id, x, y of the last snapshot
         self._next_track = 0
         self.teleport_count = 0
+        #: the static network for road context (``SimConfig.road_context``), read at start
+        self.road_network: RoadNetwork | None = None
         #: time of the last :meth:`step`'s stages: ``sumo``, ``read``, ``snapshot`` (:mod:`sfem_sumo.stages`)
         self.stage_clock = StageClock()
 
@@ -316,6 +319,8 @@ class Simulator:
         self._tc = tc
         self._tick = -1
         self._t0 = float(self._module.simulation.getTime())
+        if self.config.road_context and self.road_network is None:
+            self.road_network = RoadNetwork(self.info.net_file)
         try:
             self._module.simulation.subscribe(
                 [
@@ -422,12 +427,13 @@ class Simulator:
             else:
                 rows = self._rows(module.vehicle.getAllSubscriptionResults(), module.person.getAllSubscriptionResults())
             now = float(module.simulation.getTime())
+            lanes = self._read_lanes(module, rows[0], now) if self.road_network is not None else None
         except self._exceptions as exc:
             raise self._error("SUMO failed during the simulation", exc) from None
         self._tick += 1
         self.teleport_count += len(teleported)
         clock.mark("read")
-        snap = self._snapshot(now, *rows, teleported)
+        snap = self._snapshot(now, *rows, teleported, lanes)
         clock.mark("snapshot")
         return snap
 
@@ -454,7 +460,31 @@ class Simulator:
         rows += [(*P.getPosition(p), P.getSpeed(p), P.getAngle(p)) for p in pids]
         return vids, pids, rows
 
-    def _snapshot(self, now: float, vids: list[str], pids: list[str], rows: list[tuple], teleported: set[str]) -> Snapshot:
+    def _read_lanes(self, module, vids: list[str], now: float) -> dict:
+        """The vehicles' lanes, lane positions and signals, and the traffic lights' states (road context)."""
+        V, T = module.vehicle, module.trafficlight
+        net = self.road_network
+        return {
+            "lane_ids": [V.getLaneID(v) for v in vids],
+            "lane_pos": np.fromiter((V.getLanePosition(v) for v in vids), np.float64, len(vids)),
+            "signals": np.fromiter((V.getSignals(v) for v in vids), np.int64, len(vids)),
+            "tls_states": [T.getRedYellowGreenState(t) for t in net.tls_ids],
+            "tls_switch_s": np.fromiter((T.getNextSwitch(t) - now for t in net.tls_ids), np.float64, len(net.tls_ids)),
+        }
+
+    def _road(self, lanes: dict, n_rows: int, table: np.ndarray, is_person: np.ndarray):
+        """The road context of all rows (vehicles first, as read), before the validity filter."""
+        nv = len(lanes["lane_ids"])
+        lane_ids = lanes["lane_ids"] + [""] * (n_rows - nv)
+        pos = np.zeros(n_rows)
+        pos[:nv] = lanes["lane_pos"]
+        sig = np.zeros(n_rows, np.int64)
+        sig[:nv] = lanes["signals"]
+        return self.road_network.context(lane_ids, pos, table[:, :2], table[:, 2], is_person, sig,
+                                         lanes["tls_states"], lanes["tls_switch_s"])
+
+    def _snapshot(self, now: float, vids: list[str], pids: list[str], rows: list[tuple], teleported: set[str],
+                  lanes: dict | None = None) -> Snapshot:
         vclass = self._vclass
         table = np.array(rows, dtype=np.float64).reshape(-1, 4)  # (N, 4) x, y, speed, angle
         class_id = np.full(len(rows), PEDESTRIAN, dtype=np.int64)
@@ -462,9 +492,11 @@ class Simulator:
         is_person = np.zeros(len(rows), dtype=bool)
         is_person[len(vids) :] = True
         ids = np.asarray(vids + pids, dtype=object)
+        road = self._road(lanes, len(rows), table, is_person) if lanes is not None else None
         valid = table[:, 0] > _INVALID_COORD  # teleporting / off the network: left out
         if not valid.all():
             table, class_id, is_person, ids = table[valid], class_id[valid], is_person[valid], ids[valid]
+            road = road.take(valid) if road is not None else None
         keys = list(zip(is_person.tolist(), ids.tolist(), strict=True))
         n = len(keys)
         # continue a track when the agent was there last tick, did not teleport and did not jump
@@ -495,6 +527,7 @@ class Simulator:
             class_id=class_id[order],
             teleported=tuple(sorted(teleported)),
             skipped_by_vclass=dict(self._skipped),
+            road=road.take(order) if road is not None else None,
         )
 
     def _subscribe_vehicle(self, vid: str) -> None:

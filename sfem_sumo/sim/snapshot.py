@@ -6,6 +6,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from sfem_sumo.sim.road import RoadContext
+
 
 @dataclass(frozen=True)
 class Snapshot:
@@ -27,6 +29,8 @@ class Snapshot:
         teleported: SUMO ids of vehicles that started or ended a teleport during this tick.
         skipped_by_vclass: agents skipped so far because their vClass has no class id
             (cumulative count of distinct agents, by vClass).
+        road: the agents' observable road context (:class:`~sfem_sumo.sim.road.RoadContext`,
+            rows in this order), or ``None`` when not read.
     """
 
     time: float
@@ -40,6 +44,7 @@ class Snapshot:
     class_id: np.ndarray
     teleported: tuple[str, ...] = ()
     skipped_by_vclass: dict[str, int] = field(default_factory=dict)
+    road: RoadContext | None = None
 
     def __len__(self) -> int:
         return int(self.track_ids.shape[0])
