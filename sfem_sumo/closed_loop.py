@@ -31,6 +31,7 @@ from sfem_sumo.errors import Terminated, UserError
 from sfem_sumo.run_folder import RunWriter, StopSignals, prepare_out, write_columns, write_json
 from sfem_sumo.safety.control import ControlConfig
 from sfem_sumo.scoring import HORIZON, METRICS, FinalBlock, OnlineScorer, PendingPredictions  # noqa: F401 - re-exported
+from sfem_sumo.road_baselines import ROAD_BASELINE_KINDS, ROAD_BASELINES, road_baseline_paths
 from sfem_sumo.sim.history import HistoryBuffer
 from sfem_sumo.sim.snapshot import Snapshot
 from sfem_sumo.stages import StageClock, StageStats
@@ -67,11 +68,7 @@ def filter_region(snap: Snapshot, region: tuple[float, float, float, float] | No
     keep = (x >= region[0]) & (x <= region[2]) & (y >= region[1]) & (y <= region[3])
     if keep.all():
         return snap
-    return Snapshot(
-        time=snap.time, tick=snap.tick, agent_ids=snap.agent_ids[keep], is_person=snap.is_person[keep],
-        track_ids=snap.track_ids[keep], xy=snap.xy[keep], speed=snap.speed[keep], heading=snap.heading[keep],
-        class_id=snap.class_id[keep], teleported=snap.teleported, skipped_by_vclass=snap.skipped_by_vclass,
-    )
+    return snap.take(keep)
 
 
 @dataclass
@@ -111,7 +108,7 @@ class ClosedLoop:
         self.history = HistoryBuffer(max(predictor.history_ticks, 8))
         self.scorer = OnlineScorer(
             predictor.horizon, predictor.valid_steps, model_samples=predictor.samples > 0, cv_samples=cv_noise is not None,
-            compiled=getattr(predictor, "compiled", True),
+            compiled=getattr(predictor, "compiled", True), baselines=ROAD_BASELINES,
         )
         self.ticks: list[dict] = []
         self._unwritten: list[FinalBlock] = []  # final blocks of the current tick, not written yet
@@ -143,6 +140,7 @@ class ClosedLoop:
         hist = self.history.get(self.predictor.history_ticks)
         A = len(hist)
         clock.mark("history")
+        hist_road = snap.road.take(np.searchsorted(snap.track_ids, hist.track_ids)) if snap.road is not None else None
         pred = self.predictor.predict(hist.xy, hist.class_id)
         predictor_clock = getattr(self.predictor, "stage_clock", None)
         predictor_stages = predictor_clock.take() if predictor_clock is not None else {}
@@ -151,6 +149,7 @@ class ClosedLoop:
         else:
             clock.mark("model")
         obs8 = hist.xy[:, -8:]  # CV on the 0.4 s ticks themselves
+        baselines = road_baseline_paths(obs8, hist.class_id, hist_road, self.predictor.horizon)
         if self.cv_noise is not None and self.predictor.samples > 0:
             cv_mean, cv_samples = constant_velocity(
                 obs8, self.predictor.horizon, self.predictor.samples, self.cv_noise[0], self.cv_noise[1], self.rng
@@ -160,7 +159,8 @@ class ClosedLoop:
             cv_samples = None
         clock.mark("cv")
         slot = PendingPredictions(snap.tick, snap.time, hist.track_ids, hist.agent_ids, hist.class_id, pred.mean,
-                     pred.samples if self.predictor.samples > 0 else None, cv_mean, cv_samples)
+                     pred.samples if self.predictor.samples > 0 else None, cv_mean, cv_samples,
+                     last_xy=hist.xy[:, -1], baselines=baselines)
         self.scorer.add(slot)
         clock.mark("scoring")
         extra = {}
@@ -217,6 +217,9 @@ class ClosedLoop:
                     f", {self.predictor.samples} samples, sigma_heading {self.cv_noise[0]:g} rad, sigma_speed {self.cv_noise[1]:g}"
                     if self.cv_noise is not None else ", deterministic (no samples)"),
             },
+            "baselines": {name: acc.summary() | {"kind": ROAD_BASELINE_KINDS[name]}
+                          for name, acc in self.scorer.baseline_acc.items()},
+            "breakdown": self.scorer.breakdown.summary(),
             "scored_steps": int(self.scorer.valid),
             "stages_ms": self.stages.summary(),
             "stages_ms_busiest": self._busiest_stages(),
@@ -509,7 +512,8 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
             logger.info("graphs: %s", predictor.graph_note)
         if state.sim is None:
             state.sim = Simulator(SimConfig(cfg.scenario, backend=cfg.backend, gui=cfg.gui, seed=cfg.seed,
-                                            extra_args=tuple(cfg.sumo_args) + _safety_args(cfg, out), output_dir=out / "sumo"))
+                                            extra_args=tuple(cfg.sumo_args) + _safety_args(cfg, out), output_dir=out / "sumo",
+                                            road_context=True))
         sim = state.sim
         writer = RunWriter(out)
         state.loop = loop = ClosedLoop(predictor, writer, cfg.region, cfg.cv_noise, cfg.seed)

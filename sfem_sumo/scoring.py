@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from sfem_sumo.classes import CLASS_NAMES, NUM_CLASSES
+from sfem_sumo.motion import Breakdown, motion_kinds
 from sfem_sumo.sim.snapshot import Snapshot
 
 __all__ = ["FinalBlock", "HORIZON", "METRICS", "OnlineScorer", "PendingPredictions"]
@@ -43,6 +44,9 @@ class PendingPredictions:
     truth: np.ndarray = field(default=None)  # (A, T, 2), NaN until observed
     alive: np.ndarray = field(default=None)  # (A,) all future ticks so far observed
     seen: int = 0  # future ticks observed so far
+    last_xy: np.ndarray | None = None  # (A, 2) last observed positions (the motion kind's start)
+    #: further deterministic baselines' mean paths, name -> (A, T, 2) (e.g. ``lane_cv``, ``kinematic``)
+    baselines: dict[str, np.ndarray] = field(default_factory=dict)
 
     def __post_init__(self):
         A, T = self.mean.shape[:2]
@@ -138,10 +142,15 @@ class OnlineScorer:
         valid_steps: ticks the model predicts (<= horizon); the model is scored on these only,
             the baseline on the same ticks (its per-horizon curve covers all ``horizon``).
         cv_samples: whether the baseline has samples (then its mADE... are computed).
+        baselines: names of the further deterministic baselines every slot carries
+            (:attr:`PendingPredictions.baselines`), scored on ADE/FDE beside CV.
+
+    Slots that carry ``last_xy`` also enter :attr:`breakdown`: the model's and every baseline's
+    ADE/FDE by class x motion kind of the true future (:mod:`sfem_sumo.motion`).
     """
 
     def __init__(self, horizon: int = HORIZON, valid_steps: int | None = None, model_samples: bool = True,
-                 cv_samples: bool = False, compiled: bool = True):
+                 cv_samples: bool = False, compiled: bool = True, baselines: tuple[str, ...] = ()):
         self.horizon = horizon
         self.compiled = compiled
         self.valid = horizon if valid_steps is None else int(valid_steps)
@@ -150,6 +159,9 @@ class OnlineScorer:
         keys_cv = METRICS if cv_samples else ("ADE", "FDE")
         self.model_acc = _Accumulator(horizon, keys_m)
         self.cv_acc = _Accumulator(horizon, keys_cv)
+        self.baselines = tuple(baselines)
+        self.baseline_acc = {name: _Accumulator(horizon, ("ADE", "FDE")) for name in self.baselines}
+        self.breakdown = Breakdown(("model", "cv", *self.baselines))
         self.predictions_made = 0
         self.scored = 0
         self.unscored = 0
@@ -211,9 +223,16 @@ class OnlineScorer:
             # errors of every agent of the slot (unscored ones are NaN and dropped after), so the
             # (K, A, T, 2) sample arrays are never copied by a boolean index
             cls = slot.class_id[scored]
-            for acc, mean, samples in ((self.model_acc, slot.mean, slot.samples), (self.cv_acc, slot.cv_mean, slot.cv_samples)):
+            ade, fde = {}, {}
+            blocks = [("model", self.model_acc, slot.mean, slot.samples), ("cv", self.cv_acc, slot.cv_mean, slot.cv_samples)]
+            blocks += [(name, self.baseline_acc[name], slot.baselines[name], None) for name in self.baselines]
+            for name, acc, mean, samples in blocks:
                 vals, step_err = _errors(mean, samples, slot.truth, self.valid, self.compiled)
                 acc.add(cls, {k: v[scored] for k, v in vals.items()}, step_err[scored])
+                ade[name], fde[name] = vals["ADE"][scored], vals["FDE"][scored]
+            if slot.last_xy is not None:
+                kind = motion_kinds(slot.last_xy[scored], slot.truth[scored])
+                self.breakdown.add(cls, kind, ade, fde)
         return FinalBlock(slot=slot, scored=scored)
 
     def counts(self) -> dict:

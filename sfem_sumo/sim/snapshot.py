@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -48,6 +49,18 @@ class Snapshot:
 
     def __len__(self) -> int:
         return int(self.track_ids.shape[0])
+
+    def take(self, rows: np.ndarray) -> Snapshot:
+        """The agents at ``rows`` (an index or boolean array over the N agents), road context included."""
+        values = {}
+        for f in dataclasses.fields(self):
+            v = getattr(self, f.name)
+            if isinstance(v, np.ndarray):
+                v = v[rows]
+            elif isinstance(v, RoadContext):
+                v = v.take(rows)
+            values[f.name] = v
+        return Snapshot(**values)
 
     @staticmethod
     def empty(time: float = 0.0, tick: int = 0) -> Snapshot:
