@@ -228,6 +228,7 @@ def test_energy_score_prefers_the_true_distribution():
     assert scores[1.0] < scores[0.3] and scores[1.0] < scores[3.0]
 
 
+@pytest.mark.cli
 def test_calibrate_command_on_an_sdd_slice(tmp_path: Path, sdd_dir: Path):
     """``calibrate`` writes a checkpoint that ``evaluate`` then samples with ``calibrated`` by
     default, on one SDD training video; the uncalibrated one refuses ``--sampling calibrated``."""

@@ -175,6 +175,7 @@ def test_bologna_configs_read(bologna, name):
     assert info.net_file.name == "pasubio_buslanes.net.xml" and len(info.additional_files) == 5
 
 
+@pytest.mark.sumo
 def test_bologna_copy_runs_without_writing_into_its_folder(bologna, tmp_path):
     from sfem_sumo.sim import SimConfig, Simulator
 
@@ -190,6 +191,7 @@ def test_bologna_copy_runs_without_writing_into_its_folder(bologna, tmp_path):
     assert {"tripinfos.xml", "sumo_log.txt", "e1_output.xml"} <= {p.name for p in out.iterdir()}
 
 
+@pytest.mark.sumo
 def test_outputs_off_without_output_dir(tmp_path):
     from sfem_sumo.sim import SimConfig, Simulator
 

@@ -169,6 +169,7 @@ def test_stopping_early_ends_the_running_workers():
     assert _wait(lambda: not any(_alive(p) for p in children), 15)
 
 
+@pytest.mark.slow  # starts a Ray cluster
 def test_ray_gives_the_local_outcomes():
     pytest.importorskip("ray", reason="the ray extra is not installed (pip install 'sfem-sumo[ray]')")
     assert _outcomes(EngineConfig("ray", jobs=2)) == EXPECTED

@@ -24,7 +24,7 @@ from sfem_sumo.fault_injection import (
 REPO = Path(__file__).resolve().parents[1]
 CROSSROADS = REPO / "sumo_scenarios" / "crossroads"
 
-pytestmark = pytest.mark.sumo
+pytestmark = [pytest.mark.sumo, pytest.mark.cli]
 
 
 @pytest.fixture(scope="module")

@@ -20,7 +20,7 @@ try:
 except ImportError:  # tests/ as a package
     from tests.conftest_sumo import build_net, write_cfg
 
-pytestmark = pytest.mark.sumo
+pytestmark = [pytest.mark.sumo, pytest.mark.cli]
 
 REPO = Path(__file__).resolve().parents[1]
 

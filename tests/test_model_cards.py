@@ -32,6 +32,7 @@ def test_the_shipped_default_checkpoints_have_a_slice_check():
     assert {"sfem_gcn_sdd.md", "sfem_gcn_sumo.md"} <= names
 
 
+@pytest.mark.cli
 @pytest.mark.parametrize("card", CHECKED, ids=[c.stem for c in CHECKED])
 def test_checkpoint_reproduces_its_card(card: Path):
     tool = _tool()

@@ -43,6 +43,8 @@ def _run(cmd: list[str], cwd: Path, timeout: float, env: dict | None = None) -> 
     return proc
 
 
+@pytest.mark.wheel
+@pytest.mark.cli
 @pytest.mark.slow
 @pytest.mark.sumo
 def test_wheel_in_a_fresh_venv_runs_from_any_folder(tmp_path):
@@ -86,6 +88,7 @@ def test_wheel_in_a_fresh_venv_runs_from_any_folder(tmp_path):
     assert json.loads((user / "sw" / "sweep.json").read_text())["n_completed"] == 1
 
 
+@pytest.mark.cli
 def test_output_piped_into_a_closed_reader_ends_quietly(tmp_path, sdd_dir):
     """``sfem-sumo evaluate … | head -1``: the reader closes the pipe; the command stops without
     a BrokenPipe traceback, with the shell's 141 (128 + SIGPIPE) convention."""

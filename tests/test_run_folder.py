@@ -10,10 +10,10 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-from test_run_loop import FakePredictor, FakeSim, scripted_snapshots
+from fakes import FakePredictor, FakeSim, scripted_snapshots
 
 from sfem_sumo.closed_loop import ClosedLoop, RunConfig, run_closed_loop
-from sfem_sumo.errors import Terminated, UserError
+from sfem_sumo.errors import DiskFull, Terminated, UserError
 from sfem_sumo.run_folder import (
     STATUS_RECOVERED,
     RunWriter,
@@ -242,47 +242,176 @@ def test_string_columns_from_coded_blocks_read_back_as_the_strings():
     assert _string_column([]).to_pylist() == []
 
 
-@pytest.mark.parametrize("stop_in", ["predictions", "tracks"])
-def test_a_stop_during_the_final_merge_leaves_a_folder_recover_completes(tmp_path, monkeypatch, stop_in):
-    """A second Ctrl-C (or kill -9) while a finished run merges its parts: the final state was
-    committed with the last part, so :func:`recover` completes the folder with every row and the
-    run's own status. (Before 2026-12-20 the states were deleted before the merge, and recover
-    answered "stopped before its first commit".)"""
+def _finished_run(out: Path, stop=None, monkeypatch=None) -> dict:
+    """A run of the scripted ticks closed as run_closed_loop closes it; ``stop(monkeypatch)``
+    patches a finishing step to raise, and the close is expected to raise."""
+    writer = RunWriter(out)
+    loop = ClosedLoop(FakePredictor(), writer)
+    for i, s in enumerate(scripted_snapshots(), start=1):
+        loop.process(s)
+        if i % 5 == 0:
+            writer.commit(_commit_state(loop), loop.scorer.pending)
+    loop.finish()
+    final = {"status": "completed", "counts": loop.scorer.counts(), "ticks": list(loop.ticks)}
+    if stop is None:
+        writer.close(final, metrics_path=out / "metrics.json")
+        assert writer.finished
+        return final
+    with monkeypatch.context() as m:
+        error = stop(m)
+        with pytest.raises(error):
+            writer.close(final, metrics_path=out / "metrics.json")
+    assert not writer.finished
+    return final
+
+
+def _raise_in(target: str, error=KeyboardInterrupt, when=lambda *a, **k: True):
+    """A patch that makes ``run_folder.<target>`` raise ``error`` (after a half-written merged file,
+    for ``_merge_files``) when ``when(*args)`` holds; returns the exception type to expect."""
     import sfem_sumo.run_folder as rf
 
-    def run(out, interrupt):
-        writer = RunWriter(out)
-        loop = ClosedLoop(FakePredictor(), writer)
-        for i, s in enumerate(scripted_snapshots(), start=1):
-            loop.process(s)
-            if i % 5 == 0:
-                writer.commit(_commit_state(loop), loop.scorer.pending)
-        loop.finish()
-        final = {"status": "completed", "counts": loop.scorer.counts(), "ticks": list(loop.ticks)}
-        if interrupt:
-            real = rf.merge_parts
+    real = getattr(rf, target)
 
-            def stopping(path, *a, **k):
-                path = Path(path)
-                if path.name.startswith(stop_in):  # a second Ctrl-C while the merged file is half written
-                    path.with_name(f".{path.name}.tmp").write_bytes(b"PAR1 half")
-                    raise KeyboardInterrupt
-                return real(path, *a, **k)
+    def patch(m):
+        def stopping(*a, **k):
+            if not when(*a, **k):
+                return real(*a, **k)
+            if target == "_merge_files":
+                Path(a[1]).write_bytes(b"PAR1 half")
+            raise error() if isinstance(error, type) else error
+        m.setattr(rf, target, stopping)
+        return error if isinstance(error, type) else DiskFull  # a full disk is said as one
+    return patch
 
-            monkeypatch.setattr(rf, "merge_parts", stopping)
-            with pytest.raises(KeyboardInterrupt):
-                writer.close(final, metrics_path=out / "metrics.json")
-            monkeypatch.setattr(rf, "merge_parts", real)
-        else:
-            writer.close(final, metrics_path=out / "metrics.json")
-        return final
 
-    final = run(tmp_path / "full", interrupt=False)
-    run(tmp_path / "stopped", interrupt=True)
-    assert json.loads((tmp_path / "stopped" / "metrics.json").read_text())["status"] == "completed"
+def _full_disk():
+    import errno
+
+    return OSError(errno.ENOSPC, "No space left on device")
+
+
+#: every step of a finish (RunWriter.close) or a recovery where a stop can land
+FINISH_STOPS = {
+    "merging predictions": _raise_in("_merge_files", when=lambda src, dest, *a: "predictions" in dest.name),
+    "merging tracks": _raise_in("_merge_files", when=lambda src, dest, *a: "tracks" in dest.name),
+    "after the swap, before metrics.json": _raise_in("write_json"),
+    "before the parts are discarded": _raise_in("discard_parked"),
+    "a full disk while merging": _raise_in("_merge_files", error=_full_disk()),
+}
+
+
+def _tables_equal(a: Path, b: Path) -> None:
+    for table in ("predictions.parquet", "tracks.parquet"):
+        assert (a / table).is_file()
+        assert pd.read_parquet(a / table).equals(pd.read_parquet(b / table)), table
+
+
+@pytest.mark.parametrize("stop", FINISH_STOPS, ids=list(FINISH_STOPS))
+def test_a_stop_at_any_finishing_step_leaves_a_folder_recover_completes(tmp_path, monkeypatch, stop):
+    """A second Ctrl-C, kill -9 or a full disk while a finished run merges its parts: the final
+    state was committed with the last part and nothing is removed before its replacement is in
+    place, so :func:`recover` completes the folder with every row and the run's own status; and
+    metrics.json never says ``completed`` while the merged files are not there. (Before
+    2026-12-20 the states were deleted before the merge; before 2026-12-22 metrics.json said
+    ``completed`` during the merge.)"""
+    final = _finished_run(tmp_path / "full")
+    _finished_run(tmp_path / "stopped", FINISH_STOPS[stop], monkeypatch)
+    shown = json.loads((tmp_path / "stopped" / "metrics.json").read_text())
+    if shown["status"] == "completed":  # only once both merged files are in place
+        assert all((tmp_path / "stopped" / t).is_file() for t in ("predictions.parquet", "tracks.parquet"))
+    if "full disk" in stop:
+        assert "disk full" in shown["status"] and "sfem-sumo report" in shown["status"]
     doc = recover(tmp_path / "stopped")
     assert doc["status"] == "completed" and doc["counts"] == final["counts"]
-    for table in ("predictions.parquet", "tracks.parquet"):
-        assert (tmp_path / "stopped" / table).is_file()
-        got, want = pd.read_parquet(tmp_path / "stopped" / table), pd.read_parquet(tmp_path / "full" / table)
-        assert got.equals(want)
+    _tables_equal(tmp_path / "stopped", tmp_path / "full")
+    assert sorted(p.name for p in (tmp_path / "stopped").iterdir()) == ["metrics.json", "predictions.parquet",
+                                                                        "tracks.parquet"]
+
+
+def _listing(folder: Path) -> dict[str, bytes]:
+    return {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+@pytest.mark.parametrize("stop", FINISH_STOPS, ids=list(FINISH_STOPS))
+def test_a_recovery_stopped_at_any_step_can_be_completed_later(tmp_path, monkeypatch, stop):
+    """A folder that ``report`` could complete before a failed ``report`` can still be completed after
+    it, with the same rows: a stop (a signal, a full disk) inside :func:`recover` removes nothing
+    that the next recovery needs."""
+    _killed_run(tmp_path / "once", stop_after=33)
+    _killed_run(tmp_path / "twice", stop_after=33)
+    for d in ("once", "twice"):
+        (tmp_path / d / "metrics.json").write_text("{}")
+    want = recover(tmp_path / "once")
+    before = _listing(tmp_path / "twice")
+    with monkeypatch.context() as m:
+        error = FINISH_STOPS[stop](m)
+        with pytest.raises(error) as raised:
+            recover(tmp_path / "twice")
+    if "full disk" in stop:  # one line: the folder, the space free and needed, what to run; nothing removed
+        assert isinstance(raised.value, DiskFull) and "sfem-sumo report" in str(raised.value)
+        assert _listing(tmp_path / "twice") == before
+    got = recover(tmp_path / "twice")
+    assert (got["status"], got["counts"], len(got["ticks"])) == (want["status"], want["counts"], len(want["ticks"]))
+    _tables_equal(tmp_path / "twice", tmp_path / "once")
+
+
+@pytest.mark.parametrize("table", ["predictions.parquet", "tracks.parquet"])
+def test_a_damaged_part_is_named_set_aside_and_the_rest_recovered(tmp_path, table):
+    """``truncate -s 50%`` on a committed part after kill -9: recover names it in the status and in
+    ``recovery``, moves it to ``damaged/``, and recovers every other row; the counts are those of the
+    rows kept. (Before 2026-12-22: an ArrowInvalid traceback, and the folder refused from then on.)"""
+    import pyarrow.parquet as pq
+
+    _killed_run(tmp_path, stop_after=33)  # commits at 5, ..., 30
+    name = "part-00005.parquet"  # ticks 21-25: predictions made final there
+    part = tmp_path / table / name
+    lost = pq.ParquetFile(part).metadata.num_rows
+    rows_before = len(pd.read_parquet(tmp_path / table))
+    os.truncate(part, part.stat().st_size // 2)
+    doc = recover(tmp_path)
+    assert f"{table}/{name}" in doc["status"] and "damaged" in doc["status"]
+    (entry,) = doc["recovery"]["damaged"]
+    assert entry["file"] == f"{table}/{name}" and entry["reason"]
+    assert (tmp_path / "damaged" / table / name).is_file()  # set aside, not deleted
+    got = pd.read_parquet(tmp_path / table)
+    if table == "predictions.parquet":
+        c = doc["counts"]
+        assert len(got) == T * c["predictions_made"] == _rows_of(c) and got["true_x"].notna().sum() == T * c["scored"]
+        assert doc["recovery"]["prediction_rows_lost"] == lost > 0
+    else:
+        assert len(got) == rows_before - lost == sum(len(s) for s in scripted_snapshots()[:30]) - lost
+        assert doc["recovery"]["track_rows_lost"] == lost
+    assert recover(tmp_path) == doc  # done: a second report leaves it as it is
+
+
+def test_a_full_disk_during_the_run_says_so_and_report_completes_the_folder(tmp_path, monkeypatch):
+    """ENOSPC at a commit: the run ends with DiskFull (one line naming the folder, the free space
+    needed, what to run), metrics.json says so, no report.html over unmerged parts; after space is
+    freed, recover completes the folder with every committed row."""
+    import sfem_sumo.run_folder as rf
+
+    cfg = _cfg(tmp_path, commit_ticks=4)
+    out = Path(cfg.out)
+    real = rf._write_parquet
+
+    def filling(path, table):
+        if Path(path).name == "part-00006.parquet":  # commits 1-5 written, then the disk is full
+            raise rf._io.write_error(Path(path), _full_disk())
+        return real(path, table)
+
+    with monkeypatch.context() as m:
+        m.setattr(rf, "_write_parquet", filling)
+        with pytest.raises(DiskFull) as raised:
+            run_closed_loop(cfg, simulator=FakeSim(scripted_snapshots()), predictor=FakePredictor())
+    message = str(raised.value)
+    assert str(out) in message and "free at least" in message and f"sfem-sumo report {out}" in message
+    shown = json.loads((out / "metrics.json").read_text())
+    assert shown["status"] == f"error: {message}"
+    assert not (out / "report.html").exists()
+    doc = recover(out)
+    assert doc["status"] == "disk full (recovered by sfem-sumo report)"
+    assert len(doc["ticks"]) == 20  # commits 1-5 of 4 ticks
+    preds = pd.read_parquet(out / "predictions.parquet")
+    assert len(preds) == T * doc["counts"]["predictions_made"] == _rows_of(doc["counts"])
+
+

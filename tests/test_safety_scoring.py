@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
+from fakes import LinePredictor
 
 from sfem_sumo.classes import CAR, PEDESTRIAN
 from sfem_sumo.safety.scoring import (
@@ -135,17 +138,11 @@ def test_pair_keys_are_symmetric():
 # ---------------------------------------------------------------- the monitor in a loop
 
 
-class _LinePredictor:
-    """Constant velocity from the last two positions, K identical samples (a fake model)."""
+class _LinePredictor(LinePredictor):
+    """Straight lines, K = 4 identical samples (the shared fake)."""
 
-    history_ticks, horizon, valid_steps, samples = 8, 12, 12, 4
-
-    def predict(self, xy, class_id):
-        from types import SimpleNamespace
-
-        v = xy[:, -1] - xy[:, -2]
-        mean = xy[:, -1][:, None] + np.arange(1, 13)[None, :, None] * v[:, None]
-        return SimpleNamespace(mean=mean, samples=np.broadcast_to(mean, (4,) + mean.shape).astype(np.float32), n_scenes=1)
+    def __init__(self):
+        super().__init__(samples=4)
 
 
 def _snapshots(n_ticks: int):
@@ -209,8 +206,9 @@ def test_monitor_hold_merges_a_flickering_warning_and_confirm_drops_it():
             out = super().predict(xy, class_id)
             Flicker.calls += 1
             if Flicker.calls % 2 and out.samples.shape[1] == 2:  # every other tick the pedestrian's samples are moved onto the car's path
-                out.samples = out.samples.copy()
-                out.samples[:, 1] = out.samples[:, 0]
+                samples = out.samples.copy()
+                samples[:, 1] = samples[:, 0]
+                out = dataclasses.replace(out, samples=samples)
             return out
 
     def snapshots(n):  # the car and a pedestrian walking parallel 6 m away: no conflict ever
@@ -244,12 +242,12 @@ def test_offline_confirm_equals_a_run_with_the_filter():
 
     class Noisy(_LinePredictor):
         def __init__(self):
+            super().__init__()
             self.rng = np.random.default_rng(7)
 
         def predict(self, xy, class_id):
             out = super().predict(xy, class_id)
-            out.samples = (out.samples + self.rng.normal(0, 1.5, out.samples.shape)).astype(np.float32)
-            return out
+            return dataclasses.replace(out, samples=(out.samples + self.rng.normal(0, 1.5, out.samples.shape)).astype(np.float32))
 
     offline = confirm_rows(_monitored(Noisy(), WarningConfig(confirm_ticks=1), _snapshots(40)).rows(), 2)
     online = _monitored(Noisy(), WarningConfig(confirm_ticks=2), _snapshots(40)).rows()

@@ -16,8 +16,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from fakes import LinePredictor
 
 from sfem_sumo.safety.conflicts import VEH_PED
+
+pytestmark = pytest.mark.sumo
 
 pytest.importorskip("libsumo")
 
@@ -66,28 +69,6 @@ def crossing(tmp_path_factory) -> Path:
                     "--no-turnarounds", "true", "--offset.disable-normalization", "true"],
                    cwd=d, check=True, capture_output=True)
     return d / "t.sumocfg"
-
-
-class LinePredictor:
-    """Straight lines at the last tick's velocity; K identical samples."""
-
-    history_ticks, horizon, valid_steps, samples = 8, 12, 12, 2
-
-    class data:  # noqa: N801 - mimics DataSpec
-        units, time_step = "m", 0.4
-
-    units_note = "straight lines"
-
-    def predict(self, hist, cls):
-        from sfem_sumo.predict import LivePrediction
-
-        hist = np.asarray(hist)
-        A = len(hist)
-        if A == 0:
-            return LivePrediction(np.empty((0, 12, 2)), np.empty((2, 0, 12, 2)), np.empty(0, np.int64), 0, 0)
-        v = hist[:, -1] - hist[:, -2]
-        mean = hist[:, -1][:, None] + np.arange(1, 13)[None, :, None] * v[:, None]
-        return LivePrediction(mean, np.stack([mean, mean]).astype(np.float32), np.zeros(A, np.int64), 1, 1)
 
 
 def _run(scenario: Path, out: Path, careless: float, control: str) -> dict:

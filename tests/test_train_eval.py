@@ -12,7 +12,7 @@ from sfem_sumo.cli import main
 from sfem_sumo.errors import UserError
 from sfem_sumo.metrics import METRIC_KEYS, agent_metrics
 
-pytestmark = pytest.mark.slow
+pytestmark = [pytest.mark.slow, pytest.mark.train]
 
 
 @pytest.fixture()

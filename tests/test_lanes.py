@@ -1,0 +1,57 @@
+"""The test lanes' guard (tests/conftest.py): work that needs a marker fails a test without it."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pytest
+from conftest import _launch_kind
+
+
+@pytest.mark.parametrize("argv, kind", [
+    (["/x/bin/sumo", "-c", "a.sumocfg"], "sumo"),
+    (["netconvert", "-n", "n.nod.xml"], "sumo"),
+    ([sys.executable, "/x/tools/randomTrips.py", "-n", "net.xml"], "sumo"),
+    ([sys.executable, "-m", "sfem_sumo.cli", "evaluate"], "cli"),
+    ([sys.executable, "-m", "sfem_sumo", "run"], "cli"),
+    (["/venv/bin/sfem-sumo", "run", "x.sumocfg"], "cli"),
+    ([sys.executable, "-m", "pip", "wheel", ".", "--no-deps"], "wheel"),
+    ([sys.executable, "-c", "import libsumo; libsumo.start(['sumo'])"], "sumo"),
+    ([sys.executable, "-c", "import sys; bad = [m for m in ('libsumo', 'traci') if m in sys.modules]"], None),
+    ([sys.executable, "-m", "venv", "/tmp/v"], None),
+    (["chromium", "--headless"], None),
+])
+def test_launch_kind(argv, kind):
+    assert _launch_kind(argv) == kind
+
+
+def test_unmarked_sumo_start_fails_before_starting():
+    from sfem_sumo.sim.simulator import Simulator
+
+    with pytest.raises(pytest.fail.Exception, match=r"add @pytest.mark.sumo"):
+        Simulator.start(object())  # the guard fires before the real start would touch its argument
+
+
+def test_unmarked_cli_subprocess_fails_before_spawning():
+    with pytest.raises(pytest.fail.Exception, match=r"add @pytest.mark.cli"):
+        subprocess.run([sys.executable, "-m", "sfem_sumo.cli", "--help"], capture_output=True)
+
+
+def test_unmarked_training_epoch_fails():
+    from sfem_sumo import train
+
+    with pytest.raises(pytest.fail.Exception, match=r"add @pytest.mark.train"):
+        train.train_one_epoch(None, None, None)
+
+
+@pytest.mark.cli
+def test_marked_cli_subprocess_runs():
+    proc = subprocess.run([sys.executable, "-m", "sfem_sumo.cli", "--help"], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0 and "run" in proc.stdout
+
+
+def test_markers_imply_slow(request):
+    assert request.node.get_closest_marker("slow") is None
+    marked = [i for i in request.session.items if i.get_closest_marker("cli")]
+    assert marked and all(i.get_closest_marker("slow") for i in marked)
