@@ -26,6 +26,8 @@ COMMAND_MODULES = (
     "sfem_sumo.commands.calibrate",
     "sfem_sumo.commands.sdd",
     "sfem_sumo.commands.report",
+    "sfem_sumo.commands.road_data",
+    "sfem_sumo.commands.train_road",
 )
 
 
@@ -68,8 +70,10 @@ def _join_number_lists(argv: list[str]) -> list[str]:
     return out
 
 
-def _on_sigterm(signum, frame):  # noqa: ARG001 - SIGTERM is handled like Ctrl-C (exit 143)
-    raise Terminated()
+def _on_stop_signal(signum, frame):  # noqa: ARG001 - SIGTERM, SIGHUP, SIGQUIT: like Ctrl-C, exit 128+N
+    from sfem_sumo.run_folder import stop_exception
+
+    raise stop_exception(signum)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -79,13 +83,16 @@ def main(argv: list[str] | None = None) -> int:
     from sfem_sumo.allocator import retain_freed_memory
 
     retain_freed_memory()  # large arrays reused instead of faulted in again every tick / batch
+    from sfem_sumo.run_folder import STOP_SIGNALS
+
     main_thread = threading.current_thread() is threading.main_thread()
-    previous = signal.signal(signal.SIGTERM, _on_sigterm) if main_thread else None
+    others = [s for s in STOP_SIGNALS if s != signal.SIGINT] if main_thread else []
+    previous = {s: signal.signal(s, _on_stop_signal) for s in others}
     try:
         return _main(argv)
     finally:
-        if main_thread:
-            signal.signal(signal.SIGTERM, previous)
+        for s, handler in previous.items():
+            signal.signal(s, handler)
 
 
 def _main(argv: list[str] | None) -> int:
@@ -101,11 +108,11 @@ def _main(argv: list[str] | None) -> int:
     except UserError as exc:
         print(f"sfem-sumo: error: {exc}", file=sys.stderr)
         return 2
-    except Terminated:
-        print("sfem-sumo: terminated (SIGTERM)", file=sys.stderr)
-        return Terminated.exit_code
+    except Terminated as exc:
+        _say(f"sfem-sumo: terminated ({exc.signal_name})")
+        return exc.exit_code
     except KeyboardInterrupt:
-        print("sfem-sumo: interrupted", file=sys.stderr)
+        _say("sfem-sumo: interrupted")
         return 130
     except BrokenPipeError:  # output piped into `head` and the like: stop quietly, as Unix tools do
         import os
@@ -113,6 +120,14 @@ def _main(argv: list[str] | None) -> int:
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())  # the interpreter's final flush must not fail again
         return 141
+
+
+def _say(line: str) -> None:
+    """A last line on stderr; after SIGHUP there may be no terminal to take it."""
+    try:
+        print(line, file=sys.stderr, flush=True)
+    except OSError:
+        pass
 
 
 if __name__ == "__main__":

@@ -1,9 +1,8 @@
 """The run folder of ``sfem-sumo run``: the one owner of its files, their consistency and the signals.
 
-Crash consistency (see ``docs/run.md``):
+Crash consistency (see ``docs/run.md`` and ``docs/reliability.md``):
 
-- every file is written under a temporary name and renamed into place (:func:`write_json`,
-  :func:`write_text`);
+- every file is written under a temporary name and renamed into place (:mod:`sfem_sumo.io`);
 - during the run ``predictions.parquet`` and ``tracks.parquet`` are *folders of parts*
   (``part-00001.parquet``, ...): every ``commit_ticks`` ticks the rows gathered since the last
   commit are written as one part, closed and renamed, so ``pandas.read_parquet`` reads the folder
@@ -12,19 +11,29 @@ Crash consistency (see ``docs/run.md``):
   as of that tick, ``status: running``) and ``_pending-k.parquet`` (predictions whose future is
   not complete yet, as unscored rows), then refreshes ``metrics.json``. The counts of a commit
   equal the rows of parts ``1..k`` exactly, because commits happen between ticks;
-- at a normal end (completed, Ctrl-C, SIGTERM, error) the last rows are committed and the parts are
-  merged into one file per table; after ``kill -9``, :func:`recover` (``sfem-sumo report RUN_DIR``)
-  finds the last complete commit, turns its pending predictions into unscored rows, merges the
-  parts and rewrites ``metrics.json``;
-- :class:`StopSignals`: SIGINT and SIGTERM ask the loop to stop at the next tick boundary (a
-  second signal stops at once); the run then ends like Ctrl-C, SIGTERM with exit code 143.
+- finishing never destroys (:func:`finish_tables`): the merged file of each table is written
+  new beside the parts and verified (its rows are those of the parts read), then the parts
+  folders are *parked* in ``.merged-parts/`` and the merged files renamed into place, then
+  ``metrics.json`` is written, and only then are the parked parts removed. A stop at any point
+  (a signal, a full disk, ``kill -9``) leaves either the parts or the merged files complete, and
+  :func:`recover` (``sfem-sumo report RUN_DIR``) puts parked parts back and starts over;
+- after ``kill -9`` :func:`recover` finds the last commit, turns its pending predictions into
+  unscored rows, merges the parts and rewrites ``metrics.json``; a damaged or missing part is
+  named, moved to ``RUN_DIR/damaged/`` and the rest recovered;
+- a full disk is a stop of its own (:class:`~sfem_sumo.errors.DiskFull`): ``metrics.json`` says
+  so and what to run, the command ends with one line (exit 2), nothing claims ``completed``;
+- :class:`FolderLock`: ``run``, ``report`` and ``generate`` hold an exclusive OS lock on their
+  folder (``fcntl.flock`` on ``RUN_DIR/.lock``, released by the kernel when the process ends);
+  a second user is refused with one line naming the holder;
+- :class:`StopSignals`: SIGINT, SIGTERM, SIGHUP and SIGQUIT ask the loop to stop at the next
+  tick boundary (a second signal stops at once); the run then ends like Ctrl-C, with exit code
+  ``128 + signum`` (130, 143, 129, 131).
 """
 
 from __future__ import annotations
 
 import json
 import logging
-import math
 import os
 import re
 import shutil
@@ -34,8 +43,9 @@ from pathlib import Path
 
 import numpy as np
 
+from sfem_sumo import io as _io
 from sfem_sumo.classes import CLASS_NAMES
-from sfem_sumo.errors import Terminated, UserError
+from sfem_sumo.errors import DiskFull, Terminated, UserError, size_text
 
 logger = logging.getLogger("sfem_sumo.run")
 
@@ -53,53 +63,35 @@ RUN_FILES = ("predictions.parquet", "tracks.parquet", "metrics.json", "config.js
              "conflict_rows.parquet")
 STATUS_RUNNING = "running"
 STATUS_RECOVERED = "killed (recovered by sfem-sumo report)"
+STATUS_DISK_FULL_RECOVERED = "disk full (recovered by sfem-sumo report)"
+#: what metrics.json says while the final merge runs (the commit's state file holds the real status)
+STATUS_FINISHING = ("finishing: merging the parts (if no run is going and this stays, `sfem-sumo report` on this "
+                    "folder completes it)")
+LOCK_NAME = ".lock"  # FolderLock's file
+PARKED = ".merged-parts"  # parts folders whose merged files are in place, until metrics.json is written
+DISCARDED = ".merged-done"  # PARKED, renamed in one step when no longer needed, then removed
+SET_ASIDE = "damaged"  # damaged parts, moved here by recover()
+RESERVE_NAME = ".reserve"  # space kept for metrics.json when the disk fills up
+RESERVE_BYTES = 256 * 1024
+_MARGIN = 1 << 20  # free space asked for beyond the merged tables (metrics.json, report.html)
+_FIELDS = {"predictions.parquet": PRED_SCHEMA, "tracks.parquet": TRACK_SCHEMA}  # the tables of a run folder
 
 _CLASS_NAME_ARRAY = np.array(CLASS_NAMES, dtype=object)
 _PART = re.compile(r"^part-(\d{5,})\.parquet$")
 
 
 # ============================================================================ atomic writes
-
-
-def _finite(obj):
-    """NaN/inf -> None, recursively (``metrics.json`` is strict JSON)."""
-    if isinstance(obj, (float, np.floating)):
-        return float(obj) if math.isfinite(obj) else None
-    if isinstance(obj, dict):
-        return {k: _finite(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [_finite(v) for v in obj]
-    return obj
-
-
-def _json_default(o):
-    if isinstance(o, np.integer):
-        return int(o)
-    if isinstance(o, np.floating):
-        return float(o) if math.isfinite(o) else None
-    if isinstance(o, Path):
-        return str(o)
-    raise TypeError(type(o).__name__)
+# (thin names for sfem_sumo.io, which the rest of the project imports from here)
 
 
 def write_text(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` through a temporary name and a rename (never half a file)."""
-    path = Path(path)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    try:
-        with open(tmp, "w", encoding="utf-8") as fh:
-            fh.write(text)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except OSError as exc:
-        tmp.unlink(missing_ok=True)
-        raise UserError(f"cannot write {path}: {exc.strerror or exc}") from None
+    """Write ``text`` to ``path`` atomically (:func:`sfem_sumo.io.write_text`)."""
+    _io.write_text(path, text)
 
 
 def write_json(path: Path, obj) -> None:
-    """Strict JSON (NaN and inf become ``null``), written atomically."""
-    write_text(path, json.dumps(_finite(obj), indent=1, allow_nan=False, default=_json_default))
+    """Strict JSON (NaN and inf become ``null``), written atomically (:func:`sfem_sumo.io.write_json`)."""
+    _io.write_json(path, obj)
 
 
 def write_columns(path: Path, columns: dict[str, np.ndarray]) -> None:
@@ -107,10 +99,7 @@ def write_columns(path: Path, columns: dict[str, np.ndarray]) -> None:
     import pyarrow as pa
 
     table = pa.table({name: pa.array(np.asarray(col)) for name, col in columns.items()})
-    try:
-        _write_parquet(Path(path), table)
-    except OSError as exc:
-        raise UserError(f"cannot write {path}: {exc.strerror or exc}") from None
+    _write_parquet(Path(path), table)
 
 
 def check_writable(folder: Path, option: str = "--out") -> None:
@@ -127,22 +116,99 @@ def check_writable(folder: Path, option: str = "--out") -> None:
         raise UserError(f"{option} {folder}: cannot write there ({exc.strerror or exc})") from None
 
 
-def prepare_out(out: Path, force: bool) -> None:
-    """Make ``out`` an empty, writable run folder (``force``: remove an earlier run's files)."""
+# ============================================================================ the folder lock
+
+
+class FolderLock:
+    """An exclusive lock on a folder: ``fcntl.flock`` on ``FOLDER/.lock``, which records the holder
+    (process id and command). The kernel releases it when the process ends, ``kill -9`` included,
+    so a stale lock cannot stay behind. Use :meth:`acquire` (raises :class:`UserError` naming the
+    holder when another process has it) and :meth:`release`, or ``with``.
+
+    Attributes:
+        path: the lock file.
+        previous: what the lock file said before this process took it (``None``: there was no
+            lock file, e.g. a folder of an older version): a free lock that names a holder means
+            that holder has ended.
+    """
+
+    def __init__(self, path: Path, fh, previous: str | None):
+        self.path, self._fh, self.previous = path, fh, previous
+
+    @classmethod
+    def acquire(cls, folder: Path, command: str) -> FolderLock:
+        import fcntl
+
+        folder = Path(folder)
+        path = folder / LOCK_NAME
+        existed = path.is_file()
+        try:
+            fh = open(path, "a+", encoding="utf-8")  # never truncated before the lock is ours
+        except OSError as exc:
+            raise UserError(f"{folder}: cannot create its lock file ({exc.strerror or exc})") from None
+        try:
+            fcntl.flock(fh.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            fh.seek(0)
+            holder = " ".join(fh.read().split()) or "another process"
+            fh.close()
+            raise UserError(f"{folder}: in use by {holder}; wait for it to end (or stop it), then try again") from None
+        except OSError:  # a file system without flock (some network mounts): the process check of recover() remains
+            pass
+        fh.seek(0)
+        previous = fh.read().strip() if existed else None
+        fh.seek(0)
+        fh.truncate()
+        fh.write(f"process {os.getpid()} (sfem-sumo {command})\n")
+        fh.flush()
+        return cls(path, fh, previous or None)
+
+    def release(self) -> None:
+        """Give the lock up (the lock file stays: removing it would race with a new holder)."""
+        if self._fh is not None:
+            self._fh.close()  # closing the file releases the flock
+            self._fh = None
+
+    def __enter__(self) -> FolderLock:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.release()
+
+
+def lock_folder(folder: Path, command: str) -> FolderLock:
+    """:meth:`FolderLock.acquire` (``folder`` must exist)."""
+    return FolderLock.acquire(folder, command)
+
+
+def prepare_out(out: Path, force: bool, command: str = "run") -> FolderLock:
+    """Make ``out`` an empty, writable run folder (``force``: remove an earlier run's files) and
+    lock it; returns the lock, which the caller holds until the run folder is finished.
+
+    A folder in use by another process is refused (:class:`FolderLock`), ``force`` or not."""
     out = Path(out)
     if out.exists() and not out.is_dir():
         raise UserError(f"--out {out}: exists and is not a folder")
-    if out.is_dir() and any(out.iterdir()) and not force:
+    if out.is_dir() and not force and any(p.name != LOCK_NAME for p in out.iterdir()):
         raise UserError(f"--out {out}: folder exists and is not empty (use --force to overwrite)")
     check_writable(out)
-    for name in RUN_FILES:
-        path = out / name
-        if path.is_dir():
-            shutil.rmtree(path)
-        else:
-            path.unlink(missing_ok=True)
-    for stale in out.glob(".*.parts"):
-        shutil.rmtree(stale, ignore_errors=True)
+    lock = FolderLock.acquire(out, command)
+    try:
+        for name in RUN_FILES + (PARKED, DISCARDED, SET_ASIDE, RESERVE_NAME):
+            path = out / name
+            if path.is_dir():
+                shutil.rmtree(path)
+            else:
+                path.unlink(missing_ok=True)
+        for stale in list(out.glob(".*.parts")) + list(out.glob(".*.parquet.tmp")):
+            if stale.is_dir():
+                shutil.rmtree(stale, ignore_errors=True)
+            else:
+                stale.unlink(missing_ok=True)
+    except OSError as exc:
+        lock.release()
+        raise UserError(f"--out {out}: cannot remove the earlier run's files ({exc.strerror or exc})") from None
+    return lock
 
 
 # ============================================================================ parquet parts
@@ -208,12 +274,8 @@ def _table(schema, blocks: list[dict[str, np.ndarray]]):
 
 
 def _write_parquet(path: Path, table) -> None:
-    import pyarrow.parquet as pq
-
-    tmp = path.with_name(f".{path.name}.tmp")
     # no arrow schema stored: dictionary-encoded string columns read back as plain strings
-    pq.write_table(table, tmp, store_schema=False)
-    os.replace(tmp, path)
+    _io.write_parquet(path, table, store_schema=False)
 
 
 class PartSink:
@@ -241,53 +303,201 @@ class PartSink:
         return part
 
 
-def merge_parts(path: Path, flush_rows: int = 200_000) -> int:
-    """Turn a folder of parts at ``path`` into one parquet file at ``path``; returns its rows.
+# ============================================================================ finishing: merge, never destroy
 
-    Crash-safe: the file is written as ``.NAME.tmp``, the folder renamed to ``.NAME.parts``, the
-    file renamed into place, the folder removed. :func:`_undo_half_merge` repairs a stop between.
-    """
+
+def _part_files(folder: Path) -> list[Path]:
+    return sorted(p for p in folder.iterdir() if _PART.match(p.name)) if folder.is_dir() else []
+
+
+def _size_of(paths) -> int:
+    total = 0
+    for p in paths:
+        try:
+            total += p.stat().st_size
+        except OSError:
+            pass
+    return total
+
+
+def _reserve(out: Path) -> None:
+    """Keep :data:`RESERVE_BYTES` in ``out/.reserve``, given up for ``metrics.json`` when the disk fills up."""
+    path = Path(out) / RESERVE_NAME
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        if not path.is_file():
+            with open(path, "wb") as fh:
+                fh.write(bytes(RESERVE_BYTES))
+                fh.flush()
+                os.fsync(fh.fileno())
+    except OSError:  # already short of space, or read-only: the in-place fallback of the status remains
+        path.unlink(missing_ok=True)
+
+
+def _merge_files(sources: list[Path], dest: Path, fields, flush_rows: int) -> tuple[int, list[tuple[Path, str]]]:
+    """Stream the readable ``sources`` (parquet files) into a new file ``dest``, fsync and verify it.
+
+    Returns its rows and the ``(source, reason)`` of each source that could not be read (damaged);
+    a full disk raises (``OSError``), ``dest`` then half written (the caller removes it)."""
     import pyarrow as pa
     import pyarrow.parquet as pq
 
-    path = Path(path)
-    if not path.is_dir():
-        return pq.ParquetFile(path).metadata.num_rows if path.is_file() else 0
-    parts = sorted(p for p in path.iterdir() if _PART.match(p.name))
-    tmp = path.with_name(f".{path.name}.tmp")
-    rows = 0
-    writer = None
+    damaged: list[tuple[Path, str]] = []
+    rows, writer, pending, n_pending = 0, None, [], 0
     try:
-        pending, n_pending = [], 0
-        for part in parts:
-            t = pq.read_table(part)
+        for src in sources:
+            try:
+                table = pq.read_table(src)  # reads every page: a truncated or corrupt part fails here
+            except Exception as exc:  # noqa: BLE001 - anything pyarrow raises on a damaged file
+                if _io.is_disk_full(exc):
+                    raise
+                damaged.append((src, " ".join(f"{type(exc).__name__}: {exc}".split())[:200]))
+                continue
             if writer is None:
-                writer = pq.ParquetWriter(tmp, t.schema)
-            pending.append(t)
-            n_pending += t.num_rows
+                writer = pq.ParquetWriter(dest, table.schema)
+            elif table.schema != writer.schema:
+                table = table.cast(writer.schema)
+            pending.append(table)
+            n_pending += table.num_rows
             if n_pending >= flush_rows:
                 writer.write_table(pa.concat_tables(pending))
                 rows += n_pending
                 pending, n_pending = [], 0
-        if writer is None:
-            raise UserError(f"{path}: no parts to merge")
+        if writer is None:  # no source, or none readable: an empty table of the run's schema
+            writer = pq.ParquetWriter(dest, _schema(fields))
         if pending:
             writer.write_table(pa.concat_tables(pending))
             rows += n_pending
     finally:
         if writer is not None:
             writer.close()
-    parked = path.with_name(f".{path.name}.parts")
-    os.replace(path, parked)
-    os.replace(tmp, path)
-    shutil.rmtree(parked)
+    with open(dest, "rb+") as fh:
+        os.fsync(fh.fileno())
+    written = pq.ParquetFile(dest).metadata.num_rows  # verified: the file reads back with every row
+    if written != rows:
+        raise UserError(f"{dest}: the merged file holds {written} rows, {rows} were written; nothing was removed")
+    return rows, damaged
+
+
+def finish_tables(run_dir: Path, sources: dict[str, list[Path]], flush_rows: int = 200_000,
+                  allow_damaged: bool = False) -> dict[str, tuple[int, list[tuple[Path, str]]]]:
+    """Merge each table's ``sources`` into one new file and swap it in for its parts folder.
+
+    ``sources``: table name (``predictions.parquet``, ``tracks.parquet``) -> the parquet files to
+    merge, in order. Nothing is removed here: every merged file is written as ``.NAME.tmp`` and
+    verified first, then each parts folder is moved into ``RUN_DIR/.merged-parts/`` and its merged
+    file renamed into place. The caller writes ``metrics.json`` next and then calls
+    :func:`discard_parked`; a stop before that leaves parked parts, which :func:`restore_parked`
+    (the start of :func:`recover`) puts back. Returns per table its rows and its damaged sources;
+    with ``allow_damaged`` False a damaged source raises :class:`UserError` naming it (nothing
+    changed). A full disk raises :class:`~sfem_sumo.errors.DiskFull` (nothing changed).
+    """
+    run_dir = Path(run_dir)
+    merged = {}
+    try:
+        for name, files in sources.items():
+            merged[name] = _merge_files(files, run_dir / f".{name}.tmp", _FIELDS.get(name, TRACK_SCHEMA), flush_rows)
+        if not allow_damaged:
+            for _, damaged in merged.values():
+                if damaged:
+                    src, reason = damaged[0]
+                    raise UserError(f"{src}: cannot be read ({reason}); `sfem-sumo report {run_dir}` sets it "
+                                    "aside and completes the folder with the other parts")
+    except BaseException as exc:
+        for name in sources:
+            (run_dir / f".{name}.tmp").unlink(missing_ok=True)  # the new files only; the parts are untouched
+        if _io.is_disk_full(exc) and not isinstance(exc, DiskFull):
+            raise _io.write_error(run_dir / "merged tables", exc) from None
+        raise
+    parked = run_dir / PARKED
+    parked.mkdir(exist_ok=True)
+    for name in sources:
+        if (run_dir / name).exists():
+            os.replace(run_dir / name, parked / name)
+        os.replace(run_dir / f".{name}.tmp", run_dir / name)
+    _io.fsync_folder(parked)
+    _io.fsync_folder(run_dir)
+    return merged
+
+
+def discard_parked(run_dir: Path, set_aside=()) -> None:
+    """The last finishing step: the parked parts folders are no longer needed (the merged files
+    and ``metrics.json`` are in place). ``set_aside``: damaged parts (paths as they were before
+    parking) moved to ``RUN_DIR/damaged/TABLE/`` first. One rename makes the step atomic."""
+    run_dir = Path(run_dir)
+    parked = run_dir / PARKED
+    if not parked.is_dir():
+        return
+    for src in set_aside:
+        src = Path(src)
+        now = parked / src.parent.name / src.name
+        if now.is_file():
+            dest = run_dir / SET_ASIDE / src.parent.name
+            dest.mkdir(parents=True, exist_ok=True)
+            os.replace(now, dest / src.name)
+    done = run_dir / DISCARDED
+    if done.exists():
+        shutil.rmtree(done)
+    os.replace(parked, done)
+    _io.fsync_folder(run_dir)
+    shutil.rmtree(done, ignore_errors=True)
+    (run_dir / RESERVE_NAME).unlink(missing_ok=True)
+
+
+def restore_parked(run_dir: Path) -> None:
+    """Undo a finishing step that stopped before its end (see :func:`finish_tables`): parked parts
+    folders go back in place of their merged files (which they rebuild), half-written merged
+    files are removed, a discarded folder's leftovers too. Only derived files are removed."""
+    run_dir = Path(run_dir)
+    done = run_dir / DISCARDED
+    if done.exists():
+        shutil.rmtree(done)
+    parked = run_dir / PARKED
+    if parked.is_dir():
+        for folder in list(parked.iterdir()):
+            dest = run_dir / folder.name
+            if dest.is_file():
+                dest.unlink()  # merged from the parts that go back now
+            os.replace(folder, dest)
+        parked.rmdir()
+        _io.fsync_folder(run_dir)
+    for name in _FIELDS:
+        _undo_half_merge(run_dir / name)
+
+
+def merge_parts(path: Path, flush_rows: int = 200_000) -> int:
+    """Turn a folder of parts at ``path`` into one parquet file at ``path``; returns its rows.
+
+    Never destroys (:func:`finish_tables`, then :func:`discard_parked`). A file already there is
+    left as it is."""
+    import pyarrow.parquet as pq
+
+    path = Path(path)
+    if not path.is_dir():
+        return pq.ParquetFile(path).metadata.num_rows if path.is_file() else 0
+    parts = _part_files(path)
+    if not parts:
+        raise UserError(f"{path}: no parts to merge")
+    rows, _ = finish_tables(path.parent, {path.name: parts}, flush_rows)[path.name]
+    discard_parked(path.parent)
     return rows
 
 
 def _undo_half_merge(path: Path) -> None:
+    """Folders of earlier versions, whose merge parked the parts as ``.NAME.parts`` and removed them
+    after the rename: a merged file that reads is kept, else the parts go back."""
+    import pyarrow.parquet as pq
+
     parked = path.with_name(f".{path.name}.parts")
     if parked.is_dir():
-        if path.exists():  # the merged file is in place: the parts are no longer needed
+        keep = False
+        if path.is_file():
+            try:
+                pq.ParquetFile(path)
+                keep = True
+            except Exception:  # noqa: BLE001 - a merged file that does not read is rebuilt
+                path.unlink()
+        if keep:
             shutil.rmtree(parked)
         else:
             os.replace(parked, path)
@@ -345,8 +555,12 @@ class RunWriter:
         self.tracks = PartSink(self.out / "tracks.parquet", TRACK_SCHEMA)
         self.commits = 0
         self.background = background
+        #: the merged tables are in place and metrics.json written (False after any failure)
+        self.finished = False
+        self.disk_full: DiskFull | None = None
         self._thread: threading.Thread | None = None
         self._error: BaseException | None = None
+        _reserve(self.out)
 
     def add_tracks(self, snap) -> None:
         self.tracks.add(track_rows(snap))
@@ -362,16 +576,20 @@ class RunWriter:
             self._thread = None
         if self._error is not None:
             error, self._error = self._error, None
+            if isinstance(error, DiskFull):
+                self.disk_full = error
             raise error
 
-    def commit(self, state: dict | None = None, pending=(), metrics_path: Path | None = None) -> dict:
+    def commit(self, state: dict | None = None, pending=(), metrics_path: Path | None = None,
+               metrics_status: str | None = None) -> dict:
         """Commit the buffered rows as one part per table; returns the commit's ``commit`` block
         (index, rows committed, pending predictions) as stored in its state.
 
         ``state``: the run's ``metrics.json`` as of now (stored as ``_state-k.json``, and at
         ``metrics_path`` when given, after the parts);
         ``pending``: slots whose future is incomplete, stored as unscored rows in
-        ``_pending-k.parquet`` so that :func:`recover` loses none of them.
+        ``_pending-k.parquet`` so that :func:`recover` loses none of them;
+        ``metrics_status``: the status ``metrics.json`` shows instead of the state's (see :meth:`close`).
         """
         self.wait()
         k = self.commits + 1
@@ -385,10 +603,12 @@ class RunWriter:
                   int(sum(len(s.track_ids) for s in pending)), "pid": os.getpid()}
         docs = []
         if state is not None:
-            doc = json.dumps(_finite(state | {"commit": commit}), allow_nan=False, default=_json_default)
+            doc = _io.json_text(state | {"commit": commit}, indent=None)
             docs.append((folder / f"_state-{k:05d}.json", doc))
             if metrics_path is not None:
-                docs.append((Path(metrics_path), doc))
+                shown = doc if metrics_status is None else _io.json_text(
+                    state | {"status": metrics_status, "commit": commit}, indent=None)
+                docs.append((Path(metrics_path), shown))
         self.commits = k
         if self.background:
             self._thread = threading.Thread(target=self._write_guarded, args=(k, files, docs),
@@ -407,35 +627,76 @@ class RunWriter:
     def _write(self, k: int, files, docs) -> None:
         """Parts first, then the state (a state is only there when its parts are complete)."""
         try:
-            for folder in (self.tracks.folder, self.predictions.folder):
-                folder.mkdir(parents=True, exist_ok=True)
+            try:
+                for folder in (self.tracks.folder, self.predictions.folder):
+                    folder.mkdir(parents=True, exist_ok=True)
+            except OSError as exc:
+                raise _io.write_error(self.predictions.folder, exc) from None
             for path, table in files:
                 _write_parquet(path, table)
-        except OSError as exc:
-            raise UserError(f"cannot write {self.out}: {exc.strerror or exc}") from None
-        for path, text in docs:
-            write_text(path, text)
+            for path, text in docs:
+                write_text(path, text)
+        except DiskFull as exc:
+            raise self._explained(exc, f"commit {k}") from None
         for old in self.predictions.folder.glob("_*-*"):  # the previous commit's side files
             m = re.search(r"-(\d+)\.", old.name)
             if m and int(m.group(1)) < k:
                 old.unlink(missing_ok=True)
 
-    def close(self, state: dict | None = None, metrics_path: Path | None = None) -> None:
-        """Commit what is buffered and merge the parts (one file per table).
+    def _explained(self, exc: DiskFull, when: str) -> DiskFull:
+        """A full disk, said for the run folder: what is free, what `sfem-sumo report` needs, what to run."""
+        needed = _size_of(_part_files(self.predictions.folder) + _part_files(self.tracks.folder)) + _MARGIN
+        return exc.explained(
+            f"the run stopped at {when}; free at least {size_text(needed)} there (or copy the folder to a disk "
+            f"with that much free) and run `sfem-sumo report {self.out}`, which completes it with every committed row",
+            folder=self.out)
 
-        ``state``, ``metrics_path``: the run's final ``metrics.json``, committed with the last
-        part as :meth:`commit` stores it. The side files (states, pending rows) stay in the
-        parts' folder until the merged file is in place and go with the folder, so a stop
-        during the merge (a second Ctrl-C, ``kill -9``) leaves a folder that :func:`recover`
-        completes with every row; before 2026-12-20 they were deleted first, and such a folder
-        could not be recovered."""
+    def _write_status(self, state: dict | None, metrics_path: Path | None, status: str) -> None:
+        """``metrics.json`` saying ``status`` on a full disk: the reserve is given up for it, and as a last
+        resort the file is overwritten in place (its content is also in the commit's state file)."""
+        (self.out / RESERVE_NAME).unlink(missing_ok=True)
+        if state is None or metrics_path is None:
+            return
+        doc = dict(state) | {"status": status}
         try:
-            self.wait()
-        finally:
-            self.commit(state, metrics_path=metrics_path)
-            self.wait()
-        for sink in (self.predictions, self.tracks):
-            merge_parts(sink.folder)
+            write_json(metrics_path, doc)
+        except UserError:
+            try:
+                with open(metrics_path, "w", encoding="utf-8") as fh:
+                    fh.write(_io.json_text(doc, indent=None))
+            except OSError as exc:
+                logger.error("%s: cannot write the status (%s)", metrics_path, exc.strerror or exc)
+
+    def close(self, state: dict | None = None, metrics_path: Path | None = None) -> None:
+        """Commit what is buffered and merge the parts (one file per table), never destroying.
+
+        ``state``, ``metrics_path``: the run's final ``metrics.json``. It is committed with the last
+        part as :meth:`commit` stores it (the state file holds the real status), while
+        ``metrics.json`` says :data:`STATUS_FINISHING` until the merged files are in place and
+        verified (:func:`finish_tables`); then ``metrics.json`` is written with the real status
+        and the parked parts removed. A stop at any point leaves a folder that :func:`recover`
+        completes with every row. On a full disk (now, or at an earlier commit) ``metrics.json``
+        says so and what to run, and :class:`DiskFull` is raised; :attr:`finished` stays False."""
+        try:
+            try:
+                self.wait()
+            finally:
+                if self.disk_full is None:
+                    self.commit(state, metrics_path=metrics_path, metrics_status=STATUS_FINISHING)
+                    self.wait()
+            if self.disk_full is not None:
+                raise self.disk_full
+            sources = {sink.folder.name: _part_files(sink.folder) for sink in (self.predictions, self.tracks)}
+            finish_tables(self.out, sources)
+            if state is not None and metrics_path is not None:
+                write_json(metrics_path, state)
+        except DiskFull as exc:
+            error = exc if "sfem-sumo report" in str(exc) else self._explained(exc, "the final merge")
+            self.disk_full = error
+            self._write_status(state, metrics_path, f"error: {error}")
+            raise error from None
+        discard_parked(self.out)
+        self.finished = True
 
 
 # ============================================================================ recovery
@@ -453,82 +714,182 @@ def _alive(pid) -> bool:
     return True
 
 
-def recover(run_dir: Path, force: bool = False) -> dict:
+def _read_json(path: Path) -> dict | None:
+    try:
+        doc = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    return doc if isinstance(doc, dict) else None
+
+
+def _last_state(preds: Path, metrics_path: Path) -> tuple[int, dict] | None:
+    """The newest commit's state: ``_state-k.json`` that reads, newest first; else ``metrics.json``
+    when it carries a commit (a folder whose state files an earlier version removed)."""
+    found = sorted(((int(m.group(1)), p) for p in preds.glob("_state-*.json")
+                    if (m := re.search(r"-(\d+)\.json$", p.name))), reverse=True)
+    for k, path in found:
+        doc = _read_json(path)
+        if doc is not None:
+            if k != found[0][0]:
+                logger.warning("%s: state of commit %d unreadable; recovering commit %d", preds, found[0][0], k)
+            return k, doc
+    doc = _read_json(metrics_path)
+    k = (doc or {}).get("commit", {}).get("index") if isinstance((doc or {}).get("commit"), dict) else None
+    if isinstance(k, int) and k > 0:
+        return k, doc
+    return None
+
+
+def _recount(path: Path, counts: dict) -> int:
+    """Counts from the rows of a merged predictions file (after damaged parts were set aside);
+    returns the rows per prediction (its horizon steps, 0 for no rows)."""
+    import pyarrow.compute as pc
+    import pyarrow.parquet as pq
+
+    table = pq.read_table(path, columns=["step", "true_x"])
+    steps = int(pc.max(table["step"]).as_py() or 0) if table.num_rows else 0
+    if not steps:
+        made = scored = 0
+    else:
+        made = table.num_rows // steps
+        scored = (table.num_rows - table["true_x"].null_count - int(pc.sum(pc.is_nan(table["true_x"])).as_py() or 0)) // steps
+    if counts:
+        counts.update(predictions_made=made, scored=scored, unscored=made - scored, pending=0)
+    return steps
+
+
+def recover(run_dir: Path, force: bool = False, flush_rows: int = 200_000) -> dict:
     """Complete a run folder left by ``kill -9`` (or any stop); returns its ``metrics.json``.
 
-    The last commit whose parts and state all exist is kept; later, incomplete parts are removed
-    (they were never counted); the commit's pending predictions become unscored rows; parts are
-    merged. A finished folder is left as it is. Raises :class:`UserError` for a folder that is
-    not a run folder, or whose run is still going (its process is alive; ``force`` recovers
-    anyway, for a process number that was reused).
+    Never destroys: a finishing step that stopped midway is undone first (:func:`restore_parked`);
+    the newest commit's parts (and its pending predictions, as unscored rows) are merged into new
+    files, verified, swapped in, ``metrics.json`` written, and only then the parts removed
+    (:func:`finish_tables`). Parts after the commit (never counted) go with them. A part that
+    cannot be read, or is missing, is named in ``metrics.json``'s ``recovery`` block and in its
+    status, moved to ``RUN_DIR/damaged/``, and the counts are those of the rows kept. A finished
+    folder is left as it is. Raises :class:`UserError` for a folder that is not a run folder, or
+    whose run is still going (its process is alive; ``force`` recovers anyway, for a process
+    number that was reused), and :class:`DiskFull` (nothing removed) when the disk is full.
     """
     run_dir = Path(run_dir)
     if not run_dir.is_dir():
         raise UserError(f"{run_dir}: no such run folder")
     preds, tracks = run_dir / "predictions.parquet", run_dir / "tracks.parquet"
-    for p in (preds, tracks):
-        _undo_half_merge(p)
     metrics_path = run_dir / "metrics.json"
+    restore_parked(run_dir)
     if not preds.is_dir():
-        if tracks.is_dir() and preds.is_file():  # stopped between the two merges of a finishing run
+        if tracks.is_dir() and preds.is_file():  # an earlier version stopped between its two merges
             merge_parts(tracks)  # its parts are all there: the predictions were merged after the last commit
         if not metrics_path.is_file():
             raise UserError(f"{run_dir}: not a run folder (no metrics.json and no predictions.parquet)")
-        try:
-            return json.loads(metrics_path.read_text(encoding="utf-8"))
-        except (OSError, ValueError) as exc:
-            raise UserError(f"{metrics_path}: unreadable ({exc})") from None
-    def indices(folder: Path) -> set[int]:
-        return {int(m.group(1)) for p in folder.iterdir() if (m := _PART.match(p.name))} if folder.is_dir() else set()
-
-    states = {int(m.group(1)) for p in preds.glob("_state-*.json") if (m := re.search(r"-(\d+)\.json$", p.name))}
-    complete = sorted(k for k in states if k in indices(preds) and k in indices(tracks))
-    if not complete:
-        raise UserError(f"{run_dir}: the run stopped before its first commit; nothing to recover")
-    k = complete[-1]
-    try:
-        state = json.loads((preds / f"_state-{k:05d}.json").read_text(encoding="utf-8"))
-    except (OSError, ValueError) as exc:
-        raise UserError(f"{run_dir}: state of commit {k} unreadable ({exc})") from None
-    pid = state.get("commit", {}).get("pid")
+        doc = _read_json(metrics_path)
+        if doc is None:
+            raise UserError(f"{metrics_path}: unreadable (not a JSON object)")
+        (run_dir / RESERVE_NAME).unlink(missing_ok=True)
+        return doc
+    last = _last_state(preds, metrics_path)
+    if last is None:
+        parts = len(_part_files(preds))
+        raise UserError(f"{run_dir}: the run stopped before its first commit; nothing to recover" if not parts else
+                        f"{run_dir}: {parts} parts but no readable commit state (predictions.parquet/_state-*.json "
+                        "or metrics.json); the parts are readable with pandas.read_parquet")
+    k, state = last
+    commit = state.get("commit") if isinstance(state.get("commit"), dict) else {}
+    pid = commit.get("pid")
     if not force and _alive(pid):
         raise UserError(
             f"{run_dir}: the run is still going (process {pid}); wait for it or stop it first "
             "(--force if that process is not the run)"
         )
-    for folder in (preds, tracks):
-        for p in list(folder.iterdir()):
-            m = _PART.match(p.name)
-            if (m and int(m.group(1)) > k) or p.name.startswith("."):
-                p.unlink()
+    shown = _read_json(metrics_path) or {}
+    names = {"predictions.parquet": preds, "tracks.parquet": tracks}
+    wanted = {name: [folder / f"part-{i:05d}.parquet" for i in range(1, k + 1)] for name, folder in names.items()}
+    n_pending = int(commit.get("pending_predictions", 0) or 0)
     pending = preds / f"_pending-{k:05d}.parquet"
-    n_pending = int(state.get("commit", {}).get("pending_predictions", 0))
-    if pending.is_file():
-        os.replace(pending, preds / f"part-{k + 1:05d}.parquet")
-    counts = state.get("counts") or {}
-    if counts:
+    if n_pending or pending.exists():
+        wanted["predictions.parquet"].append(pending)
+    missing = [(p, "missing" + (" (in damaged/)" if (run_dir / SET_ASIDE / p.parent.name / p.name).is_file() else ""))
+               for files in wanted.values() for p in files if not p.is_file()]
+    sources = {name: [p for p in files if p.is_file()] for name, files in wanted.items()}
+    try:
+        merged = finish_tables(run_dir, sources, flush_rows, allow_damaged=True)
+    except DiskFull as exc:
+        needed = _size_of(p for files in sources.values() for p in files) + _MARGIN
+        raise exc.explained(f"nothing was removed; free at least {size_text(needed)} there (or copy the folder to a "
+                            f"disk with that much free) and run `sfem-sumo report {run_dir}` again", folder=run_dir) from None
+    damaged = missing + [d for _, bad in merged.values() for d in bad]
+    counts = state.get("counts") if isinstance(state.get("counts"), dict) else {}
+    pending_lost = any(p == pending for p, _ in damaged)
+    if counts and not pending_lost:
         counts["unscored"] = int(counts.get("unscored", 0)) + n_pending
         counts["unscored_at_end"] = int(counts.get("unscored_at_end", 0)) + n_pending
         counts["pending"] = 0
-    for side in preds.glob("_*"):
-        side.unlink()
-    merge_parts(preds)
-    merge_parts(tracks)
-    state["status"] = STATUS_RECOVERED if state.get("status") == STATUS_RUNNING else state.get("status")
+    was = state.get("status")
+    if was == STATUS_RUNNING:
+        full = isinstance(shown.get("status"), str) and "disk full" in shown["status"]
+        status = STATUS_DISK_FULL_RECOVERED if full else STATUS_RECOVERED
+    else:
+        status = was
+    if damaged:
+        expected_rows = int(commit.get("prediction_rows", 0) or 0)
+        rows = merged["predictions.parquet"][0]
+        steps = _recount(preds, counts)
+        state["recovery"] = {
+            "damaged": [{"file": str(p.relative_to(run_dir)), "reason": reason,
+                         "set_aside_in": str(Path(SET_ASIDE) / p.parent.name)} for p, reason in damaged],
+            "prediction_rows_lost": max(0, expected_rows + steps * n_pending - rows),
+            "track_rows_lost": max(0, int(commit.get("track_rows", 0) or 0) - merged["tracks.parquet"][0]),
+            "note": "counts are those of the rows kept; the error metrics still include the predictions "
+                    "of the damaged parts (they were summed while the run went)",
+        }
+        names_text = ", ".join(str(p.relative_to(run_dir)) for p, _ in damaged)
+        status = f"{status}; {len(damaged)} damaged part{'s' if len(damaged) > 1 else ''} set aside in {SET_ASIDE}/: {names_text}"
+    state["status"] = status
     state.pop("commit", None)
-    write_json(metrics_path, state)
+    try:
+        write_json(metrics_path, state)
+    except DiskFull as exc:  # the merged files are in place, the parts still parked: report again completes it
+        raise exc.explained(f"run `sfem-sumo report {run_dir}` again once there is space (nothing was removed)",
+                            folder=run_dir) from None
+    discard_parked(run_dir, set_aside=[p for p, reason in damaged if not reason.startswith("missing")])
     return state
 
 
 # ============================================================================ signals
 
+#: the signals a user or the system sends to end a command: Ctrl-C, ``kill``/``timeout``/schedulers,
+#: a terminal or ssh session that goes away, Ctrl-\
+STOP_SIGNALS = tuple(getattr(signal, name) for name in ("SIGINT", "SIGTERM", "SIGHUP", "SIGQUIT") if hasattr(signal, name))
+
+
+def stop_exception(signum: int) -> KeyboardInterrupt:
+    """What a stop signal raises: ``KeyboardInterrupt`` for SIGINT, :class:`Terminated` (exit 128+N) else."""
+    return KeyboardInterrupt() if signum == signal.SIGINT else Terminated(signum)
+
+
+def _quiet_hung_up_terminal(signum: int) -> None:
+    """After SIGHUP the terminal is gone and writing to it fails (EIO): stdout and stderr that were
+    a terminal go to /dev/null, so the run finishes its folder (``run.log`` has the messages)."""
+    if signum != getattr(signal, "SIGHUP", None):
+        return
+    devnull = None
+    for fd in (1, 2):
+        try:
+            if os.isatty(fd):
+                devnull = os.open(os.devnull, os.O_WRONLY) if devnull is None else devnull
+                os.dup2(devnull, fd)
+        except OSError:
+            pass
+
 
 class StopSignals:
-    """SIGINT/SIGTERM ask for a stop at the next tick boundary; a second one stops at once.
+    """SIGINT, SIGTERM, SIGHUP and SIGQUIT ask for a stop at the next tick boundary; a second one
+    stops at once.
 
     Use as a context manager around the loop and call :meth:`check` between ticks: it raises
-    ``KeyboardInterrupt`` (SIGINT) or :class:`~sfem_sumo.errors.Terminated` (SIGTERM). Outside the
-    main thread it does nothing (signals can only be handled there).
+    ``KeyboardInterrupt`` (SIGINT) or :class:`~sfem_sumo.errors.Terminated` (the others; exit
+    code 128 + the signal's number). Outside the main thread it does nothing (signals can only be
+    handled there).
     """
 
     def __init__(self, when: str = "after this tick"):
@@ -539,24 +900,19 @@ class StopSignals:
 
     def _handle(self, signum, frame):  # noqa: ARG002 - signal handler signature
         if self.requested is not None:
-            self._raise(signum)
+            raise stop_exception(signum)
         self.requested = signum
+        _quiet_hung_up_terminal(signum)
         logger.warning("%s received: stopping %s", signal.Signals(signum).name, self.when)
-
-    @staticmethod
-    def _raise(signum: int):
-        if signum == signal.SIGTERM:
-            raise Terminated()
-        raise KeyboardInterrupt()
 
     def check(self) -> None:
         """Raise the requested stop, if any (call between ticks)."""
         if self.requested is not None:
-            self._raise(self.requested)
+            raise stop_exception(self.requested)
 
     def __enter__(self) -> StopSignals:
         if threading.current_thread() is threading.main_thread():
-            for s in (signal.SIGINT, signal.SIGTERM):
+            for s in STOP_SIGNALS:
                 self._saved[s] = signal.signal(s, self._handle)
         return self
 
