@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-from test_run_loop import FakePredictor, FakeSim, scripted_snapshots
+from fakes import FakePredictor, FakeSim, scripted_snapshots
 
 from sfem_sumo.closed_loop import ClosedLoop, RunConfig, run_closed_loop
 from sfem_sumo.errors import DiskFull, Terminated, UserError
