@@ -23,20 +23,12 @@ from pathlib import Path
 import torch
 
 from sfem_sumo.classes import CLASS_NAMES
+from sfem_sumo.data.spec import DataSpec
 from sfem_sumo.errors import UserError
 from sfem_sumo.nets.calibration import RadialCalibration
 
 FORMAT = "sfem-sumo-checkpoint"
 FORMAT_VERSION = 1
-
-
-@dataclass(frozen=True)
-class DataSpec:
-    """What the model's coordinates mean: units and the time step of one frame."""
-
-    units: str = "px"
-    time_step: float = 1.0 / 3.0
-    meters_per_unit: float | None = None
 
 
 @dataclass

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
+from sfem_sumo.constants import HORIZON_STEPS, OBS_STEPS, TICK_SECONDS
 from sfem_sumo.data.batching import Batch, batch_from_arrays
 from sfem_sumo.errors import UserError
 from sfem_sumo.nets.gaussian import (
@@ -155,9 +156,9 @@ class Predictor:
         radius: float | None = 20.0,
         max_scene: int | None = 64,
         seed: int = 0,
-        horizon: int = 12,
-        tick_seconds: float = 0.4,
-        obs_ticks: int = 8,
+        horizon: int = HORIZON_STEPS,
+        tick_seconds: float = TICK_SECONDS,
+        obs_ticks: int = OBS_STEPS,
         jit: bool = True,
         fold: bool = True,
         flat: bool = True,

@@ -17,12 +17,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from sfem_sumo.classes import CLASS_NAMES, NUM_CLASSES
+from sfem_sumo.constants import HORIZON_STEPS
 from sfem_sumo.motion import Breakdown, motion_kinds
 from sfem_sumo.sim.snapshot import Snapshot
 
 __all__ = ["FinalBlock", "HORIZON", "METRICS", "OnlineScorer", "PendingPredictions"]
 
-HORIZON = 12
+HORIZON = HORIZON_STEPS  # predicted ticks scored per prediction
 #: Metric names of one block (model); the baseline has the same (sample ones when noisy).
 METRICS = ("ADE", "FDE", "mADE", "mFDE", "aADE", "aFDE")
 

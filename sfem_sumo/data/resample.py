@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from sfem_sumo.checkpoint import DataSpec
+from sfem_sumo.data.spec import DataSpec
 from sfem_sumo.data.trajectories import Trajectories, list_trajectory_files, read_trajectory_file
 from sfem_sumo.data.units import data_spec_for, sdd_scales
 from sfem_sumo.data.windows import (

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import yaml
 
-from sfem_sumo.checkpoint import DataSpec
+from sfem_sumo.data.spec import DataSpec
 from sfem_sumo.errors import UserError
 
 SDD_TIME_STEP = 1.0 / 3.0

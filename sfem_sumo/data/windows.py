@@ -24,6 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
+from sfem_sumo.constants import HORIZON_STEPS, OBS_STEPS
 from sfem_sumo.data.trajectories import Trajectories, list_trajectory_files, read_trajectory_file
 
 CACHE_FORMAT = 1
@@ -33,8 +34,8 @@ CACHE_FORMAT = 1
 class WindowConfig:
     """Window protocol. ``obs_len`` observed + ``pred_len`` future frames, ``min_agents`` per window."""
 
-    obs_len: int = 8
-    pred_len: int = 12
+    obs_len: int = OBS_STEPS
+    pred_len: int = HORIZON_STEPS
     min_agents: int = 2
 
     @property

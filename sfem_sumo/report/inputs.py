@@ -16,10 +16,11 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from sfem_sumo.constants import HORIZON_STEPS, OBS_STEPS, TICK_SECONDS
+
 log = logging.getLogger(__name__)
 
-DT = 0.4  # s per prediction step (SDD's 2.5 fps, the model's tick)
-OBS_STEPS = 8  # observed past drawn on the map, in steps
+DT = TICK_SECONDS  # s per prediction step (the model's tick)
 
 PRED_COLUMNS = (
     "time",
@@ -65,8 +66,8 @@ class RunInputs:
     run_dir: Path
     metrics: dict[str, Any] = field(default_factory=dict)
     final: pd.DataFrame | None = None  # one row per scored prediction: class, err_model, err_cv
-    horizon: int = 12  # predicted steps in predictions.parquet
-    eval_step: int = 12  # the step of the final error: the model's last scored step
+    horizon: int = HORIZON_STEPS  # predicted steps in predictions.parquet
+    eval_step: int = HORIZON_STEPS  # the step of the final error: the model's last scored step
     tick: float | None = None  # seconds between ticks, from metrics.json's ticks or the tracks
     n_prediction_rows: int = 0
     selected: list[Selected] = field(default_factory=list)

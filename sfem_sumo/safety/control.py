@@ -29,6 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from sfem_sumo.classes import BUS, CAR, CART, CLASS_NAMES
+from sfem_sumo.constants import TICK_SECONDS
 from sfem_sumo.safety.conflicts import VEH_CYC, VEH_PED, vehicle_side
 
 POLICIES = ("none", "slow", "stop", "alert")
@@ -296,7 +297,7 @@ class SlowDownPolicy:
     def _brake_here(self, vid: str, v: float, now: float) -> bool:
         """``slowDown`` towards the target speed from where the vehicle is."""
         cfg, target = self.cfg, self.cfg.target_speed
-        span = cfg.slow_time if cfg.decel is None else max(0.4, (v - target) / cfg.decel)
+        span = cfg.slow_time if cfg.decel is None else max(TICK_SECONDS, (v - target) / cfg.decel)
         if not self.sim.slow_down(vid, target, span):
             return False
         self._ramp_end[vid] = now + span
@@ -352,7 +353,7 @@ class SlowDownPolicy:
                 "slow_time": c.slow_time, "decel": c.decel, "max_ttc": c.max_ttc, "release_ticks": c.release_ticks,
                 "approach_only": c.approach_only, "junction_max_ttc": c.junction_max_ttc,
                 "stop_at": c.stop_at, "hold": c.hold, "line_decel": c.line_decel, "line_max_decel": c.line_max_decel,
-                "line_margin": c.line_margin, "alert_brake_ttc": c.alert_brake_ttc, "slowdowns": self.actions, "vehicle_seconds_held": self.held_ticks * 0.4,
+                "line_margin": c.line_margin, "alert_brake_ttc": c.alert_brake_ttc, "slowdowns": self.actions, "vehicle_seconds_held": self.held_ticks * TICK_SECONDS,
                 "slowdown_log": {"time": [t for t, _, _ in self.log], "vehicle": [v for _, v, _ in self.log],
                                  "speed": [x for _, _, x in self.log]}}
 
@@ -364,7 +365,7 @@ class TrafficStats:
     the first tick and disappeared before the run ended (complete trips).
     """
 
-    def __init__(self, hard_brake: float = 4.5, dt: float = 0.4):
+    def __init__(self, hard_brake: float = 4.5, dt: float = TICK_SECONDS):
         self.hard_brake = hard_brake
         self.dt = dt
         self.first = np.zeros(0)

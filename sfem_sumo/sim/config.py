@@ -13,10 +13,8 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
+from sfem_sumo.constants import TICK_SECONDS  # noqa: F401 - simulated seconds per tick, re-exported here
 from sfem_sumo.errors import UserError
-
-#: Simulated seconds per tick (one frame of the trajectory data).
-TICK_SECONDS: float = 0.4
 
 BACKENDS = ("libsumo", "traci")
 
