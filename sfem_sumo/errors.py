@@ -37,6 +37,8 @@ class WriteError(UserError):
 
 def size_text(n: int) -> str:
     """Bytes as a short size (``12 KiB``, ``3.4 MiB``, ``1.25 GiB``)."""
+    if n < 2**10:
+        return f"{n} bytes"
     if n < 2**20:
         return f"{n / 2**10:.0f} KiB"
     return f"{n / 2**20:.1f} MiB" if n < 2**30 else f"{n / 2**30:.2f} GiB"
@@ -52,6 +54,9 @@ class DiskFull(WriteError):
         if free is not None:
             text += f" ({size_text(free)} free)"
         super().__init__(text + (f"; {advice}" if advice else ""))
+
+    def __reduce__(self):  # pickled as its fields (a run's writer may live in another process)
+        return DiskFull, (self.folder, self.free, self.writing, self.advice)
 
     def explained(self, advice: str, folder=None, writing: str | None = None) -> DiskFull:
         """The same error with what to do (and the run folder and file, where the caller knows them better)."""

@@ -304,9 +304,10 @@ def generate(config: GenerateConfig) -> dict:
     out = Path(config.out)
     if out.exists() and not out.is_dir():
         raise UserError(f"--out {out}: exists and is not a directory")
-    from sfem_sumo.run_folder import check_writable
+    from sfem_sumo.run_folder import check_writable, lock_folder
 
     check_writable(out)  # before any seed runs
+    lock = lock_folder(out, "generate")  # noqa: F841 - one generate per folder, held until this function returns
     splits = assign_splits(config.seeds, config.split) if config.split else {}
 
     jobs = []

@@ -132,8 +132,13 @@ class FolderLock:
             that holder has ended.
     """
 
-    def __init__(self, path: Path, fh, previous: str | None):
-        self.path, self._fh, self.previous = path, fh, previous
+    def __init__(self, path: Path, fh, previous: str | None, held: bool = True):
+        self.path, self._fh, self.previous, self.held = path, fh, previous, held
+
+    @property
+    def proves_ended(self) -> bool:
+        """The lock file named a holder and the lock was free: that holder has ended."""
+        return self.held and self.previous is not None
 
     @classmethod
     def acquire(cls, folder: Path, command: str) -> FolderLock:
@@ -154,14 +159,16 @@ class FolderLock:
             fh.close()
             raise UserError(f"{folder}: in use by {holder}; wait for it to end (or stop it), then try again") from None
         except OSError:  # a file system without flock (some network mounts): the process check of recover() remains
-            pass
+            held = False
+        else:
+            held = True
         fh.seek(0)
         previous = fh.read().strip() if existed else None
         fh.seek(0)
         fh.truncate()
         fh.write(f"process {os.getpid()} (sfem-sumo {command})\n")
         fh.flush()
-        return cls(path, fh, previous or None)
+        return cls(path, fh, previous or None, held)
 
     def release(self) -> None:
         """Give the lock up (the lock file stays: removing it would race with a new holder)."""
@@ -189,10 +196,13 @@ def prepare_out(out: Path, force: bool, command: str = "run") -> FolderLock:
     out = Path(out)
     if out.exists() and not out.is_dir():
         raise UserError(f"--out {out}: exists and is not a folder")
+    lock = FolderLock.acquire(out, command) if (out / LOCK_NAME).is_file() else None  # in use: say by whom
     if out.is_dir() and not force and any(p.name != LOCK_NAME for p in out.iterdir()):
+        if lock is not None:
+            lock.release()
         raise UserError(f"--out {out}: folder exists and is not empty (use --force to overwrite)")
     check_writable(out)
-    lock = FolderLock.acquire(out, command)
+    lock = lock or FolderLock.acquire(out, command)
     try:
         for name in RUN_FILES + (PARKED, DISCARDED, SET_ASIDE, RESERVE_NAME):
             path = out / name

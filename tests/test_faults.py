@@ -9,17 +9,21 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
-from sfem_sumo.cli import main
-from sfem_sumo.fault_injection import (
+from support.fault_injection import (
     ERROR_CASES,
+    EXPECTED_STATUS,
     FaultConfig,
     check_stopped,
+    damaged_part_run,
+    disk_full_run,
     run_error_case,
     run_reference,
+    second_run,
     start,
     stop_at_random_tick,
 )
+
+from sfem_sumo.cli import main
 
 REPO = Path(__file__).resolve().parents[1]
 CROSSROADS = REPO / "sumo_scenarios" / "crossroads"
@@ -29,7 +33,7 @@ pytestmark = [pytest.mark.sumo, pytest.mark.cli]
 
 @pytest.fixture(scope="module")
 def fault_setup(tmp_path_factory, random_sumo_checkpoint):
-    from sfem_sumo.fault_injection import _context
+    from support.fault_injection import _context
 
     work = tmp_path_factory.mktemp("faults")
     # 120 s = 300 ticks: the signal (at most 5 commits = 15 ticks in, plus up to 0.05 s) lands while
@@ -40,8 +44,11 @@ def fault_setup(tmp_path_factory, random_sumo_checkpoint):
     return cfg, work, ctx, run_reference(cfg, work / "reference", ctx)
 
 
-@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM, signal.SIGKILL])
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM, signal.SIGHUP, signal.SIGQUIT, signal.SIGKILL],
+                         ids=lambda s: signal.Signals(s).name)
 def test_run_stopped_by_a_signal_at_a_random_tick_loses_nothing(fault_setup, signum):
+    """Every terminating signal a user or the system sends ends like SIGTERM: the tick finished, the
+    folder complete, exit 128+N; SIGKILL leaves parts that `sfem-sumo report` completes."""
     cfg, work, ctx, reference = fault_setup
     out = work / signal.Signals(signum).name
     proc = start(cfg, out, ctx)
@@ -51,8 +58,27 @@ def test_run_stopped_by_a_signal_at_a_random_tick_loses_nothing(fault_setup, sig
     result = check_stopped(out, reference, signum, proc.exitcode)
     assert result.problems == []
     assert result.ticks_recorded >= 3 and result.predictions > 0 and result.lost_predictions == 0
-    assert result.status == {signal.SIGINT: "interrupted", signal.SIGTERM: "interrupted (SIGTERM)"}.get(
-        signum, "killed (recovered by sfem-sumo report)")
+    assert result.status == EXPECTED_STATUS[signum]
+
+
+def test_a_damaged_part_after_kill_9_is_set_aside_and_the_rest_recovered(fault_setup):
+    cfg, work, ctx, reference = fault_setup
+    result = damaged_part_run(cfg, work / "damaged", reference, np.random.default_rng(7), ctx)
+    assert result.problems == [] and result.lost_predictions == 0 and result.predictions > 0
+
+
+def test_a_second_run_into_a_running_folder_is_refused_and_the_first_completes(fault_setup):
+    cfg, work, ctx, reference = fault_setup
+    result = second_run(cfg, work / "second", reference, ctx)
+    assert result.problems == [] and result.lost_predictions == 0
+
+
+def test_a_full_disk_stops_the_run_with_one_line_and_report_completes_it_elsewhere(fault_setup):
+    cfg, work, ctx, reference = fault_setup
+    result = disk_full_run(cfg, work / "disk_full", reference, ctx=ctx)
+    if isinstance(result, str):
+        pytest.skip(result)
+    assert result.problems == [] and result.lost_predictions == 0 and result.predictions > 0
 
 
 # ----------------------------------------------------------------------------- bad input
@@ -87,8 +113,9 @@ def test_failed_run_still_leaves_its_folder(tmp_path, random_sumo_checkpoint):
 
 
 def test_corrupt_window_cache_is_rebuilt_with_a_warning(tmp_path, caplog):
+    from support.fault_injection import _tiny_data
+
     from sfem_sumo.data.windows import load_windows
-    from sfem_sumo.fault_injection import _tiny_data
 
     data = _tiny_data(tmp_path)
     first = load_windows(data, cache_dir=tmp_path / "cache")
@@ -100,7 +127,7 @@ def test_corrupt_window_cache_is_rebuilt_with_a_warning(tmp_path, caplog):
 
 
 def test_evaluate_json_is_strict(tmp_path, random_sumo_checkpoint):
-    from sfem_sumo.fault_injection import _tiny_data
+    from support.fault_injection import _tiny_data
 
     data = _tiny_data(tmp_path)
     out = tmp_path / "e.json"

@@ -415,3 +415,50 @@ def test_a_full_disk_during_the_run_says_so_and_report_completes_the_folder(tmp_
     assert len(preds) == T * doc["counts"]["predictions_made"] == _rows_of(doc["counts"])
 
 
+
+
+# ----------------------------------------------------------------------------- one run per folder
+
+
+def _holder(folder: Path, command: str = "run"):
+    """Another process holding the folder's lock (as `sfem-sumo run` does) until it is killed."""
+    import subprocess
+    import sys
+
+    code = ("import sys, time; from sfem_sumo.run_folder import prepare_out; "
+            "lock = prepare_out(sys.argv[1], True, sys.argv[2]); print('locked', flush=True); time.sleep(120)")
+    proc = subprocess.Popen([sys.executable, "-c", code, str(folder), command], stdout=subprocess.PIPE, text=True,
+                            cwd=Path(__file__).resolve().parents[1])
+    assert proc.stdout.readline().strip() == "locked"
+    return proc
+
+
+def test_a_folder_in_use_is_refused_naming_its_holder_force_included(tmp_path, capsys):
+    from sfem_sumo.cli import main
+    from sfem_sumo.run_folder import lock_folder
+
+    out = tmp_path / "run"
+    proc = _holder(out)
+    try:
+        for force in (False, True):
+            with pytest.raises(UserError, match=rf"in use by process {proc.pid} \(sfem-sumo run\)"):
+                prepare_out(out, force=force)
+        with pytest.raises(UserError, match=f"process {proc.pid}"):
+            lock_folder(out, "report")
+        assert main(["report", str(out)]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and f"in use by process {proc.pid} (sfem-sumo run)" in err[0]
+    finally:
+        proc.kill()  # kill -9: the kernel releases the lock
+        proc.wait()
+    lock = prepare_out(out, force=True)
+    assert lock.proves_ended  # the lock named a holder and was free
+    assert (out / ".lock").read_text().strip() == f"process {os.getpid()} (sfem-sumo run)"
+    lock.release()
+
+
+def test_a_non_empty_folder_without_a_lock_is_still_refused_without_force(tmp_path):
+    (tmp_path / "old.txt").write_text("x")
+    with pytest.raises(UserError, match="not empty"):
+        prepare_out(tmp_path, force=False)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["old.txt"]  # no lock file left in a folder it refused

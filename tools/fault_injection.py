@@ -1,11 +1,12 @@
-"""Stop ``sfem-sumo run`` by SIGINT, SIGTERM and SIGKILL at random ticks and print what survived.
+"""Stop ``sfem-sumo run`` by SIGINT, SIGTERM, SIGHUP, SIGQUIT and SIGKILL at random ticks, damage a part
+after SIGKILL, start a second run into a running one's folder, fill a small disk; print what survived.
 
     .venv/bin/python tools/fault_injection.py --runs 5 --seed 0 [--work /tmp/faults]
     .venv/bin/python tools/fault_injection.py --errors
 
-Prints a markdown table (runs per signal, runs whose folder passed every check, predictions of
-the recorded ticks lost) and one line per run with a problem. The checks are those of
-:mod:`sfem_sumo.fault_injection` (docs/reliability.md). ``--errors`` instead runs every bad-input
+Prints a markdown table (runs per case, runs whose folder passed every check, predictions of
+the recorded ticks lost; for a damaged part, lost outside that part) and one line per run with a problem. The checks are those of
+``tests/support/fault_injection.py`` (docs/reliability.md). ``--errors`` instead runs every bad-input
 case (``ERROR_CASES``) and prints command, exit code, the one-line message and what is kept.
 """
 
@@ -17,9 +18,21 @@ import sys
 import tempfile
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
+sys.path.insert(0, str(REPO / "tests" / "support"))  # test-only code, not in the wheel
 
-from sfem_sumo.fault_injection import ERROR_CASES, FaultConfig, inject, run_error_case, table  # noqa: E402
+from fault_injection import (  # noqa: E402
+    ERROR_CASES,
+    FaultConfig,
+    _context,
+    damaged_part_run,
+    disk_full_run,
+    inject,
+    run_error_case,
+    second_run,
+    table,
+)
 
 
 def error_table(checkpoint: Path) -> int:
@@ -53,7 +66,20 @@ def main() -> int:
         return error_table(default_checkpoint())
     work = args.work or Path(tempfile.mkdtemp(prefix="sfem_faults_"))
     cfg = FaultConfig(duration=args.duration, commit_ticks=args.commit_ticks)
-    results = inject(cfg, work, [signal.SIGINT, signal.SIGTERM, signal.SIGKILL], args.runs, args.seed)
+    signals = [signal.SIGINT, signal.SIGTERM, signal.SIGHUP, signal.SIGQUIT, signal.SIGKILL]
+    results = inject(cfg, work, signals, args.runs, args.seed)
+    import numpy as np
+
+    rng = np.random.default_rng(args.seed + 1)
+    ctx = _context()
+    reference = work / "reference"
+    results += [damaged_part_run(cfg, work / f"damaged-{i}", reference, rng, ctx) for i in range(args.runs)]
+    results += [second_run(cfg, work / f"second-{i}", reference, ctx) for i in range(args.runs)]
+    full = disk_full_run(cfg, work / "disk_full", reference, ctx=ctx)
+    if isinstance(full, str):
+        print(f"disk full: skipped ({full})")
+    else:
+        results.append(full)
     print(f"scenario {cfg.scenario}, {cfg.duration:g} s simulated, commit every {cfg.commit_ticks} ticks, "
           f"{args.runs} runs per signal, seed {args.seed}; runs in {work}")
     print(table(results))

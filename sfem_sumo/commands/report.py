@@ -33,15 +33,24 @@ def _recovered() -> str:
 
 
 def run(args: argparse.Namespace) -> int:
+    import sys
+
     from sfem_sumo.errors import UserError
     from sfem_sumo.report import write_report
-    from sfem_sumo.run_folder import recover
+    from sfem_sumo.run_folder import lock_folder, recover
 
-    doc = recover(args.run_dir, force=args.force)
-    try:
-        path = write_report(args.run_dir, args.net)
-    except OSError as exc:
-        raise UserError(f"{args.run_dir}: cannot write report.html ({exc.strerror or exc})") from None
+    if not args.run_dir.is_dir():
+        raise UserError(f"{args.run_dir}: no such run folder")
+    with lock_folder(args.run_dir, "report") as lock:  # refused while a run (or another report) has the folder
+        # a lock a run took and the kernel released: that run has ended, whatever its process number is now
+        doc = recover(args.run_dir, force=args.force or lock.proves_ended)
+        try:
+            path = write_report(args.run_dir, args.net)
+        except OSError as exc:
+            raise UserError(f"{args.run_dir}: cannot write report.html ({exc.strerror or exc})") from None
+    for bad in (doc.get("recovery") or {}).get("damaged", []):
+        print(f"sfem-sumo: warning: {args.run_dir / bad['file']}: {bad['reason']}; set aside in "
+              f"{args.run_dir / bad['set_aside_in']}, the other parts recovered", file=sys.stderr)
     counts = doc.get("counts") or {}
     print(f"{doc.get('status')}: {counts.get('scored', 0)} predictions scored, "
           f"{counts.get('unscored', 0)} unscored -> {path}")

@@ -135,7 +135,7 @@ def run(args: argparse.Namespace) -> int:
         if isinstance(noise, dict) and {"sigma_heading", "sigma_speed"} <= set(noise):
             cv_noise = (float(noise["sigma_heading"]), float(noise["sigma_speed"]))
     out = args.out or default_out(args.scenario)
-    prepare_out(out, args.force)
+    lock = prepare_out(out, args.force)  # noqa: F841 - one run per folder: held until this command ends
     cfg = RunConfig(
         scenario=str(args.scenario), checkpoint=str(checkpoint), out=str(out), duration=args.duration,
         samples=args.samples, sampling=args.sampling, backend=backend, gui=args.gui, region=region, radius=args.radius,

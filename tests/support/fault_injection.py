@@ -1,5 +1,7 @@
-"""Fault injection for ``sfem-sumo run``: stop real runs by SIGINT, SIGTERM or SIGKILL at random
-ticks and check what they leave (used by ``tests/test_faults.py`` and ``tools/fault_injection.py``).
+"""Fault injection for ``sfem-sumo run``: stop real runs by SIGINT, SIGTERM, SIGHUP, SIGQUIT or
+SIGKILL at random ticks, damage a committed part, fill the disk, start a second run into the same
+folder, and check what they leave (used by ``tests/test_faults.py`` and ``tools/fault_injection.py``;
+test-only code, not part of the package).
 
 Each run is a child process forked from the caller (the project is imported once, so a child
 costs no interpreter start-up); it runs ``sfem-sumo run`` exactly as the command line does. The parent waits until the run folder's ``metrics.json`` reports a randomly chosen commit
@@ -7,7 +9,7 @@ costs no interpreter start-up); it runs ``sfem-sumo run`` exactly as the command
 signal. :func:`check_stopped` then verifies the folder against a completed reference run of the
 same scenario and seed:
 
-- the exit code (130 SIGINT, 143 SIGTERM, killed by SIGKILL) and, after SIGKILL,
+- the exit code (130 SIGINT, 143 SIGTERM, 129 SIGHUP, 131 SIGQUIT, killed by SIGKILL) and, after SIGKILL,
   ``sfem-sumo report RUN_DIR`` completing the folder;
 - ``predictions.parquet`` and ``tracks.parquet`` readable by ``pandas.read_parquet``,
   ``metrics.json`` strict JSON, ``report.html`` present;
@@ -31,7 +33,12 @@ from pathlib import Path
 import numpy as np
 
 HORIZON = 12
-EXPECTED_EXIT = {signal.SIGINT: 130, signal.SIGTERM: 143, signal.SIGKILL: -signal.SIGKILL}
+EXPECTED_EXIT = {signal.SIGINT: 130, signal.SIGTERM: 143, signal.SIGHUP: 129, signal.SIGQUIT: 131,
+                 signal.SIGKILL: -signal.SIGKILL}
+#: the status each stop leaves in metrics.json
+EXPECTED_STATUS = {signal.SIGINT: "interrupted", signal.SIGTERM: "interrupted (SIGTERM)",
+                   signal.SIGHUP: "interrupted (SIGHUP)", signal.SIGQUIT: "interrupted (SIGQUIT)",
+                   signal.SIGKILL: "killed (recovered by sfem-sumo report)"}
 
 
 @dataclass(frozen=True)
@@ -70,6 +77,8 @@ def _child(argv: list[str], log: str) -> None:
     fd = os.open(log, os.O_WRONLY | os.O_CREAT | os.O_APPEND, 0o644)
     os.dup2(fd, 1)
     os.dup2(fd, 2)
+    sys.stdout = open(1, "w", buffering=1, closefd=False)  # noqa: SIM115 - the caller's (pytest's) streams are not fds 1, 2
+    sys.stderr = open(2, "w", buffering=1, closefd=False)  # noqa: SIM115
     from sfem_sumo.cli import main
 
     sys.exit(main(argv))
@@ -86,10 +95,11 @@ def _context():
     return ctx
 
 
-def start(cfg: FaultConfig, out: Path, ctx=None):
-    """Start ``sfem-sumo run`` into ``out`` in a child process; returns the process."""
+def start(cfg: FaultConfig, out: Path, ctx=None, log: Path | None = None):
+    """Start ``sfem-sumo run`` into ``out`` in a child process (its output into ``log``, default
+    ``OUT.log``); returns the process."""
     ctx = ctx or _context()
-    proc = ctx.Process(target=_child, args=(cfg.argv(out), str(out) + ".log"), daemon=True)
+    proc = ctx.Process(target=_child, args=(cfg.argv(out), str(log or str(out) + ".log")), daemon=True)
     proc.start()
     return proc
 
@@ -127,22 +137,36 @@ def _read(out: Path):
     return pd.read_parquet(out / "predictions.parquet"), pd.read_parquet(out / "tracks.parquet")
 
 
-def check_stopped(out: Path, reference: Path, signum: int, exit_code: int | None) -> FaultResult:
-    """Check a stopped run folder against the reference run (see the module docstring)."""
+def _report(out: Path) -> tuple[int, str]:
+    """``sfem-sumo report OUT`` in this process: exit code and stderr."""
+    import contextlib
+    import io
+
     from sfem_sumo.cli import main
 
-    problems = []
-    name = signal.Signals(signum).name
-    if exit_code != EXPECTED_EXIT[signum]:
-        problems.append(f"exit code {exit_code}, expected {EXPECTED_EXIT[signum]}")
-    if signum == signal.SIGKILL:
-        import contextlib
-        import io
+    err = io.StringIO()
+    with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(err):
+        rc = main(["report", str(out)])
+    return rc, err.getvalue()
 
-        with contextlib.redirect_stdout(io.StringIO()):
-            rc = main(["report", str(out)])
+
+def check_stopped(out: Path, reference: Path, signum: int | None, exit_code: int | None, *, name: str | None = None,
+                  expected_exit: int | None = None, report: bool | None = None, may_lose=None) -> FaultResult:
+    """Check a stopped run folder against the reference run (see the module docstring).
+
+    ``signum``: the signal sent (``None``: none; then ``name`` and ``expected_exit`` say what was
+    done and how the run should have ended); ``report``: run ``sfem-sumo report`` first (default:
+    after SIGKILL); ``may_lose``: keys ``(time, track_id, step)`` of rows allowed to be missing
+    (those of a part damaged on purpose)."""
+    problems = []
+    name = name or signal.Signals(signum).name
+    expected_exit = EXPECTED_EXIT[signum] if expected_exit is None else expected_exit
+    if exit_code != expected_exit:
+        problems.append(f"exit code {exit_code}, expected {expected_exit}")
+    if report if report is not None else signum == signal.SIGKILL:
+        rc, err = _report(out)
         if rc != 0:
-            problems.append(f"sfem-sumo report exited {rc}")
+            problems.append(f"sfem-sumo report exited {rc}: {err.strip()}")
     try:
         m = json.loads((out / "metrics.json").read_text(encoding="utf-8"))
         preds, tracks = _read(out)
@@ -166,11 +190,15 @@ def check_stopped(out: Path, reference: Path, signum: int, exit_code: int | None
         key = ["time", "track_id", "step"]
         ours = preds.set_index(key).sort_index()
         theirs = ref_p.set_index(key).sort_index()
-        lost = int(len(theirs.index.difference(ours.index)) // HORIZON)
+        missing = theirs.index.difference(ours.index)
+        if may_lose is not None:
+            missing = missing.difference(may_lose)
+        lost = int(len(missing) // HORIZON)
         extra = len(ours.index.difference(theirs.index))
         if lost or extra:
             problems.append(f"{lost} predictions of recorded ticks missing, {extra} rows not in the reference")
         else:
+            theirs = theirs.loc[ours.index]  # the same rows (all of them, unless may_lose allowed some missing)
             if not np.allclose(ours["pred_x"], theirs["pred_x"]) or not np.allclose(ours["pred_y"], theirs["pred_y"]):
                 problems.append("predicted means differ from the reference")
             scored = ours["true_x"].notna().to_numpy()
@@ -214,6 +242,145 @@ def inject(cfg: FaultConfig, work: Path, signals: list[int], runs_per_signal: in
     return results
 
 
+# ============================================================================ other faults
+#: each returns a FaultResult named for the case ("signal" column of the table)
+
+KEY = ["time", "track_id", "step"]
+
+
+def _wait_for_commit(proc, out: Path, index: int, timeout: float = 120.0) -> bool:
+    deadline = time.monotonic() + timeout
+    while _commit(out) < index:
+        if not proc.is_alive() or time.monotonic() > deadline:
+            return False
+        time.sleep(0.02)
+    return True
+
+
+def _not_run(name: str, why: str) -> FaultResult:
+    return FaultResult(name, None, 0, 0, 0, "not run", [why])
+
+
+def damaged_part_run(cfg: FaultConfig, out: Path, reference: Path, rng: np.random.Generator, ctx=None) -> FaultResult:
+    """``kill -9`` at a random commit, then one committed predictions part with rows cut to half its
+    bytes (``truncate -s 50%``), then ``sfem-sumo report``: the part is named and set aside in
+    ``damaged/``, and every other row of the recorded ticks is there (the damaged part's rows are
+    the only ones allowed missing)."""
+    import pandas as pd
+    import pyarrow.parquet as pq
+
+    name = "SIGKILL, then a part truncated to 50 %"
+    proc = start(cfg, out, ctx)
+    if not stop_at_random_tick(proc, out, signal.SIGKILL, rng, max_commit=5, max_extra=0.05):
+        return _not_run(name, "the run ended before the signal")
+    proc.join(120)
+    states = [int(p.stem.split("-")[1]) for p in (out / "predictions.parquet").glob("_state-*.json")]
+    k = max(states, default=0)
+    parts = [p for p in sorted((out / "predictions.parquet").glob("part-*.parquet"))
+             if int(p.stem.split("-")[1]) <= k and pq.ParquetFile(p).metadata.num_rows]
+    if not parts:
+        return _not_run(name, "no committed part with rows")
+    victim = parts[int(rng.integers(len(parts)))]
+    may_lose = pd.read_parquet(victim).set_index(KEY).index
+    os.truncate(victim, victim.stat().st_size // 2)
+    result = check_stopped(out, reference, signal.SIGKILL, proc.exitcode, name=name, may_lose=may_lose)
+    if not (out / "damaged" / "predictions.parquet" / victim.name).is_file():
+        result.problems.append(f"{victim.name} not set aside in damaged/")
+    if f"predictions.parquet/{victim.name}" not in result.status:
+        result.problems.append(f"the status does not name {victim.name}: {result.status}")
+    return result
+
+
+def second_run(cfg: FaultConfig, out: Path, reference: Path, ctx=None) -> FaultResult:
+    """A second ``sfem-sumo run --force`` into the ``--out`` of a running one: refused with one line
+    naming the holder; the first run completes with every row."""
+    import contextlib
+    import io
+
+    from sfem_sumo.cli import main
+
+    name = "second run --force into a running one"
+    proc = start(cfg, out, ctx)
+    if not _wait_for_commit(proc, out, 1):
+        return _not_run(name, "the first run ended before its first commit")
+    err = io.StringIO()
+    with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
+        rc = main(cfg.argv(out) + ["--force"])
+    still_running = proc.is_alive()
+    proc.join(120)
+    result = check_stopped(out, reference, None, proc.exitcode, name=name, expected_exit=0)
+    lines = [ln for ln in err.getvalue().splitlines() if ln.startswith("sfem-sumo:")]
+    if not still_running:
+        result.problems.append("the first run ended before the second was refused (inconclusive)")
+    if rc != 2 or len(lines) != 1 or f"in use by process {proc.pid} (sfem-sumo run)" not in lines[0]:
+        result.problems.append(f"second run: exit {rc}, {lines}")
+    if result.status != "completed":
+        result.problems.append(f"first run's status {result.status!r}")
+    return result
+
+
+def _listing(folder: Path) -> dict[str, bytes]:
+    """Every file of ``folder`` and its bytes, but the lock file (which names its latest holder)."""
+    return {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*"))
+            if p.is_file() and p.name != ".lock"}
+
+
+def disk_full_run(cfg: FaultConfig, work: Path, reference: Path, size: str = "3m", ctx=None) -> FaultResult | str:
+    """A run with ``--out`` on a small file system (``mount -t tmpfs -o size=3m``) that fills up: exit 2
+    with one line naming the folder, the space needed and ``sfem-sumo report``; ``metrics.json`` says
+    so and not ``completed``; no report.html. ``report`` there fails the same way and removes
+    nothing; copied to a disk with space, ``report`` completes it with every committed row.
+
+    Returns the reason as a str when the platform cannot mount a small file system."""
+    import shutil
+    import subprocess
+
+    name = f"disk full ({size} tmpfs), then report on a disk with space"
+    mnt = Path(work) / "small_disk"
+    mnt.mkdir(parents=True, exist_ok=True)
+    try:
+        mounted = subprocess.run(["mount", "-t", "tmpfs", "-o", f"size={size}", "tmpfs", str(mnt)],
+                                 capture_output=True, text=True)
+    except OSError as exc:
+        return f"cannot run mount ({exc})"
+    if mounted.returncode != 0:
+        return f"mount -t tmpfs not permitted here ({' '.join(mounted.stderr.split()) or mounted.returncode})"
+    try:
+        out = mnt / "run1"
+        log = Path(work) / "disk_full.log"
+        proc = start(cfg, out, ctx, log=log)
+        proc.join(300)
+        lines = [ln for ln in log.read_text(errors="replace").splitlines() if ln.startswith("sfem-sumo:")]
+        problems = []
+        if len(lines) != 1 or "disk full" not in lines[0] or f"sfem-sumo report {out}" not in lines[0] \
+                or "free at least" not in lines[0]:
+            problems.append(f"run's message: {lines}")
+        if "Traceback" in log.read_text(errors="replace"):
+            problems.append("a traceback in the run's output")
+        shown = json.loads((out / "metrics.json").read_text())
+        if "disk full" not in shown.get("status", "") or "sfem-sumo report" not in shown.get("status", ""):
+            problems.append(f"metrics.json status {shown.get('status')!r}")
+        if (out / "report.html").exists():
+            problems.append("report.html written over unmerged parts")
+        before = _listing(out)
+        rc, err = _report(out)  # still full: refused with the same kind of line, nothing removed
+        if rc != 2 or "disk full" not in err or len(err.strip().splitlines()) != 1:
+            problems.append(f"report on the full disk: exit {rc}, {err.strip()!r}")
+        after = _listing(out)
+        if after != before:
+            changed = sorted(k for k in set(before) | set(after) if before.get(k) != after.get(k))
+            problems.append(f"report on the full disk changed the folder: {changed}")
+        copied = Path(work) / "disk_full_copied"
+        shutil.copytree(out, copied, symlinks=True)
+    finally:
+        subprocess.run(["umount", str(mnt)], capture_output=True)
+    result = check_stopped(copied, reference, None, proc.exitcode, name=name, expected_exit=2, report=True)
+    result.problems[:0] = problems
+    if result.status != "disk full (recovered by sfem-sumo report)":
+        result.problems.append(f"status after report {result.status!r}")
+    return result
+
+
 def table(results: list[FaultResult]) -> str:
     """Markdown table: per signal, runs, recovered (no problem), predictions lost from recorded ticks."""
     lines = ["| signal | runs | recovered | ticks recorded (min-max) | predictions lost from recorded ticks |",
@@ -245,7 +412,7 @@ class ErrorCase:
 def _scenario(tmp: Path) -> Path:
     import shutil
 
-    src = Path(__file__).resolve().parents[1] / "sumo_scenarios" / "crossroads"
+    src = Path(__file__).resolve().parents[2] / "sumo_scenarios" / "crossroads"
     shutil.copytree(src, tmp / "scen", dirs_exist_ok=True)
     return tmp / "scen" / "crossroads.sumocfg"
 
