@@ -147,7 +147,7 @@ def test_plan_outputs_redirects_options_and_detector_files(tmp_path):
     copy = Path(adds[1])
     assert copy.parent == out.resolve() / "inputs"
     text = copy.read_text()
-    assert f'file="{out.resolve() / "e1.xml"}"' in text and f'file="{out.resolve() / "md.xml"}"' in text
+    assert f'file="{out.resolve() / "out" / "e1.xml"}"' in text and f'file="{out.resolve() / "md.xml"}"' in text
     assert f'file="{(src / "rr.xml").resolve()}"' in text  # an input: absolute, still the scenario's
     assert len(plan.redirected) == 5
 

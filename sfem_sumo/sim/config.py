@@ -96,6 +96,8 @@ class SumoCfgInfo:
         end: simulation end time (s) or ``None`` when not set.
         options: every option of the config as ``(name, value)`` in file order, command-line
             options given to :func:`read_sumocfg` after them (later ones win, as in SUMO).
+        option_dirs: the folder each of ``options`` is relative to (the config's for its own
+            options, the working directory for command-line ones), in the same order.
     """
 
     path: Path
@@ -106,6 +108,7 @@ class SumoCfgInfo:
     begin: float
     end: float | None
     options: tuple[tuple[str, str], ...] = ()
+    option_dirs: tuple[Path, ...] = ()
 
     def option(self, name: str) -> str | None:
         """The last value given for option ``name`` (long name without dashes), or ``None``."""
@@ -113,6 +116,14 @@ class SumoCfgInfo:
         for key, value in self.options:
             if key == name:
                 found = value
+        return found
+
+    def option_dir(self, name: str) -> Path:
+        """The folder the last value of option ``name`` is relative to (the config's by default)."""
+        found = self.path.parent
+        for (key, _), folder in zip(self.options, self.option_dirs):
+            if key == name:
+                found = Path(folder)
         return found
 
 
@@ -267,6 +278,7 @@ def read_sumocfg(path: str | Path, extra_args: tuple[str, ...] | list[str] = ())
         begin=number("begin", 0.0),
         end=number("end", None),
         options=tuple((k, v) for k, v, _ in options),
+        option_dirs=tuple(b for _, _, b in options),
     )
 
 
@@ -285,7 +297,9 @@ def resolve_step_length(config: SimConfig, info: SumoCfgInfo) -> tuple[float, bo
 
 # ============================================================================ outputs
 
-#: SUMO options that name a file SUMO writes (``sumo --help``, SUMO 1.2x). Each is redirected.
+#: SUMO options that name a file SUMO writes (``sumo --help``, SUMO 1.2x). Each is redirected. All
+#: take one file name (spaces and commas are part of it, as ``sumo -c`` reads it), but those of
+#: :data:`OUTPUT_LISTS` and the prefix ``save-state.prefix``.
 OUTPUT_OPTIONS = (
     "log", "message-log", "save-configuration", "save-template", "save-schema", "netstate-dump",
     "emission-output", "battery-output", "elechybrid-output", "chargingstations-output",
@@ -300,6 +314,8 @@ OUTPUT_OPTIONS = (
     "device.taxi.dispatch-algorithm.output", "device.taxi.idle-algorithm.output",
     "gui-testing.setting-output",
 )
+#: output options that take a list of files (``FILE[]`` in ``sumo --help``).
+OUTPUT_LISTS = ("save-state.files",)
 
 #: additional-file elements and the attribute that names a file SUMO writes.
 OUTPUT_ELEMENTS = {
@@ -339,37 +355,59 @@ def plan_outputs(info: SumoCfgInfo, out_dir: Path) -> OutputPlan:
     outputs is copied into ``out_dir/inputs`` with those names pointing into ``out_dir`` and its
     relative input references made absolute; files without outputs are used as they are.
     Writes the copies (atomically); ``out_dir`` is created.
+
+    Names as SUMO names them: an option that takes one file keeps its value whole (``trip
+    info.xml`` is one file); each output keeps its path relative to the config's folder under
+    ``out_dir`` (``a/out.xml`` and ``b/out.xml`` stay apart as ``out_dir/a/out.xml`` and
+    ``out_dir/b/out.xml``; a ``..`` step becomes ``_up``, so nothing leaves ``out_dir``), and
+    the folders are made, as SUMO does not make them.
     """
     out_dir = Path(out_dir).resolve()
     out_dir.mkdir(parents=True, exist_ok=True)
+    config_dir = info.path.parent
     args: list[str] = []
     redirected: list[tuple[str, str, str]] = []
-    used: dict[str, str] = {}
 
-    def target(original: str) -> str:
-        name = Path(original).name or "output"
-        return used.setdefault(original, str(out_dir / name))
+    def target(original: str, base: Path) -> str:
+        return str(output_path(original, base, config_dir, out_dir))
 
     for name in OUTPUT_OPTIONS:
         value = info.option(name)
         if value is None or value.strip().lower() in ("", "false"):
             continue
+        base = info.option_dir(name)
         if name == "save-state.prefix":
-            dest = str(out_dir / (Path(value).name or "state"))
+            dest = target(value if Path(value).name else str(Path(value) / "state"), base)
+        elif name in OUTPUT_LISTS:
+            dest = ",".join(target(v, base) for v in split_file_list(value))
         else:
-            dest = ",".join(target(v) for v in split_file_list(value))
+            dest = target(value.strip(), base)
         args += [f"--{name}", dest]
         redirected.append((f"option {name}", value, dest))
     new_additionals = []
     changed = False
     for index, source in enumerate(info.additional_files):
-        copy, found = _rewrite_additional(source, index, out_dir, target)
+        copy, found = _rewrite_additional(source, index, out_dir, lambda original, s=source: target(original, s.parent))
         redirected += found
         new_additionals.append(str(copy))
         changed |= copy != source
     if changed:
         args += ["--additional-files", ",".join(new_additionals)]
     return OutputPlan(tuple(args), tuple(redirected))
+
+
+def output_path(original: str, base: Path, config_dir: Path, out_dir: Path) -> Path:
+    """Where an output SUMO would write at ``base / original`` goes: its path relative to the
+    config's folder, under ``out_dir`` (``..`` steps as ``_up``); the folder is made."""
+    import os
+
+    written = (Path(base) / original).resolve()  # where SUMO would write it
+    config_dir = Path(config_dir).resolve()
+    rel = Path(os.path.relpath(written, config_dir)) if written.anchor == config_dir.anchor else Path(*written.parts[1:])
+    parts = ["_up" if part == ".." else part for part in rel.parts if part not in ("", ".")] or ["output"]
+    dest = Path(out_dir).joinpath(*parts)
+    dest.parent.mkdir(parents=True, exist_ok=True)
+    return dest
 
 
 def _rewrite_additional(source: Path, index: int, out_dir: Path, target) -> tuple[Path, list[tuple[str, str, str]]]:
