@@ -75,8 +75,8 @@ def _launch_kind(args) -> str | None:
     if Path(argv[0]).name in SUMO_TOOLS or "randomTrips" in text:
         return "sumo"
     if Path(argv[0]).name == "sfem-sumo" or "sfem_sumo.cli" in text or any(
-        a == "-m" and b.split(".")[0] == "sfem_sumo" for a, b in zip(argv, argv[1:])
-    ):
+        a == "-m" and b == "sfem_sumo" for a, b in zip(argv, argv[1:])
+    ):  # (other `-m sfem_sumo.X` modules, such as the run's worker process, are not the CLI)
         return "cli"
     if " wheel " in f" {text} " or "bdist_wheel" in text or " -m build" in text:
         return "wheel"

@@ -16,6 +16,7 @@ from conftest import _launch_kind
     ([sys.executable, "-m", "sfem_sumo.cli", "evaluate"], "cli"),
     ([sys.executable, "-m", "sfem_sumo", "run"], "cli"),
     (["/venv/bin/sfem-sumo", "run", "x.sumocfg"], "cli"),
+    ([sys.executable, "-m", "sfem_sumo.pipeline.worker", "14", "17"], None),
     ([sys.executable, "-m", "pip", "wheel", ".", "--no-deps"], "wheel"),
     ([sys.executable, "-c", "import libsumo; libsumo.start(['sumo'])"], "sumo"),
     ([sys.executable, "-c", "import sys; bad = [m for m in ('libsumo', 'traci') if m in sys.modules]"], None),

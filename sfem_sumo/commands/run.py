@@ -45,6 +45,8 @@ def add_parser(sub) -> None:
         ),
     )
     p.add_argument("scenario", metavar="SCENARIO.sumocfg")
+    pred = p.add_argument_group("prediction")
+    sumo = p.add_argument_group("SUMO")
     p.add_argument("--checkpoint", type=Path, default=None, metavar="CKPT",
                    help="model checkpoint (default: model/sfem_gcn_sumo.pt of the repository)")
     p.add_argument("--out", type=Path, default=None, metavar="DIR",
@@ -52,32 +54,32 @@ def add_parser(sub) -> None:
     p.add_argument("--force", action="store_true", help="write into a non-empty --out")
     p.add_argument("--duration", type=float, default=None, metavar="SECONDS",
                    help="simulated seconds from the config's begin (default: as the config says)")
-    p.add_argument("--samples", type=int, default=20, metavar="K", help="samples per agent (default 20)")
-    p.add_argument("--sampling", choices=SAMPLING_SCHEMES, default=None,
+    pred.add_argument("--samples", type=int, default=20, metavar="K", help="samples per agent (default 20)")
+    pred.add_argument("--sampling", choices=SAMPLING_SCHEMES, default=None,
                    help="how the K paths are drawn: independent per step (the paper), correlated (one draw "
                         "per path), sobol (correlated, quasi-random), calibrated (sobol with the checkpoint's "
                         "fitted radius law); default: calibrated for a checkpoint with a calibration "
                         f"(`sfem-sumo calibrate`), else {DEFAULT_SAMPLING}")
-    p.add_argument("--backend", choices=("libsumo", "traci"), default=None,
+    sumo.add_argument("--backend", choices=("libsumo", "traci"), default=None,
                    help="SUMO interface (default libsumo; traci with --gui)")
-    p.add_argument("--gui", action="store_true", help="run sumo-gui and draw predicted trajectories")
-    p.add_argument("--max-gui-agents", type=int, default=20, metavar="N",
+    sumo.add_argument("--gui", action="store_true", help="run sumo-gui and draw predicted trajectories")
+    sumo.add_argument("--max-gui-agents", type=int, default=20, metavar="N",
                    help="agents drawn per tick with --gui (default 20)")
-    p.add_argument("--region", default=None, metavar="x0,y0,x1,y1",
+    sumo.add_argument("--region", default=None, metavar="x0,y0,x1,y1",
                    help="predict and score only agents inside this box (metres)")
-    p.add_argument("--radius", type=_radius, default=20.0, metavar="METRES",
+    pred.add_argument("--radius", type=_radius, default=20.0, metavar="METRES",
                    help="neighbourhood radius: agents closer than this (chained) share a scene graph; "
                    "'none' = one graph for all agents (default 20). A checkpoint with an interaction "
                    "radius uses its own radius instead, which is exact")
-    p.add_argument("--max-scene", type=int, default=64, metavar="N",
+    pred.add_argument("--max-scene", type=int, default=64, metavar="N",
                    help="largest scene; bigger neighbourhoods are split with half the radius (default 64; "
                    "not used with an interaction-radius checkpoint)")
-    p.add_argument("--cv-noise", type=_noise, default=None, metavar="SIGMA_HEADING,SIGMA_SPEED",
+    pred.add_argument("--cv-noise", type=_noise, default=None, metavar="SIGMA_HEADING,SIGMA_SPEED",
                    help="give the constant-velocity baseline K noisy samples (choose the noise on "
                    "validation data, e.g. with kinematic.search_noise); default: the checkpoint's "
                    "info['cv_noise'] when present, else deterministic CV only")
     p.add_argument("--seed", type=int, default=0, help="SUMO and sampling seed (default 0)")
-    p.add_argument("--sumo-args", default=None, metavar="'OPTIONS'",
+    sumo.add_argument("--sumo-args", default=None, metavar="'OPTIONS'",
                    help="further SUMO options, quoted, e.g. --sumo-args '--scale 4' (4x the demand)")
     p.add_argument("--threads", type=int, default=1, help="torch threads (default 1)")
     p.add_argument("--commit-ticks", type=int, default=50, metavar="N",
@@ -102,6 +104,11 @@ def run(args: argparse.Namespace) -> int:
         samples_memory,
     )
     from sfem_sumo.predict import Predictor
+    from sfem_sumo.safety.cli import (  # --careless, --control, --ab
+        control_config,
+        run_with_safety,
+        warn_deprecated_knobs,
+    )
     from sfem_sumo.sim import read_sumocfg
 
     if args.samples < 0:
@@ -120,6 +127,8 @@ def run(args: argparse.Namespace) -> int:
     except ValueError as exc:  # e.g. an unbalanced quote
         raise UserError(f"--sumo-args {args.sumo_args!r}: {exc}") from None
     read_sumocfg(args.scenario, sumo_args)  # bad input fails before anything is written
+    control_config(args)  # so does a bad --control-config file
+    warn_deprecated_knobs(args)
     checkpoint = args.checkpoint
     if checkpoint is None:
         checkpoint = default_checkpoint()
@@ -142,8 +151,6 @@ def run(args: argparse.Namespace) -> int:
         max_scene=args.max_scene, seed=args.seed, max_gui_agents=args.max_gui_agents, quiet=args.quiet,
         cv_noise=cv_noise, threads=args.threads, sumo_args=sumo_args, commit_ticks=args.commit_ticks,
     )
-    from sfem_sumo.safety.cli import run_with_safety  # --careless, --control, --ab
-
     doc = run_with_safety(cfg, args, predictor, lambda: Predictor.from_checkpoint(
         checkpoint, samples=args.samples, radius=args.radius, max_scene=args.max_scene, seed=args.seed,
         sampling=args.sampling))

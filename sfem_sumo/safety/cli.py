@@ -51,71 +51,100 @@ def _non_negative_int(text: str) -> int:
     return int(_number(text, lambda v: v >= 0 and v == int(v), "a whole number >= 0"))
 
 
-def control_config(args: argparse.Namespace, policy: str | None = None) -> ControlConfig:
-    """The :class:`ControlConfig` of the ``--control*`` options (``policy`` overrides ``--control``)."""
-    d = ControlConfig()
-    return ControlConfig(
-        policy=policy if policy is not None else getattr(args, "control", "none"),
-        threshold=float(getattr(args, "control_threshold", d.threshold)),
-        trigger=getattr(args, "control_trigger", d.trigger), speed=getattr(args, "control_speed", d.speed),
-        decel=getattr(args, "control_decel", d.decel), max_ttc=float(getattr(args, "control_max_ttc", d.max_ttc)),
-        release_ticks=int(getattr(args, "control_release", d.release_ticks)),
-        approach_only=bool(getattr(args, "control_approach_only", d.approach_only)),
-        junction_max_ttc=getattr(args, "control_junction_max_ttc", d.junction_max_ttc),
-        stop_at=getattr(args, "control_stop_at", d.stop_at), hold=bool(getattr(args, "control_hold", d.hold)),
-        line_decel=float(getattr(args, "control_line_decel", d.line_decel)),
-        line_max_decel=max(d.line_max_decel, float(getattr(args, "control_line_decel", d.line_decel))),
-        alert_brake_ttc=getattr(args, "control_alert_brake_ttc", d.alert_brake_ttc),
-        confirm_ticks=int(getattr(args, "control_confirm", d.confirm_ticks)),
+#: The deprecated ``--control-*`` knob options: (option, ControlConfig field, add_argument keywords).
+#: They still work and override a preset and a ``--control-config`` file; each is one key there.
+def _knob_options(d: ControlConfig) -> tuple[tuple[str, str, dict], ...]:
+    return (
+        ("--control-threshold", "threshold", dict(type=_share, metavar="P",
+         help=f"conflict probability at which --control acts (default {d.threshold})")),
+        ("--control-trigger", "trigger", dict(choices=TRIGGERS,
+         help=f"which probability the threshold applies to: any conflict within the horizon, or a severe one (default {d.trigger})")),
+        ("--control-speed", "speed", dict(type=_positive_or_zero, metavar="M_S",
+         help="speed a warned vehicle is brought to (default 2 m/s for slow, 0 for stop)")),
+        ("--control-decel", "decel", dict(type=_positive, metavar="M_S2",
+         help=f"brake at this deceleration (m/s²) instead of reaching the speed within {d.slow_time:g} s")),
+        ("--control-max-ttc", "max_ttc", dict(type=_positive, metavar="S",
+         help=f"act only on conflicts expected within this many seconds (default {d.max_ttc:g}, the horizon)")),
+        ("--control-release", "release_ticks", dict(type=_positive_int, metavar="TICKS",
+         help=f"ticks without a warning before a held vehicle is released (default {d.release_ticks})")),
+        ("--control-approach-only", "approach_only", dict(action=argparse.BooleanOptionalAction,
+         help=f"slow a vehicle only for a pedestrian or cyclist in front of it (default {d.approach_only})")),
+        ("--control-junction-max-ttc", "junction_max_ttc", dict(type=_positive_or_zero, metavar="S",
+         help="hold a vehicle already inside a junction only for conflicts expected within S seconds (0: never)")),
+        ("--control-stop-at", "stop_at", dict(choices=STOP_AT,
+         help=f"where a warned vehicle stops: 'here' (brake at once) or 'line' (before the junction; default {d.stop_at})")),
+        ("--control-hold", "hold", dict(action=argparse.BooleanOptionalAction,
+         help="with stop_at here: keep the vehicle at the target speed until released")),
+        ("--control-line-decel", "line_decel", dict(type=_positive, metavar="M_S2",
+         help=f"deceleration of a stop at the line (m/s², default {d.line_decel:g})")),
+        ("--control-alert-brake-ttc", "alert_brake_ttc", dict(type=_positive_or_zero, metavar="S",
+         help="with alert: also brake any warned vehicle whose conflict is expected within S seconds")),
+        ("--control-confirm", "confirm_ticks", dict(type=_positive_int, metavar="TICKS",
+         help=f"act on a pair only once it has been warned this many consecutive ticks (default {d.confirm_ticks})")),
     )
+
+
+def _explicit_knobs(args: argparse.Namespace) -> dict:
+    """The ControlConfig fields set by deprecated ``--control-*`` options on the command line."""
+    knobs = {}
+    for option, name, _ in _knob_options(ControlConfig()):
+        value = getattr(args, option[2:].replace("-", "_"), None)
+        if value is not None:
+            knobs[name] = value
+    if "line_decel" in knobs:  # a harder stop at the line than the default limit raises the limit
+        knobs.setdefault("line_max_decel", max(ControlConfig().line_max_decel, float(knobs["line_decel"])))
+    return knobs
+
+
+def control_preset_name(args: argparse.Namespace) -> str:
+    """The preset a run's control starts from: ``--control``, else the ``--control-config`` file's
+    ``preset``, else ``"none"``."""
+    from sfem_sumo.safety.control import read_control_file
+
+    if getattr(args, "control", None):
+        return args.control
+    file = getattr(args, "control_config", None)
+    return (read_control_file(file)[0] if file is not None else None) or "none"
+
+
+def control_config(args: argparse.Namespace, policy: str | None = None) -> ControlConfig:
+    """The :class:`ControlConfig` of ``--control``, ``--control-config`` and the deprecated
+    ``--control-*`` options (``policy``, a preset name, replaces ``--control``: the A/B runs)."""
+    from sfem_sumo.safety.control import configured_control
+
+    return configured_control(policy or control_preset_name(args), getattr(args, "control_config", None),
+                              _explicit_knobs(args))
+
+
+def warn_deprecated_knobs(args: argparse.Namespace) -> None:
+    """One warning line naming the deprecated ``--control-*`` options given (they still apply)."""
+    knobs = _explicit_knobs(args)
+    used = [f"{o} (key {n})" for o, n, _ in _knob_options(ControlConfig()) if n in knobs]
+    if used:
+        logger.warning("%s: deprecated, still applied; the same keys go in a --control-config FILE "
+                       "(docs/safety.md, 'Control presets')", ", ".join(used))
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     """The safety options of ``sfem-sumo run``."""
-    defaults = ControlConfig()
+    from sfem_sumo.safety.control import PRESETS
+
     g = p.add_argument_group("safety (docs/safety.md)")
     g.add_argument("--careless", type=_share, default=0.0, metavar="SHARE",
                    help="make this share of the motor vehicles careless: they ignore foes and pedestrians "
                    "(junction-model parameters set at run time; the scenario files are not changed)")
-    g.add_argument("--control", choices=POLICIES, default="none",
+    g.add_argument("--control", choices=tuple(PRESETS), default=None, metavar="PRESET",
                    help="prediction-aware control of a vehicle whose predicted path conflicts with a pedestrian's "
-                   "or cyclist's ahead of it: 'stop' it (or 'slow' it to 2 m/s) through TraCI, or 'alert' its "
-                   "driver (a --careless driver drives by SUMO's rules again until released; default none; "
-                   "docs/safety.md has the trade-off of the --control-* options against travel time)")
-    g.add_argument("--control-threshold", type=_share, default=defaults.threshold, metavar="P",
-                   help=f"conflict probability at which --control acts (default {defaults.threshold})")
-    g.add_argument("--control-trigger", choices=TRIGGERS, default=defaults.trigger,
-                   help="which probability --control-threshold applies to: of any conflict within the horizon, "
-                   f"or of a severe one (default {defaults.trigger})")
-    g.add_argument("--control-speed", type=_positive_or_zero, default=None, metavar="M_S",
-                   help="speed a warned vehicle is brought to (default 2 m/s for slow, 0 for stop)")
-    g.add_argument("--control-decel", type=_positive, default=defaults.decel, metavar="M_S2",
-                   help=f"brake at this deceleration (m/s²) instead of reaching the speed within {defaults.slow_time:g} s")
-    g.add_argument("--control-max-ttc", type=_positive, default=defaults.max_ttc, metavar="S",
-                   help=f"act only on conflicts expected within this many seconds (default {defaults.max_ttc:g}, the horizon)")
-    g.add_argument("--control-release", type=_positive_int, default=defaults.release_ticks, metavar="TICKS",
-                   help=f"ticks without a warning before a held vehicle is released (default {defaults.release_ticks})")
-    g.add_argument("--control-approach-only", action=argparse.BooleanOptionalAction, default=defaults.approach_only,
-                   help="slow a vehicle only for a pedestrian or cyclist in front of it")
-    g.add_argument("--control-junction-max-ttc", type=_positive_or_zero, default=defaults.junction_max_ttc, metavar="S",
-                   help="hold a vehicle already inside a junction only for conflicts expected within S seconds "
-                   "(0: never; it blocks the cross traffic; default: as outside)")
-    g.add_argument("--control-stop-at", choices=STOP_AT, default=defaults.stop_at,
-                   help="where a warned vehicle stops: 'here' (brake at once) or 'line' (brake as late as "
-                   "--control-line-decel allows to stop before the junction it approaches, and wait there "
-                   f"while warned; default {defaults.stop_at})")
-    g.add_argument("--control-hold", action=argparse.BooleanOptionalAction, default=defaults.hold,
-                   help="with --control-stop-at here: keep the vehicle at the target speed until released "
-                   "(otherwise SUMO's driver model takes over once the braking ramp is over)")
-    g.add_argument("--control-line-decel", type=_positive, default=defaults.line_decel, metavar="M_S2",
-                   help=f"deceleration of a stop at the line (m/s², default {defaults.line_decel:g}; "
-                   f"a vehicle that would need more than {defaults.line_max_decel:g} is not held)")
-    g.add_argument("--control-alert-brake-ttc", type=_positive_or_zero, default=defaults.alert_brake_ttc, metavar="S",
-                   help="with --control alert: also brake (as stop) any warned vehicle whose conflict is expected "
-                   "within S seconds (default: never)")
-    g.add_argument("--control-confirm", type=_positive_int, default=defaults.confirm_ticks, metavar="TICKS",
-                   help="act on a vehicle-VRU pair only once it has been warned this many consecutive ticks "
-                   f"(default {defaults.confirm_ticks}: every warned tick)")
+                   f"or cyclist's ahead of it, a named preset: {', '.join(PRESETS)}; each a policy of "
+                   f"{', '.join(POLICIES)} with its knobs ('stop' or 'slow' it through "
+                   "TraCI, or 'alert' its driver: a --careless driver drives by SUMO's rules again until released). "
+                   "Each preset's knobs: docs/safety.md, 'Control presets' (default none)")
+    g.add_argument("--control-config", type=Path, default=None, metavar="FILE",
+                   help="TOML file of control knobs on top of the preset (preset = \"NAME\", threshold = 0.2, "
+                   "release_ticks = 25, ...: any ControlConfig field; docs/safety.md)")
+    k = p.add_argument_group("control knobs (deprecated: each still works; use the same key in --control-config FILE)")
+    for option, name, kwargs in _knob_options(ControlConfig()):
+        k.add_argument(option, default=None, **(kwargs | {"help": kwargs["help"] + f" [key {name}]"}))
     g.add_argument("--ab", action="store_true",
                    help="A/B: run twice with the same seed, control off then on (--control, default stop), "
                    "into OUT/control_off and OUT/control_on, and compare them in OUT/ab.json")
@@ -138,9 +167,9 @@ def run_with_safety(cfg, args: argparse.Namespace, predictor, make_predictor) ->
     """Run ``cfg`` with the safety options of ``args``; returns the (last) run's metrics."""
     from sfem_sumo.closed_loop import prepare_out, run_closed_loop
 
-    careless, control = float(getattr(args, "careless", 0.0)), getattr(args, "control", "none")
+    careless, control = float(getattr(args, "careless", 0.0)), control_preset_name(args)
     ab = bool(getattr(args, "ab", False))
-    if control == "alert" and careless <= 0:
+    if control_config(args).policy == "alert" and careless <= 0:
         logger.warning("--control alert acts on careless drivers only, and --careless is 0: the control changes nothing")
     outputs = bool(careless > 0 or control != "none" or ab or getattr(args, "ssm", False))
     cfg = dataclasses.replace(

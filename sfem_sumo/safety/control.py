@@ -203,6 +203,83 @@ TRIGGERS = ("conflict", "severe")
 #: Where a warned vehicle is stopped (see :class:`ControlConfig`).
 STOP_AT = ("here", "line")
 
+#: Named control policies, ``sfem-sumo run --control NAME``: each is a policy and the knobs it
+#: sets; a knob it leaves out keeps :class:`ControlConfig`'s default. The table with the measured
+#: effect of each is docs/safety.md, "Control presets". ``alert-tuned`` is the policy chosen on the
+#: crossroads (release after 25 ticks, threshold 0.2).
+PRESETS: dict[str, dict] = {
+    "none": {"policy": "none"},
+    "slow": {"policy": "slow"},
+    "stop": {"policy": "stop"},
+    "alert": {"policy": "alert"},
+    "alert-tuned": {"policy": "alert", "release_ticks": 25, "threshold": 0.2},
+    "stop-hold": {"policy": "stop", "hold": True},
+    "stop-line": {"policy": "stop", "stop_at": "line"},
+}
+
+#: The knobs a ``--control-config`` file may set (TOML keys), with the types they take.
+_KNOB_TYPES: dict[str, tuple[type, ...]] = {
+    "policy": (str,), "threshold": (int, float), "trigger": (str,), "speed": (int, float),
+    "slow_time": (int, float), "decel": (int, float), "max_ttc": (int, float), "release_ticks": (int,),
+    "approach_only": (bool,), "junction_max_ttc": (int, float), "stop_at": (str,), "hold": (bool,),
+    "line_decel": (int, float), "line_max_decel": (int, float), "line_margin": (int, float),
+    "alert_brake_ttc": (int, float), "confirm_ticks": (int,),
+}
+
+
+def control_preset(name: str, **knobs) -> ControlConfig:
+    """The :class:`ControlConfig` of preset ``name`` (:data:`PRESETS`) with ``knobs`` on top.
+
+    Raises ``ValueError`` for an unknown name or a bad knob value."""
+    if name not in PRESETS:
+        raise ValueError(f"unknown control preset {name!r}; choose one of {', '.join(PRESETS)}")
+    return ControlConfig(**(PRESETS[name] | knobs))
+
+
+def read_control_file(path: str | Path) -> tuple[str | None, dict]:
+    """``(preset or None, knobs)`` of a ``--control-config`` TOML file.
+
+    The file holds top-level keys: ``preset = "NAME"`` (optional, one of :data:`PRESETS`) and any
+    :class:`ControlConfig` field (``threshold = 0.2``, ``release_ticks = 25``, ``hold = true``, ...).
+    Raises :class:`~sfem_sumo.errors.UserError` naming the file and the key that is wrong."""
+    import tomllib  # Python 3.11+
+
+    from sfem_sumo.errors import UserError
+
+    path = Path(path)
+    try:
+        doc = tomllib.loads(path.read_text(encoding="utf-8"))
+    except OSError as exc:
+        raise UserError(f"{path}: cannot read the control config ({exc.strerror or exc})") from None
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+        raise UserError(f"{path}: not a valid TOML file ({exc})") from None
+    preset = doc.pop("preset", None)
+    if preset is not None and preset not in PRESETS:
+        raise UserError(f"{path}: preset {preset!r} is not one of {', '.join(PRESETS)}")
+    for key, value in doc.items():
+        types = _KNOB_TYPES.get(key)
+        if types is None:
+            raise UserError(f"{path}: unknown key {key!r}; the keys are preset, {', '.join(_KNOB_TYPES)}")
+        if isinstance(value, bool) != (bool in types) or not isinstance(value, types):
+            raise UserError(f"{path}: {key} = {value!r} should be {' or '.join(t.__name__ for t in types)}")
+    return preset, doc
+
+
+def configured_control(preset: str | None, file: str | Path | None = None, knobs: dict | None = None) -> ControlConfig:
+    """The control of a run: ``preset``'s knobs (else the file's ``preset``, else ``"none"``),
+    then the file's knobs, then ``knobs`` (the deprecated ``--control-*`` options) on top.
+
+    Raises :class:`~sfem_sumo.errors.UserError` for a bad file or value."""
+    from sfem_sumo.errors import UserError
+
+    file_preset, file_knobs = read_control_file(file) if file is not None else (None, {})
+    name = preset or file_preset or "none"
+    try:
+        return control_preset(name, **(file_knobs | (knobs or {})))
+    except ValueError as exc:
+        where = f"{file}: " if file is not None else ""
+        raise UserError(f"{where}{exc}") from None
+
 
 @dataclass
 class SlowDownPolicy:
