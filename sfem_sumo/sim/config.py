@@ -75,8 +75,9 @@ class SimConfig:
 
 
 def divides_tick(step_length: float) -> bool:
-    """True when ``step_length`` (s) is positive and a whole number of steps make 0.4 s."""
-    if not (step_length > 0 and math.isfinite(step_length)):
+    """True when ``step_length`` (s) is at least SUMO's 1 ms time resolution and a whole number of
+    steps make 0.4 s."""
+    if not (step_length >= 0.001 and math.isfinite(step_length)):
         return False
     ratio = TICK_SECONDS / step_length
     return abs(ratio - round(ratio)) < 1e-6 and round(ratio) >= 1
@@ -269,6 +270,11 @@ def read_sumocfg(path: str | Path, extra_args: tuple[str, ...] | list[str] = ())
         hit = last(name)
         return _float(path, name, None if hit is None else hit[0], default)
 
+    given = [v for k, v in command_line_options(extra_args) if k == "step-length"]
+    if given and not divides_tick(_float(path, "--step-length", given[-1], None)):
+        raise UserError(f"--step-length {given[-1]} (in the SUMO options): SUMO's step must divide the model's "
+                        f"{TICK_SECONDS} s tick, so that a tick is a whole number of steps (e.g. 0.1, 0.2 or 0.4)")
+
     return SumoCfgInfo(
         path=path.resolve(),
         net_file=net,
@@ -339,10 +345,13 @@ class OutputPlan:
             config's own output options, and ``--additional-files`` with rewritten copies of the
             additional files that name outputs).
         redirected: ``(what, as named by the scenario, where it is written now)`` per output.
+        config: the config SUMO reads with ``-c``: the scenario's, or for a gzipped one (which
+            SUMO 1.28 cannot read) a decompressed copy in the job's folder (:func:`plain_config`).
     """
 
     args: tuple[str, ...]
     redirected: tuple[tuple[str, str, str], ...]
+    config: Path | None = None
 
 
 def plan_outputs(info: SumoCfgInfo, out_dir: Path) -> OutputPlan:
@@ -393,7 +402,46 @@ def plan_outputs(info: SumoCfgInfo, out_dir: Path) -> OutputPlan:
         changed |= copy != source
     if changed:
         args += ["--additional-files", ",".join(new_additionals)]
-    return OutputPlan(tuple(args), tuple(redirected))
+    return OutputPlan(tuple(args), tuple(redirected), plain_config(info.path, out_dir))
+
+
+def _gzipped(path: Path) -> bool:
+    with open(path, "rb") as raw:
+        return raw.read(2) == b"\x1f\x8b"
+
+
+def plain_config(path: Path, out_dir: Path) -> Path:
+    """``path`` itself, or for a gzipped config (SUMO 1.28's ``-c`` reads only plain XML: "invalid
+    multi-byte sequence") a decompressed copy in ``out_dir/inputs`` whose file names that exist
+    relative to the config's folder are made absolute, so that the copy names the same files."""
+    path = Path(path)
+    if not _gzipped(path):
+        return path
+    from sfem_sumo import io
+
+    root = _open_xml(path)
+    base = path.parent
+
+    def absolute(value: str) -> str:
+        if (base / value).exists():
+            return str((base / value).resolve())
+        items = split_file_list(value)
+        if items and all((base / item).exists() for item in items):
+            return ",".join(str((base / item).resolve()) for item in items)
+        return value
+
+    for element in root.iter():
+        if element is root:
+            continue
+        if "value" in element.attrib:
+            element.attrib["value"] = absolute(element.attrib["value"])
+        elif len(element) == 0 and (element.text or "").strip():
+            element.text = absolute(element.text.strip())
+    inputs = Path(out_dir) / "inputs"
+    inputs.mkdir(parents=True, exist_ok=True)
+    dest = inputs / (path.name.removesuffix(".gz") if path.name.endswith(".gz") else path.name)
+    io.write_bytes(dest, ET.tostring(root, encoding="utf-8", xml_declaration=True))
+    return dest
 
 
 def output_path(original: str, base: Path, config_dir: Path, out_dir: Path) -> Path:

@@ -82,7 +82,8 @@ def _import_libsumo():
 
 
 def _without_outputs(args) -> list[str]:
-    """``args`` minus output options (``start`` adds each one redirected into the output folder)."""
+    """``args`` minus output options (``start`` adds each one redirected into the output folder) and
+    ``--step-length`` (:meth:`Simulator.command` passes the one it runs with, the user's if it divides 0.4 s)."""
     from sfem_sumo.sim.config import OUTPUT_OPTIONS
 
     kept, skip = [], False
@@ -90,7 +91,7 @@ def _without_outputs(args) -> list[str]:
         if skip:
             skip = False
             continue
-        if a.startswith("-") and a.lstrip("-").split("=", 1)[0] in OUTPUT_OPTIONS:
+        if a.startswith("-") and a.lstrip("-").split("=", 1)[0] in OUTPUT_OPTIONS + ("step-length",):
             skip = "=" not in a
             continue
         kept.append(a)
@@ -236,7 +237,8 @@ class Simulator:
     def command(self) -> list[str]:
         """The SUMO command line this simulator starts (without the error log)."""
         binary = sumo_binary("sumo-gui" if self.config.gui else "sumo")
-        cmd = [binary, "-c", str(self.info.path), "--step-length", repr(self.step_length)]
+        config = self.output_plan.config if self.output_plan is not None and self.output_plan.config else self.info.path
+        cmd = [binary, "-c", str(config), "--step-length", repr(self.step_length)]  # a gzipped config: its plain copy
         cmd += ["--no-step-log", "true"]
         if self.config.seed is not None:
             cmd += ["--seed", str(int(self.config.seed))]
