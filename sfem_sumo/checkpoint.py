@@ -11,7 +11,10 @@ A checkpoint is a plain dict of primitives and tensors, saved with ``torch.save`
 - ``state_dict``; ``info``: free-form dict (training data, epoch, val metrics, ...);
 - ``sampling_calibration`` (optional): the radial calibration of the ``calibrated`` sampling
   scheme (:class:`sfem_sumo.nets.calibration.RadialCalibration` as plain tensors), written by
-  ``sfem-sumo calibrate``.
+  ``sfem-sumo calibrate``;
+- ``road_head`` (optional): the road head of the mean paths on lanes
+  (:class:`sfem_sumo.nets.road_head.RoadHead`: ``config``, ``state_dict``, ``info``), written by
+  ``sfem-sumo train-road``.
 """
 
 from __future__ import annotations
@@ -39,6 +42,8 @@ class LoadedCheckpoint:
     model_name: str = "SFEMGCN"
     #: the ``calibrated`` sampling scheme's table, when the checkpoint carries one
     calibration: RadialCalibration | None = None
+    #: the road head (:class:`~sfem_sumo.nets.road_head.RoadHead`), when the checkpoint carries one
+    road_head: torch.nn.Module | None = None
 
 
 def build_model(name: str, config: dict) -> torch.nn.Module:
@@ -118,8 +123,36 @@ def load_checkpoint(path: str | Path, device: str | torch.device = "cpu") -> Loa
     )
     return LoadedCheckpoint(
         model=model, data=data, info=dict(payload.get("info", {})), model_name=payload["model"],
-        calibration=_calibration(path, payload, model),
+        calibration=_calibration(path, payload, model), road_head=_road_head(path, payload),
     )
+
+
+def _road_head(path: Path, payload: dict):
+    """The checkpoint's road head, or ``None``; ``UserError`` if malformed."""
+    stored = payload.get("road_head")
+    if stored is None:
+        return None
+    from sfem_sumo.nets.road_head import RoadHead, RoadHeadConfig
+
+    try:
+        head = RoadHead(RoadHeadConfig(**stored["config"]))
+        head.load_state_dict(stored["state_dict"])
+    except Exception as exc:  # noqa: BLE001 - any malformed entry
+        raise UserError(f"{path}: checkpoint road_head is malformed ({' '.join(str(exc).split())[:200]})") from None
+    return head.eval()
+
+
+def with_road_head(base: str | Path, out: str | Path, head: torch.nn.Module, info: dict) -> None:
+    """Write ``out``: the checkpoint ``base`` with ``head`` as its road head (replacing any)."""
+    from sfem_sumo.io import atomic_write
+
+    base = Path(base)
+    load_checkpoint(base)  # checked as any checkpoint
+    payload = torch.load(base, map_location="cpu", weights_only=True)
+    payload["road_head"] = {"config": head.cfg.to_dict(), "info": info,
+                            "state_dict": {k: v.detach().cpu() for k, v in head.state_dict().items()}}
+    payload.setdefault("info", {})["road_head"] = info
+    atomic_write(Path(out), lambda f: torch.save(payload, f))
 
 
 def _calibration(path: Path, payload: dict, model: torch.nn.Module) -> RadialCalibration | None:

@@ -14,7 +14,7 @@ import torch
 from sfem_sumo.data.batching import bucketed_batches, collate_windows
 from sfem_sumo.data.windows import WindowSet
 from sfem_sumo.metrics import METRIC_KEYS, agent_metrics, mean_and_spread, summarise
-from sfem_sumo.nets.gaussian import DEFAULT_SAMPLING
+from sfem_sumo.nets.gaussian import DEFAULT_SAMPLING, QUASI_RANDOM
 from sfem_sumo.predict import batch_nll, predict_batch
 
 MAX_PAIRS_PER_WINDOW = 128 * 128
@@ -44,6 +44,7 @@ def predict_windows(
     device: str | torch.device = "cpu",
     sampling: str = DEFAULT_SAMPLING,
     calibration=None,
+    independent_draws: bool = False,
 ) -> WindowPredictions:
     """Predict every window of ``ws``; seeded so the same call gives the same samples.
 
@@ -62,7 +63,7 @@ def predict_windows(
     scale = model.cfg.coord_scale
     for idx in bucketed_batches(ws.window_sizes, batch_size, max_pairs=batch_size * MAX_PAIRS_PER_WINDOW):
         batch = collate_windows(ws, idx).to(device)
-        pred = predict_batch(model, batch, n_samples, gen, sampling, calibration)
+        pred = predict_batch(model, batch, n_samples, gen, sampling, calibration, independent_draws)
         m = batch.mask.cpu().numpy()  # (B, N)
         flat = batch.agent_index.cpu().numpy()[m]  # (a,)
         mean[flat] = pred.mean.permute(0, 2, 1, 3).cpu().numpy()[m]
@@ -72,11 +73,18 @@ def predict_windows(
     return WindowPredictions(samples=samples, mean=mean, nll=nll)
 
 
-def evaluate_predictions(ws: WindowSet, pred: WindowPredictions, keys: tuple[str, ...] = METRIC_KEYS) -> dict:
+def evaluate_predictions(ws: WindowSet, pred: WindowPredictions, keys: tuple[str, ...] = METRIC_KEYS,
+                         es_pred: WindowPredictions | None = None) -> dict:
     """Metric summary (overall and per class) of one set of predictions: the metric ``keys``
-    (default all, :data:`~sfem_sumo.metrics.METRIC_KEYS`)."""
+    (default all, :data:`~sfem_sumo.metrics.METRIC_KEYS`). ``es_pred``: independent draws from
+    the same predictive distribution, on which the energy score is computed instead (its pair
+    term is unbiased only for independent samples; the quasi-random schemes' are stratified)."""
     truth = ws.traj[:, ws.config.obs_len :]
     per_agent = agent_metrics(pred.samples, pred.mean, truth, ws.agent_window, pred.nll, keys)
+    if es_pred is not None and "ES" in per_agent:
+        from sfem_sumo.metrics import energy_scores
+
+        per_agent["ES"] = energy_scores(es_pred.samples, truth)
     return summarise(per_agent, ws.class_id)
 
 
@@ -97,7 +105,11 @@ def evaluate_model(
     runs, first = [], None
     for seed in range(seeds):
         pred = predict_windows(model, ws, n_samples, seed, batch_size, device, sampling, calibration)
-        runs.append(evaluate_predictions(ws, pred))
+        es_pred = None
+        if sampling in QUASI_RANDOM and n_samples > 1:  # the energy score on independent draws
+            es_pred = predict_windows(model, ws, n_samples, seed, batch_size, device, sampling, calibration,
+                                      independent_draws=True)
+        runs.append(evaluate_predictions(ws, pred, es_pred=es_pred))
         if first is None:
             first = pred
     return mean_and_spread(runs), first

@@ -14,6 +14,11 @@ Definitions (all in data units; pixels for SDD):
   future step, averaged over the steps (lower is better). Unlike aADE (minimised by putting
   every sample on the median) and mADE (rewarded by spreading them), it is a *proper* scoring
   rule: its expectation is lowest when the samples come from the true distribution. NaN for K < 2.
+  The pair term's K(K−1) divisor is unbiased only for **independent** samples: stratified ones
+  (the ``sobol`` and ``calibrated`` schemes) lie farther apart than independent draws and give
+  a score about 4 % too low (a 2-D normal, K = 20: 0.851 against the true 0.886). So
+  :func:`sfem_sumo.evaluate.evaluate_model` scores ES on independent draws from the same
+  predictive distribution for those schemes (``independent_draws`` of the samplers).
 
 Everything is computed on whole arrays: no Python loop over agents or windows. The energy
 score's K(K−1)/2 sample pairs run in a compiled kernel (numba), one agent at a time; the numpy

@@ -130,3 +130,12 @@ def pool_breakdowns(blocks: list[dict]) -> dict | None:
                 ade[i, c, k] += cell["ADE"][p] * n
                 fde[i, c, k] += cell["FDE"][p] * n
     return breakdown_table(tuple(predictors), count, ade, fde)
+
+
+def breakdown_overall(block: dict | None) -> dict | None:
+    """Each predictor's overall mean-path error from a ``breakdown`` block: name -> {n, ADE, FDE}."""
+    if not block or not block.get("cells"):
+        return None
+    n = sum(int(c["n"]) for c in block["cells"])
+    return {p: {"n": n, "ADE": sum(c["ADE"][p] * c["n"] for c in block["cells"]) / n,
+                "FDE": sum(c["FDE"][p] * c["n"] for c in block["cells"]) / n} for p in block["predictors"]}

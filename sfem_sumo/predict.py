@@ -7,6 +7,8 @@ does the same for live agents in metres (the SUMO loop and the plugin).
 
 from __future__ import annotations
 
+import dataclasses
+
 import math
 import time
 import warnings
@@ -52,6 +54,7 @@ def predict_batch(
     generator: torch.Generator | None = None,
     sampling: str = DEFAULT_SAMPLING,
     calibration=None,
+    independent_draws: bool = False,
 ) -> Prediction:
     """Run the model on a batch (no grad) and integrate displacements from the last observation.
 
@@ -64,7 +67,8 @@ def predict_batch(
         last = batch.obs[:, -1:]  # (B, 1, N, 2)
         mean = last + torch.cumsum(raw[..., :2], dim=1) * scale
         if n_samples > 0:
-            disp = sample_displacements(raw, n_samples, generator, sampling, calibration, batch.class_id)  # (K, B, T, N, 2)
+            disp = sample_displacements(raw, n_samples, generator, sampling, calibration, batch.class_id,
+                                        independent_draws=independent_draws)  # (K, B, T, N, 2)
             samples = last[None] + torch.cumsum(disp, dim=2) * scale
         else:
             samples = mean.new_zeros((0, *mean.shape))
@@ -112,6 +116,10 @@ class LivePrediction:
         scene: (A,) int64 scene (neighbourhood) of each agent in the batch.
         n_scenes: number of scenes.
         n_passes: forward passes used (scenes of similar size share one).
+        mixture_mean: (A, horizon, 2) the probability-weighted mean of the road head's modes
+            (SFEM-GCN's mean off the lanes), or ``None`` without a road head; ``mean`` is then
+            the most likely mode's path.
+        mode_prob: (A, C) the road head's mode probabilities (0 off the lanes), or ``None``.
     """
 
     mean: np.ndarray
@@ -119,6 +127,8 @@ class LivePrediction:
     scene: np.ndarray
     n_scenes: int
     n_passes: int
+    mixture_mean: np.ndarray | None = None
+    mode_prob: np.ndarray | None = None
 
 
 class Predictor:
@@ -166,6 +176,7 @@ class Predictor:
         prefetch_normals: bool = True,
         sampling: str | None = None,
         calibration=None,
+        road_head=None,
     ):
         if samples < 0:
             raise UserError("the number of samples must be >= 0")
@@ -177,6 +188,9 @@ class Predictor:
             raise UserError(str(exc)) from None
         #: the checkpoint's :class:`~sfem_sumo.nets.calibration.RadialCalibration`, or None
         self.calibration = calibration
+        #: the checkpoint's :class:`~sfem_sumo.nets.road_head.RoadHead` (mean paths along the
+        #: lanes, one mode per continuation, when :meth:`predict` gets road context), or None
+        self.road_head = road_head
         if radius is not None and not radius > 0:
             raise UserError(f"radius must be positive, got {radius}")
         if data.units not in ("m", "px"):
@@ -265,7 +279,7 @@ class Predictor:
         ckpt = load_checkpoint(path, device)
         if not hasattr(ckpt.model, "cfg") or not hasattr(ckpt.model.cfg, "obs_len"):
             raise UserError(f"{path}: model {ckpt.model_name} has no trajectory config")
-        predictor = cls(ckpt.model, ckpt.data, calibration=ckpt.calibration, **kwargs)
+        predictor = cls(ckpt.model, ckpt.data, calibration=ckpt.calibration, road_head=ckpt.road_head, **kwargs)
         predictor.info = dict(ckpt.info)
         # A model trained on radius neighbourhoods (``sfem-sumo train --scene-radius``) always
         # predicts on neighbourhoods, as it was trained; one trained on whole scenes (SDD) sees
@@ -347,7 +361,7 @@ class Predictor:
         return partition(last_xy, self.radius, self.max_scene)
 
     def predict(
-        self, history_xy: np.ndarray, class_id: np.ndarray, scene: np.ndarray | None = None
+        self, history_xy: np.ndarray, class_id: np.ndarray, scene: np.ndarray | None = None, road=None
     ) -> LivePrediction:
         """Predict A agents from their last :attr:`history_ticks` tick positions.
 
@@ -356,6 +370,8 @@ class Predictor:
                 :attr:`history_ticks` are used); consecutive 0.4 s ticks.
             class_id: (A,) int class ids.
             scene: (A,) scene labels, or ``None`` to partition with :meth:`scenes`.
+            road: the agents' :class:`~sfem_sumo.sim.road.RoadContext` (rows as ``history_xy``);
+                with a :attr:`road_head`, agents on a lane get its modes (:meth:`_on_road`).
         """
         clock = self.stage_clock
         clock.start()
@@ -426,7 +442,30 @@ class Predictor:
             w = self._w_out.astype(np.float32)
             samp_out = np.matmul(w, samp_full) * factor.astype(np.float32) + shift.astype(np.float32)[None, :, None, :]
         clock.mark("sampling")
+        if self.road_head is not None and road is not None and self.valid_steps == T:
+            return self._on_road(history_xy[:, -8:], class_id, road, LivePrediction(mean_out, samp_out, scene, n_scenes, n_passes))
         return LivePrediction(mean_out, samp_out, scene, n_scenes, n_passes)
+
+    def _on_road(self, obs: np.ndarray, class_id: np.ndarray, road, pred: LivePrediction) -> LivePrediction:
+        """The road head's modes for the agents on a lane: the most likely mode as the mean, the
+        mixture mean kept, and each sample moved onto the mode it draws (stratified over the mode
+        probabilities) with the graph network's spread around it."""
+        from sfem_sumo.nets.road_head import mode_of_samples, predict_modes
+
+        modes = predict_modes(self.road_head, obs, class_id, road)
+        on = np.flatnonzero(modes.on_road)
+        mean, mixture = pred.mean.copy(), pred.mean.copy()
+        samples = pred.samples
+        if len(on):
+            mean[on] = modes.mean()[on]
+            mixture[on] = modes.mixture_mean()[on]
+            if len(samples):
+                pick = mode_of_samples(modes.prob[on], len(samples))  # (K, n)
+                target = modes.paths[on[None, :], pick]  # (K, n, T, 2)
+                samples = samples.copy()
+                samples[:, on] += (target - pred.mean[on][None]).astype(samples.dtype)
+        self.stage_clock.mark("road")
+        return dataclasses.replace(pred, mean=mean, samples=samples, mixture_mean=mixture, mode_prob=modes.prob)
 
     def _components(self, last_xy: np.ndarray) -> tuple[np.ndarray, tuple[np.ndarray, np.ndarray]]:
         """Components of a radius model's graph at ``last_xy`` (metres): (A,) labels 0..S-1 and

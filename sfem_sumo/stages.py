@@ -16,6 +16,7 @@ Stages of ``sfem-sumo run`` (in tick order):
 ``graph``       neighbourhoods / the radius graph's components and edges
 ``model``       the forward pass
 ``sampling``    the K sampled paths and the mapping back to metres
+``road``        the road head's modes for agents on a lane (a checkpoint with a road head)
 ``cv``          the constant-velocity baseline
 ``observers``   optional per-tick observers (safety scoring, control)
 ``rows``        output rows of the tick (tracks, final predictions) into the writer's buffers
@@ -30,7 +31,7 @@ import time
 import numpy as np
 
 #: the stages of one tick, in order (``metrics.json`` ``stages_ms`` lists these that were seen)
-STAGES = ("sumo", "read", "snapshot", "scoring", "history", "graph", "model", "sampling", "cv",
+STAGES = ("sumo", "read", "snapshot", "scoring", "history", "graph", "model", "sampling", "road", "cv",
           "observers", "rows", "commit")
 
 

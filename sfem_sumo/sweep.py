@@ -38,6 +38,7 @@ from pathlib import Path
 from sfem_sumo.classes import CLASS_NAMES
 from sfem_sumo.errors import UserError
 from sfem_sumo.execution import EngineConfig, run_tasks
+from sfem_sumo.motion import breakdown_overall, pool_breakdowns
 
 #: Model metrics aggregated per scenario x class (CV has ADE/FDE: the deterministic baseline).
 MODEL_KEYS = ("ADE", "FDE", "mADE", "mFDE", "aADE", "aFDE")
@@ -533,9 +534,14 @@ def _group(checkpoint: str, scenario: str, per_seed: dict[int, dict | list[dict]
             curves = [(get(d) or {}).get("overall") or [] for d in docs]
             steps = max((len(c) for c in curves), default=0)
             horizon[tag] = [interval([c[i] if i < len(c) else None for c in curves])["mean"] for i in range(steps)]
+    breakdown = pool_breakdowns([d.get("breakdown") for d in flat])
     return {
         "checkpoint": checkpoint, "scenario": scenario, "seeds": seeds, "pooled": pooled,
         "rows": [{"row": name, **stats} for name, stats in rows.items()],
+        # every scored prediction of the group's runs pooled (all seeds, all scenarios): the
+        # class x motion-kind table and each predictor's overall mean-path ADE/FDE from it
+        "breakdown": breakdown,
+        "baselines_pooled": breakdown_overall(breakdown),
         "real_time_factor": rtf,
         "wall_seconds": wall,
         "agents_per_tick": agents,

@@ -144,7 +144,8 @@ def _sobol_normals(n_samples: int, n_agents: int, generator: torch.Generator | N
 
 
 def standard_normals(
-    scheme: str, n_samples: int, n_agents: int, n_steps: int, generator: torch.Generator | None, normals=None
+    scheme: str, n_samples: int, n_agents: int, n_steps: int, generator: torch.Generator | None, normals=None,
+    independent_draws: bool = False,
 ) -> torch.Tensor:
     """The standard normals of K paths of ``n_agents`` agents over ``n_steps`` steps.
 
@@ -157,6 +158,8 @@ def standard_normals(
         (2, K, A, T) float32 for ``independent``; (2, K, A, 1) for the others (one per path).
     """
     if check_sampling(scheme) in QUASI_RANDOM:
+        if independent_draws:  # the same predictive distribution, the K paths drawn independently
+            return torch.randn((2, n_samples, n_agents, 1), generator=generator)
         return _sobol_normals(n_samples, n_agents, generator)[..., None]
     shape = (2, n_samples, n_agents, n_steps if scheme == "independent" else 1)
     return normals.take(shape) if normals is not None else torch.randn(shape, generator=generator)
@@ -194,8 +197,14 @@ def sample_displacements(
     scheme: str = "independent",
     calibration=None,
     class_id: torch.Tensor | None = None,
+    independent_draws: bool = False,
 ) -> torch.Tensor:
     """K samples of each step's displacement. raw (B, T, N, 5) -> (K, B, T, N, 2).
+
+    ``independent_draws``: for the quasi-random schemes (``sobol``, ``calibrated``), draw each
+    path's normal pair independently instead of from one stratified Sobol set: the same
+    predictive distribution with independent samples, on which the energy score's pair term is
+    unbiased (:func:`sfem_sumo.metrics.energy_scores`).
 
     ``independent`` draws exactly ``torch.randn((K, B, T, N, 2))`` (the earlier stream); the
     other schemes draw one normal pair per path (see :data:`SAMPLING_SCHEMES`) and return the
@@ -211,7 +220,7 @@ def sample_displacements(
         dy = mu[..., 1] + sigma[..., 1] * (rho * eps[..., 0] + torch.sqrt(1.0 - rho * rho) * eps[..., 1])
         return torch.stack((dx, dy), dim=-1)
     B, T, N, _ = mu.shape
-    e = standard_normals(scheme, n_samples, B * N, 1, generator)[..., 0]  # (2, K, B·N)
+    e = standard_normals(scheme, n_samples, B * N, 1, generator, independent_draws=independent_draws)[..., 0]  # (2, K, B·N)
     e = e.reshape(2, n_samples, B, 1, N).to(dtype=mu.dtype, device=mu.device)  # (2, K, B, 1, N)
     f11, f21, f22 = path_factors(sigma.transpose(1, 2), rho.transpose(1, 2), scheme)  # (B, N, T) each
     f11, f21, f22 = (f.transpose(1, 2) for f in (f11, f21, f22))  # (B, T, N)

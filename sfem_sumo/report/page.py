@@ -15,6 +15,7 @@ import numpy as np
 
 from sfem_sumo.classes import CLASS_NAMES
 from sfem_sumo.report import charts
+from sfem_sumo.report.breakdown import baselines_table, breakdown_table
 from sfem_sumo.report.fmt import DASH, esc, fint, fnum, num
 from sfem_sumo.report.inputs import OBS_STEPS, RunInputs, get, load_run
 from sfem_sumo.report.netmap import CV, PAST, PRED, TRUE, class_colour, closeups, overview_map
@@ -44,7 +45,7 @@ table{border-collapse:collapse;font-variant-numeric:tabular-nums;margin-top:6px}
 th,td{padding:4px 9px;border-bottom:1px solid #e4e4e4;text-align:right;white-space:nowrap}
 th{background:#f5f6f8;font-weight:600}thead th{text-align:center}
 td.name,th.name{text-align:left}tr.overall td{font-weight:600;border-bottom:2px solid #ccc}
-td.better{background:#dcf3de;color:#14561f;font-weight:700}
+td.better{background:#dcf3de;color:#14561f;font-weight:700}td.worse{color:#a3141a;font-weight:700}
 td.delta{color:#666;font-size:12.5px}
 .muted{color:#666}.small{font-size:12.5px}
 .legend{display:flex;flex-wrap:wrap;gap:4px 16px;margin:4px 0 8px}
@@ -477,6 +478,10 @@ def render(run: RunInputs) -> str:
     head = _section_raw(lambda: header(run))
     sections = [
         _section(f"Summary: {MODEL} vs {BASE}", lambda: summary_table(run), "summary"),
+        _section("Every baseline: lane-following CV and the kinematic prior beside CV",
+                 lambda: baselines_table(run.metrics if isinstance(run.metrics, dict) else {}), "baselines"),
+        _section("Where it fails: error by class and motion kind of the true future",
+                 lambda: breakdown_table(get(run.metrics, "breakdown")), "breakdown"),
         _section("Error against prediction horizon", lambda: horizon_charts(run), "horizon"),
         _section("Distribution of final errors", lambda: final_error_hist(run), "final"),
         _section("Latency against number of agents", lambda: latency_chart(run), "latency"),

@@ -11,6 +11,7 @@ import math
 from typing import Any
 
 from sfem_sumo.report import charts
+from sfem_sumo.report.breakdown import breakdown_table
 from sfem_sumo.report.fmt import DASH, esc, fint, fnum, num
 from sfem_sumo.report.page import CSS
 
@@ -248,6 +249,10 @@ def render_sweep(summary: dict) -> str:
             title = f"{g['scenario']} ({ck}; seeds {', '.join(map(str, g['seeds']))})"
             parts.append(_section(title, group_table(g), f"g-{ck}-{g['scenario']}"))
         parts.append(_section(f"Error by horizon ({ck})", _horizon(scen), f"horizon-{ck}"))
+        for g in gs:
+            if g.get("breakdown"):
+                title = f"Where it fails: {g['scenario']} ({ck}), every seed pooled, by class and motion kind"
+                parts.append(_section(title, breakdown_table(g["breakdown"]), f"breakdown-{ck}-{g['scenario']}"))
     parts.append(_section("Speed", speed_table(groups) + '<p class="small muted">Measured on the machine '
                           "that ran each cell; on a shared machine the wall time includes waiting for a core.</p>",
                           "speed"))

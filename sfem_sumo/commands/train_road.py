@@ -1,0 +1,63 @@
+"""``sfem-sumo train-road``: fit the road head of the mean paths on windows with road context."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+
+def add_parser(subparsers) -> argparse.ArgumentParser:
+    """Register ``train-road``."""
+    p = subparsers.add_parser(
+        "train-road",
+        help="fit the road head (mean paths along lane continuations) and attach it to a checkpoint",
+        description=(
+            "Fit the road head (sfem_sumo/nets/road_head.py: one mode per lane continuation, its speed profile, "
+            "lateral offset and probability from lanes, signals, blinkers and the leader) on windows written by "
+            "'sfem-sumo road-data', choose the epoch on --val, and write --out: the --checkpoint with the head attached."
+        ),
+    )
+    p.add_argument("--train", type=Path, nargs="+", required=True, metavar="FILE.npz", help="training windows")
+    p.add_argument("--val", type=Path, nargs="+", required=True, metavar="FILE.npz", help="validation windows (model selection)")
+    p.add_argument("--checkpoint", type=Path, required=True, metavar="CKPT", help="the SFEM-GCN checkpoint to extend")
+    p.add_argument("--out", type=Path, required=True, metavar="CKPT", help="the checkpoint written")
+    p.add_argument("--epochs", type=int, default=12)
+    p.add_argument("--lr", type=float, default=1e-3)
+    p.add_argument("--batch", type=int, default=512)
+    p.add_argument("--cls-weight", type=float, default=0.5, help="weight of the best mode's cross-entropy (default 0.5)")
+    p.add_argument("--hidden", type=int, default=128)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--max-windows", type=int, default=0, help="at most this many training windows per file (0: all)")
+    p.set_defaults(func=run)
+    return p
+
+
+def run(args: argparse.Namespace) -> int:
+    import json
+
+    from sfem_sumo.checkpoint import with_road_head
+    from sfem_sumo.errors import UserError
+    from sfem_sumo.train_road import RoadTrainConfig, fit, road_set
+
+    for f in [*args.train, *args.val, args.checkpoint]:
+        if not f.is_file():
+            raise UserError(f"{f}: not found")
+    if args.epochs < 1 or args.batch < 1 or not args.lr > 0 or args.cls_weight < 0 or args.hidden < 1:
+        raise UserError("--epochs, --batch and --hidden must be at least 1, --lr positive, --cls-weight >= 0")
+    cfg = RoadTrainConfig(epochs=args.epochs, batch=args.batch, lr=args.lr, cls_weight=args.cls_weight,
+                          hidden=args.hidden, seed=args.seed, max_windows=args.max_windows)
+    try:
+        train = road_set(args.train, cfg.max_windows, cfg.seed)
+        val = road_set(args.val)
+    except (KeyError, ValueError) as exc:
+        raise UserError(f"road windows: {exc}") from None
+    print(f"{len(train)} training and {len(val)} validation windows on lanes")
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    head, record = fit(train, val, cfg, log_path=args.out.with_suffix(".road.log.csv"))
+    info = record | {"train": [str(p) for p in args.train], "val": [str(p) for p in args.val],
+                     "train_windows": len(train), "val_windows": len(val), "base": str(args.checkpoint)}
+    with_road_head(args.checkpoint, args.out, head, info)
+    print(f"best epoch {record['epoch']}: val ADE {record['val']['ADE']:.3f} m, FDE {record['val']['FDE']:.3f} m "
+          f"(lane-following CV {record['init_val']['ADE']:.3f} / {record['init_val']['FDE']:.3f}) -> {args.out}")
+    print(json.dumps(record["val"]))
+    return 0

@@ -1,0 +1,245 @@
+"""The road head: SFEM-GCN's mean paths for road vehicles, one mode per lane continuation.
+
+Why: a mean path in each agent's own heading frame hedges between braking, turning and going
+straight, because the agent's past alone cannot tell them apart; the lane ahead, its signal,
+the blinkers and the car in front can. SUMO gives them exactly (:mod:`sfem_sumo.sim.road`).
+
+What it computes, per agent on a lane (``path_count > 0``) and per continuation c (at most
+:data:`~sfem_sumo.sim.road.MAX_CONTINUATIONS`, the straightest first):
+
+1. features (:func:`road_features`, :data:`FEATURES` of them): the agent's observed speeds and
+   class; its lateral offset and heading relative to the continuation's path; the lane's speed
+   limit, distance to the stop line, being inside a junction; the path's heading change at
+   several distances ahead; the link's signal state and time to its next switch; the blinkers
+   and brake light (and whether a blinker points the path's way); the leader's gap, speed and
+   closing speed;
+2. an MLP (ReLU) to 2T + 1 numbers: a speed change for each future step (the agent's progress
+   along the path is the cumulated ``max(v0 + dv_t, 0) * tick``), a lateral offset change for
+   each step, and the mode's logit. The output layer starts at zero, so an untrained head is the
+   lane-following constant velocity on the straightest continuation
+   (:func:`sfem_sumo.road_baselines.lane_following_cv`);
+3. the mode's path: those arc lengths along the continuation, offset across it.
+
+The **mean path** of an agent is its most likely mode's; the mixture mean (probability-weighted)
+is kept too. Samples are drawn from the mixture: each of the K samples takes a mode (stratified
+over the mode probabilities) and the graph network's spread around that mode's path. Agents with
+no lane (persons, vehicles off the network) keep SFEM-GCN's own mean. The head is fitted on
+windows with road context (:mod:`sfem_sumo.road_data`) with the best mode's ADE plus the
+cross-entropy of that mode (``sfem-sumo train-road``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+import numpy as np
+import torch
+from torch import nn
+
+from sfem_sumo.classes import NUM_CLASSES
+from sfem_sumo.road_baselines import along_paths
+from sfem_sumo.sim.config import TICK_SECONDS
+from sfem_sumo.sim.road import MAX_CONTINUATIONS, PATH_SPACING_M, SIGNAL_CODES, RoadContext
+
+#: arc distances (m) at which the path's heading change enters the features
+_HEADING_AT_M = (5.0, 10.0, 20.0, 30.0, 45.0, 60.0, 80.0, 100.0)
+_N_CODES = max(SIGNAL_CODES.values()) + 2  # the codes and -1 (no link)
+OBS = 8
+#: feature count of :func:`road_features`
+FEATURES = (OBS - 1) + NUM_CLASSES + 3 + 3 + len(_HEADING_AT_M) + 1 + MAX_CONTINUATIONS + _N_CODES + 2 + 3 + 2 + 4
+
+
+@dataclass(frozen=True)
+class RoadHeadConfig:
+    """Size of the road head (stored in the checkpoint)."""
+
+    hidden: int = 128
+    layers: int = 2
+    pred_len: int = 12
+    features: int = FEATURES
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+def _angle(v: np.ndarray) -> np.ndarray:
+    return np.arctan2(v[..., 1], v[..., 0])
+
+
+def _wrap(a: np.ndarray) -> np.ndarray:
+    return (a + np.pi) % (2 * np.pi) - np.pi
+
+
+def road_features(obs: np.ndarray, class_id: np.ndarray, road: RoadContext) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Features of every (agent, continuation), and what the path construction needs.
+
+    Args:
+        obs: (A, 8, 2) observed positions, metres, 0.4 s apart, in the same frame as ``road.paths``.
+        class_id: (A,) class ids.
+        road: the agents' road context.
+
+    Returns:
+        feats (A, C, F) float32; valid (A, C) bool (continuation present); lateral (A, C)
+        float64 each agent's signed offset (left positive) from each path's start.
+    """
+    obs = np.asarray(obs, np.float64)
+    A, C = obs.shape[0], MAX_CONTINUATIONS
+    disp = np.diff(obs[:, -OBS:], axis=1)  # (A, 7, 2)
+    speeds = np.hypot(disp[..., 0], disp[..., 1]) / TICK_SECONDS  # (A, 7) m/s
+    paths = road.paths.astype(np.float64)  # (A, C, P, 2)
+    valid = np.arange(C)[None, :] < road.path_count[:, None]  # (A, C)
+    safe = np.where(valid[..., None, None], paths, 0.0)
+    start = safe[:, :, 0]  # (A, C, 2)
+    t0 = safe[:, :, 1] - safe[:, :, 0]
+    t0 /= np.maximum(np.hypot(t0[..., 0], t0[..., 1]), 1e-9)[..., None]
+    off = obs[:, None, -1] - start  # (A, C, 2)
+    lateral = off[..., 0] * -t0[..., 1] + off[..., 1] * t0[..., 0]  # (A, C)
+    heading = _angle(disp[:, -1] + disp[:, -2])  # (A,) direction of motion
+    moving = speeds[:, -2:].mean(1) > 0.5
+    rel = np.where(moving[:, None], _wrap(heading[:, None] - _angle(t0)), 0.0)  # (A, C)
+    # the path's heading change at distances ahead, relative to its start
+    idx = np.minimum((np.asarray(_HEADING_AT_M) / PATH_SPACING_M).astype(int), paths.shape[2] - 2)
+    seg = safe[:, :, idx + 1] - safe[:, :, idx]  # (A, C, H, 2)
+    turn = _wrap(_angle(seg) - _angle(t0)[..., None])  # (A, C, H)
+    signal = np.zeros((A, C, _N_CODES), np.float32)
+    code = np.clip(road.signal_state.astype(np.int64) + 1, 0, _N_CODES - 1)  # (A, C): -1 -> 0
+    np.put_along_axis(signal, code[..., None], 1.0, axis=2)
+    switch = np.nan_to_num(np.clip(road.signal_switch_s.astype(np.float64), 0, 60), nan=-1.0)  # (A, C)
+    bl = road.blinkers.astype(np.int64)
+    left, right, brake = (bl & 2) > 0, (bl & 1) > 0, (bl & 8) > 0  # (A,)
+    path_turn = np.nan_to_num(road.path_turn.astype(np.float64))  # (A, C)
+    agree = (left[:, None] & (path_turn > 0.3)) | (right[:, None] & (path_turn < -0.3))
+    disagree = (left[:, None] & (path_turn < -0.3)) | (right[:, None] & (path_turn > 0.3)) | \
+        ((left | right)[:, None] & (np.abs(path_turn) <= 0.3))
+    gap = road.leader_gap.astype(np.float64)
+    has_leader = np.isfinite(gap)
+    lead_v = np.nan_to_num(road.leader_speed.astype(np.float64))
+    per_agent = np.concatenate([
+        speeds / 10.0,  # (A, 7)
+        np.eye(NUM_CLASSES)[np.asarray(class_id, np.int64)],  # (A, 6)
+        np.stack([np.nan_to_num(road.speed_limit.astype(np.float64)) / 10.0,
+                  np.clip(np.nan_to_num(road.stop_distance.astype(np.float64), nan=100.0), 0, 100) / 50.0,
+                  road.in_junction.astype(np.float64)], 1),  # (A, 3)
+    ], axis=1)
+    leader = np.stack([has_leader, np.clip(np.nan_to_num(gap, nan=100.0), 0, 100) / 50.0, lead_v / 10.0,
+                       np.where(has_leader, speeds[:, -1] - lead_v, 0.0) / 10.0], 1)  # (A, 4)
+    per_cont = np.concatenate([
+        np.stack([np.clip(lateral, -5, 5) / 2.0, np.sin(rel), np.cos(rel)], -1),  # (A, C, 3)
+        turn,  # (A, C, H)
+        (road.path_count[:, None, None] / C).repeat(C, 1).astype(np.float64),  # (A, C, 1)
+        np.broadcast_to(np.eye(C), (A, C, C)),  # which continuation (the straightest first)
+        signal,  # (A, C, codes)
+        np.stack([switch / 30.0, (switch >= 0).astype(np.float64)], -1),  # (A, C, 2)
+        np.stack([left, right, brake], -1)[:, None, :].repeat(C, 1),  # (A, C, 3)
+        np.stack([agree, disagree], -1),  # (A, C, 2)
+    ], axis=-1)
+    feats = np.concatenate([np.broadcast_to(per_agent[:, None], (A, C, per_agent.shape[1])), per_cont,
+                            np.broadcast_to(leader[:, None], (A, C, 4))], axis=-1)
+    feats = np.where(valid[..., None], feats, 0.0).astype(np.float32)
+    assert feats.shape[-1] == FEATURES, (feats.shape, FEATURES)
+    return feats, valid, lateral
+
+
+class RoadHead(nn.Module):
+    """The per-(agent, continuation) MLP of the module docstring."""
+
+    def __init__(self, cfg: RoadHeadConfig = RoadHeadConfig()) -> None:
+        super().__init__()
+        self.cfg = cfg
+        layers, width = [], cfg.features
+        for _ in range(cfg.layers):
+            layers += [nn.Linear(width, cfg.hidden), nn.ReLU()]
+            width = cfg.hidden
+        self.body = nn.Sequential(*layers)
+        self.out = nn.Linear(width, 2 * cfg.pred_len + 1)
+        nn.init.zeros_(self.out.weight)
+        nn.init.zeros_(self.out.bias)
+
+    def forward(self, feats: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """(A, C, F) -> speed changes (A, C, T) m/s, lateral changes (A, C, T) m, logits (A, C)."""
+        y = self.out(self.body(feats))  # (A, C, 2T + 1)
+        T = self.cfg.pred_len
+        return y[..., :T] * 2.0, y[..., T : 2 * T], y[..., 2 * T]
+
+
+def mode_paths(obs: torch.Tensor, paths: torch.Tensor, lateral: torch.Tensor, dv: torch.Tensor,
+               dlat: torch.Tensor) -> torch.Tensor:
+    """Each mode's positions (A, C, T, 2), differentiable in ``dv`` and ``dlat``.
+
+    Args:
+        obs: (A, 8, 2) observed positions; paths: (A, C, P, 2) (finite: invalid ones zero-filled);
+        lateral: (A, C) offsets from each path's start; dv, dlat: (A, C, T) head outputs.
+    """
+    A, C, P, _ = paths.shape
+    T = dv.shape[-1]
+    step = obs[:, -1] - obs[:, -2]  # (A, 2)
+    v0 = torch.sqrt((step * step).sum(-1) + 1e-12) / TICK_SECONDS  # (A,) m/s
+    first = paths[:, :, 1] - paths[:, :, 0]
+    t0 = first / torch.sqrt((first * first).sum(-1, keepdim=True) + 1e-12)  # (A, C, 2)
+    off = obs[:, None, -1] - paths[:, :, 0]  # (A, C, 2)
+    ahead = torch.clamp((off * t0).sum(-1), min=0.0)  # (A, C)
+    progress = torch.cumsum(torch.relu(v0[:, None, None] + dv) * TICK_SECONDS, dim=-1)  # (A, C, T)
+    s = ahead[..., None] + progress  # (A, C, T) metres along the path
+    u = s / PATH_SPACING_M
+    k = torch.clamp(torch.floor(u).long(), max=P - 2)  # (A, C, T)
+    f = (u - k)[..., None]
+    flat = paths.reshape(A * C, P, 2)
+    kk = k.reshape(A * C, T)
+    rows = torch.arange(A * C)[:, None]
+    a = flat[rows, kk].reshape(A, C, T, 2)
+    b = flat[rows, kk + 1].reshape(A, C, T, 2)
+    seg = b - a
+    tangent = seg / torch.sqrt((seg * seg).sum(-1, keepdim=True) + 1e-12)
+    normal = torch.stack([-tangent[..., 1], tangent[..., 0]], dim=-1)
+    return a + f * seg + (lateral[..., None] + dlat)[..., None] * normal
+
+
+@dataclass(frozen=True)
+class RoadModes:
+    """The road head's modes for A agents (metres, the frame of the inputs).
+
+    Attributes:
+        paths: (A, C, T, 2) each mode's positions; prob: (A, C) mode probabilities (0 for absent
+        continuations); on_road: (A,) agents the head predicts (a lane ahead known)."""
+
+    paths: np.ndarray
+    prob: np.ndarray
+    on_road: np.ndarray
+
+    @property
+    def best(self) -> np.ndarray:
+        """(A,) index of each agent's most likely mode."""
+        return self.prob.argmax(1)
+
+    def mean(self) -> np.ndarray:
+        """(A, T, 2) the most likely mode's path."""
+        return self.paths[np.arange(len(self.paths)), self.best]
+
+    def mixture_mean(self) -> np.ndarray:
+        """(A, T, 2) the probability-weighted mean of the modes."""
+        return (self.prob[:, :, None, None] * self.paths).sum(1)
+
+
+def predict_modes(head: RoadHead, obs: np.ndarray, class_id: np.ndarray, road: RoadContext) -> RoadModes:
+    """The road head on live arrays (no grad); agents without a lane get zero probabilities."""
+    feats, valid, lateral = road_features(obs, class_id, road)
+    paths = np.where(valid[..., None, None], road.paths.astype(np.float64), 0.0)
+    with torch.no_grad():
+        dv, dlat, logit = head(torch.from_numpy(feats))
+        logit = logit.masked_fill(~torch.from_numpy(valid), float("-inf"))
+        on = torch.from_numpy(valid.any(1))
+        prob = torch.where(on[:, None], torch.softmax(torch.where(on[:, None], logit, torch.zeros_like(logit)), dim=1),
+                           torch.zeros_like(logit))
+        pts = mode_paths(torch.from_numpy(np.asarray(obs, np.float64)), torch.from_numpy(paths),
+                         torch.from_numpy(lateral), dv.double(), dlat.double())
+    return RoadModes(paths=pts.numpy(), prob=prob.double().numpy(), on_road=valid.any(1))
+
+
+def mode_of_samples(prob: np.ndarray, k: int) -> np.ndarray:
+    """(k, A) the mode each of the k samples takes: stratified over each agent's mode probabilities
+    (sample j takes the mode whose cumulative probability first exceeds (j + 0.5) / k), so the
+    share of samples per mode follows the probabilities as closely as k allows."""
+    cum = np.cumsum(prob, axis=1)  # (A, C)
+    q = (np.arange(k) + 0.5) / k  # (k,)
+    mode = (q[:, None, None] > cum[None, :, :]).sum(-1)  # (k, A)
+    return np.minimum(mode, prob.shape[1] - 1)

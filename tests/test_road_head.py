@@ -1,0 +1,145 @@
+"""The road head: features, mode paths, sampling over modes, checkpoint round trip, the predictor."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+
+from sfem_sumo.nets.road_head import (FEATURES, RoadHead, RoadHeadConfig, RoadModes, mode_of_samples, mode_paths,
+                                      predict_modes, road_features)
+from sfem_sumo.road_baselines import lane_following_cv
+from sfem_sumo.sim.road import MAX_CONTINUATIONS, PATH_POINTS, PATH_SPACING_M, RoadContext
+
+
+def _road(n: int = 3, seed: int = 0) -> tuple[np.ndarray, RoadContext]:
+    """n agents driving east at various speeds; continuation 0 straight east, 1 a left bend."""
+    rng = np.random.default_rng(seed)
+    speed = rng.uniform(0.5, 5.0, n)  # metres per tick
+    obs = np.stack([np.stack([np.arange(-7, 1) * v, np.full(8, rng.uniform(-0.5, 0.5))], -1) for v in speed])
+    road = RoadContext.empty(n)
+    s = np.arange(PATH_POINTS) * PATH_SPACING_M
+    straight = np.stack([s, 0 * s], -1)
+    bend = np.where(s[:, None] <= 20, straight, np.stack([np.full_like(s, 20.0), s - 20], -1))
+    road.paths[:, 0] = straight.astype(np.float32)
+    road.paths[:, 1] = bend.astype(np.float32)
+    road.path_count[:] = 2
+    road.path_turn[:, :2] = [0.0, np.pi / 2]
+    road.signal_state[:, :2] = [4, 0]
+    road.blinkers[1::2] = 2  # every second agent blinks left
+    road.speed_limit[:] = 13.9
+    road.stop_distance[:] = 20.0
+    return obs, road
+
+
+def test_features_have_the_declared_size_and_mask_absent_continuations():
+    obs, road = _road()
+    feats, valid, lateral = road_features(obs, np.full(3, 2), road)
+    assert feats.shape == (3, MAX_CONTINUATIONS, FEATURES) and np.isfinite(feats).all()
+    assert valid[:, :2].all() and not valid[:, 2].any() and not feats[:, 2].any()
+    np.testing.assert_allclose(lateral[:, 0], obs[:, -1, 1], atol=1e-6)  # left of an eastward path: +y
+
+
+def test_an_untrained_head_is_lane_following_cv_on_the_straightest_continuation():
+    obs, road = _road()
+    modes = predict_modes(RoadHead(), obs, np.full(3, 2), road)
+    np.testing.assert_allclose(modes.prob[:, :2], 0.5) and np.testing.assert_allclose(modes.prob[:, 2], 0.0)
+    assert (modes.best == 0).all()
+    np.testing.assert_allclose(modes.mean(), lane_following_cv(obs, road, 12), atol=1e-6)
+
+
+def test_mode_paths_follow_a_bend():
+    obs, road = _road(1)
+    obs = np.stack([np.arange(-7, 1) * 2.5, np.zeros(8)], -1)[None]  # 2.5 m per tick = 6.25 m/s
+    dv = torch.zeros(1, MAX_CONTINUATIONS, 12, dtype=torch.float64)
+    pts = mode_paths(torch.from_numpy(obs), torch.from_numpy(np.nan_to_num(road.paths.astype(np.float64))),
+                     torch.zeros(1, MAX_CONTINUATIONS, dtype=torch.float64), dv, dv.clone())
+    np.testing.assert_allclose(pts[0, 1, 11].numpy(), [20.0, 10.0], atol=1e-6)  # 30 m along the bend
+    np.testing.assert_allclose(pts[0, 0, 11].numpy(), [30.0, 0.0], atol=1e-6)
+
+
+def test_samples_take_modes_in_proportion_to_their_probabilities():
+    prob = np.array([[0.7, 0.3, 0.0], [0.0, 0.0, 1.0], [1 / 3, 1 / 3, 1 / 3]])
+    pick = mode_of_samples(prob, 20)
+    assert pick.shape == (20, 3)
+    assert (pick[:, 0] == 0).sum() == 14 and (pick[:, 0] == 1).sum() == 6
+    assert (pick[:, 1] == 2).all()
+    assert sorted(np.bincount(pick[:, 2], minlength=3).tolist()) == [6, 7, 7]
+
+
+def test_road_modes_mean_and_mixture():
+    paths = np.zeros((1, 3, 2, 2))
+    paths[0, 0, :, 0], paths[0, 1, :, 0] = 1.0, 3.0
+    m = RoadModes(paths=paths, prob=np.array([[0.25, 0.75, 0.0]]), on_road=np.array([True]))
+    np.testing.assert_allclose(m.mean()[0, :, 0], 3.0)
+    np.testing.assert_allclose(m.mixture_mean()[0, :, 0], 2.5)
+
+
+@pytest.mark.train
+def test_fitting_reduces_the_error_on_a_learnable_case():
+    """Agents that always take the left bend while blinking left: the head learns it."""
+    from sfem_sumo.train_road import RoadSet, RoadTrainConfig, evaluate, fit
+
+    obs, road = _road(200, seed=1)
+    left = road.blinkers.copy()
+    left[:] = 0
+    left[::2] = 2
+    road = RoadContext(**{**road.__dict__, "blinkers": left.astype(np.int16)})
+    truth_modes = predict_modes(RoadHead(), obs, np.full(200, 2), road).paths  # lane CV along each path
+    truth = np.where((left == 2)[:, None, None], truth_modes[:, 1], truth_modes[:, 0])
+    feats, valid, lateral = road_features(obs, np.full(200, 2), road)
+    s = RoadSet(torch.from_numpy(feats), torch.from_numpy(valid), torch.from_numpy(lateral.astype(np.float32)),
+                torch.from_numpy(obs.astype(np.float32)),
+                torch.from_numpy(np.where(valid[..., None, None], road.paths, 0.0).astype(np.float32)),
+                torch.from_numpy(truth.astype(np.float32)), torch.full((200,), 2))
+    before = evaluate(RoadHead(), s)
+    head, record = fit(s, s, RoadTrainConfig(epochs=10, batch=50, lr=3e-3, hidden=64), say=lambda _: None)
+    after = evaluate(head, s)
+    assert after["ADE"] < 0.5 * before["ADE"], (before, after)
+    assert record["epoch"] >= 1 and record["init_val"]["ADE"] == pytest.approx(before["ADE"])
+
+
+def test_checkpoint_round_trip_and_predictor_uses_the_head(tmp_path):
+    from sfem_sumo.checkpoint import load_checkpoint, with_road_head
+    from sfem_sumo.predict import Predictor
+
+    head = RoadHead(RoadHeadConfig(hidden=16, layers=1))
+    torch.nn.init.normal_(head.out.weight, std=0.05, generator=torch.Generator().manual_seed(0))
+    out = tmp_path / "with_road.pt"
+    with_road_head("model/sfem_gcn_sumo.pt", out, head, {"note": "test"})
+    ckpt = load_checkpoint(out)
+    assert ckpt.road_head is not None and ckpt.info["road_head"] == {"note": "test"}
+    for a, b in zip(head.state_dict().values(), ckpt.road_head.state_dict().values()):
+        assert torch.equal(a, b)
+    p = Predictor.from_checkpoint(out, samples=10)
+    obs, road = _road(3)
+    hist = np.concatenate([obs[:, :1]] * 4 + [obs], axis=1)[:, -p.history_ticks:]
+    plain = Predictor.from_checkpoint(out, samples=10).predict(hist, np.full(3, 2))  # the same draws, no road
+    with_road = p.predict(hist, np.full(3, 2), road=road)
+    modes = predict_modes(ckpt.road_head, hist[:, -8:], np.full(3, 2), road)
+    np.testing.assert_allclose(with_road.mean, modes.mean(), atol=1e-9)
+    np.testing.assert_allclose(with_road.mixture_mean, modes.mixture_mean(), atol=1e-9)
+    assert plain.mixture_mean is None and with_road.samples.shape == plain.samples.shape
+    # each sample sits on its mode with the graph network's spread around it
+    pick = mode_of_samples(modes.prob, 10)
+    shift = modes.paths[np.arange(3)[None, :], pick] - plain.mean[None]
+    np.testing.assert_allclose(with_road.samples, plain.samples + shift.astype(np.float32), atol=1e-4)
+
+
+def test_energy_score_of_stratified_samples_is_biased_and_independent_draws_fix_it():
+    """Issue 29, item 7: for a 2-D standard normal truth distribution and K = 20, the energy score of
+    Sobol-stratified samples comes out lower than its true expectation; independent draws of the
+    same distribution are unbiased (checked by averaging over many agents)."""
+    from sfem_sumo.metrics import energy_scores
+    from sfem_sumo.nets.gaussian import sample_displacements
+
+    A, K = 4000, 20
+    raw = torch.zeros((1, 1, A, 5))  # mu 0, log sigma 0 -> sigma 1, rho 0 (as split_params reads them)
+    g = torch.Generator().manual_seed(0)
+    truth = torch.randn((A, 1, 2), generator=g).numpy().astype(np.float64)
+    strat = sample_displacements(raw, K, g, "sobol")[:, 0].permute(0, 2, 1, 3).numpy()  # (K, A, 1, 2)
+    indep = sample_displacements(raw, K, g, "sobol", independent_draws=True)[:, 0].permute(0, 2, 1, 3).numpy()
+    exact = energy_scores(torch.randn((2000, A, 1, 2), generator=g).numpy()[:200], truth).mean()  # many samples
+    es_strat, es_indep = energy_scores(strat, truth).mean(), energy_scores(indep, truth).mean()
+    assert es_strat < exact - 0.02  # about 4 % low
+    assert abs(es_indep - exact) < 0.015
