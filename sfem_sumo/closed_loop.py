@@ -24,17 +24,22 @@ import sys
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from sfem_sumo.errors import Terminated, UserError
-from sfem_sumo.run_folder import RunWriter, StopSignals, prepare_out, write_columns, write_json
-from sfem_sumo.safety.control import ControlConfig
-from sfem_sumo.scoring import HORIZON, METRICS, FinalBlock, OnlineScorer, PendingPredictions  # noqa: F401 - re-exported
+from sfem_sumo.pipeline.engine import PipelinedEngine, SerialEngine, TickOutcome
+from sfem_sumo.pipeline.interfaces import PredictionModel, RunPlugin, SimObserver, SimulatorSide
 from sfem_sumo.road_baselines import ROAD_BASELINE_KINDS, ROAD_BASELINES, road_baseline_paths
+from sfem_sumo.run_folder import RunWriter, StopSignals, prepare_out, write_columns, write_json
+from sfem_sumo.scoring import HORIZON, METRICS, FinalBlock, OnlineScorer, PendingPredictions  # noqa: F401 - re-exported
 from sfem_sumo.sim.history import HistoryBuffer
 from sfem_sumo.sim.snapshot import Snapshot
 from sfem_sumo.stages import StageClock, StageStats
+
+if TYPE_CHECKING:
+    from sfem_sumo.safety.control import ControlConfig
 
 __all__ = ["ClosedLoop", "GuiView", "OnlineScorer", "RunConfig", "RunWriter", "prepare_out", "run_closed_loop"]
 
@@ -108,7 +113,7 @@ class ClosedLoop:
         self.history = HistoryBuffer(max(predictor.history_ticks, 8))
         self.scorer = OnlineScorer(
             predictor.horizon, predictor.valid_steps, model_samples=predictor.samples > 0, cv_samples=cv_noise is not None,
-            compiled=getattr(predictor, "compiled", True), baselines=ROAD_BASELINES,
+            compiled=predictor.compiled, baselines=ROAD_BASELINES,
         )
         self.ticks: list[dict] = []
         self._unwritten: list[FinalBlock] = []  # final blocks of the current tick, not written yet
@@ -141,8 +146,8 @@ class ClosedLoop:
         A = len(hist)
         clock.mark("history")
         hist_road = snap.road.take(np.searchsorted(snap.track_ids, hist.track_ids)) if snap.road is not None else None
-        pred = self.predictor.predict(hist.xy, hist.class_id)
-        predictor_clock = getattr(self.predictor, "stage_clock", None)
+        pred = self.predictor.predict(hist.xy, hist.class_id, road=hist_road)
+        predictor_clock = self.predictor.stage_clock
         predictor_stages = predictor_clock.take() if predictor_clock is not None else {}
         if predictor_stages:  # the predictor timed its own stages
             clock.start()
@@ -301,20 +306,11 @@ class RunConfig:
     commit_ticks: int = 50  # ticks between two commits of the run folder (parts + metrics.json)
     conflicts: bool = False  # score predicted conflicts (sfem_sumo.safety; "conflicts" in metrics.json)
     careless: float = 0.0  # share of careless drivers (sfem_sumo.safety.control.Careless)
-    control: ControlConfig = field(default_factory=ControlConfig)  # prediction-aware control (policy "none": off)
+    control: ControlConfig | None = None  # prediction-aware control (sfem_sumo.safety.control; None or policy "none": off)
     warning_hold: int = 0  # ticks a pair's conflict warning stays on (sfem_sumo.safety.scoring.WarningConfig.hold_ticks)
     warning_confirm: int = 1  # consecutive ticks before a pair's warning sounds (WarningConfig.confirm_ticks)
     safety_outputs: bool = False  # SSM device and junction collision checks into <out>/sumo/
-
-
-def _safety_args(cfg: RunConfig, out: Path) -> tuple[str, ...]:
-    """SUMO options of :attr:`RunConfig.safety_outputs` (SSM, collision checks), else none."""
-    if not cfg.safety_outputs:
-        return ()
-    from sfem_sumo.safety.control import sumo_safety_args
-
-    (out / "sumo").mkdir(parents=True, exist_ok=True)
-    return sumo_safety_args(out / "sumo")
+    workers: int = 1  # processes: 1 serial, 2 SUMO and the prediction side side by side (the CLI's default where two cores exist)
 
 
 def default_checkpoint() -> Path:
@@ -389,61 +385,171 @@ def _write_report(out: Path) -> Path | None:
         return None
 
 
+# ============================================================================ the prediction side
+
+
+@dataclass(frozen=True)
+class PredictionSpec:
+    """What the prediction side of a run is made of; pickled into the prediction process when
+    there is one (:class:`~sfem_sumo.pipeline.engine.PipelinedEngine`)."""
+
+    out: str
+    predictor: PredictionModel
+    region: tuple[float, float, float, float] | None = None
+    cv_noise: tuple[float, float] | None = None
+    seed: int = 0
+    plugins: tuple[RunPlugin, ...] = ()
+    feedback: bool = False  # ship the tick observers' feedback (a SimObserver acts on it)
+    keep_result: bool = False  # keep each tick's TickResult in the outcome (the GUI; this process only)
+    own_process: bool = False  # the prediction side is a process of its own: its own log handler and threads
+    threads: int = 1
+
+    def build(self) -> PredictionSide:
+        return PredictionSide(self)
+
+
+class PredictionSide:
+    """History, scenes, model, sampling, scoring, tick observers and the run folder's rows of a
+    run (:class:`~sfem_sumo.pipeline.engine.PredictionStage`), in whichever process runs them."""
+
+    def __init__(self, spec: PredictionSpec):
+        self.spec = spec
+        self.out = Path(spec.out)
+        if spec.own_process:
+            import torch
+
+            torch.set_num_threads(max(1, int(spec.threads)))
+            _log_to(self.out / "run.log")
+        self.writer = RunWriter(self.out)
+        self.loop = ClosedLoop(spec.predictor, self.writer, spec.region, spec.cv_noise, spec.seed)
+        #: (plugin index, its tick observer): the feedback of each goes to that plugin's simulator side
+        self.plugin_observers = [(i, o) for i, p in enumerate(spec.plugins) if (o := p.tick_observer()) is not None]
+        self.loop.observers.extend(o for _, o in self.plugin_observers)
+        self.last_time: float | None = None  # simulation time of the last tick processed
+
+    def start(self) -> dict:
+        predictor = self.loop.predictor
+        logger.info("kernels ready in %.1f s", predictor.warm_up())  # compiled before the first tick
+        for plugin in self.spec.plugins:
+            plugin.warm_up()
+        return {"units": predictor.data.units, "units_note": predictor.units_note, "graph_note": predictor.graph_note,
+                "model_time_step": float(predictor.data.time_step), "sampling": predictor.sampling}
+
+    def tick(self, snap: Snapshot, stages: dict[str, float]) -> TickOutcome:
+        result = self.loop.process(snap, stages)
+        self.last_time = float(snap.time)
+        feedback = {i: o.feedback() for i, o in self.plugin_observers} if self.spec.feedback else None
+        return TickOutcome(snap.tick, float(snap.time), result.n_agents, result.n_predicted, result.latency_ms,
+                           feedback, result if self.spec.keep_result else None)
+
+    def part(self) -> dict:
+        """The prediction side's part of ``metrics.json``."""
+        return {"metrics": self.loop.metrics(), "ticks": self.loop.ticks, "last_time": self.last_time,
+                "finished": self.writer.finished}
+
+    def commit(self, run: dict) -> None:
+        t_commit = time.perf_counter()
+        # parts, state and metrics.json (the same counts as the parts) written on the writer's
+        # helper thread, in that order, while the next ticks run
+        self.writer.commit(metrics_document(run, self.part()), self.loop.scorer.pending, metrics_path=self.out / "metrics.json")
+        self.loop.stages.add_to_last("commit", (time.perf_counter() - t_commit) * 1000.0)
+
+    def finish(self, run: dict) -> dict:
+        """Pending predictions become unscored rows, the folder is closed (parts merged), the
+        tick observers' tables written; returns :meth:`part`."""
+        self.loop.finish()
+        t_close = time.perf_counter()
+        # the final state goes with the last part: a stop during the merge leaves a folder that
+        # `sfem-sumo report` completes
+        self.writer.close(metrics_document(run, self.part()), metrics_path=self.out / "metrics.json")
+        logger.info("run folder finished in %.1f s", time.perf_counter() - t_close)
+        for observer in self.loop.observers:
+            for name, columns in observer.tables().items():
+                try:
+                    write_columns(self.out / name, columns)
+                except UserError as exc:  # the run's other files are written; say what is missing
+                    logger.error("%s", exc)
+        return self.part()
+
+
+def _log_to(path: Path) -> logging.Handler:
+    """``sfem_sumo``'s log (INFO and up) appended to ``path``; returns the handler."""
+    handler = logging.FileHandler(path, encoding="utf-8")
+    handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(name)s: %(message)s"))
+    root = logging.getLogger("sfem_sumo")
+    root.addHandler(handler)
+    root.setLevel(logging.INFO)
+    return handler
+
+
+# ============================================================================ metrics.json
+
+
+#: keys of ``metrics.json`` from the main process, before and after the prediction side's
+_HEAD = ("status", "scenario", "scenario_path", "net_file", "checkpoint", "units", "units_note", "graph_note",
+         "model_time_step", "samples", "sampling", "radius", "max_scene", "region")
+_MIDDLE = ("duration_requested", "begin", "sumo_version", "backend", "workers", "control_latency_ticks")
+_TAIL = ("teleports", "skipped_by_vclass", "skipped", "sumo_outputs")
+
+
+def metrics_document(run: dict, part: dict | None) -> dict:
+    """``metrics.json``: the main process's part ``run`` (:meth:`_RunState.run_part`) and the
+    prediction side's ``part`` (:meth:`PredictionSide.part`; ``None`` before it exists)."""
+    part = part or {"metrics": {}, "ticks": [], "last_time": None}
+    last, begin, wall = part["last_time"], run["begin"], run["wall_seconds"]
+    duration = float(last) - float(begin) if last is not None and begin is not None else 0.0
+    doc = ({k: run[k] for k in _HEAD} | {"duration": duration} | {k: run[k] for k in _MIDDLE}
+           | {"wall_seconds": wall, "real_time_factor": (duration / wall) if wall > 0 and duration > 0 else None}
+           | part["metrics"] | {k: run[k] for k in _TAIL} | {"ticks": part["ticks"]})
+    for key, block in run["patches"].items():  # the simulator side's observers (e.g. the control's summary)
+        doc[key] = (doc[key] | block) if isinstance(doc.get(key), dict) and isinstance(block, dict) else block
+    return doc
+
+
 @dataclass
 class _RunState:
-    """What ``metrics.json`` says about a run, as it goes (see :func:`run_closed_loop`)."""
+    """What the main process knows of a run, as it goes (see :func:`run_closed_loop`)."""
 
     cfg: RunConfig
     status: str = "error: did not start"
-    predictor: object = None
-    sim: object = None
-    loop: ClosedLoop | None = None
+    sim: SimulatorSide | None = None
+    facts: dict = field(default_factory=dict)  # the predictor's (PredictionSide.start)
+    observers: list[tuple[int, SimObserver]] = field(default_factory=list)  # (plugin index, its simulator side)
+    workers: int | None = None
+    latency_ticks: int | None = None
     begin: float | None = None
-    sim_seconds: float = 0.0
     started: float = field(default_factory=time.perf_counter)
     scenario: tuple[str, str | None] = ("", None)
 
-    def doc(self) -> dict:
-        cfg, predictor, sim, loop = self.cfg, self.predictor, self.sim, self.loop
-        wall = time.perf_counter() - self.started
-        metrics = loop.metrics() if loop is not None else {}
+    def run_part(self) -> dict:
+        cfg, sim = self.cfg, self.sim
         try:
             from sfem_sumo.sim import sumo_version
 
             version = sumo_version()
         except Exception:
             version = "unknown"
-        plan = getattr(sim, "output_plan", None)
+        plan = sim.output_plan if sim is not None else None
+        patches: dict = {}
+        for _, observer in self.observers:
+            for key, block in observer.metrics().items():
+                patches[key] = (patches.get(key) or {}) | block if isinstance(block, dict) else block
         return {
-            "status": self.status,
-            "scenario": self.scenario[0],
-            "scenario_path": str(Path(cfg.scenario).resolve()),
-            "net_file": self.scenario[1],
-            "checkpoint": str(cfg.checkpoint),
-            "units": None if predictor is None else predictor.data.units,
-            "units_note": None if predictor is None else predictor.units_note,
-            "graph_note": getattr(predictor, "graph_note", None),
-            "model_time_step": None if predictor is None else float(predictor.data.time_step),
-            "samples": cfg.samples,
-            "sampling": getattr(predictor, "sampling", cfg.sampling),
-            "radius": cfg.radius,
-            "max_scene": cfg.max_scene,
-            "region": cfg.region,
-            "duration": self.sim_seconds,
-            "duration_requested": cfg.duration,
-            "begin": self.begin,
-            "sumo_version": version,
-            "backend": cfg.backend,
-            "wall_seconds": wall,
-            "real_time_factor": (self.sim_seconds / wall) if wall > 0 and self.sim_seconds > 0 else None,
-            **metrics,
-            "teleports": getattr(sim, "teleport_count", None),
-            "skipped_by_vclass": sim.skipped_by_vclass if sim is not None and hasattr(sim, "skipped_by_vclass") else {},
+            "status": self.status, "scenario": self.scenario[0], "scenario_path": str(Path(cfg.scenario).resolve()),
+            "net_file": self.scenario[1], "checkpoint": str(cfg.checkpoint),
+            "units": self.facts.get("units"), "units_note": self.facts.get("units_note"),
+            "graph_note": self.facts.get("graph_note"), "model_time_step": self.facts.get("model_time_step"),
+            "samples": cfg.samples, "sampling": self.facts.get("sampling") or cfg.sampling, "radius": cfg.radius,
+            "max_scene": cfg.max_scene, "region": cfg.region, "duration_requested": cfg.duration, "begin": self.begin,
+            "sumo_version": version, "backend": cfg.backend, "workers": self.workers,
+            "control_latency_ticks": self.latency_ticks, "wall_seconds": time.perf_counter() - self.started,
+            "teleports": sim.teleport_count if sim is not None else None,
+            "skipped_by_vclass": sim.skipped_by_vclass if sim is not None else {},
             # what was left out, and why (vClasses without a class id; SUMO outputs moved)
-            "skipped": getattr(sim, "skipped", []) if sim is not None else [],
+            "skipped": sim.skipped if sim is not None else [],
             "sumo_outputs": [{"what": w, "scenario_name": o, "written_to": d} for w, o, d in plan.redirected]
             if plan is not None else [],
-            "ticks": loop.ticks if loop is not None else [],
+            "patches": patches,
         }
 
 
@@ -457,126 +563,191 @@ def _scenario_names(scenario: str) -> tuple[str, str | None]:
         return Path(scenario).name, None
 
 
-def _write_observer_tables(out: Path, observers) -> None:
-    """Each observer's ``tables()`` (file name -> columns), if it has any, into the run folder."""
-    for observer in observers:
-        for name, columns in (observer.tables() if hasattr(observer, "tables") else {}).items():
-            try:
-                write_columns(out / name, columns)
-            except UserError as exc:  # the run's other files are written; say what is missing
-                logger.error("%s", exc)
+# ============================================================================ the run
 
 
-def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
-    """Run SUMO with live prediction and write the run folder ``cfg.out``; returns metrics.
+def resolve_workers(cfg: RunConfig) -> int:
+    """Processes of a run: ``cfg.workers`` (1 or 2; ``sfem-sumo run``'s default is
+    :func:`~sfem_sumo.pipeline.engine.default_workers`), but 1 with ``--gui`` (it draws each
+    tick's prediction before the next step)."""
+    return 1 if cfg.gui else max(1, min(2, int(cfg.workers)))
 
-    ``simulator`` / ``predictor`` may be given (tests: fakes); by default they are built from
-    ``cfg``. The folder is written as :mod:`sfem_sumo.run_folder` describes: parts committed every
-    ``cfg.commit_ticks`` ticks with ``metrics.json`` refreshed (``status: running``), SIGINT and
-    SIGTERM stopping at a tick boundary, the outputs completed in a ``finally``: a SUMO error
-    (:class:`UserError`), Ctrl-C (``KeyboardInterrupt``) or SIGTERM (:class:`Terminated`) is
-    re-raised after leaving valid files with ``status`` saying so. The output folder must be
-    prepared (:func:`prepare_out`).
-    """
-    import torch
 
-    from sfem_sumo.predict import Predictor
-    from sfem_sumo.sim import SimConfig, Simulator
+def _progress_bar(cfg: RunConfig, total):
+    from tqdm import tqdm
 
-    out = Path(cfg.out)
-    threads_before = torch.get_num_threads()
-    torch.set_num_threads(max(1, int(cfg.threads)))
-    handler = logging.FileHandler(out / "run.log", encoding="utf-8")
-    handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(name)s: %(message)s"))
-    root = logging.getLogger("sfem_sumo")
-    root.addHandler(handler)
-    old_level = root.level
-    root.setLevel(logging.INFO)
-    writer = None
-    state = _RunState(cfg, predictor=predictor, sim=simulator, scenario=_scenario_names(cfg.scenario))
-    tick_results = 0
-    bar = None
-    gui = None
-    stop = StopSignals()
-    try:
-        stop.__enter__()
-        logger.info("run %s", json.dumps(asdict(cfg), default=str))
-        write_json(out / "config.json", asdict(cfg) | {"created": time.strftime("%Y-%m-%dT%H:%M:%S%z")})
-        if state.predictor is None:
-            state.predictor = Predictor.from_checkpoint(
-                cfg.checkpoint, samples=cfg.samples, radius=cfg.radius, max_scene=cfg.max_scene, seed=cfg.seed,
-                sampling=cfg.sampling,
-            )
-        predictor = state.predictor
-        if hasattr(predictor, "warm_up"):  # kernels compiled before the first tick, not inside it
-            logger.info("kernels ready in %.1f s", predictor.warm_up())
-        logger.info("units: %s", predictor.units_note)
-        if getattr(predictor, "graph_note", None):
-            logger.info("graphs: %s", predictor.graph_note)
-        if state.sim is None:
-            state.sim = Simulator(SimConfig(cfg.scenario, backend=cfg.backend, gui=cfg.gui, seed=cfg.seed,
-                                            extra_args=tuple(cfg.sumo_args) + _safety_args(cfg, out), output_dir=out / "sumo",
-                                            road_context=True))
-        sim = state.sim
-        writer = RunWriter(out)
-        state.loop = loop = ClosedLoop(predictor, writer, cfg.region, cfg.cv_noise, cfg.seed)
-        if not sim.running:
-            sim.start()
-        if cfg.conflicts:
-            from sfem_sumo.safety.conflicts import warm_up as warm_up_detector
-            from sfem_sumo.safety.control import monitor_for_run
+    return tqdm(total=total, unit="sim s", disable=cfg.quiet, dynamic_ncols=True, bar_format=(
+        "{l_bar}{bar}| {n:.1f}/{total:.1f} s simulated [{elapsed}<{remaining}{postfix}]" if total
+        else "{n:.1f} s simulated [{elapsed}{postfix}]"))
 
-            loop.observers.append(monitor_for_run(sim, cfg.careless, cfg.control, cfg.seed, cfg.warning_hold, cfg.warning_confirm))
-            warm_up_detector()
-        info = getattr(sim, "info", None)
+
+class _Ticks:
+    """The tick loop of the main process: step SUMO, hand each snapshot to the engine, act on
+    what comes back, commit every ``cfg.commit_ticks`` ticks."""
+
+    def __init__(self, cfg: RunConfig, state: _RunState, engine, stop: StopSignals):
+        self.cfg, self.state, self.engine, self.stop = cfg, state, engine, stop
+        self.bar = None
+        self.gui: GuiView | None = None
+        self.done = 0  # ticks whose outcome came back
+        self._carry_ms = 0.0  # the simulator side's observers since the last tick sent
+
+    def run(self, sim: SimulatorSide) -> None:
+        cfg, state = self.cfg, self.state
         state.begin = begin = float(sim.time)
         end = None if cfg.duration is None else begin + float(cfg.duration)
-        if end is None and info is not None and info.end is not None:
-            total = info.end - begin
-        else:
-            total = cfg.duration
+        total = sim.info.end - begin if end is None and sim.info is not None and sim.info.end is not None else cfg.duration
+        self.total = total
         if cfg.gui:
-            gui = GuiView(sim, cfg.max_gui_agents)
-        from tqdm import tqdm
-
-        bar = tqdm(total=total, unit="sim s", disable=cfg.quiet, dynamic_ncols=True, bar_format=(
-            "{l_bar}{bar}| {n:.1f}/{total:.1f} s simulated [{elapsed}<{remaining}{postfix}]" if total
-            else "{n:.1f} s simulated [{elapsed}{postfix}]"))
+            self.gui = GuiView(sim, cfg.max_gui_agents)
+        self.bar = _progress_bar(cfg, total)
         state.status = "running"
-        state.started = started = time.perf_counter()
+        state.started = time.perf_counter()
+        sent = 0
         while True:
-            stop.check()  # SIGINT / SIGTERM: stop here, between two ticks
+            self.stop.check()  # SIGINT / SIGTERM: stop here, between two ticks
             if end is not None and sim.time >= end - 1e-6:
                 break
             if sim.is_over:
                 break
             snap = sim.step()
-            sim_clock = getattr(sim, "stage_clock", None)
-            result = loop.process(snap, sim_clock.take() if sim_clock is not None else None)
-            tick_results += 1
-            state.sim_seconds = sim_seconds = float(snap.time) - begin
-            if gui is not None:
-                gui.draw(result)
-            if tick_results % max(1, int(cfg.commit_ticks)) == 0:  # a consistent point: between ticks
-                t_commit = time.perf_counter()
-                doc = state.doc()
-                # parts, state and metrics.json (the same counts as the parts) written on the
-                # writer's helper thread, in that order, while the next ticks run
-                writer.commit(doc, loop.scorer.pending, metrics_path=out / "metrics.json")
-                loop.stages.add_to_last("commit", (time.perf_counter() - t_commit) * 1000.0)
-            if bar is not None and not cfg.quiet:
+            stages = sim.stage_clock.take() if sim.stage_clock is not None else {}
+            t0 = time.perf_counter()
+            for _, observer in state.observers:
+                observer.on_snapshot(snap)
+            if state.observers:
+                stages["observers"] = stages.get("observers", 0.0) + self._carry_ms + (time.perf_counter() - t0) * 1000.0
+                self._carry_ms = 0.0
+            self._handle(self.engine.submit(snap, stages))
+            sent += 1
+            if sent % max(1, int(cfg.commit_ticks)) == 0:  # a consistent point: between ticks
+                self.engine.commit(state.run_part())
+        self._handle(self.engine.drain())
+
+    def _handle(self, outcomes) -> None:
+        cfg, state = self.cfg, self.state
+        for outcome in outcomes:
+            self.done += 1
+            t0 = time.perf_counter()
+            if outcome.feedback is not None:
+                for i, observer in state.observers:
+                    if i in outcome.feedback:
+                        observer.on_feedback(outcome.feedback[i])
+            self._carry_ms += (time.perf_counter() - t0) * 1000.0
+            if self.gui is not None and outcome.result is not None:
+                self.gui.draw(outcome.result)
+            sim_seconds = outcome.time - state.begin
+            if not cfg.quiet:
                 # Set n to the clamped target rather than accumulating rounded increments: float sums
                 # drift a hair past total and tqdm then warns "clamping frac to range [0, 1]".
-                target = min(sim_seconds, total) if total else sim_seconds
-                if target > bar.n:
-                    bar.n = target
-                    bar.update(0)
-                if tick_results % 10 == 1:
-                    wall = time.perf_counter() - started
-                    bar.set_postfix(agents=result.n_agents, rtf=f"{sim_seconds / wall:.0f}x" if wall > 0 else "-", refresh=False)
-            if tick_results % 250 == 0:
-                logger.info("t=%.1f s agents=%d predicted=%d latency=%.2f ms", snap.time, result.n_agents,
-                            result.n_predicted, result.latency_ms)
+                target = min(sim_seconds, self.total) if self.total else sim_seconds
+                if target > self.bar.n:
+                    self.bar.n = target
+                    self.bar.update(0)
+                if self.done % 10 == 1:
+                    wall = time.perf_counter() - state.started
+                    self.bar.set_postfix(agents=outcome.n_agents, rtf=f"{sim_seconds / wall:.0f}x" if wall > 0 else "-",
+                                         refresh=False)
+            if self.done % 250 == 0:
+                logger.info("t=%.1f s agents=%d predicted=%d latency=%.2f ms", outcome.time, outcome.n_agents,
+                            outcome.n_predicted, outcome.latency_ms)
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+        if self.gui is not None:
+            try:
+                self.gui.clear()
+            except Exception:  # the GUI may be gone already
+                pass
+
+
+def _build_predictor(cfg: RunConfig) -> PredictionModel:
+    from sfem_sumo.predict import Predictor
+
+    return Predictor.from_checkpoint(cfg.checkpoint, samples=cfg.samples, radius=cfg.radius, max_scene=cfg.max_scene,
+                                     seed=cfg.seed, sampling=cfg.sampling)
+
+
+def _build_simulator(cfg: RunConfig, out: Path, plugins: tuple[RunPlugin, ...]) -> SimulatorSide:
+    from sfem_sumo.sim import SimConfig, Simulator
+
+    extra = tuple(cfg.sumo_args) + tuple(a for p in plugins for a in p.sumo_args(out))
+    return Simulator(SimConfig(cfg.scenario, backend=cfg.backend, gui=cfg.gui, seed=cfg.seed, extra_args=extra,
+                               output_dir=out / "sumo", road_context=True))
+
+
+def _completed_by_recovery(out: Path, status: str) -> dict | None:
+    """After the prediction process died: the folder completed from its last commit (as
+    ``sfem-sumo report`` would), ``status`` saying what happened; ``None`` if there is no commit."""
+    from sfem_sumo.run_folder import recover
+
+    try:
+        doc = recover(out, force=True)
+    except UserError as exc:
+        logger.error("%s", exc)
+        return None
+    return doc | {"status": status}
+
+
+def run_closed_loop(cfg: RunConfig, simulator: SimulatorSide | None = None, predictor: PredictionModel | None = None,
+                    plugins: tuple[RunPlugin, ...] = ()) -> dict:
+    """Run SUMO with live prediction and write the run folder ``cfg.out``; returns metrics.
+
+    ``simulator`` / ``predictor`` may be given (tests: fakes); by default they are built from
+    ``cfg``. ``plugins`` add optional features on both sides (:class:`RunPlugin`; the safety
+    layer, :mod:`sfem_sumo.safety.cli`). With two processes (:func:`resolve_workers`) the
+    prediction side runs in the second one and SUMO steps ahead of it
+    (:mod:`sfem_sumo.pipeline.engine`); the results are the same as with one, bit for bit,
+    except that feedback to SUMO (``--control``) acts one tick later.
+
+    The folder is written as :mod:`sfem_sumo.run_folder` describes: parts committed every
+    ``cfg.commit_ticks`` ticks with ``metrics.json`` refreshed (``status: running``), SIGINT and
+    SIGTERM stopping at a tick boundary, the outputs completed in a ``finally``: a SUMO error
+    (:class:`UserError`), Ctrl-C (``KeyboardInterrupt``) or SIGTERM (:class:`Terminated`) is
+    re-raised after leaving valid files with ``status`` saying so; the plugins' simulator-side
+    ``finish`` runs after SUMO has closed and before ``metrics.json`` and the report are written.
+    The output folder must be prepared (:func:`prepare_out`).
+    """
+    import torch
+
+    if cfg.conflicts and not plugins:
+        raise ValueError("cfg.conflicts needs the safety plugin: run through sfem_sumo.safety.cli.run_one")
+    out = Path(cfg.out)
+    threads_before = torch.get_num_threads()
+    torch.set_num_threads(max(1, int(cfg.threads)))
+    root = logging.getLogger("sfem_sumo")
+    old_level = root.level
+    handler = _log_to(out / "run.log")
+    state = _RunState(cfg, sim=simulator, scenario=_scenario_names(cfg.scenario))
+    engine = None
+    ticks = None
+    part = None
+    stop = StopSignals()
+    try:
+        stop.__enter__()
+        logger.info("run %s", json.dumps(asdict(cfg), default=str))
+        write_json(out / "config.json", asdict(cfg) | {"created": time.strftime("%Y-%m-%dT%H:%M:%S%z")})
+        predictor = predictor if predictor is not None else _build_predictor(cfg)
+        if state.sim is None:
+            state.sim = _build_simulator(cfg, out, plugins)
+        sim = state.sim
+        state.workers = workers = resolve_workers(cfg)
+        feedback = any(p.acts for p in plugins)
+        spec = PredictionSpec(str(out), predictor, cfg.region, cfg.cv_noise, cfg.seed, tuple(plugins), feedback,
+                              keep_result=cfg.gui, own_process=workers > 1, threads=cfg.threads)
+        engine = PipelinedEngine(spec, feedback=feedback) if workers > 1 else SerialEngine(spec)
+        state.latency_ticks = engine.latency_ticks if feedback else None
+        engine.start()  # a second process builds and warms up the prediction side while SUMO starts
+        if not sim.running:
+            sim.start()
+        state.observers = [(i, o) for i, p in enumerate(plugins) if (o := p.sim_observer(sim)) is not None]
+        state.facts = engine.ready()
+        logger.info("units: %s; %d process%s", state.facts["units_note"], workers, "es" if workers > 1 else "")
+        if state.facts["graph_note"]:
+            logger.info("graphs: %s", state.facts["graph_note"])
+        ticks = _Ticks(cfg, state, engine, stop)
+        ticks.run(sim)
         state.status = "completed"
     except Terminated as exc:  # SIGTERM, SIGHUP, SIGQUIT
         state.status = f"interrupted ({exc.signal_name})"
@@ -595,48 +766,50 @@ def run_closed_loop(cfg: RunConfig, simulator=None, predictor=None) -> dict:
         logger.exception("run failed")
         raise
     finally:
+        finishing_failed = False  # the folder's parts were not merged (a second signal, a full disk): no report
         try:
-            if bar is not None:
-                bar.close()
-            if gui is not None:
-                try:
-                    gui.clear()
-                except Exception:  # the GUI may be gone already
-                    pass
-            if state.loop is not None:
-                state.loop.finish()
-            if writer is not None:
-                t_close = time.perf_counter()
+            if ticks is not None:
+                ticks.close()
+            if engine is not None and engine.started and not engine.dead:
                 _say(cfg, "finishing: the last rows, and the parts merged into predictions.parquet and tracks.parquet ...")
-                # the final state goes with the last part: a stop during the merge leaves a
-                # folder that `sfem-sumo report` completes
+                finishing_failed = True
                 try:
-                    writer.close(state.doc(), metrics_path=out / "metrics.json")
+                    part = engine.finish(state.run_part())
                 except (KeyboardInterrupt, Terminated):  # a second Ctrl-C / SIGTERM while finishing
+                    engine.kill()
                     logger.warning("stopped while finishing the run folder; `sfem-sumo report %s` completes it", out)
                     print(f"stopped while finishing: `sfem-sumo report {out}` completes the run folder",
                           file=sys.stderr, flush=True)
                     raise
-                logger.info("run folder finished in %.1f s", time.perf_counter() - t_close)
-            doc = state.doc()
-            write_json(out / "metrics.json", doc)
-            if state.loop is not None:
-                _write_observer_tables(out, state.loop.observers)
-            for skip in doc.get("skipped", []):
-                logger.info("skipped %d agents of vClass %s: %s", skip["agents"], skip["vclass"], skip["reason"])
-            logger.info("status %s; %s", state.status, json.dumps(doc.get("counts", {})))
+                finishing_failed = bool(part is not None and not part["finished"])
         finally:
             stop.__exit__(None, None, None)
+            if engine is not None:
+                engine.close()
             if state.sim is not None:
                 try:
                     state.sim.close()
                 except Exception:
                     logger.exception("closing SUMO failed")
+            doc = metrics_document(state.run_part(), part)
+            if engine is not None and engine.dead:  # the folder completed from its last commit, as `report` does
+                recovered = _completed_by_recovery(out, state.status)
+                doc = recovered or doc
+            for _, observer in state.observers:  # after SUMO closed (its outputs are complete), before metrics.json
+                try:
+                    observer.finish(out, doc)
+                except Exception:
+                    logger.exception("finishing %s failed", type(observer).__name__)
+            if not finishing_failed:
+                write_json(out / "metrics.json", doc)
+            for skip in doc.get("skipped", []):
+                logger.info("skipped %d agents of vClass %s: %s", skip["agents"], skip["vclass"], skip["reason"])
+            logger.info("status %s; %s", state.status, json.dumps(doc.get("counts", {})))
             t_report = time.perf_counter()
-            if writer is not None and writer.finished:  # a run that got going (not one refused before its first tick)
+            if part is not None and not finishing_failed:  # a run that got going (not one refused before its first tick)
                 _say(cfg, "writing report.html ...")
             try:
-                if writer is None or writer.finished:  # not over parts a full disk or a second signal left unmerged
+                if not finishing_failed:  # not over parts a full disk or a second signal left unmerged
                     _write_report(out)
                 logger.info("report written in %.1f s", time.perf_counter() - t_report)
             except (KeyboardInterrupt, Terminated):  # the run folder is complete; only the report is missing

@@ -65,8 +65,13 @@ class FakePredictor:
         units, time_step = "m", 0.4
 
     units_note = "fake"
+    # the rest of sfem_sumo.pipeline.interfaces.PredictionModel
+    compiled, stage_clock, sampling, graph_note = True, None, None, None
 
-    def predict(self, hist, cls):
+    def warm_up(self):
+        return 0.0
+
+    def predict(self, hist, cls, road=None):
         from sfem_sumo.predict import LivePrediction
 
         hist = np.asarray(hist)
@@ -91,6 +96,9 @@ class FakeSim:
         self.i = -1
         self.running = False
         self.info = None
+        # the rest of sfem_sumo.pipeline.interfaces.SimulatorSide
+        self.output_plan = self.stage_clock = self.teleport_count = None
+        self.skipped_by_vclass, self.skipped = {}, []
         self.polylines = {}
         self.calls = []
         self.closed = False
@@ -133,11 +141,16 @@ class LinePredictor:
         units, time_step = "m", 0.4
 
     units_note = "straight lines"
+    # the rest of sfem_sumo.pipeline.interfaces.PredictionModel
+    compiled, stage_clock, sampling, graph_note = True, None, None, None
+
+    def warm_up(self):
+        return 0.0
 
     def __init__(self, samples: int = 2):
         self.samples = samples
 
-    def predict(self, hist, cls):
+    def predict(self, hist, cls, road=None):
         from sfem_sumo.predict import LivePrediction
 
         hist = np.asarray(hist)  # (A, history, 2)

@@ -72,15 +72,14 @@ def crossing(tmp_path_factory) -> Path:
 
 
 def _run(scenario: Path, out: Path, careless: float, control: str) -> dict:
-    from sfem_sumo.closed_loop import RunConfig, prepare_out, run_closed_loop
-    from sfem_sumo.safety.cli import add_sumo_outputs
+    from sfem_sumo.closed_loop import RunConfig, prepare_out
+    from sfem_sumo.safety.cli import run_one
     from sfem_sumo.safety.control import ControlConfig
 
     prepare_out(out, True)
     cfg = RunConfig(scenario=str(scenario), checkpoint="-", out=str(out), samples=2, quiet=True, conflicts=True, careless=careless,
                     control=ControlConfig(policy=control, threshold=0.5), safety_outputs=True)
-    run_closed_loop(cfg, predictor=LinePredictor())
-    add_sumo_outputs(out)
+    run_one(cfg, predictor=LinePredictor())  # SUMO's SSM and collision outputs are in metrics.json already
     return json.loads((out / "metrics.json").read_text())["conflicts"]
 
 

@@ -7,6 +7,7 @@ import math
 import shlex
 from pathlib import Path
 
+from sfem_sumo.commands import validate
 from sfem_sumo.errors import UserError
 from sfem_sumo.nets.gaussian import DEFAULT_SAMPLING, SAMPLING_SCHEMES
 
@@ -23,14 +24,7 @@ def _radius(text: str) -> float | None:
     return value
 
 
-def _noise(text: str) -> tuple[float, float]:
-    try:
-        a, b = (float(v) for v in text.split(","))
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected SIGMA_HEADING,SIGMA_SPEED, got {text!r}") from None
-    if a < 0 or b < 0:
-        raise argparse.ArgumentTypeError("noise levels must be >= 0")
-    return a, b
+_noise = validate.numbers(2, "SIGMA_HEADING,SIGMA_SPEED", lo=0.0)  # both finite and >= 0
 
 
 def add_parser(sub) -> None:
@@ -52,9 +46,9 @@ def add_parser(sub) -> None:
     p.add_argument("--out", type=Path, default=None, metavar="DIR",
                    help="output folder (default runs/<scenario>-<YYYYmmdd-HHMMSS>)")
     p.add_argument("--force", action="store_true", help="write into a non-empty --out")
-    p.add_argument("--duration", type=float, default=None, metavar="SECONDS",
+    p.add_argument("--duration", type=validate.positive, default=None, metavar="SECONDS",
                    help="simulated seconds from the config's begin (default: as the config says)")
-    pred.add_argument("--samples", type=int, default=20, metavar="K", help="samples per agent (default 20)")
+    pred.add_argument("--samples", type=validate.count, default=20, metavar="K", help="samples per agent (default 20)")
     pred.add_argument("--sampling", choices=SAMPLING_SCHEMES, default=None,
                    help="how the K paths are drawn: independent per step (the paper), correlated (one draw "
                         "per path), sobol (correlated, quasi-random), calibrated (sobol with the checkpoint's "
@@ -63,7 +57,7 @@ def add_parser(sub) -> None:
     sumo.add_argument("--backend", choices=("libsumo", "traci"), default=None,
                    help="SUMO interface (default libsumo; traci with --gui)")
     sumo.add_argument("--gui", action="store_true", help="run sumo-gui and draw predicted trajectories")
-    sumo.add_argument("--max-gui-agents", type=int, default=20, metavar="N",
+    sumo.add_argument("--max-gui-agents", type=validate.count, default=20, metavar="N",
                    help="agents drawn per tick with --gui (default 20)")
     sumo.add_argument("--region", default=None, metavar="x0,y0,x1,y1",
                    help="predict and score only agents inside this box (metres)")
@@ -71,18 +65,22 @@ def add_parser(sub) -> None:
                    help="neighbourhood radius: agents closer than this (chained) share a scene graph; "
                    "'none' = one graph for all agents (default 20). A checkpoint with an interaction "
                    "radius uses its own radius instead, which is exact")
-    pred.add_argument("--max-scene", type=int, default=64, metavar="N",
+    pred.add_argument("--max-scene", type=validate.positive_int, default=64, metavar="N",
                    help="largest scene; bigger neighbourhoods are split with half the radius (default 64; "
                    "not used with an interaction-radius checkpoint)")
     pred.add_argument("--cv-noise", type=_noise, default=None, metavar="SIGMA_HEADING,SIGMA_SPEED",
                    help="give the constant-velocity baseline K noisy samples (choose the noise on "
                    "validation data, e.g. with kinematic.search_noise); default: the checkpoint's "
                    "info['cv_noise'] when present, else deterministic CV only")
-    p.add_argument("--seed", type=int, default=0, help="SUMO and sampling seed (default 0)")
+    p.add_argument("--seed", type=validate.seed, default=0, help="SUMO and sampling seed (default 0)")
     sumo.add_argument("--sumo-args", default=None, metavar="'OPTIONS'",
                    help="further SUMO options, quoted, e.g. --sumo-args '--scale 4' (4x the demand)")
-    p.add_argument("--threads", type=int, default=1, help="torch threads (default 1)")
-    p.add_argument("--commit-ticks", type=int, default=50, metavar="N",
+    p.add_argument("--threads", type=validate.workers, default=1, help="torch threads (default 1)")
+    p.add_argument("--workers", type=int, choices=(1, 2), default=None,
+                   help="processes: 2 runs SUMO and the prediction side by side (SUMO steps ahead while earlier "
+                   "ticks are predicted and scored; --control then acts one tick later), 1 the serial loop "
+                   "(default 2 where two cores are available, else 1; 1 with --gui)")
+    p.add_argument("--commit-ticks", type=validate.positive_int, default=50, metavar="N",
                    help="ticks between two commits of the run folder: parquet parts closed and "
                    "metrics.json refreshed, what survives a kill -9 (default 50 = 20 s simulated)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
@@ -103,6 +101,7 @@ def run(args: argparse.Namespace) -> int:
         prepare_out,
         samples_memory,
     )
+    from sfem_sumo.pipeline.engine import default_workers
     from sfem_sumo.predict import Predictor
     from sfem_sumo.safety.cli import (  # --careless, --control, --ab
         control_config,
@@ -150,6 +149,7 @@ def run(args: argparse.Namespace) -> int:
         samples=args.samples, sampling=args.sampling, backend=backend, gui=args.gui, region=region, radius=args.radius,
         max_scene=args.max_scene, seed=args.seed, max_gui_agents=args.max_gui_agents, quiet=args.quiet,
         cv_noise=cv_noise, threads=args.threads, sumo_args=sumo_args, commit_ticks=args.commit_ticks,
+        workers=args.workers if args.workers is not None else default_workers(),
     )
     doc = run_with_safety(cfg, args, predictor, lambda: Predictor.from_checkpoint(
         checkpoint, samples=args.samples, radius=args.radius, max_scene=args.max_scene, seed=args.seed,

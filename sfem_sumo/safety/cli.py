@@ -2,8 +2,15 @@
 
 :func:`add_arguments` adds the options to the ``run`` parser; :func:`run_with_safety` runs one
 run (or the A/B pair: the same scenario and seed with control off, then on, into
-``<out>/control_off`` and ``<out>/control_on``), then reads SUMO's SSM and collision outputs
-into the ``conflicts`` block of each run's ``metrics.json`` and writes ``ab.json``.
+``<out>/control_off`` and ``<out>/control_on``) and writes ``ab.json``.
+
+:class:`SafetyPlugin` is the safety layer as a plugin of the loop
+(:class:`~sfem_sumo.pipeline.interfaces.RunPlugin`; the loop never imports this package): on the
+prediction side a :class:`ConflictObserver` scores predicted conflicts
+(:class:`~sfem_sumo.safety.scoring.SafetyMonitor`); on SUMO's side a :class:`SafetyActuation`
+makes drivers careless as they appear, acts on each tick's conflict probabilities through TraCI
+(``--control``) and, once SUMO has closed, reads its SSM and collision outputs into the
+``conflicts`` block, before ``metrics.json`` and the report are written.
 """
 
 from __future__ import annotations
@@ -12,11 +19,20 @@ import argparse
 import dataclasses
 import json
 import logging
+import math
 import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from sfem_sumo.errors import UserError
-from sfem_sumo.safety.control import POLICIES, STOP_AT, TRIGGERS, ControlConfig
+from sfem_sumo.safety.control import (
+    POLICIES,
+    STOP_AT,
+    TRIGGERS,
+    Careless,
+    ControlConfig,
+    SlowDownPolicy,
+)
 
 logger = logging.getLogger("sfem_sumo.safety")
 
@@ -26,8 +42,8 @@ def _number(text: str, ok, what: str):
         v = float(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}") from None
-    if not ok(v):
-        raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}")
+    if not (math.isfinite(v) and ok(v)):  # inf is no speed, deceleration or time
+        raise argparse.ArgumentTypeError(f"expected {what} (finite), got {text!r}")
     return v
 
 
@@ -163,9 +179,118 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    "adds about 50 ms per tick at Bologna's 660 agents with K = 20 and the noisy CV, see docs/safety.md)")
 
 
+# ============================================================================ the plugin
+
+
+@dataclass(frozen=True)
+class SafetyPlugin:
+    """The safety layer of a run (see the module docstring); settings only, so that it pickles
+    into the prediction process."""
+
+    careless: float = 0.0  # share of careless drivers (Careless)
+    control: ControlConfig = field(default_factory=ControlConfig)  # policy "none": no control
+    seed: int = 0
+    warning_hold: int = 0  # WarningConfig.hold_ticks
+    warning_confirm: int = 1  # WarningConfig.confirm_ticks
+    sumo_outputs: bool = False  # SSM device and junction collision checks into <out>/sumo/
+
+    @classmethod
+    def of(cls, cfg) -> SafetyPlugin:
+        """The plugin of a :class:`~sfem_sumo.closed_loop.RunConfig`'s safety fields."""
+        return cls(cfg.careless, cfg.control or ControlConfig(), cfg.seed, cfg.warning_hold, cfg.warning_confirm,
+                   cfg.safety_outputs)
+
+    @property
+    def acts(self) -> bool:
+        return self.control.policy != "none"
+
+    def sumo_args(self, out: Path) -> tuple[str, ...]:
+        if not self.sumo_outputs:
+            return ()
+        from sfem_sumo.safety.control import sumo_safety_args
+
+        (Path(out) / "sumo").mkdir(parents=True, exist_ok=True)
+        return sumo_safety_args(Path(out) / "sumo")
+
+    def warm_up(self) -> None:
+        from sfem_sumo.safety.conflicts import warm_up
+
+        warm_up()
+
+    def tick_observer(self) -> ConflictObserver:
+        from sfem_sumo.safety.scoring import SafetyMonitor, WarningConfig
+
+        return ConflictObserver(SafetyMonitor(WarningConfig(confirm_ticks=self.warning_confirm, hold_ticks=self.warning_hold)))
+
+    def sim_observer(self, sim) -> SafetyActuation:
+        return SafetyActuation(self, sim)
+
+
+class ConflictObserver:
+    """The prediction side of the safety layer (a
+    :class:`~sfem_sumo.pipeline.interfaces.TickObserver`): a
+    :class:`~sfem_sumo.safety.scoring.SafetyMonitor` whose feedback is the tick's pairs and
+    conflict probabilities (:attr:`SafetyMonitor.latest`)."""
+
+    def __init__(self, monitor):
+        self.monitor = monitor
+
+    def on_tick(self, snap, hist, slot, done) -> dict:
+        return self.monitor.on_tick(snap, hist, slot, done)
+
+    def feedback(self) -> dict | None:
+        return self.monitor.latest
+
+    def finish(self) -> None:
+        self.monitor.finish()
+
+    def metrics(self) -> dict:
+        return self.monitor.metrics()
+
+    def tables(self) -> dict:
+        return self.monitor.tables()
+
+
+class SafetyActuation:
+    """SUMO's side of the safety layer (a :class:`~sfem_sumo.pipeline.interfaces.SimObserver`):
+    careless drivers as they appear, ``--control`` acting on the conflict probabilities, and
+    SUMO's SSM and collision outputs in the ``conflicts`` block at the end."""
+
+    def __init__(self, plugin: SafetyPlugin, sim):
+        self.careless = Careless(sim, plugin.careless, plugin.seed) if plugin.careless > 0 else None
+        self.policy = SlowDownPolicy(sim, plugin.control, careless=self.careless) if plugin.acts else None
+
+    def on_snapshot(self, snap) -> None:
+        if self.careless is not None:
+            self.careless.on_snapshot(snap)
+
+    def on_feedback(self, feedback) -> None:
+        if self.policy is not None and feedback is not None:
+            self.policy.act(feedback)
+
+    def metrics(self) -> dict:
+        return {"conflicts": {"careless": self.careless.summary() if self.careless is not None else None,
+                              "control": self.policy.summary() if self.policy is not None else {"policy": "none"}}}
+
+    def finish(self, out: Path, doc: dict) -> None:
+        block = doc.get("conflicts")
+        if isinstance(block, dict):
+            block.update(self.metrics()["conflicts"])
+            block.update(sumo_outputs_block(Path(out), block))
+
+
+def run_one(cfg, predictor=None, simulator=None) -> dict:
+    """One run of ``cfg`` (a :class:`~sfem_sumo.closed_loop.RunConfig`), with the safety layer
+    when ``cfg.conflicts``; returns its metrics."""
+    from sfem_sumo.closed_loop import run_closed_loop
+
+    plugins = (SafetyPlugin.of(cfg),) if cfg.conflicts else ()
+    return run_closed_loop(cfg, simulator=simulator, predictor=predictor, plugins=plugins)
+
+
 def run_with_safety(cfg, args: argparse.Namespace, predictor, make_predictor) -> dict:
     """Run ``cfg`` with the safety options of ``args``; returns the (last) run's metrics."""
-    from sfem_sumo.closed_loop import prepare_out, run_closed_loop
+    from sfem_sumo.closed_loop import prepare_out
 
     careless, control = float(getattr(args, "careless", 0.0)), control_preset_name(args)
     ab = bool(getattr(args, "ab", False))
@@ -178,18 +303,15 @@ def run_with_safety(cfg, args: argparse.Namespace, predictor, make_predictor) ->
         warning_confirm=int(getattr(args, "warning_confirm", 1)),
     )
     if not ab:
-        doc = run_closed_loop(cfg, predictor=predictor)
-        add_sumo_outputs(Path(cfg.out))
-        return doc
+        return run_one(cfg, predictor)
     out = Path(cfg.out)
     policy = control if control != "none" else "stop"
     docs = {}
     for name, pol, pred in (("control_off", "none", predictor), ("control_on", policy, None)):
         sub = out / name
         prepare_out(sub, True)
-        docs[name] = run_closed_loop(dataclasses.replace(cfg, out=str(sub), control=control_config(args, pol)),
-                                     predictor=pred if pred is not None else make_predictor())
-        add_sumo_outputs(sub)
+        docs[name] = run_one(dataclasses.replace(cfg, out=str(sub), control=control_config(args, pol)),
+                             pred if pred is not None else make_predictor())
     table = compare_ab(out / "control_off", out / "control_on")
     text = json.dumps(table, indent=1)
     for folder in (out, out / "control_on"):
@@ -249,7 +371,7 @@ def _is_person_type(t: str | None) -> bool:
 
 
 def add_sumo_outputs(run_dir: Path) -> dict:
-    """Cross-check SSM (vehicle-vehicle) and count collisions; added to ``metrics.json``."""
+    """:func:`sumo_outputs_block` of a finished run folder, added to its ``metrics.json``."""
     from sfem_sumo.run_folder import write_json
 
     path = run_dir / "metrics.json"
@@ -259,6 +381,16 @@ def add_sumo_outputs(run_dir: Path) -> dict:
     block = doc.get("conflicts")
     if not isinstance(block, dict):
         return {}
+    extra = sumo_outputs_block(run_dir, block)
+    if extra:
+        block.update(extra)
+        write_json(path, doc)
+    return extra
+
+
+def sumo_outputs_block(run_dir: Path, block: dict) -> dict:
+    """Cross-check SSM (vehicle-vehicle) against the ``conflicts`` ``block`` and count
+    collisions, from ``run_dir/sumo``'s outputs (complete once SUMO has closed)."""
     sumo = run_dir / "sumo"
     ssm_file, coll_file = sumo / "ssm.xml", sumo / "collisions.xml"
     extra = {}
@@ -280,9 +412,6 @@ def add_sumo_outputs(run_dir: Path) -> dict:
                  or c.get("type", "").startswith("sharedLane") or "walkingarea" in c.get("lane", "") or "crossing" in c.get("type", "")]
         extra["collisions"] = {"file": str(coll_file.relative_to(run_dir)), "total": len(col), "intermodal": len(inter),
                                "by_type": _count(c.get("type", "?") for c in col)}
-    if extra:
-        block.update(extra)
-        write_json(path, doc)
     return extra
 
 
