@@ -25,6 +25,7 @@ later ``subscribe`` of the same object replaces the earlier one).
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -81,6 +82,7 @@ class SFEMPredictor:
         self.history = HistoryBuffer(max(predictor.history_ticks, 8))
         self.last: Snapshot | None = None
         self._last_pred: PluginPrediction | None = None
+        self._warned_cadence = False  # the skipped-tick warning is given once
         self.conflicts = False  # True: pair conflict probabilities in every step() (docs/safety.md)
 
     @classmethod
@@ -127,6 +129,14 @@ class SFEMPredictor:
         snap = self.reader.observe()
         if self.last is not None and snap.tick == self.last.tick and self._last_pred is not None:
             return self._last_pred  # called twice in the same tick
+        if self.last is not None and snap.tick > self.last.tick + 1 and not self._warned_cadence:
+            self._warned_cadence = True
+            gap = snap.tick - self.last.tick
+            warnings.warn(
+                f"SFEMPredictor.step() called {gap} ticks ({gap * 0.4:g} s) after the last call: the model needs "
+                f"{self.predictor.history_ticks} consecutive 0.4 s ticks of history, and a skipped tick starts it "
+                "over, so at this cadence no agent is ever predicted; call step() every 0.4 s of simulated time "
+                "(this warning is given once)", RuntimeWarning, stacklevel=2)
         self.last = snap
         self.history.update(snap)
         hist = self.history.get(self.predictor.history_ticks)

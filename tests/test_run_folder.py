@@ -462,3 +462,34 @@ def test_a_non_empty_folder_without_a_lock_is_still_refused_without_force(tmp_pa
     with pytest.raises(UserError, match="not empty"):
         prepare_out(tmp_path, force=False)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["old.txt"]  # no lock file left in a folder it refused
+
+
+# ----------------------------------------------------------------------------- the plugin's cadence
+
+
+def test_the_plugin_warns_once_when_its_cadence_skips_ticks():
+    """step() every 0.8 s: each call skips a tick, the history starts over, no agent is ever
+    predicted; the plugin says so once instead of returning nothing forever in silence."""
+    import warnings
+
+    from sfem_sumo.plugin import SFEMPredictor
+
+    class Reader:
+        def __init__(self, snaps):
+            self.snaps = iter(snaps)
+
+        def observe(self):
+            return next(self.snaps)
+
+    every_other = scripted_snapshots()[::2]
+    plugin = SFEMPredictor(Reader(every_other), FakePredictor())
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        sizes = [len(plugin.step()) for _ in range(20)]
+    assert sizes == [0] * 20
+    (w,) = [c for c in caught if issubclass(c.category, RuntimeWarning)]
+    assert "called 2 ticks (0.8 s) after the last call" in str(w.message) and "every 0.4 s" in str(w.message)
+    plugin = SFEMPredictor(Reader(scripted_snapshots()), FakePredictor())
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # every tick: no warning
+        assert max(len(plugin.step()) for _ in range(20)) > 0

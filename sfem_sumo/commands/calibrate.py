@@ -8,6 +8,7 @@ import time
 from pathlib import Path
 
 from sfem_sumo.checkpoint import load_checkpoint, save_checkpoint
+from sfem_sumo.commands import validate
 from sfem_sumo.errors import UserError
 
 
@@ -27,15 +28,15 @@ def add_parser(sub) -> None:
     p.add_argument("--data", required=True, type=Path, nargs="+", metavar="DIR",
                    help="folder(s) of trajectory files: the checkpoint's training split")
     p.add_argument("--out", type=Path, default=None, help="write the calibrated checkpoint here (default: in place)")
-    p.add_argument("--window-stride", type=int, default=1, metavar="N", help="keep every N-th window start (default 1)")
-    p.add_argument("--scene-radius", type=float, default=None, metavar="R",
+    p.add_argument("--window-stride", type=validate.integer(), default=1, metavar="N", help="keep every N-th window start (default 1)")
+    p.add_argument("--scene-radius", type=validate.positive, default=None, metavar="R",
                    help="split windows into neighbourhoods closer than R (model units), as the model was trained")
-    p.add_argument("--max-scene", type=int, default=64)
-    p.add_argument("--spread", type=float, default=1.0, metavar="TAU",
+    p.add_argument("--max-scene", type=validate.integer(), default=64)
+    p.add_argument("--spread", type=validate.positive, default=1.0, metavar="TAU",
                    help="scale the fitted radii by TAU (default 1: the measured law). Below 1 the samples lie "
                    "closer to the mean path: average-over-K errors (aADE) fall and best-of-K errors (mADE) rise; "
                    "choose TAU on val (tools/spread_scale.py), never on the data you report on")
-    p.add_argument("--batch-size", type=int, default=1024, help="windows per forward pass")
+    p.add_argument("--batch-size", type=validate.integer(), default=1024, help="windows per forward pass")
     p.add_argument("--device", default="cpu")
     p.add_argument("--cache-dir", type=Path, default=None)
     p.set_defaults(func=run)

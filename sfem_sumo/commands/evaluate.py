@@ -10,6 +10,7 @@ import numpy as np
 
 from sfem_sumo.checkpoint import DataSpec, load_checkpoint
 from sfem_sumo.classes import CLASS_NAMES
+from sfem_sumo.commands import validate
 from sfem_sumo.data.resample import load_windows_converted
 from sfem_sumo.data.units import data_spec_for
 from sfem_sumo.data.windows import (
@@ -31,8 +32,8 @@ def add_parser(sub) -> None:
     p = sub.add_parser("evaluate", help="evaluate a checkpoint on a folder of trajectory files")
     p.add_argument("--checkpoint", required=True, type=Path)
     p.add_argument("--data", required=True, type=Path, nargs="+", metavar="DIR", help="folder(s) of trajectory files (e.g. the test split)")
-    p.add_argument("--samples", type=int, default=20, help="K samples per agent (default 20)")
-    p.add_argument("--seeds", type=int, default=5, help="evaluation seeds 0..N-1 (default 5)")
+    p.add_argument("--samples", type=validate.integer(), default=20, help="K samples per agent (default 20)")
+    p.add_argument("--seeds", type=validate.integer(), default=5, help="evaluation seeds 0..N-1 (default 5)")
     p.add_argument("--sampling", choices=SAMPLING_SCHEMES, default=None,
                    help="how the K paths are drawn: independent per step (the paper), correlated (one draw "
                         "per path), sobol (correlated, quasi-random), calibrated (sobol with the radius law "
@@ -40,12 +41,12 @@ def add_parser(sub) -> None:
                         f"calibration, else {DEFAULT_SAMPLING}")
     p.add_argument("--json", type=Path, default=None, help="write the metrics as JSON here")
     p.add_argument("--save-samples", type=Path, default=None, metavar="OUT.npz", help="write arrays to recompute every metric")
-    p.add_argument("--batch-size", type=int, default=1024, help="windows per forward pass")
+    p.add_argument("--batch-size", type=validate.integer(), default=1024, help="windows per forward pass")
     p.add_argument("--device", default="cpu")
-    p.add_argument("--scene-radius", type=float, default=None, metavar="R",
+    p.add_argument("--scene-radius", type=validate.positive, default=None, metavar="R",
                    help="split windows into neighbourhoods closer than R (model units) as 'run' does")
-    p.add_argument("--max-scene", type=int, default=64)
-    p.add_argument("--window-stride", type=int, default=1, metavar="N",
+    p.add_argument("--max-scene", type=validate.integer(), default=64)
+    p.add_argument("--window-stride", type=validate.integer(), default=1, metavar="N",
                    help="keep every N-th window start (as train's option): long generated SUMO runs have "
                         "windows overlapping in 19 of 20 frames; default 1 keeps all")
     p.add_argument("--cache-dir", type=Path, default=None)

@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from sfem_sumo.commands import validate
+
 
 def add_parser(subparsers) -> argparse.ArgumentParser:
     """Register ``generate``."""
@@ -22,12 +24,12 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, type=Path, metavar="DIR", help="output directory")
     p.add_argument(
         "--duration",
-        type=float,
+        type=validate.positive,
         default=None,
         metavar="SECONDS",
         help="simulated seconds per seed (default: the config's end - begin, else 600)",
     )
-    p.add_argument("--jobs", type=int, default=1, metavar="N",
+    p.add_argument("--jobs", type=validate.workers, default=1, metavar="N",
                    help="parallel simulations: processes (local) or CPUs of a Ray instance started here (default 1)")
     p.add_argument("--engine", choices=("local", "ray"), default="local",
                    help="local: a process pool here (default); ray: a Ray cluster (pip install 'sfem-sumo[ray]'; "
@@ -46,7 +48,7 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     )
     p.add_argument(
         "--step-length",
-        type=float,
+        type=validate.positive,
         default=None,
         metavar="SECONDS",
         help="SUMO step length, must divide 0.4 (default: the config's if it does, else 0.4)",

@@ -120,6 +120,8 @@ def run(args: argparse.Namespace) -> int:
     backend = args.backend or ("traci" if args.gui else "libsumo")
     if args.gui and backend != "traci":
         raise UserError("--gui needs --backend traci")
+    if args.gui:
+        validate.check_display()
     region = parse_region(args.region)
     try:
         sumo_args = tuple(shlex.split(args.sumo_args or ""))

@@ -7,6 +7,7 @@ import math
 import sys
 from pathlib import Path
 
+from sfem_sumo.commands import validate
 from sfem_sumo.errors import UserError
 
 
@@ -27,16 +28,16 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     p.add_argument("scenarios", nargs="+", metavar="SCENARIO.sumocfg")
     p.add_argument("--seeds", required=True, help="A:B for seeds A..B-1, or a list 1,5,7 (SUMO and sampling seed)")
     p.add_argument("--out", required=True, type=Path, metavar="DIR", help="output folder")
-    p.add_argument("--duration", type=float, default=None, metavar="SECONDS",
+    p.add_argument("--duration", type=validate.positive, default=None, metavar="SECONDS",
                    help="simulated seconds per run (default: as each config says)")
     p.add_argument("--checkpoint", action="append", default=None, metavar="CKPT",
                    help="model checkpoint; repeat to compare several (default: the shipped SUMO checkpoint)")
-    p.add_argument("--samples", type=int, default=20, metavar="K", help="samples per agent (default 20)")
+    p.add_argument("--samples", type=validate.count, default=20, metavar="K", help="samples per agent (default 20)")
     p.add_argument("--engine", choices=("local", "ray"), default="local",
                    help="local: a process pool here (default); ray: a Ray cluster (pip install 'sfem-sumo[ray]')")
     p.add_argument("--address", default=None, metavar="ADDR",
                    help="Ray cluster address (auto, HOST:6379, ray://HOST:10001); default: a Ray instance started here")
-    p.add_argument("--jobs", type=int, default=1, metavar="N",
+    p.add_argument("--jobs", type=validate.workers, default=1, metavar="N",
                    help="parallel runs: processes (local) or CPUs of a Ray instance started here (default 1)")
     p.add_argument("--force", action="store_true", help="rerun finished cells and cells made with other settings")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")

@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from sfem_sumo.commands import validate
+
 
 def add_parser(subparsers) -> argparse.ArgumentParser:
     """Register ``synth``."""
@@ -20,8 +22,8 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
         ),
     )
     p.add_argument("out", type=Path, metavar="OUT_DIR")
-    p.add_argument("--networks", type=int, required=True, metavar="N", help="number of scenarios")
-    p.add_argument("--seed", type=int, default=0, metavar="S", help="seed of the set (default 0)")
+    p.add_argument("--networks", type=validate.positive_int, required=True, metavar="N", help="number of scenarios")
+    p.add_argument("--seed", type=validate.seed, default=0, metavar="S", help="seed of the set (default 0)")
     p.add_argument("--kinds", default="grid,spider,rand", help="network kinds, cycled (default grid,spider,rand)")
     p.add_argument(
         "--sizes", default="small,medium,large", help="network sizes, cycled: tiny,small,medium,large "
@@ -31,7 +33,7 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
         "--step-lengths", default="1,0.5,0.2,0.4", metavar="LIST",
         help="SUMO step lengths (s) written into the configs, cycled (default 1,0.5,0.2,0.4)",
     )
-    p.add_argument("--end", type=float, default=600.0, metavar="SECONDS", help="simulated seconds of demand (default 600)")
+    p.add_argument("--end", type=validate.positive, default=600.0, metavar="SECONDS", help="simulated seconds of demand (default 600)")
     p.add_argument(
         "--split", default=None, metavar="TRAIN,VAL,TEST",
         help="network counts, e.g. 20,5,5: write OUT_DIR/splits.json (whole networks per split)",

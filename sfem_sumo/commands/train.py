@@ -10,6 +10,7 @@ from pathlib import Path
 
 import torch
 
+from sfem_sumo.commands import validate
 from sfem_sumo.data.units import data_spec_for
 from sfem_sumo.data.windows import (
     WindowSet,
@@ -29,20 +30,20 @@ def add_parser(sub) -> None:
     p.add_argument("--val", required=True, type=Path, nargs="+", metavar="DIR", help="folder(s) of validation trajectory files")
     p.add_argument("--out", required=True, type=Path, help="best-on-val checkpoint to write (e.g. model.pt)")
     d = TrainConfig()
-    p.add_argument("--epochs", type=int, default=d.epochs)
+    p.add_argument("--epochs", type=validate.positive_int, default=d.epochs)
     p.add_argument("--lr", type=float, default=d.lr)
-    p.add_argument("--lr-decay-epoch", type=int, default=d.lr_decay_epoch)
+    p.add_argument("--lr-decay-epoch", type=validate.count, default=d.lr_decay_epoch)
     p.add_argument("--lr-after", type=float, default=d.lr_after)
-    p.add_argument("--batch-size", type=int, default=d.batch_size)
+    p.add_argument("--batch-size", type=validate.positive_int, default=d.batch_size)
     p.add_argument("--momentum", type=float, default=d.momentum)
     p.add_argument("--clip-grad", type=float, default=d.clip_grad, help="gradient norm clip (0 = off)")
     p.add_argument("--mean-loss-weight", type=float, default=d.mean_loss_weight, metavar="W",
                    help="add W x the ADE of the mean path (model units) to the NLL loss (default 0 = the paper)")
-    p.add_argument("--prior-epochs", type=int, default=d.prior_epochs, metavar="N",
+    p.add_argument("--prior-epochs", type=validate.count, default=d.prior_epochs, metavar="N",
                    help="with a learned prior (--set prior_net_hidden=H): Adam epochs that fit it first "
                         f"(default {d.prior_epochs})")
     p.add_argument("--prior-lr", type=float, default=d.prior_lr, help=f"its learning rate (default {d.prior_lr:g})")
-    p.add_argument("--seed", type=int, default=d.seed)
+    p.add_argument("--seed", type=validate.seed, default=d.seed)
     p.add_argument("--select-on", choices=("NLL", "mADE", "ADE"), default=d.select_on,
                    help="val metric that picks the saved epoch (ADE: of the mean prediction); default NLL")
     p.add_argument("--device", default=d.device, help="cpu (default) or cuda")
@@ -54,14 +55,14 @@ def add_parser(sub) -> None:
         metavar="KEY=VALUE",
         help="model config override, e.g. --set n_stgcn=2 --set use_semantic_graph=false (repeatable)",
     )
-    p.add_argument("--window-stride", type=int, default=1, metavar="N",
+    p.add_argument("--window-stride", type=validate.positive_int, default=1, metavar="N",
                    help="keep windows starting every N frames (default 1 = the SDD protocol)")
-    p.add_argument("--scene-radius", type=float, default=None, metavar="R",
+    p.add_argument("--scene-radius", type=validate.positive, default=None, metavar="R",
                    help="split windows into neighbourhoods of agents closer than R (data units) at the "
                         "last observed frame, as 'run' does; default: no split (the SDD protocol)")
-    p.add_argument("--max-scene", type=int, default=64, help="largest neighbourhood with --scene-radius")
+    p.add_argument("--max-scene", type=validate.positive_int, default=64, help="largest neighbourhood with --scene-radius")
     p.add_argument("--cache-dir", type=Path, default=None, help="window cache (default ~/.cache/sfem-sumo)")
-    p.add_argument("--threads", type=int, default=None, metavar="N",
+    p.add_argument("--threads", type=validate.workers, default=None, metavar="N",
                    help="CPU threads for PyTorch (default: PyTorch's, one per core). Give 1 to each of "
                         "two trainings sharing a 2-core machine: with more threads than cores they "
                         "wait on each other and can run 10-20x slower")

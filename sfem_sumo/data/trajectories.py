@@ -5,7 +5,9 @@ The same format holds SDD (pixels, one frame ~ 1/3 s) and synthetic SUMO data (m
 the units live beside the files (SDD: known; SUMO: ``meta.json``).
 
 Every line is validated: wrong column count, a non-numeric or non-finite field, a non-integer
-frame, or an unknown label raise :class:`~sfem_sumo.errors.DataFormatError` naming file and line.
+frame, an unknown label, or an implausible coordinate (farther from the file's median than
+:data:`PLAUSIBLE_SPREADS` times its interquartile range, see :func:`implausible_rows`) raise
+:class:`~sfem_sumo.errors.DataFormatError` naming file and line.
 """
 
 from __future__ import annotations
@@ -19,6 +21,19 @@ from sfem_sumo.classes import CLASS_NAMES, SDD_LABEL_TO_ID
 from sfem_sumo.errors import DataFormatError
 
 N_COLUMNS = 5
+#: a coordinate farther than this many interquartile ranges (at least 1 unit) from the file's
+#: median is a typo or a corrupt value, not a position: SDD scenes span about 2 IQRs, a SUMO city
+#: a few, so a real position is never near 1000 (one absurd value made `train` report an NLL of
+#: 97 million and `evaluate` NaN metrics)
+PLAUSIBLE_SPREADS = 1000.0
+
+
+def implausible_rows(xy: np.ndarray) -> np.ndarray:
+    """Rows of ``xy`` (R, 2) with a coordinate farther than :data:`PLAUSIBLE_SPREADS` interquartile
+    ranges (each axis; at least 1 unit) from the median; returns their indices, ascending."""
+    q1, median, q3 = np.percentile(xy, [25, 50, 75], axis=0)  # (2,) each; robust to a quarter of outliers
+    bound = PLAUSIBLE_SPREADS * np.maximum(q3 - q1, 1.0)  # (2,)
+    return np.flatnonzero((np.abs(xy - median) > bound).any(axis=1))
 
 
 @dataclass(frozen=True)
@@ -83,6 +98,13 @@ def parse_trajectory_text(text: str, path: Path) -> Trajectories:
         raise _fail(
             path, line_numbers[k], "fields must be finite, frame and agent_id integral", " ".join(rows[k])
         )
+    far = implausible_rows(numeric[:, 2:4])
+    if len(far):
+        k = int(far[0])
+        q1, q3 = np.percentile(numeric[:, 2:4], [25, 75], axis=0)
+        raise _fail(path, line_numbers[k], f"implausible coordinate ({len(far)} such line{'s' if len(far) > 1 else ''}): "
+                    f"more than {PLAUSIBLE_SPREADS:g} times the file's interquartile range (x {q3[0] - q1[0]:.4g}, "
+                    f"y {q3[1] - q1[1]:.4g}) from its median; fix or drop the line", " ".join(rows[k]))
     labels = table[:, 4]
     uniq, inverse = np.unique(labels.astype(str), return_inverse=True)
     lookup = np.empty(len(uniq), dtype=np.int64)

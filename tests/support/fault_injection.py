@@ -490,6 +490,23 @@ def _tiny_data(tmp: Path) -> Path:
     return d
 
 
+def _absurd_coordinate(command: str):
+    """Tiny data with one absurd but finite coordinate (line 8: x = 48,800,000 among values below 20)."""
+    def setup(tmp: Path, ckpt: Path) -> list[str]:
+        d = _tiny_data(tmp)
+        f = d / "seed_0000.txt"
+        lines = f.read_text().splitlines()
+        lines[7] = "3 2.0 48800000.0 4.0 Pedestrian"
+        f.write_text("\n".join(lines) + "\n")
+        cache = ["--cache-dir", str(tmp / "cache")]
+        return {"evaluate": ["evaluate", "--checkpoint", str(ckpt), "--data", str(d), "--seeds", "1", "--samples", "2"],
+                "train": ["train", "--data", str(d), "--val", str(d), "--out", str(tmp / "m.pt"), "--epochs", "1",
+                          "--quiet"],
+                "calibrate": ["calibrate", "--checkpoint", str(ckpt), "--data", str(d), "--out", str(tmp / "c.pt")],
+                }[command] + cache
+    return setup
+
+
 def _corrupt_state(tmp: Path, ckpt: Path) -> list[str]:
     d = _tiny_data(tmp)
     (tmp / "m.state.pt").write_bytes(b"PK\x03\x04 not a state")
@@ -501,6 +518,18 @@ def _fixed(argv: list[str]):
     def setup(tmp: Path, ckpt: Path) -> list[str]:
         crossroads = str(_scenario(tmp))
         return [a.replace("{ckpt}", str(ckpt)).replace("{cfg}", crossroads).replace("{tmp}", str(tmp)) for a in argv]
+    return setup
+
+
+def _no_display(argv: list[str]):
+    """As :func:`_fixed`, in a session without a display (DISPLAY and WAYLAND_DISPLAY removed from
+    this process's environment)."""
+    fixed = _fixed(argv)
+
+    def setup(tmp: Path, ckpt: Path) -> list[str]:
+        for name in ("DISPLAY", "WAYLAND_DISPLAY"):
+            os.environ.pop(name, None)
+        return fixed(tmp, ckpt)
     return setup
 
 
@@ -559,6 +588,49 @@ ERROR_CASES = (
               "cannot write there", "nothing written (checked before evaluating)"),
     ErrorCase("evaluate: --samples 0", _fixed(["evaluate", "--checkpoint", "{ckpt}", "--data", "x", "--samples", "0"]),
               "must be at least 1", "nothing written"),
+    # numeric options at the edges of their types (issue 30): one line each, nothing written
+    ErrorCase("run: --seed negative", _fixed(["run", "{cfg}", "--seed", "-1"]), "argument --seed: -1 must be in [0, 2147483647]",
+              "nothing written"),
+    ErrorCase("run: --seed beyond a C int", _fixed(["run", "{cfg}", "--seed", "99999999999999999999"]),
+              "must be in [0, 2147483647]", "nothing written"),
+    ErrorCase("run: --seed not an integer", _fixed(["run", "{cfg}", "--seed", "1e3"]), "'1e3' is not an integer",
+              "nothing written"),
+    ErrorCase("run: --cv-noise with a NaN", _fixed(["run", "{cfg}", "--cv-noise", "nan,0.1"]),
+              "each of SIGMA_HEADING,SIGMA_SPEED must be a finite number at least 0", "nothing written"),
+    ErrorCase("run: --cv-noise with an infinity", _fixed(["run", "{cfg}", "--cv-noise", "0.1,inf"]),
+              "must be a finite number", "nothing written"),
+    ErrorCase("run: --cv-noise negative", _fixed(["run", "{cfg}", "--cv-noise", "0.1,-0.2"]),
+              "must be a finite number at least 0", "nothing written"),
+    ErrorCase("run: --duration infinite", _fixed(["run", "{cfg}", "--duration", "inf"]), "must be a finite number > 0",
+              "nothing written"),
+    ErrorCase("run: --duration NaN", _fixed(["run", "{cfg}", "--duration", "nan"]), "must be a finite number > 0",
+              "nothing written"),
+    ErrorCase("run: --threads huge", _fixed(["run", "{cfg}", "--threads", "100000"]), "must be in [1, 1024]",
+              "nothing written"),
+    ErrorCase("run: --commit-ticks 0", _fixed(["run", "{cfg}", "--commit-ticks", "0"]), "must be in [1, 2147483647]",
+              "nothing written"),
+    ErrorCase("run: --step-length in --sumo-args that does not divide 0.4 s",
+              _fixed(["run", "{cfg}", "--checkpoint", "{ckpt}", "--sumo-args", "--step-length 0.3"]),
+              "must divide the model's 0.4 s tick", "nothing written"),
+    ErrorCase("run: --control-decel infinite", _fixed(["run", "{cfg}", "--control-decel", "inf"]), "(finite)",
+              "nothing written"),
+    ErrorCase("run: --gui without a display", _no_display(["run", "{cfg}", "--checkpoint", "{ckpt}", "--gui"]),
+              "--gui: no display (DISPLAY is not set)", "nothing written"),
+    ErrorCase("generate: --jobs 0", _fixed(["generate", "{cfg}", "--seeds", "0:1", "--out", "{tmp}/gen", "--jobs", "0"]),
+              "must be in [1, 1024]", "nothing written"),
+    ErrorCase("generate: --duration NaN",
+              _fixed(["generate", "{cfg}", "--seeds", "0:1", "--out", "{tmp}/gen", "--duration", "nan"]),
+              "must be a finite number > 0", "nothing written"),
+    ErrorCase("train: --seed negative", _fixed(["train", "--data", "x", "--val", "x", "--out", "{tmp}/m.pt", "--seed", "-5"]),
+              "must be in [0, 2147483647]", "nothing written"),
+    ErrorCase("synth: --networks 0", _fixed(["synth", "{tmp}/syn", "--networks", "0"]), "must be in [1, 2147483647]",
+              "nothing written"),
+    ErrorCase("evaluate: a data file with one absurd coordinate", _absurd_coordinate("evaluate"),
+              "seed_0000.txt:8: implausible coordinate", "nothing written"),
+    ErrorCase("train: a data file with one absurd coordinate", _absurd_coordinate("train"),
+              "seed_0000.txt:8: implausible coordinate", "nothing written"),
+    ErrorCase("calibrate: a data file with one absurd coordinate", _absurd_coordinate("calibrate"),
+              "seed_0000.txt:8: implausible coordinate", "nothing written"),
     ErrorCase("sdd convert: a NaN value", _sdd('1 10 nan 20 20 30 0 0 0 "Pedestrian"'), "non-finite",
               "nothing written (every file checked first)"),
     ErrorCase("sdd convert: no frame divisible by 10", _sdd('1 10 10 20 20 31 0 0 0 "Pedestrian"'),
@@ -583,6 +655,9 @@ def run_error_case(case: ErrorCase, tmp: Path, checkpoint: Path) -> tuple[int, l
     argv = case.setup(Path(tmp), Path(checkpoint))
     err = io.StringIO()
     with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
-        rc = main(argv)
+        try:
+            rc = main(argv)
+        except SystemExit as exc:  # argparse refusing an option value (its one line, exit 2)
+            rc = exc.code
     lines = [ln for ln in err.getvalue().splitlines() if ln.strip() and not ln.startswith(("Warning", "pj_obj"))]
     return rc, lines
