@@ -247,3 +247,20 @@ def test_a_ctrl_c_while_the_kernels_compile_stops_before_the_first_epoch(tmp_pat
     assert code == 130 and "interrupted" in err and "Traceback" not in err
     assert epochs["n"] == 0
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # the handlers are put back
+
+
+def test_recipes_fill_what_the_user_did_not_give():
+    """``train --recipe``: the recipe's options where none was given, explicit options and --set win."""
+    import argparse
+    from pathlib import Path
+
+    from sfem_sumo.commands.train import RECIPE_DEFAULTS, resolve_recipe
+
+    base = {k: None for k in RECIPE_DEFAULTS} | {"data": [Path("x")], "set": ["n_stgcn=2"]}
+    sumo = resolve_recipe(argparse.Namespace(**base, recipe="sumo"))
+    assert (sumo.epochs, sumo.window_stride, sumo.scene_radius, sumo.recipe) == (12, 40, 20.0, "sumo")
+    assert sumo.set[-1] == "n_stgcn=2" and "graph_mean=false" in sumo.set
+    mine = resolve_recipe(argparse.Namespace(**(base | {"epochs": 3}), recipe="sumo"))
+    assert mine.epochs == 3 and mine.lr_decay_epoch == 8
+    paper = resolve_recipe(argparse.Namespace(**base, recipe="paper"))
+    assert (paper.epochs, paper.lr_decay_epoch, paper.window_stride, paper.set) == (250, 150, 1, ["n_stgcn=2"])

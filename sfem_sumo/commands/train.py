@@ -21,6 +21,7 @@ from sfem_sumo.data.windows import (
 from sfem_sumo.errors import UserError
 from sfem_sumo.nets.registry import MODELS
 from sfem_sumo.nets.sfem_gcn import count_parameters
+from sfem_sumo.recipes import RECIPES, apply_recipe, get_recipe
 from sfem_sumo.train import TrainConfig, train
 
 
@@ -30,21 +31,21 @@ def add_parser(sub) -> None:
     p.add_argument("--val", required=True, type=Path, nargs="+", metavar="DIR", help="folder(s) of validation trajectory files")
     p.add_argument("--out", required=True, type=Path, help="best-on-val checkpoint to write (e.g. model.pt)")
     d = TrainConfig()
-    p.add_argument("--epochs", type=validate.positive_int, default=d.epochs)
+    p.add_argument("--epochs", type=validate.positive_int, default=None)
     p.add_argument("--lr", type=float, default=d.lr)
-    p.add_argument("--lr-decay-epoch", type=validate.count, default=d.lr_decay_epoch)
+    p.add_argument("--lr-decay-epoch", type=validate.count, default=None)
     p.add_argument("--lr-after", type=float, default=d.lr_after)
     p.add_argument("--batch-size", type=validate.positive_int, default=d.batch_size)
     p.add_argument("--momentum", type=float, default=d.momentum)
     p.add_argument("--clip-grad", type=float, default=d.clip_grad, help="gradient norm clip (0 = off)")
     p.add_argument("--mean-loss-weight", type=float, default=d.mean_loss_weight, metavar="W",
                    help="add W x the ADE of the mean path (model units) to the NLL loss (default 0 = the paper)")
-    p.add_argument("--prior-epochs", type=validate.count, default=d.prior_epochs, metavar="N",
+    p.add_argument("--prior-epochs", type=validate.count, default=None, metavar="N",
                    help="with a learned prior (--set prior_net_hidden=H): Adam epochs that fit it first "
                         f"(default {d.prior_epochs})")
-    p.add_argument("--prior-lr", type=float, default=d.prior_lr, help=f"its learning rate (default {d.prior_lr:g})")
+    p.add_argument("--prior-lr", type=float, default=None, help=f"its learning rate (default {d.prior_lr:g})")
     p.add_argument("--seed", type=validate.seed, default=d.seed)
-    p.add_argument("--select-on", choices=("NLL", "mADE", "ADE"), default=d.select_on,
+    p.add_argument("--select-on", choices=("NLL", "mADE", "ADE"), default=None,
                    help="val metric that picks the saved epoch (ADE: of the mean prediction); default NLL")
     p.add_argument("--device", default=d.device, help="cpu (default) or cuda")
     p.add_argument("--model", default="SFEMGCN", choices=sorted(MODELS), help="model to train")
@@ -55,19 +56,41 @@ def add_parser(sub) -> None:
         metavar="KEY=VALUE",
         help="model config override, e.g. --set n_stgcn=2 --set use_semantic_graph=false (repeatable)",
     )
-    p.add_argument("--window-stride", type=validate.positive_int, default=1, metavar="N",
+    p.add_argument("--window-stride", type=validate.positive_int, default=None, metavar="N",
                    help="keep windows starting every N frames (default 1 = the SDD protocol)")
     p.add_argument("--scene-radius", type=validate.positive, default=None, metavar="R",
                    help="split windows into neighbourhoods of agents closer than R (data units) at the "
                         "last observed frame, as 'run' does; default: no split (the SDD protocol)")
-    p.add_argument("--max-scene", type=validate.positive_int, default=64, help="largest neighbourhood with --scene-radius")
+    p.add_argument("--max-scene", type=validate.positive_int, default=None, help="largest neighbourhood with --scene-radius")
     p.add_argument("--cache-dir", type=Path, default=None, help="window cache (default ~/.cache/sfem-sumo)")
     p.add_argument("--threads", type=validate.workers, default=None, metavar="N",
                    help="CPU threads for PyTorch (default: PyTorch's, one per core). Give 1 to each of "
                         "two trainings sharing a 2-core machine: with more threads than cores they "
                         "wait on each other and can run 10-20x slower")
+    p.add_argument("--recipe", default="auto", choices=("auto", *sorted(RECIPES)),
+                   help="named settings of a shipped model: paper (the paper's schedule), sdd (the SDD product "
+                        "model), sumo (the SUMO model); auto (default): sumo for data in metres (sfem-sumo "
+                        "generate), paper for pixels (SDD). Options given explicitly and --set items win "
+                        "(sfem_sumo/recipes.py)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=run)
+
+#: options a recipe may fill, with their values without one
+RECIPE_DEFAULTS = {"epochs": TrainConfig.epochs, "lr_decay_epoch": TrainConfig.lr_decay_epoch,
+                   "prior_epochs": TrainConfig.prior_epochs, "prior_lr": TrainConfig.prior_lr,
+                   "select_on": TrainConfig.select_on, "window_stride": 1, "max_scene": 64, "scene_radius": None,
+                   "threads": None}
+
+
+def resolve_recipe(args: argparse.Namespace) -> argparse.Namespace:
+    """``args`` with the recipe's values where the user gave none (and its ``--set`` items first)."""
+    name = args.recipe
+    if name == "auto":
+        name = "sumo" if data_spec_for(args.data[0]).units == "m" else "paper"
+    recipe = get_recipe(name)
+    given = {k: getattr(args, k) for k in RECIPE_DEFAULTS}
+    options, model_set = apply_recipe(recipe, given, RECIPE_DEFAULTS, args.set)
+    return argparse.Namespace(**(vars(args) | options | {"set": model_set, "recipe": name}))
 
 
 def parse_overrides(cfg_cls, items: list[str], base: dict | None = None) -> dict:
@@ -117,6 +140,8 @@ def prepare_windows(dirs: list[Path], args: argparse.Namespace) -> WindowSet:
 def run(args: argparse.Namespace) -> int:
     from sfem_sumo.run_folder import check_writable
 
+    args = resolve_recipe(args)
+
     if args.device.startswith("cuda") and not torch.cuda.is_available():
         raise UserError("--device cuda: no CUDA device is available on this machine")
     if args.out.is_dir():
@@ -165,7 +190,7 @@ def run(args: argparse.Namespace) -> int:
     print(
         f"{args.model}: {count_parameters(model):,} parameters; train {train_ws.n_windows:,} windows "
         f"({train_ws.n_agents:,} agents), val {val_ws.n_windows:,}; units {data.units}, "
-        f"step {data.time_step:.3f} s; out {args.out}"
+        f"step {data.time_step:.3f} s; recipe {args.recipe}; out {args.out}"
     )
     data_info = {
         "train_dirs": [str(d) for d in args.data],
@@ -177,6 +202,7 @@ def run(args: argparse.Namespace) -> int:
         "window_stride": args.window_stride,
         "scene_radius": args.scene_radius,
         "max_scene": args.max_scene if args.scene_radius is not None else None,
+        "recipe": args.recipe,
     }
     train(model, train_ws, val_ws, cfg, args.out, data, data_info, progress=not args.quiet)
     print(f"best checkpoint: {args.out}")
