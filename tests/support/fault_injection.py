@@ -113,11 +113,11 @@ def _commit(out: Path) -> int:
 
 
 def stop_at_random_tick(proc, out: Path, signum: int, rng: np.random.Generator, max_commit: int,
-                        timeout: float = 120.0, max_extra: float = 0.3) -> bool:
-    """Wait for a random commit (1..max_commit) plus up to ``max_extra`` seconds, then send ``signum``.
+                        timeout: float = 120.0, max_extra: float = 0.3, min_commit: int = 1) -> bool:
+    """Wait for a random commit (min_commit..max_commit) plus up to ``max_extra`` seconds, then send ``signum``.
 
     Returns False when the run ended before the signal could be sent."""
-    target = int(rng.integers(1, max_commit + 1))
+    target = int(rng.integers(min_commit, max_commit + 1))
     extra = float(rng.uniform(0.0, max_extra))
     deadline = time.monotonic() + timeout
     while _commit(out) < target:
@@ -271,7 +271,10 @@ def damaged_part_run(cfg: FaultConfig, out: Path, reference: Path, rng: np.rando
 
     name = "SIGKILL, then a part truncated to 50 %"
     proc = start(cfg, out, ctx)
-    if not stop_at_random_tick(proc, out, signal.SIGKILL, rng, max_commit=5, max_extra=0.05):
+    # a commit past tick 20, when the first predictions have their whole future, before the run's end
+    first = -(-21 // cfg.commit_ticks)
+    last = max(first, min(first + 4, int(cfg.duration / 0.4) // cfg.commit_ticks - 2))
+    if not stop_at_random_tick(proc, out, signal.SIGKILL, rng, min_commit=first, max_commit=last, max_extra=0.05):
         return _not_run(name, "the run ended before the signal")
     proc.join(120)
     states = [int(p.stem.split("-")[1]) for p in (out / "predictions.parquet").glob("_state-*.json")]
