@@ -26,6 +26,7 @@ COMMAND_MODULES = (
     "sfem_sumo.commands.calibrate",
     "sfem_sumo.commands.sdd",
     "sfem_sumo.commands.report",
+    "sfem_sumo.commands.tables",
     "sfem_sumo.commands.road_data",
     "sfem_sumo.commands.train_road",
 )

@@ -1,4 +1,3 @@
-#!/usr/bin/env python
 """Real and synthetic, side by side: SDD- and SUMO-trained SFEM-GCN on SDD test and held-out SUMO seeds.
 
 Every (model, test set) pair is evaluated on the test data converted into the model's units and
@@ -10,7 +9,9 @@ SDD model, 12 x 0.4 s = 4.8 s for the SUMO model. SUMO windows are split into 20
 neighbourhoods as `sfem-sumo run` does. A deterministic constant-velocity baseline (last observed
 displacement) is scored on exactly the same windows as each model.
 
-Usage: .venv/bin/python tools/cross_domain.py [--seeds 3] [--write docs/results.md]
+Usage: ``sfem-sumo tables cross-domain [--seeds 3] [--write docs/results.md] [--render-only]``; the
+numbers are kept in ``docs/data/cross_domain.json`` and every sentence of the section is computed
+from them (:func:`statement`).
 """
 
 from __future__ import annotations
@@ -23,6 +24,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from sfem_sumo import io
 from sfem_sumo.checkpoint import load_checkpoint
 from sfem_sumo.classes import CLASS_NAMES
 from sfem_sumo.data.resample import load_windows_converted
@@ -31,7 +33,6 @@ from sfem_sumo.evaluate import evaluate_predictions, predict_windows
 from sfem_sumo.kinematic import predict_constant_velocity
 from sfem_sumo.metrics import mean_and_spread
 
-REPO = Path(__file__).resolve().parents[1]
 SCENARIOS = ("crossroads", "roundabout", "campus", "bus_corridor")
 BEGIN, END = "<!-- cross-domain:begin -->", "<!-- cross-domain:end -->"
 KEYS = ("mADE", "mFDE", "ADE", "FDE")
@@ -47,22 +48,13 @@ def test_windows(name: str, spec, sdd: Path, sumo: Path):
     return split_windows_by_radius(ws, radius, None), parts[0][1] + "; 20 m neighbourhoods"
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--sdd-model", type=Path, default=REPO / "model" / "sfem_gcn_sdd.pt")
-    ap.add_argument("--sumo-model", type=Path, default=REPO / "model" / "sfem_gcn_sumo.pt")
-    ap.add_argument("--sdd", type=Path, default=REPO.parent / "shared" / "sdd")
-    ap.add_argument("--sumo-data", type=Path, default=REPO / "artifacts" / "sumo_data",
-                    help="folder with <scenario>/test/ from 'sfem-sumo generate --split'")
-    ap.add_argument("--seeds", type=int, default=3)
-    ap.add_argument("--samples", type=int, default=20)
-    ap.add_argument("--write", type=Path, default=None, help="replace the cross-domain section of this Markdown file")
-    ap.add_argument("--json", type=Path, default=REPO / "docs" / "cross_domain.json")
-    ap.add_argument("--render-only", action="store_true", help="re-render the tables from --json")
-    args = ap.parse_args()
-    torch.set_num_threads(2)
-    results = json.loads(args.json.read_text()) if args.render_only else evaluate_all(args)
-    text = render(results, args)
+def run(args: argparse.Namespace) -> int:
+    """``sfem-sumo tables cross-domain``: evaluate (or ``--render-only``: read ``--json``), print
+    the section and, with ``--write``, replace it in that Markdown file."""
+    torch.set_num_threads(args.threads)
+    with np.errstate(all="ignore"):
+        results = json.loads(args.json.read_text()) if args.render_only else evaluate_all(args)
+    text = render(results, args.seeds, args.samples)
     print(text)
     if args.write:
         old = args.write.read_text() if args.write.is_file() else ""
@@ -71,7 +63,8 @@ def main() -> None:
             new = re.sub(re.escape(BEGIN) + ".*?" + re.escape(END), lambda _: block, old, flags=re.S)
         else:
             new = old.rstrip() + "\n\n" + block + "\n"
-        args.write.write_text(new)
+        io.write_text(args.write, new)
+    return 0
 
 
 def evaluate_all(args) -> dict:
@@ -90,14 +83,15 @@ def evaluate_all(args) -> dict:
                 "horizon_s": ws.config.pred_len * ckpt.data.time_step,
             }
             print(f"{model_name} on {test_name}: {ws.n_windows} scenes, {ws.n_agents} agents; {note}")
-    args.json.write_text(json.dumps(results, indent=1))
+    io.write_text(args.json, json.dumps(results, indent=1))
     return results
 
 
-def render(results: dict, args) -> str:
+def render(results: dict, seeds: int, samples: int) -> str:
+    """The Markdown section of ``results`` (the JSON of :func:`evaluate_all`)."""
     out = ["## Real and synthetic, side by side (metres)", "",
-           f"Made by `python tools/cross_domain.py --seeds {args.seeds} --write docs/results.md`. "
-           f"K = {args.samples}; mean over {args.seeds} evaluation seeds (spreads in `docs/cross_domain.json`). "
+           f"Made by `sfem-sumo tables cross-domain --seeds {seeds} --write docs/results.md`. "
+           f"K = {samples}; mean over {seeds} evaluation seeds (spreads in `docs/data/cross_domain.json`). "
            "Each model sees the test data converted into its own units and time step (SDD pixels -> metres "
            "with each video's estimated scale; tracks resampled linearly in time between 1/3 s and 0.4 s), so "
            "the SDD model predicts 4.0 s ahead (12 x 1/3 s) and the SUMO model 4.8 s (12 x 0.4 s); CV is the "
@@ -124,23 +118,50 @@ def render(results: dict, args) -> str:
                          f"{b['ADE']['mean'] * f:.2f} / {b['FDE']['mean'] * f:.2f} ({c['ADE'] * f:.2f} / {c['FDE'] * f:.2f}); "
                          f"{b['mADE']['mean'] * f:.2f}; n={b['n_agents']:,}")
         out.append(f"| {key.split(' | ')[0]} | {key.split(' | ')[1]} | " + " | ".join(cells) + " |")
-    out += ["", STATEMENT]
+    out += ["", statement(results)]
     return "\n".join(out)
 
 
-STATEMENT = (
-    "What this shows (measured 2026-12-17 with the learned-prior checkpoints; mean prediction against deterministic CV "
-    "over the last displacement, on the same windows). Real SDD test: the SDD-trained model beats CV overall (ADE 0.66 "
-    "vs 0.78 m, -15 %) and for every class (buses level: 1.17 vs 1.18 m). The SUMO-trained model, which never saw real "
-    "data, is 6 % behind CV there (0.89 vs 0.84 m): ahead for pedestrians (0.61 vs 0.65 m) and buses, behind for "
-    "bikers, cars, skaters and carts, whose real motion its simulated training traffic does not have. Held-out SUMO "
-    "seeds: the SUMO model is 32 % ahead of CV (0.54 vs 0.79 m at 4.8 s) and ahead for every class (the checkpoint "
-    "before the learned prior was 5 % behind here: 0.83 vs 0.79 m); the SDD model is behind CV on simulated traffic "
-    "(0.80 vs 0.56 m at 4.0 s) for every class but pedestrians (0.16 vs 0.19 m). Each model is best on its own "
-    "domain; neither transfers to the other's vehicles."
-)
+def _ade(r: dict, name: str | None = None) -> tuple[float, float] | None:
+    """(model, CV) mean-prediction ADE in metres, overall or for class ``name`` (None: no agents)."""
+    f = r["meters_per_unit"]
+    if name is None:
+        return r["model"]["overall"]["ADE"]["mean"] * f, r["cv"]["overall"]["ADE"] * f
+    b, c = r["model"]["per_class"].get(name), r["cv"]["per_class"].get(name)
+    return None if b is None or c is None else (b["ADE"]["mean"] * f, c["ADE"] * f)
 
 
-if __name__ == "__main__":
-    np.seterr(all="ignore")
-    main()
+def _versus(model: float, cv: float) -> str:
+    """"ahead"/"behind" by the relative difference to CV, "level" within 1 %."""
+    rel = (model - cv) / cv
+    return "level" if abs(rel) < 0.01 else ("ahead" if rel < 0 else "behind")
+
+
+def statement(results: dict) -> str:
+    """The section's reading of ``results``, every number and word computed from them: per (model,
+    test set) the mean prediction's ADE against CV's, overall and which classes are ahead, level or
+    behind (within 1 %: level)."""
+    parts = ["What this shows (mean-prediction ADE against the deterministic CV on the same windows; "
+             "computed from `docs/data/cross_domain.json`, a class within 1 % of CV counted as level)."]
+    for key, r in results.items():
+        model, test = key.split(" | ")
+        m, cv = _ade(r)
+        rel = (m - cv) / cv
+        word = {"ahead": f"{abs(rel) * 100:.0f} % ahead of", "behind": f"{abs(rel) * 100:.0f} % behind",
+                "level": "level with"}[_versus(m, cv)]
+        groups: dict[str, list[str]] = {"ahead": [], "level": [], "behind": []}
+        for name in CLASS_NAMES:
+            pair = _ade(r, name)
+            if pair is not None:
+                groups[_versus(*pair)].append(f"{name} ({pair[0]:.2f} vs {pair[1]:.2f} m)")
+        classes = "; ".join(f"{g} for {', '.join(v)}" for g, v in groups.items() if v)
+        parts.append(f"{test}: the {model} model is {word} CV (ADE {m:.2f} vs {cv:.2f} m at "
+                     f"{r['horizon_s']:.1f} s); {classes}.")
+    best = {}  # test set -> the model with the lowest ADE relative to CV there
+    for key, r in results.items():
+        model, test = key.split(" | ")
+        m, cv = _ade(r)
+        if test not in best or m / cv < best[test][1]:
+            best[test] = (model, m / cv)
+    parts.append("Relative to CV, " + "; ".join(f"on {test} the {model} model does better" for test, (model, _) in best.items()) + ".")
+    return " ".join(parts)

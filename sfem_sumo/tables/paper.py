@@ -2,9 +2,9 @@
 
 Usage (from the repository root)::
 
-    .venv/bin/python tools/paper_tables.py                 # train what is missing, evaluate, write
-    .venv/bin/python tools/paper_tables.py --skip-train    # use the checkpoints that exist
-    .venv/bin/python tools/paper_tables.py --only grid     # one part; the others keep their stored numbers
+    sfem-sumo tables paper                 # train what is missing, evaluate, write
+    sfem-sumo tables paper --skip-train    # use the checkpoints that exist
+    sfem-sumo tables paper --only grid     # one part; the others keep their stored numbers
 
 Parts (``--only``): ``kinematic`` (constant velocity / least squares; the stochastic CV's noise is
 searched on **val** only), ``baselines`` (SFEM-GCN, Social-STGCNN, Semantics-STGCNN),
@@ -16,10 +16,11 @@ Training goes through :func:`sfem_sumo.train.train` with exactly the settings of
 ``sfem-sumo train`` (so an interrupted CLI run resumes here and vice versa); checkpoints go to
 ``model/``. The SFEM-GCN main checkpoint (``--sfem``) is never trained here.
 
-Numbers are stored in ``docs/paper_tables.json`` (with each checkpoint's SHA-256, so an unchanged
+Numbers are stored in ``docs/data/paper_tables.json`` (with each checkpoint's SHA-256, so an unchanged
 checkpoint is not evaluated again) and rendered into ``docs/paper_tables.md`` between
 ``<!-- paper-tables:begin -->`` and ``<!-- paper-tables:end -->``; the rest of that file is
-left untouched. The kinematic search is kept in ``docs/kinematic_search.json``.
+left untouched. The kinematic search is kept in ``docs/data/kinematic_search.json``
+(:func:`sfem_sumo.tables.cv_noise.search_cv_noise`).
 """
 
 from __future__ import annotations
@@ -30,7 +31,6 @@ import hashlib
 import json
 import math
 import shlex
-import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -43,21 +43,21 @@ from sfem_sumo.classes import CLASS_NAMES
 from sfem_sumo.data.batching import bucketed_batches, collate_windows
 from sfem_sumo.data.units import data_spec_for
 from sfem_sumo.data.windows import WindowSet, load_windows
+from sfem_sumo.errors import UserError
 from sfem_sumo.evaluate import evaluate_model, evaluate_predictions
 from sfem_sumo.kinematic import (
     constant_velocity,
     predict_constant_velocity,
     predict_linear,
-    search_noise,
 )
 from sfem_sumo.metrics import mean_and_spread
 from sfem_sumo.nets.registry import MODELS
 from sfem_sumo.nets.sfem_gcn import count_parameters
 from sfem_sumo.predict import predict_batch
+from sfem_sumo.tables.cv_noise import search_cv_noise
 from sfem_sumo.train import TrainConfig, train
 
 BEGIN, END = "<!-- paper-tables:begin -->", "<!-- paper-tables:end -->"
-REPO = Path(__file__).resolve().parents[1]
 
 #: The paper's numbers (``../shared/paper/sfem-gcn.tex`` Tables I-V; ``../shared/sdd/README.md``).
 PAPER_MAIN = {  # key -> (mADE, mFDE, aADE, aFDE, params, inference time s)
@@ -80,10 +80,6 @@ PAPER_GRID = [
     ["17.68/31.22", "15.31/25.72", "21.75/38.64", "17.48/27.81", "17.50/31.72"],
     ["24.51/34.91", "20.28/33.95", "25.84/45.93", "20.11/31.06", "19.99/33.61"],
 ]
-SIGMAS_HEADING = [0.0, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.4, 0.5]
-SIGMAS_SPEED = [0.0, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4]
-N_LAST_CHOICES = [1, 2, 3, 4, 5, 7]
-SEARCH_SEED = 12345  # val search seed, distinct from the test seeds 0..S-1
 
 
 @dataclass(frozen=True)
@@ -296,33 +292,8 @@ def _runs_summary(runs: list[dict]) -> dict:
 
 def run_kinematic(args: argparse.Namespace, val_ws: WindowSet, test_ws: WindowSet, store: dict) -> None:
     """CV velocity window and stochastic CV noise chosen on val; all kinematic models on test."""
-    n_last_rows = []
-    for n in N_LAST_CHOICES:
-        o = evaluate_predictions(val_ws, predict_constant_velocity(val_ws, n_last=n))["overall"]
-        n_last_rows.append({"n_last": n, "ADE": o["ADE"], "FDE": o["FDE"]})
-        print(f"val CV n_last={n}: ADE {o['ADE']:.3f} FDE {o['FDE']:.3f}", flush=True)
-    n_last = min(n_last_rows, key=lambda r: r["ADE"])["n_last"]
-    t0 = time.perf_counter()
-    grid = search_noise(val_ws, SIGMAS_HEADING, SIGMAS_SPEED, args.samples, SEARCH_SEED, n_last)
-    best = min(grid, key=lambda r: r["mADE"])
-    print(
-        f"val noise search ({len(grid)} pairs, {time.perf_counter() - t0:.0f} s): best sigma_heading "
-        f"{best['sigma_heading']} sigma_speed {best['sigma_speed']} mADE {best['mADE']:.3f}",
-        flush=True,
-    )
-    search = {
-        "split": "val",
-        "n_windows": val_ws.n_windows,
-        "n_agents": val_ws.n_agents,
-        "n_last_objective": "ADE of the deterministic CV",
-        "n_last_rows": n_last_rows,
-        "n_last": n_last,
-        "noise_objective": f"mADE at K={args.samples}, seed {SEARCH_SEED}",
-        "sigmas_heading": SIGMAS_HEADING,
-        "sigmas_speed": SIGMAS_SPEED,
-        "grid": grid,
-        "chosen": {"sigma_heading": best["sigma_heading"], "sigma_speed": best["sigma_speed"], "n_last": n_last},
-    }
+    search = search_cv_noise(val_ws, args.samples, say=lambda s: print(s, flush=True))
+    n_last, best = search["n_last"], search["chosen"]
     Path(args.search_json).write_text(json.dumps(_clean(search), indent=1) + "\n")
     det_cv = _runs_summary([evaluate_predictions(test_ws, predict_constant_velocity(test_ws, n_last=1))])
     det_cv_n = _runs_summary([evaluate_predictions(test_ws, predict_constant_velocity(test_ws, n_last=n_last))])
@@ -480,22 +451,22 @@ def _budget(e: dict) -> str:
 
 def _made_by(store: dict, *parts: str) -> str:
     cmds = store.get("commands", {})
-    got = sorted({cmds[p] for p in parts if p in cmds})
+    got = sorted({_legacy(cmds[p]) for p in parts if p in cmds})
     return "Made by: " + " and ".join(f"`{c}`" for c in got) + "." if got else "Not made yet."
 
 
-def render(store: dict, command: str) -> str:
+def render(store: dict, command: str, search_json: Path) -> str:
     meta = store.get("meta", {})
     L = [BEGIN, "", "## Paper tables, reproduced (SDD multi-class split)", ""]
     L.append(
-        f"Generated by `tools/paper_tables.py` (last run: `{command}`; each table names the run that made its "
+        f"Generated by `sfem-sumo tables paper` (last run: `{command}`; each table names the run that made its "
         "numbers; training commands at the end). All numbers in pixels on the "
         f"SDD **test** split ({meta.get('test_windows', 0):,} windows, {meta.get('test_agents', 0):,} agents), "
         f"K = {meta.get('samples', 20)} samples ({_sampling_note(meta.get('sampling', 'independent'))}), "
         f"evaluation seeds 0..{meta.get('seeds', 5) - 1} "
         "(mean ± std over seeds; deterministic models have no spread). Model selection used val only "
         "(best-on-val NLL checkpoints; the CV noise searched on val). NLL: mean per future step in model units; "
-        "n/a for the kinematic models, which are not density models. Stored numbers: `docs/paper_tables.json`."
+        "n/a for the kinematic models, which are not density models. Stored numbers: `docs/data/paper_tables.json`."
     )
     L.append("")
     # --- main table
@@ -663,7 +634,7 @@ def render(store: dict, command: str) -> str:
         "",
     ]
     # --- kinematic search
-    L += _search_table(store)
+    L += _search_table(store, search_json)
     L += ["### How the learned checkpoints were made", ""]
     L += _commands(store, ("sfem", "social", "semantics"))
     L.append(END)
@@ -684,8 +655,7 @@ def _commands(store: dict, keys) -> list[str]:
     return out + [""]
 
 
-def _search_table(store: dict) -> list[str]:
-    path = REPO / "docs" / "kinematic_search.json"
+def _search_table(store: dict, path: Path) -> list[str]:
     if not path.is_file():
         return []
     s = json.loads(path.read_text())
@@ -711,7 +681,7 @@ def _search_table(store: dict) -> list[str]:
             v = f"{table[(sh, ss)]['mADE']:.2f}"
             cells.append(f"**{v}**" if (sh, ss) == (ch["sigma_heading"], ch["sigma_speed"]) else v)
         L.append(f"| {sh:g} | " + " | ".join(cells) + " |")
-    L += ["", "Full grid with mFDE/aADE/aFDE/joint: `docs/kinematic_search.json`.", ""]
+    L += ["", f"Full grid with mFDE/aADE/aFDE/joint: `{path.as_posix()}`.", ""]
     return L
 
 
@@ -769,45 +739,21 @@ def write_results(path: Path, block: str) -> None:
 # ----------------------------------------------------------------------------- main
 
 
-def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
-    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("--sdd", type=Path, default=Path("../shared/sdd"), help="SDD split folder (train/ val/ test/)")
-    p.add_argument("--sfem", default="model/sfem_gcn_sdd_paper.pt", help="SFEM-GCN main (paper) checkpoint (never trained here)")
-    p.add_argument("--sfem-epochs", type=int, default=60, help="planned epochs of the main run (for the tables)")
-    p.add_argument("--sfem-decay", type=int, default=40, help="lr decay epoch of the main run")
-    p.add_argument(
-        "--only",
-        default="all",
-        help="comma-separated parts: kinematic, baselines, ablations, grid, timing, render (default all)",
-    )
-    p.add_argument("--skip-train", action="store_true", help="evaluate the checkpoints that exist, train nothing")
-    p.add_argument("--epochs", type=int, default=60, help="Social-/Semantics-STGCNN budget")
-    p.add_argument("--lr-decay-epoch", type=int, default=40)
-    p.add_argument("--epochs-ablation", type=int, default=60)
-    p.add_argument("--ablation-decay", type=int, default=40)
-    p.add_argument("--epochs-grid", type=int, default=2)
-    p.add_argument("--grid-decay", type=int, default=1)
-    p.add_argument("--samples", type=int, default=20)
-    p.add_argument("--sampling", default="independent",
-                   help="sampling scheme of the learned models (default: the paper's independent per-step draws)")
-    p.add_argument("--seeds", type=int, default=5)
-    p.add_argument("--timing-scenes", type=int, default=300)
-    p.add_argument("--timing-rounds", type=int, default=3)
-    p.add_argument("--complete-only", action="store_true", help="evaluate only finished training runs")
-    p.add_argument("--force-eval", action="store_true", help="re-evaluate unchanged checkpoints")
-    p.add_argument("--threads", type=int, default=1, help="torch CPU threads")
-    p.add_argument("--device", default="cpu")
-    p.add_argument("--results", type=Path, default=Path("docs/paper_tables.md"))
-    p.add_argument("--store", type=Path, default=Path("docs/paper_tables.json"))
-    p.add_argument("--search-json", type=Path, default=Path("docs/kinematic_search.json"))
-    p.add_argument("--cache-dir", type=Path, default=None)
-    args = p.parse_args(argv)
-    known = {"all", "kinematic", "baselines", "ablations", "grid", "timing", "render"}
+PARTS = ("all", "kinematic", "baselines", "ablations", "grid", "timing", "render")
+
+
+def _prepare(args: argparse.Namespace) -> argparse.Namespace:
+    """``args`` with the parts and split folders resolved; ``UserError`` for a bad ``--only``."""
     args.parts = {x.strip() for x in args.only.split(",") if x.strip()}
-    if not args.parts or not args.parts <= known:
-        p.error(f"--only: choose from {', '.join(sorted(known))}")
+    if not args.parts or not args.parts <= set(PARTS):
+        raise UserError(f"--only {args.only!r}: choose from {', '.join(PARTS)}")
     args.train_dir, args.val_dir, args.test_dir = args.sdd / "train", args.sdd / "val", args.sdd / "test"
     return args
+
+
+def _legacy(command: str) -> str:
+    """A stored command of the former ``tools/paper_tables.py`` as the equivalent package command."""
+    return command.replace("python tools/paper_tables.py", "sfem-sumo tables paper", 1)
 
 
 def _sampling_note(scheme: str) -> str:
@@ -817,15 +763,20 @@ def _sampling_note(scheme: str) -> str:
     return f"{scheme} sampling, not the paper's scheme"
 
 
-def main(argv: list[str] | None = None) -> int:
-    args = parse_args(argv)
+def run(args: argparse.Namespace, argv: list[str]) -> int:
+    """``sfem-sumo tables paper``: train what is missing, evaluate, write the tables (``argv``: the
+    command's own arguments, recorded with the numbers they made)."""
+    args = _prepare(args)
     torch.set_num_threads(args.threads)
-    command = "python tools/paper_tables.py " + " ".join(shlex.quote(a) for a in (argv if argv is not None else sys.argv[1:]))
+    command = " ".join(["sfem-sumo tables paper", *(shlex.quote(a) for a in argv)]).strip()
     store = load_store(args.store)
     specs = model_specs(args)
     parts = {"kinematic", "baselines", "ablations", "grid", "timing"} if "all" in args.parts else args.parts - {"render"}
     parts = parts or {"render"}
-    if parts != {"render"}:
+    if parts == {"render"}:  # the tables name the last run that made numbers
+        command = _legacy(store.get("last_command", command))
+    else:
+        store["last_command"] = command
         store.setdefault("commands", {}).update({part: command for part in parts})
         test_ws = load_windows(args.test_dir, cache_dir=args.cache_dir)
         store["meta"] = {
@@ -855,10 +806,6 @@ def main(argv: list[str] | None = None) -> int:
         if "timing" in parts:
             run_timing(args, test_ws, store, specs)
             save_store(args.store, store)
-    write_results(args.results, render(store, command))
+    write_results(args.results, render(store, command, args.search_json))
     print(f"tables written to {args.results} (between the paper-tables markers); numbers in {args.store}")
     return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

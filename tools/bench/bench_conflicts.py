@@ -8,7 +8,7 @@ within 50 m; the scoring of the current code and of ``--previous-rev`` (loaded f
 the same inputs, interleaved, and the table gives the median time of each and the ratio. Both
 results are compared element by element (they must be identical).
 
-Usage: OMP_NUM_THREADS=1 .venv/bin/python tools/bench_conflicts.py [--agents 500,1000,2000]
+Usage: OMP_NUM_THREADS=1 .venv/bin/python tools/bench/bench_conflicts.py [--agents 500,1000,2000]
            [--samples 20] [--density 25] [--repeat 5] [--previous-rev df9af03]
 """
 
@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO))
 
 from revision import module_at  # noqa: E402 (tools/, this script's folder)

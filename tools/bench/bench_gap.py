@@ -10,7 +10,7 @@ blocks of ticks within one SUMO run, so the machine's drift hits them all.
 
 Usage (a copy of the scenario folder, never the shared one):
 
-    OMP_NUM_THREADS=1 .venv/bin/python tools/bench_gap.py /tmp/bologna/run_all_modes.sumocfg
+    OMP_NUM_THREADS=1 .venv/bin/python tools/bench/bench_gap.py /tmp/bologna/run_all_modes.sumocfg
 """
 
 from __future__ import annotations
@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO))
 
 from machine import busy_wait, reference_ms  # noqa: E402  (tools/, this script's folder)
@@ -82,7 +82,7 @@ def main() -> int:
     if not args.config.is_file():
         print(f"{args.config}: no such file", file=sys.stderr)
         return 2
-    print(f"reference workload {reference_ms():.1f} ms (tools/machine.py)", flush=True)
+    print(f"reference workload {reference_ms():.1f} ms (tools/bench/machine.py)", flush=True)
     steps = sumo_steps(args.config, gaps, args.ticks, args.warm, args.block)
     print(f"\nSUMO's step after a gap ({args.config.name}, ticks {args.warm + 1}-{args.warm + args.ticks}, "
           f"gap lengths in turn, {args.block} ticks each)\n")

@@ -9,7 +9,7 @@ Two modes per scenario, each in a fresh spawned process (libsumo: one simulation
 
 Usage::
 
-    python tools/bench_generate.py [--duration 600] [--seed 0] [--only NAME ...]
+    python tools/bench/bench_generate.py [--duration 600] [--seed 0] [--only NAME ...]
 """
 
 from __future__ import annotations
@@ -22,7 +22,7 @@ from concurrent.futures import ProcessPoolExecutor
 from multiprocessing import get_context
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 if str(REPO) not in sys.path:
     sys.path.insert(0, str(REPO))
 

@@ -11,7 +11,7 @@ table gives the mean ms per tick over the busiest ticks (>= 90 % of the most age
 - ``getters``: the same values with ``getIDList`` and one getter call per value (``run`` now,
   :attr:`sfem_sumo.sim.SimConfig.libsumo_getters`).
 
-    OMP_NUM_THREADS=1 .venv/bin/python tools/bench_read.py /tmp/bologna/run_all_modes.sumocfg --rounds 3
+    OMP_NUM_THREADS=1 .venv/bin/python tools/bench/bench_read.py /tmp/bologna/run_all_modes.sumocfg --rounds 3
 """
 
 from __future__ import annotations
@@ -24,7 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO))
 
 from sfem_sumo.sim import SimConfig, Simulator  # noqa: E402

@@ -1,6 +1,6 @@
 """Benchmark of ``sfem-sumo run``: SUMO scenarios, synthetic crowds, partition exactness.
 
-    OMP_NUM_THREADS=1 .venv/bin/python tools/bench_run.py --checkpoint model/sfem_gcn_sumo.pt
+    OMP_NUM_THREADS=1 .venv/bin/python tools/bench/bench_run.py --checkpoint model/sfem_gcn_sumo.pt
 
 1. each bundled scenario for ``--sim-seconds`` (120) simulated seconds through
    :func:`sfem_sumo.closed_loop.run_closed_loop`: real-time factor, p50/p99 tick latency, the
@@ -15,7 +15,13 @@
    ``--compare-reference`` the same checkpoint without the compiled kernels);
 3. exactness on one synthetic tick: edge-list vs padded forward on the same neighbourhoods, and
    the neighbourhoods ``run`` uses vs one dense graph over all agents (exact for a checkpoint
-   with an interaction radius; not for one without).
+   with an interaction radius; not for one without);
+4. ``--pipeline CFG``: how much the two processes of ``run --workers 2`` overlap: per round SUMO
+   alone, the serial loop (``--workers 1``) and the pipelined one (``--workers 2``) on the same
+   seed and seconds, in alternating order (the machine's speed drifts), each as real time
+   (simulated seconds over the loop's wall time); the ratios pipelined/serial, and the share of
+   the ideal saving the pipeline realises (serial tick minus the larger of its SUMO and
+   prediction parts). ``--rounds`` rounds; run it more than once for the spread.
 
 Prints a table; ``--json`` writes the numbers. Also prints the machine's load average and a
 fixed numpy reference timing, because the machine may be shared.
@@ -33,7 +39,7 @@ from pathlib import Path
 
 import numpy as np
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO))
 
 from machine import busy_wait, reference_ms  # noqa: E402  (tools/, this script's folder)
@@ -315,6 +321,71 @@ def bench_city(cfg_path: Path, checkpoint: Path, scales, seconds: float, samples
     return rows
 
 
+#: the simulator's own stages of a tick (the rest is the prediction side's)
+SUMO_STAGES = ("sumo", "read", "snapshot")
+
+
+def _loop_run(cfg_path: Path, checkpoint: Path, seconds: float, samples: int, workers: int, seed: int,
+              sumo_args=(), conflicts: bool = False) -> dict:
+    """One ``run`` in this process (no report: it is not part of the loop); its metrics."""
+    import sfem_sumo.closed_loop as closed_loop
+    from sfem_sumo.safety.cli import run_one
+
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "run"
+        lock = prepare_out(out, force=False)
+        cfg = RunConfig(scenario=str(cfg_path), checkpoint=str(checkpoint), out=str(out), duration=seconds,
+                        samples=samples, quiet=True, seed=seed, sumo_args=tuple(sumo_args), workers=workers,
+                        conflicts=conflicts)
+        write_report, closed_loop._write_report = closed_loop._write_report, lambda out: None
+        try:
+            doc = run_one(cfg)
+        finally:
+            closed_loop._write_report = write_report
+            lock.release()
+    return doc
+
+
+def bench_pipeline(cfg_path: Path, checkpoint: Path, seconds: float, samples: int, rounds: int, seed: int = 0,
+                   sumo_args=(), conflicts: bool = False) -> list[dict]:
+    """SUMO alone, the serial loop and the pipelined loop, interleaved over ``rounds`` rounds
+    (the order of the two loops alternates); see the module docstring, item 4."""
+    rows = []
+    for r in range(rounds):
+        row = {"round": r + 1}
+        alone = sumo_alone(cfg_path, seconds, seed, sumo_args)
+        row["sumo_alone_x"] = seconds / (alone["ms"].sum() / 1000.0)
+        for workers in ((1, 2) if r % 2 == 0 else (2, 1)):
+            doc = _loop_run(cfg_path, checkpoint, seconds, samples, workers, seed, sumo_args, conflicts)
+            ticks = len(doc["ticks"])
+            st = doc["stages_ms"]
+            sumo_ms = sum(st[k]["mean"] for k in SUMO_STAGES if k in st)
+            row[workers] = {"x": doc["real_time_factor"], "tick_ms": 1000.0 * doc["wall_seconds"] / ticks,
+                            "sumo_ms": sumo_ms, "prediction_ms": sum(v["mean"] for k, v in st.items() if k not in SUMO_STAGES),
+                            "max_agents": max(t["n_agents"] for t in doc["ticks"]), "ticks": ticks,
+                            "pipeline": doc["pipeline"]}
+        ser, pipe = row[1], row[2]
+        ideal = max(ser["sumo_ms"], ser["tick_ms"] - ser["sumo_ms"])  # ms a tick with perfect overlap
+        row["speedup"] = pipe["x"] / ser["x"]
+        row["ideal_speedup"] = ser["tick_ms"] / ideal
+        row["saving_realised"] = (ser["tick_ms"] - pipe["tick_ms"]) / (ser["tick_ms"] - ideal)
+        row["sumo_slowdown_in_pipeline"] = pipe["sumo_ms"] / ser["sumo_ms"]
+        rows.append(row)
+        print(f"  round {r + 1}: SUMO alone {row['sumo_alone_x']:.0f}x | serial {ser['x']:.1f}x "
+              f"({ser['tick_ms']:.2f} ms/tick: SUMO {ser['sumo_ms']:.2f}, prediction side {ser['tick_ms'] - ser['sumo_ms']:.2f}) | "
+              f"pipelined {pipe['x']:.1f}x ({pipe['tick_ms']:.2f} ms/tick; SUMO in it {pipe['sumo_ms']:.2f}, "
+              f"prediction process {pipe['prediction_ms']:.2f}) | speedup {row['speedup']:.2f} of an ideal "
+              f"{row['ideal_speedup']:.2f} ({100 * row['saving_realised']:.0f} % of the ideal saving); "
+              f"agents max {ser['max_agents']}", flush=True)
+        q = pipe["pipeline"]
+        print(f"    per tick: SUMO's side sends {q['send_ms']:.2f} ms and waits {q['wait_ms']:.2f} ms; the prediction "
+              f"process waits {q['worker_idle_ms']:.2f} ms, reads {q['worker_recv_ms']:.2f} ms and works "
+              f"{q['worker_busy_ms']:.2f} ms", flush=True)
+    sp = np.array([r["speedup"] for r in rows])
+    print(f"  pipelined/serial over {len(rows)} rounds: {sp.min():.2f}-{sp.max():.2f} (median {np.median(sp):.2f})", flush=True)
+    return rows
+
+
 def bench_memory(predictor, agents: int, ticks: int, density: float, every: int = 500) -> list[dict]:
     """Resident memory over a long run without SUMO: ``agents`` synthetic agents for ``ticks``
     ticks through :class:`ClosedLoop` and a :class:`RunWriter` committing every 50 ticks, as
@@ -399,6 +470,11 @@ def main() -> int:
                          "alternate blocks of 25 ticks, as the loop's own work separates them (default 10; 0 to skip)")
     ap.add_argument("--memory", type=int, default=0, metavar="TICKS",
                     help="only the memory benchmark: 900 synthetic agents for TICKS ticks (9000 = 1 h simulated)")
+    ap.add_argument("--pipeline", type=Path, default=None, metavar="CFG.sumocfg",
+                    help="only the overlap of the two processes on this config (item 4 of the docstring)")
+    ap.add_argument("--pipeline-seconds", type=float, default=120.0, help="simulated seconds per --pipeline run")
+    ap.add_argument("--rounds", type=int, default=2, help="--pipeline rounds (default 2)")
+    ap.add_argument("--conflicts", action="store_true", help="--pipeline runs score conflicts too")
     ap.add_argument("--json", type=Path, default=None)
     args = ap.parse_args()
     if not args.default_allocator:  # as the sfem-sumo command does (sfem_sumo.allocator)
@@ -413,11 +489,21 @@ def main() -> int:
         return 2
     predictor = Predictor.from_checkpoint(args.checkpoint, samples=args.samples, radius=args.radius)
     env = {"load_average": os.getloadavg(), "cpus": os.cpu_count(), "reference_ms": reference_ms(),
-           "command": " ".join(["tools/bench_run.py", *sys.argv[1:]]), "checkpoint": str(args.checkpoint),
+           "command": " ".join(["tools/bench/bench_run.py", *sys.argv[1:]]), "checkpoint": str(args.checkpoint),
            "threads": args.threads}
     print(f"machine: {env['cpus']} cpus, load average {env['load_average'][0]:.1f}, "
           f"reference workload {env['reference_ms']:.1f} ms", flush=True)
     result = {"env": env}
+    if args.pipeline is not None:
+        print(f"two processes ({args.pipeline}, {args.pipeline_seconds:g} s, K = {args.samples}"
+              f"{', conflicts' if args.conflicts else ''}):", flush=True)
+        result["pipeline"] = bench_pipeline(args.pipeline, args.checkpoint, args.pipeline_seconds, args.samples,
+                                            args.rounds, conflicts=args.conflicts)
+        env["load_average_after"] = os.getloadavg()
+        print(f"machine after: load average {env['load_average_after'][0]:.1f}")
+        if args.json:
+            args.json.write_text(json.dumps(result, indent=1, default=str))
+        return 0
     if args.memory:
         print(f"memory (900 synthetic agents, {args.memory} ticks):", flush=True)
         result["memory"] = bench_memory(predictor, 900, args.memory, args.density)

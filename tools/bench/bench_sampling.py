@@ -5,7 +5,7 @@ Times :func:`sfem_sumo.nets.gaussian.sample_paths` (the loop's sampling stage wi
 mapping back to metres) on random raw outputs for A agents, K samples, 12 steps, one thread,
 with the shipped SUMO checkpoint's calibration, and prints a table with the ratio::
 
-    OMP_NUM_THREADS=1 .venv/bin/python tools/bench_sampling.py --agents 500,900,2000 --repeat 30
+    OMP_NUM_THREADS=1 .venv/bin/python tools/bench/bench_sampling.py --agents 500,900,2000 --repeat 30
 """
 
 from __future__ import annotations
@@ -20,7 +20,7 @@ import torch
 from sfem_sumo.checkpoint import load_checkpoint
 from sfem_sumo.nets.gaussian import sample_paths
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 
 
 def main() -> None:

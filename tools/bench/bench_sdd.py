@@ -5,7 +5,7 @@ Measures, in one process (so the ratios are fair on a noisy machine):
   1. one training epoch of SFEM-GCN (paper model) on SDD train (batch 128, the paper's optimiser)
      through three paths, alternating them, at each ``--threads`` count, from the same initial
      weights, with the machine's load average before each epoch and the reference workload
-     (``tools/machine.py``) just before and after it, so that epochs run while the machine was
+     (``tools/bench/machine.py``) just before and after it, so that epochs run while the machine was
      fast can be told from those it was slowed in:
      - ``padded``: the padded reference pass (``SFEMGCN.forward_padded``), batches collated at
        each step (the training loop before pinned batches);
@@ -35,7 +35,7 @@ Measures, in one process (so the ratios are fair on a noisy machine):
      each phase over an epoch's batches, and the operator calls per step that ``torch.profiler``
      counts in each phase over a few batches (the fixed per-step cost that a fused block would cut).
 
-Usage: .venv/bin/python tools/bench_sdd.py [--sdd ../shared/sdd] [--checkpoint model/sfem_gcn_sdd.pt]
+Usage: .venv/bin/python tools/bench/bench_sdd.py [--sdd ../shared/sdd] [--checkpoint model/sfem_gcn_sdd.pt]
                                            [--threads 1,2] [--rounds 1] [--scenes 300] [--skip-eval]
                                            [--max-batches K] [--previous-rev 005983d]
                                            [--paths padded,previous,torch,new] [--paired] [--step-phases]
@@ -71,7 +71,7 @@ from sfem_sumo.train import (
     validate,
 )
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 PATHS = ("padded", "previous", "torch", "new")
 
 
@@ -345,7 +345,7 @@ def main() -> None:
 
         retain_freed_memory()
     print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} CPUs, torch {torch.__version__}; "
-          f"reference workload {reference_ms():.1f} ms (tools/machine.py; lower = faster, quieter)", flush=True)
+          f"reference workload {reference_ms():.1f} ms (tools/bench/machine.py; lower = faster, quieter)", flush=True)
     train_ws = load_windows(args.sdd / "train")
     if args.max_batches:  # a spread of whole batches across scene sizes, the same for every path
         all_batches = pinned_batches(train_ws.window_sizes, 128, seed=0)

@@ -1,0 +1,80 @@
+"""The README's and the docs' headline numbers equal the JSON they come from (docs/data/), and the
+generated sections are their JSON rendered. A number edited by hand, or a JSON remeasured without
+the docs, fails here."""
+
+from __future__ import annotations
+
+import json
+import re
+
+from conftest import REPO
+
+from sfem_sumo.tables import cross_domain
+from sfem_sumo.tables.paper import PAPER_MAIN
+
+DATA = REPO / "docs" / "data"
+
+
+def _text(path) -> str:
+    return " ".join(path.read_text(encoding="utf-8").split())  # line breaks as spaces
+
+
+def _mean(block: dict, key: str) -> float:
+    v = block[key]
+    return v["mean"] if isinstance(v, dict) else v
+
+
+def test_readme_sdd_product_numbers_are_the_evaluate_json():
+    doc = json.loads((DATA / "sdd_test.json").read_text())
+    assert doc["checkpoint"] == "model/sfem_gcn_sdd.pt" and doc["sampling"] == "calibrated" and doc["seeds"] == 5
+    o, cv4 = doc["overall"], doc["constant_velocity"]["last_4"]["overall"]
+    readme = _text(REPO / "README.md")
+    m = {k: _mean(o, k) for k in ("mADE", "mFDE", "aADE", "aFDE", "ES", "ADE", "FDE")}
+    assert (f"mADE {m['mADE']:.2f} / mFDE {m['mFDE']:.2f} / aADE {m['aADE']:.2f} / aFDE {m['aFDE']:.2f}, "
+            f"energy score {m['ES']:.2f}") in readme
+    gain_ade, gain_fde = (1 - m["ADE"] / cv4["ADE"]) * 100, (1 - m["FDE"] / cv4["FDE"]) * 100
+    assert (f"the mean path is {gain_ade:.0f} % / {gain_fde:.0f} % ahead of deterministic CV (ADE / FDE "
+            f"{m['ADE']:.2f} / {m['FDE']:.2f} against {cv4['ADE']:.2f} / {cv4['FDE']:.2f})") in readme
+    row = _text(REPO / "docs" / "results.md")
+    cells = " | ".join(f"**{o[k]['mean']:.2f} ± {o[k]['std']:.2f}**" if k in ("mADE", "mFDE", "ES") else
+                       f"{o[k]['mean']:.2f} ± {o[k]['std']:.2f}" for k in ("mADE", "mFDE", "aADE", "aFDE", "ES"))
+    assert f"| **`sfem_gcn_sdd.pt`, `calibrated` (the product default)** | {cells} | **{m['ADE']:.2f}** | **{m['FDE']:.2f}** |" in row
+
+
+def test_readme_paper_protocol_numbers_are_the_paper_tables_json():
+    store = json.loads((DATA / "paper_tables.json").read_text())
+    o = store["models"]["sfem"]["summary"]["overall"]
+    noisy = store["kinematic"]["models"]["cv_noise"]["summary"]["overall"]
+    paper = PAPER_MAIN["sfem"]
+    readme = _text(REPO / "README.md")
+    assert (f"mADE {_mean(o, 'mADE'):.2f} / mFDE {_mean(o, 'mFDE'):.2f} / aADE {_mean(o, 'aADE'):.2f} / "
+            f"aFDE {_mean(o, 'aFDE'):.2f} against the paper's {paper[0]:.2f} / {paper[1]:.2f} / {paper[2]:.2f} / "
+            f"{paper[3]:.2f}") in readme
+    assert f"CV scores mADE {_mean(noisy, 'mADE'):.2f} / mFDE {_mean(noisy, 'mFDE'):.2f}" in readme
+    assert store["models"]["sfem"]["checkpoint"] in readme  # the model those numbers are of
+
+
+def test_the_cross_domain_section_is_its_json_rendered():
+    results = json.loads((DATA / "cross_domain.json").read_text())
+    doc = (REPO / "docs" / "results.md").read_text(encoding="utf-8")
+    section = re.search(re.escape(cross_domain.BEGIN) + "\n(.*?)\n" + re.escape(cross_domain.END), doc, flags=re.S)
+    assert section, "no cross-domain section in docs/results.md"
+    made_by = re.search(r"--seeds (\d+) .*?K = (\d+);", section.group(1))
+    assert section.group(1) == cross_domain.render(results, int(made_by.group(1)), int(made_by.group(2)))
+
+
+def test_the_cross_domain_statement_is_computed():
+    """A hand case: the words and percentages follow the numbers."""
+    def entry(model_ade, cv_ade, per_class):
+        return {"meters_per_unit": 1.0, "horizon_s": 4.8,
+                "model": {"overall": {"ADE": {"mean": model_ade}},
+                          "per_class": {k: {"ADE": {"mean": a}} for k, (a, _) in per_class.items()}},
+                "cv": {"overall": {"ADE": cv_ade}, "per_class": {k: {"ADE": c} for k, (_, c) in per_class.items()}}}
+
+    text = cross_domain.statement({
+        "A-trained | A test": entry(0.5, 1.0, {"Pedestrian": (0.2, 0.4), "Car": (1.0, 1.005)}),
+        "B-trained | A test": entry(1.2, 1.0, {"Pedestrian": (0.5, 0.4)}),
+    })
+    assert "A test: the A-trained model is 50 % ahead of CV (ADE 0.50 vs 1.00 m at 4.8 s); ahead for Pedestrian (0.20 vs 0.40 m); level for Car (1.00 vs 1.00 m)." in text
+    assert "A test: the B-trained model is 20 % behind CV (ADE 1.20 vs 1.00 m at 4.8 s); behind for Pedestrian (0.50 vs 0.40 m)." in text
+    assert text.endswith("Relative to CV, on A test the A-trained model does better.")
