@@ -104,3 +104,14 @@ def test_output_piped_into_a_closed_reader_ends_quietly(tmp_path, sdd_dir):
     _, err = proc.communicate(timeout=300)
     assert b"Traceback" not in err and b"BrokenPipe" not in err, err[-500:]
     assert proc.returncode == 141
+
+
+def test_pyarrow_is_pinned_to_the_libarrow_libsumo_is_built_against():
+    """libsumo warns at import when pyarrow's major.minor differs from its build's libarrow."""
+    import tomllib
+
+    libsumo = pytest.importorskip("libsumo")
+    so = libsumo.simulation.getParameter("", "buildConfig.ARROW_SO_VERSION")  # e.g. "2300" = 23.0
+    major, minor = int(so[:-2]), int(so[-2:])
+    deps = tomllib.loads((REPO / "pyproject.toml").read_text())["project"]["dependencies"]
+    assert f"pyarrow>={major}.{minor},<{major}.{minor + 1}" in deps
