@@ -76,15 +76,13 @@ def save_checkpoint(
     }
     if calibration is not None:
         payload["sampling_calibration"] = calibration.to_dict()
-    tmp = path.with_name(path.name + ".part")
+    from sfem_sumo import io
+
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
-        torch.save(payload, tmp)
-        tmp.replace(path)
     except OSError as exc:
-        if tmp.parent.is_dir():
-            tmp.unlink(missing_ok=True)
         raise UserError(f"{path}: cannot write the checkpoint ({exc.strerror or exc})") from None
+    io.atomic_write(path, lambda fh: torch.save(payload, fh))  # a full disk: DiskFull, one line
 
 
 def load_checkpoint(path: str | Path, device: str | torch.device = "cpu") -> LoadedCheckpoint:

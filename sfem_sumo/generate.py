@@ -258,10 +258,11 @@ def _count_by_class(cls: np.ndarray) -> dict[str, int]:
 
 
 def _write_json(path: Path, data: dict) -> None:
+    """Strict JSON, atomically (:func:`sfem_sumo.io.write_json`), its folder made."""
+    from sfem_sumo import io
+
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(path.suffix + ".part")
-    tmp.write_text(json.dumps(data, indent=2, sort_keys=False) + "\n", encoding="utf-8")
-    tmp.replace(path)
+    io.write_json(path, data, indent=2)
 
 
 # ------------------------------------------------------------------ the whole run

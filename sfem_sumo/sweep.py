@@ -258,11 +258,11 @@ def run_cell(task: CellTask) -> dict:
 
 
 def _write_text(path: Path, text: str) -> None:
-    """Atomic: a temp file beside ``path``, then rename."""
+    """Atomic (:func:`sfem_sumo.io.write_text`), its folder made."""
+    from sfem_sumo import io
+
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.part")
-    tmp.write_text(text, encoding="utf-8")
-    tmp.replace(path)
+    io.write_text(path, text)
 
 
 def _write_json(path: Path, obj) -> None:

@@ -407,11 +407,8 @@ def train(
         }
         if prior_fit is not None:
             state["prior_fit"] = prior_fit
-        tmp = sp.with_name(sp.name + ".part")
-        try:
-            torch.save(state, tmp)
-            tmp.replace(sp)
-        except OSError as exc:
-            raise UserError(f"{sp}: cannot write the training state ({exc.strerror or exc})") from None
+        from sfem_sumo import io
+
+        io.atomic_write(sp, lambda fh, state=state: torch.save(state, fh))  # one line on failure (WriteError, DiskFull)
         _write_logs(out, history)
     return history

@@ -22,8 +22,8 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
         ),
     )
     p.add_argument("out", type=Path, metavar="OUT_DIR")
-    p.add_argument("--networks", type=validate.positive_int, required=True, metavar="N", help="number of scenarios")
-    p.add_argument("--seed", type=validate.seed, default=0, metavar="S", help="seed of the set (default 0)")
+    p.add_argument("--networks", type=int, required=True, metavar="N", help="number of scenarios")
+    p.add_argument("--seed", type=int, default=0, metavar="S", help="seed of the set (default 0)")
     p.add_argument("--kinds", default="grid,spider,rand", help="network kinds, cycled (default grid,spider,rand)")
     p.add_argument(
         "--sizes", default="small,medium,large", help="network sizes, cycled: tiny,small,medium,large "

@@ -166,7 +166,6 @@ def write_trajectory_file(
     path: str | Path, frame: np.ndarray, agent_id: np.ndarray, xy: np.ndarray, class_id: np.ndarray
 ) -> None:
     """Write rows in the processed format, atomically (a temp file renamed into place)."""
-    path = Path(path)
-    tmp = path.with_suffix(path.suffix + ".part")
-    tmp.write_text(format_rows(frame, agent_id, xy, class_id), encoding="utf-8")
-    tmp.replace(path)
+    from sfem_sumo import io
+
+    io.write_text(Path(path), format_rows(frame, agent_id, xy, class_id))

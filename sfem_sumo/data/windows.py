@@ -225,11 +225,13 @@ def load_windows(
             except OSError:
                 pass  # a read-only cache: the entry is rebuilt in memory only
     ws = build_windows(files, config)
+    from sfem_sumo import io
+    from sfem_sumo.errors import WriteError
+
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_name(path.stem + f".{os.getpid()}.part.npz")
-        np.savez(
-            tmp,
+        io.atomic_write(path, lambda fh: np.savez(
+            fh,
             traj=ws.traj,
             class_id=ws.class_id,
             agent_id=ws.agent_id,
@@ -237,10 +239,9 @@ def load_windows(
             window_file=ws.window_file,
             window_start=ws.window_start,
             files=np.asarray(ws.files),
-        )
-        tmp.replace(path)
-    except OSError:
-        pass  # caching is an optimisation; a read-only home must not stop the run
+        ))
+    except (OSError, WriteError):
+        pass  # caching is an optimisation; a read-only home (or a full disk) must not stop the run
     return ws
 
 

@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import logging
 import math
-import os
-import tempfile
 from collections.abc import Callable
 from datetime import datetime, timezone
 from pathlib import Path
@@ -526,16 +524,8 @@ def write_report(run_dir: Path, net_file: Path | None = None) -> Path:
     page = render(run)
     run_dir.mkdir(parents=True, exist_ok=True)
     out = run_dir / REPORT_NAME
-    fd, tmp = tempfile.mkstemp(prefix=".report-", suffix=".html.tmp", dir=run_dir)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(page)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, out)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    from sfem_sumo import io
+
+    io.write_text(out, page)
     log.info("report: wrote %s (%d kB)", out, len(page.encode()) // 1024)
     return out

@@ -314,10 +314,10 @@ def run_with_safety(cfg, args: argparse.Namespace, predictor, make_predictor) ->
                              pred if pred is not None else make_predictor())
     table = compare_ab(out / "control_off", out / "control_on")
     text = json.dumps(table, indent=1)
+    from sfem_sumo import io
+
     for folder in (out, out / "control_on"):
-        tmp = folder / "ab.json.part"
-        tmp.write_text(text)
-        tmp.replace(folder / "ab.json")
+        io.write_text(folder / "ab.json", text)
     try:  # the control-on report shows the A/B table
         from sfem_sumo.report import write_report
 

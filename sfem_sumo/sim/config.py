@@ -483,7 +483,7 @@ def _rewrite_additional(source: Path, index: int, out_dir: Path, target) -> tupl
     inputs = out_dir / "inputs"
     inputs.mkdir(exist_ok=True)
     dest = inputs / f"{index:02d}_{source.name.removesuffix('.gz')}"  # index: same names never collide
-    tmp = dest.with_name("." + dest.name + ".tmp")
-    ET.ElementTree(root).write(tmp, encoding="utf-8", xml_declaration=True)
-    tmp.replace(dest)
+    from sfem_sumo import io
+
+    io.atomic_write(dest, lambda fh: ET.ElementTree(root).write(fh, encoding="utf-8", xml_declaration=True))
     return dest, found

@@ -359,9 +359,10 @@ def build_scenario(spec: ScenarioSpec, folder: Path) -> dict:
 
 
 def _write_json(path: Path, data: dict) -> None:
-    tmp = path.with_name(path.name + ".part")
-    tmp.write_text(json.dumps(data, indent=2) + "\n", encoding="utf-8")
-    tmp.replace(path)
+    """Strict JSON, atomically (:func:`sfem_sumo.io.write_json`)."""
+    from sfem_sumo import io
+
+    io.write_json(path, data, indent=2)
 
 
 def synth(config: SynthConfig) -> dict:
