@@ -1,13 +1,12 @@
 """Each shipped checkpoint reproduces, on a small slice, the numbers its model card states.
 
-The cards' ``<!-- slice-check {...} -->`` blocks are written by ``tools/model_card_slice.py``;
+The cards' ``<!-- slice-check {...} -->`` blocks are written by ``sfem-sumo tables card-slice``;
 this test reruns the same ``sfem-sumo evaluate`` on the same slice (an SDD test video read in
 place from ``../shared``, or a short SUMO run generated here) and compares every number.
 """
 
 from __future__ import annotations
 
-import importlib.util
 from pathlib import Path
 
 import pytest
@@ -17,10 +16,9 @@ pytestmark = pytest.mark.slow
 
 
 def _tool():
-    spec = importlib.util.spec_from_file_location("model_card_slice", REPO / "tools" / "model_card_slice.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    from sfem_sumo.tables import card_slice
+
+    return card_slice
 
 
 CARDS = sorted((REPO / "model").glob("*.md"))

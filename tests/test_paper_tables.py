@@ -12,6 +12,7 @@ import pytest
 from conftest import REPO
 
 from sfem_sumo import cli
+from sfem_sumo.commands.tables import PASS_THROUGH
 from sfem_sumo.tables import paper as pt
 
 
@@ -106,3 +107,15 @@ def test_cv_noise_refuses_a_file_that_is_not_a_checkpoint(tmp_path, capsys):
 def test_bad_parts_are_one_line_errors(only, capsys):
     assert cli.main(["tables", "paper", "--only", only, "--store", "/nonexistent/s.json"]) == 2
     assert "choose from" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("name", [n for n, _, _ in PASS_THROUGH])
+def test_every_table_command_parses_its_own_options(name, capsys):
+    with pytest.raises(SystemExit) as e:
+        cli.main(["tables", name, "--help"])
+    assert e.value.code == 0 and f"usage: sfem-sumo tables {name}" in capsys.readouterr().out
+
+
+def test_tables_metrics_renders_an_evaluate_json(capsys):
+    assert cli.main(["tables", "metrics", str(REPO / "docs" / "data" / "sdd_test.json")]) == 0
+    assert "| overall | 61,205 | 10.28 ± 0.03 | 18.80 ± 0.06 |" in capsys.readouterr().out

@@ -35,7 +35,7 @@ def add_parser(sub) -> None:
     p.add_argument("--spread", type=validate.positive, default=1.0, metavar="TAU",
                    help="scale the fitted radii by TAU (default 1: the measured law). Below 1 the samples lie "
                    "closer to the mean path: average-over-K errors (aADE) fall and best-of-K errors (mADE) rise; "
-                   "choose TAU on val (tools/spread_scale.py), never on the data you report on")
+                   "choose TAU on val (sfem-sumo tables spread), never on the data you report on")
     p.add_argument("--batch-size", type=validate.integer(), default=1024, help="windows per forward pass")
     p.add_argument("--device", default="cpu")
     p.add_argument("--cache-dir", type=Path, default=None)

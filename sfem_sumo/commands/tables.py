@@ -85,6 +85,33 @@ def add_parser(sub) -> None:
     cd.add_argument("--json", type=Path, default=Path("docs/data/cross_domain.json"), help="the numbers")
     cd.add_argument("--render-only", action="store_true", help="render the section from --json, evaluate nothing")
     cd.set_defaults(func=run_cross_domain)
+    for name, module, what in PASS_THROUGH:
+        q = tables.add_parser(name, help=what, add_help=False, prefix_chars="\x01",  # every argument is its own parser's
+                              description=f"{what} (the options: sfem-sumo tables {name} --help)")
+        q.add_argument("rest", nargs=argparse.REMAINDER)
+        q.set_defaults(func=_pass_through(module))
+
+
+#: Table commands with their own option parser (``sfem-sumo tables NAME --help``): name, module, what.
+PASS_THROUGH = (
+    ("closed-loop", "sfem_sumo.tables.closed_loop",
+     "closed-loop runs of the bundled scenarios through sweep, as the tables of docs/closed_loop.md"),
+    ("sweep", "sfem_sumo.tables.sweep_table", "mean-prediction ADE/FDE against CV of sweep folders, as a Markdown table"),
+    ("control-ab", "sfem_sumo.tables.control_ab", "control policies side by side over seeds: A/B rows per policy"),
+    ("spread", "sfem_sumo.tables.spread", "best-of-K against average-over-K when the predicted spread is scaled"),
+    ("prior-grid", "sfem_sumo.tables.prior_grid", "the kinematic prior's per-class choice on validation windows"),
+    ("metrics", "sfem_sumo.tables.metrics_table", "an `evaluate --json` file as Markdown tables"),
+    ("card-slice", "sfem_sumo.tables.card_slice", "a checkpoint on its model card's small slice: the card's check block"),
+)
+
+
+def _pass_through(module: str):
+    def run(args: argparse.Namespace) -> int:
+        import importlib
+
+        return int(importlib.import_module(module).main(args.rest) or 0)
+
+    return run
 
 
 def _given(args: argparse.Namespace) -> list[str]:

@@ -4,8 +4,8 @@ Scales every predicted σ of a checkpoint by τ at sampling time (``log σ + log
 output; the mean is untouched) and prints mADE/mFDE/aADE/aFDE per τ, on the windows given
 (use val: this is for choosing, and docs/results.md reports the result)::
 
-    python tools/spread_scale.py --checkpoint model/sfem_gcn_sdd.pt --data ../shared/sdd/val --tau 1,0.9,0.8,0.7 --sampling sobol
-    python tools/spread_scale.py --checkpoint model/sfem_gcn_sdd.pt --data ../shared/sdd/val --tau 1,0.8,0.6,0.5 --sampling calibrated
+    sfem-sumo tables spread --checkpoint model/sfem_gcn_sdd.pt --data ../shared/sdd/val --tau 1,0.9,0.8,0.7 --sampling sobol
+    sfem-sumo tables spread --checkpoint model/sfem_gcn_sdd.pt --data ../shared/sdd/val --tau 1,0.8,0.6,0.5 --sampling calibrated
 
 (with ``calibrated`` the checkpoint's calibration radii are in units of the predicted σ, so the
 paths' offsets scale by τ too).
@@ -37,14 +37,14 @@ class SpreadScaled(torch.nn.Module):
         return raw
 
 
-def main() -> None:
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="sfem-sumo tables spread", description=__doc__.splitlines()[0])
     p.add_argument("--checkpoint", type=Path, required=True)
     p.add_argument("--data", type=Path, required=True)
     p.add_argument("--tau", default="1,0.9,0.8,0.7")
     p.add_argument("--seeds", type=int, default=2)
     p.add_argument("--sampling", default="sobol", help="a scheme of sfem_sumo.nets.gaussian (calibrated: the checkpoint's)")
-    a = p.parse_args()
+    a = p.parse_args(argv)
     torch.set_num_threads(1)
     ck = load_checkpoint(a.checkpoint)
     ws, _ = windows_in_model_units([a.data], ck.data, None)
@@ -56,7 +56,4 @@ def main() -> None:
         )
         o = summary["overall"]
         print(f"{tau:5.2f}" + "".join(f" {o[k]['mean']:7.3f}" for k in keys), flush=True)
-
-
-if __name__ == "__main__":
-    main()
+    return 0

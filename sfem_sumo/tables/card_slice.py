@@ -1,4 +1,3 @@
-#!/usr/bin/env python
 """Measure a shipped checkpoint on its model card's small slice and print the card's check block.
 
 A model card (``model/*.md``) ends with a "Slice check" section: a small, fixed piece of data
@@ -8,8 +7,8 @@ the ``sfem-sumo evaluate`` options, and the numbers measured on it, in a machine
 checkpoint, so a card can never drift from its checkpoint.
 
 Usage:
-    .venv/bin/python tools/model_card_slice.py model/sfem_gcn_sdd.pt --sdd-file test/stan_little_0.txt
-    .venv/bin/python tools/model_card_slice.py model/sfem_gcn_sumo.pt \
+    sfem-sumo tables card-slice model/sfem_gcn_sdd.pt --sdd-file test/stan_little_0.txt
+    sfem-sumo tables card-slice model/sfem_gcn_sumo.pt \
         --sumo sumo_scenarios/crossroads/crossroads.sumocfg --seed 9 --duration 90 \
         --args=--scene-radius=20 --args=--max-scene=1000
 """
@@ -24,7 +23,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]  # the checkout: a maintainer command, run from it
 SHARED = REPO.parent / "shared"
 #: metrics a check block records (overall and per class present in the slice)
 KEYS = ("mADE", "mFDE", "aADE", "aFDE", "ADE", "FDE")
@@ -75,15 +74,15 @@ def read_block(card: Path) -> dict:
     return json.loads(m.group(1))
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="sfem-sumo tables card-slice", description=__doc__.splitlines()[0])
     ap.add_argument("checkpoint", type=Path)
     ap.add_argument("--sdd-file", help="an SDD file under ../shared/sdd, e.g. test/stan_little_0.txt")
     ap.add_argument("--sumo", help="a bundled scenario to generate the slice from")
     ap.add_argument("--seed", type=int, default=9)
     ap.add_argument("--duration", type=float, default=90)
     ap.add_argument("--args", action="append", default=[], help="extra 'sfem-sumo evaluate' options")
-    a = ap.parse_args()
+    a = ap.parse_args(argv)
     if a.sdd_file:
         spec = {"sdd_file": a.sdd_file}
     else:
@@ -94,7 +93,4 @@ def main() -> None:
     print("\n| slice | agents | mADE | mFDE | aADE | aFDE | ADE | FDE |\n|---|---|---|---|---|---|---|---|")
     e = spec["expect"]
     print(f"| overall | {e['agents']:,} | " + " | ".join(f"{e['overall'][k]:.2f}" for k in KEYS) + " |")
-
-
-if __name__ == "__main__":
-    main()
+    return 0

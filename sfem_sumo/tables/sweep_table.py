@@ -1,4 +1,3 @@
-#!/usr/bin/env python
 """Markdown table of mean-prediction ADE/FDE against constant velocity from ``sfem-sumo sweep`` results.
 
 Each ``--sweep LABEL=DIR[@CHECKPOINT]`` names a sweep's output folder (its ``sweep.json``) and,
@@ -7,7 +6,7 @@ when the sweep compared several checkpoints, which one (the checkpoint name the 
 "all scenarios" (weighted by scored predictions, as the sweep pools), one row per label. Columns:
 scored predictions, ADE and FDE model / CV (relative difference), ADE per class, real-time factor.
 
-Usage: .venv/bin/python tools/sweep_table.py --sweep previous=artifacts/eval/sweep_heldout_prior@sumo_prior-sfem_gcn_sumo \\
+Usage: sfem-sumo tables sweep --sweep previous=artifacts/eval/sweep_heldout_prior@sumo_prior-sfem_gcn_sumo \\
            --sweep new=artifacts/eval/sweep_heldout_learned
 """
 
@@ -36,10 +35,10 @@ def _pair(row: dict, key: str) -> str:
     return f"{model:.2f} / {cv:.2f} ({100 * (model / cv - 1):+.0f} %)"
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="sfem-sumo tables sweep", description=__doc__.splitlines()[0])
     ap.add_argument("--sweep", action="append", required=True, metavar="LABEL=DIR[@CHECKPOINT]")
-    args = ap.parse_args()
+    args = ap.parse_args(argv)
     sweeps = [_groups(s) for s in args.sweep]
     scenarios = sorted({s for _, g in sweeps for s in g if s != "all scenarios"}) + ["all scenarios"]
     print("| scenario | checkpoint | scored | ADE model / CV | FDE model / CV | "
@@ -58,7 +57,4 @@ def main() -> None:
             name = f"**{scenario}**" if scenario == "all scenarios" else scenario
             print(f"| {name} | {label} | {overall['scored']:,} | {_pair(overall, 'ADE')} | {_pair(overall, 'FDE')} | "
                   + " | ".join(per_class) + f" | {rtf_text} |")
-
-
-if __name__ == "__main__":
-    main()
+    return 0

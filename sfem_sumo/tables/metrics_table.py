@@ -1,7 +1,6 @@
-#!/usr/bin/env python
 """Print the metrics JSON of ``sfem-sumo evaluate --json`` as Markdown tables (mean ± std over seeds).
 
-Usage: .venv/bin/python tools/metrics_table.py RESULT.json [--keys mADE,mFDE,aADE,aFDE,...] [--scale S --unit m]
+Usage: sfem-sumo tables metrics RESULT.json [--keys mADE,mFDE,aADE,aFDE,...] [--scale S --unit m]
 ``--scale`` multiplies every distance metric (e.g. metres per pixel) and relabels it with ``--unit``.
 """
 
@@ -28,15 +27,12 @@ def table(result: dict, keys: list[str], scale: float = 1.0) -> str:
     return head + body
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="sfem-sumo tables metrics", description=__doc__.splitlines()[0])
     ap.add_argument("json", type=Path)
     ap.add_argument("--keys", default=",".join(METRIC_KEYS))
     ap.add_argument("--scale", type=float, default=1.0)
-    args = ap.parse_args()
+    args = ap.parse_args(argv)
     result = json.loads(args.json.read_text())
     print(table(result, args.keys.split(","), args.scale))
-
-
-if __name__ == "__main__":
-    main()
+    return 0

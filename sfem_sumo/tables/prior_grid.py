@@ -1,4 +1,3 @@
-#!/usr/bin/env python
 """The kinematic prior's per-class choice, on validation windows only: a table.
 
 For every class, the ADE / FDE of the deterministic prior (:func:`sfem_sumo.nets.layers.kinematic_prior`)
@@ -7,7 +6,7 @@ constant velocity over the last displacement (CV, the loop's baseline), and the 
 The SUMO model's ``prior_mean_steps`` / ``prior_accel_damping`` were read off this table
 (``docs/sumo.md``). Never run it on test networks or on bologna_pasubio.
 
-Usage: .venv/bin/python tools/prior_grid.py artifacts/sumo_data/val/* [--stride 20] [--lag 2]
+Usage: sfem-sumo tables prior-grid artifacts/sumo_data/val/* [--stride 20] [--lag 2]
 """
 
 from __future__ import annotations
@@ -35,12 +34,12 @@ def errors(obs: torch.Tensor, fut: torch.Tensor, cls: torch.Tensor, steps: int, 
     return dist.mean(1), dist[:, -1]
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="sfem-sumo tables prior-grid", description=__doc__.splitlines()[0])
     ap.add_argument("data", nargs="+", type=Path, help="validation folders of trajectory files")
     ap.add_argument("--stride", type=int, default=20, help="keep every N-th window start")
     ap.add_argument("--lag", type=int, default=2, help="acceleration lag (steps)")
-    args = ap.parse_args()
+    args = ap.parse_args(argv)
     ws = thin_windows(load_window_dirs(args.data), args.stride)
     traj = torch.from_numpy(ws.traj.astype(np.float64))
     obs, fut = traj[:, : ws.config.obs_len], traj[:, ws.config.obs_len :]
@@ -60,7 +59,4 @@ def main() -> None:
         best_fde = 100 * (results[best][1][sel].mean().item() / base_fde - 1)
         print(f"{name:11s}{int(sel.sum()):8d}{base_ade:8.3f}" + "".join(f"{change[cell]:+10.1f}" for cell in cells)
               + f"   {best} ({change[best]:+.1f}, {best_fde:+.1f})")
-
-
-if __name__ == "__main__":
-    main()
+    return 0

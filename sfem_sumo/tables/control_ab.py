@@ -6,7 +6,7 @@ per policy: severe vehicle-pedestrian + vehicle-cyclist conflicts off -> on summ
 and travel time over the control-off run's trips (unfinished control-on trips at their time so
 far; ``compare_ab``'s ``travel_time_with_unfinished``), per seed and pooled::
 
-    python tools/control_sweep.py sumo_scenarios/crossroads/crossroads.sumocfg --seeds 1,2,3 \\
+    sfem-sumo tables control-ab sumo_scenarios/crossroads/crossroads.sumocfg --seeds 1,2,3 \\
         --careless 0.5 --out-root runs/control_sweep \\
         --policy "stop=--control stop --control-approach-only" \\
         --policy "slow=--control slow"
@@ -47,8 +47,8 @@ def _run(cfg: str, out: Path, seed: int, careless: float, extra: list[str]) -> N
         subprocess.run(cmd, check=True, env=os.environ | {"OMP_NUM_THREADS": "1"}, stdout=log, stderr=subprocess.STDOUT)
 
 
-def main() -> int:
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="sfem-sumo tables control-ab", description=__doc__.splitlines()[0])
     p.add_argument("config")
     p.add_argument("--seeds", default="1,2,3")
     p.add_argument("--careless", type=float, default=0.5)
@@ -56,7 +56,7 @@ def main() -> int:
     p.add_argument("--policy", action="append", default=[], metavar="NAME=OPTIONS",
                    help="a control-on variant: a name and its run options")
     p.add_argument("--run-args", default="", metavar="OPTIONS", help="options for every run (control off and on)")
-    a = p.parse_args()
+    a = p.parse_args(argv)
     common = shlex.split(a.run_args)
     seeds = [int(s) for s in a.seeds.split(",")]
     policies = [tuple(spec.split("=", 1)) for spec in a.policy]
@@ -83,7 +83,3 @@ def main() -> int:
         pooled = (on_sum - off_sum) / off_sum if off_sum else float("nan")
         print(f"| {name} | `{options}` | {sev_off} -> {sev_on} | {change:+.0%} | {per_seed} | {pooled:+.1%} | {unfinished} |")
     return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())
