@@ -488,7 +488,7 @@ def _log_to(path: Path) -> logging.Handler:
 #: keys of ``metrics.json`` from the main process, before and after the prediction side's
 _HEAD = ("status", "scenario", "scenario_path", "net_file", "checkpoint", "units", "units_note", "graph_note",
          "model_time_step", "samples", "sampling", "radius", "max_scene", "region")
-_MIDDLE = ("duration_requested", "begin", "sumo_version", "backend", "workers", "control_latency_ticks")
+_MIDDLE = ("duration_requested", "begin", "sumo_version", "backend", "workers", "control_latency_ticks", "pipeline")
 _TAIL = ("teleports", "skipped_by_vclass", "skipped", "sumo_outputs")
 
 
@@ -517,6 +517,7 @@ class _RunState:
     observers: list[tuple[int, SimObserver]] = field(default_factory=list)  # (plugin index, its simulator side)
     workers: int | None = None
     latency_ticks: int | None = None
+    engine: object = None  # its stats() go into metrics.json ("pipeline")
     begin: float | None = None
     started: float = field(default_factory=time.perf_counter)
     scenario: tuple[str, str | None] = ("", None)
@@ -542,7 +543,9 @@ class _RunState:
             "samples": cfg.samples, "sampling": self.facts.get("sampling") or cfg.sampling, "radius": cfg.radius,
             "max_scene": cfg.max_scene, "region": cfg.region, "duration_requested": cfg.duration, "begin": self.begin,
             "sumo_version": version, "backend": cfg.backend, "workers": self.workers,
-            "control_latency_ticks": self.latency_ticks, "wall_seconds": time.perf_counter() - self.started,
+            "control_latency_ticks": self.latency_ticks,
+            "pipeline": self.engine.stats() if self.engine is not None else None,
+            "wall_seconds": time.perf_counter() - self.started,
             "teleports": sim.teleport_count if sim is not None else None,
             "skipped_by_vclass": sim.skipped_by_vclass if sim is not None else {},
             # what was left out, and why (vClasses without a class id; SUMO outputs moved)
@@ -738,6 +741,7 @@ def run_closed_loop(cfg: RunConfig, simulator: SimulatorSide | None = None, pred
                               keep_result=cfg.gui, own_process=workers > 1, threads=cfg.threads)
         engine = PipelinedEngine(spec, feedback=feedback) if workers > 1 else SerialEngine(spec)
         state.latency_ticks = engine.latency_ticks if feedback else None
+        state.engine = engine
         engine.start()  # a second process builds and warms up the prediction side while SUMO starts
         if not sim.running:
             sim.start()

@@ -30,7 +30,7 @@ ROOT = Path(__file__).resolve().parents[1]
 CROSSROADS = ROOT / "sumo_scenarios" / "crossroads" / "crossroads.sumocfg"
 #: metrics.json keys (at any depth) that measure time or say how the run was made, not what it computed
 TIMING = {"wall_seconds", "real_time_factor", "latency_ms", "cpu_ms", "stages_ms", "stages_ms_busiest", "workers",
-          "control_latency_ticks", "cost_ms", "safety_ms", "safety_cpu_ms"}
+          "control_latency_ticks", "pipeline", "cost_ms", "safety_ms", "safety_cpu_ms"}
 
 
 def _untimed(obj):
@@ -267,6 +267,15 @@ def test_a_prediction_process_that_dies_ends_the_run_with_one_line(tmp_path):
     assert main(["report", str(out)]) == 0
 
 
+@pytest.mark.parametrize("cores, load, want", [(2, 0.3, 2), (2, 1.0, 2), (2, 1.6, 1), (1, 0.0, 1), (16, 9.0, 2)])
+def test_two_processes_by_default_only_where_a_second_core_is_free(monkeypatch, cores, load, want):
+    from sfem_sumo.pipeline import engine
+
+    monkeypatch.setattr(engine.os, "sched_getaffinity", lambda pid: set(range(cores)))
+    monkeypatch.setattr(engine.os, "getloadavg", lambda: (load, load, load))
+    assert engine.default_workers() == want
+
+
 def test_the_loop_does_not_import_the_safety_layer():
     """Imports run one way: the loop's modules never import sfem_sumo.safety."""
     code = ("import sys, sfem_sumo.closed_loop, sfem_sumo.pipeline.engine, sfem_sumo.pipeline.worker; "
@@ -278,3 +287,46 @@ def test_the_loop_does_not_import_the_safety_layer():
 def test_conflicts_without_the_safety_plugin_is_refused(tmp_path):
     with pytest.raises(ValueError, match="safety plugin"):
         run_closed_loop(_cfg(tmp_path, "c", conflicts=True), simulator=FakeSim(scripted_snapshots()), predictor=FakePredictor())
+
+
+# ============================================================================ the safety layer as a plugin
+
+from test_safety_sumo import crossing  # noqa: E402, F401 - the fixture: a careless car meets a walker
+
+
+def _safety_run(scenario: Path, out: Path, control: str, workers: int) -> dict:
+    from fakes import LinePredictor
+
+    from sfem_sumo.safety.cli import run_one
+    from sfem_sumo.safety.control import ControlConfig
+
+    lock = prepare_out(out, True)
+    cfg = RunConfig(scenario=str(scenario), checkpoint="-", out=str(out), samples=2, quiet=True, conflicts=True,
+                    careless=1.0, control=ControlConfig(policy=control, threshold=0.5), safety_outputs=True,
+                    workers=workers)
+    try:
+        run_one(cfg, predictor=LinePredictor())
+    finally:
+        lock.release()
+    return json.loads((out / "metrics.json").read_text())
+
+
+@pytest.mark.sumo
+def test_a_safety_run_reports_sumo_collisions_in_its_own_report(crossing, tmp_path):  # noqa: F811
+    """SUMO's collision and SSM outputs are read once SUMO has closed and before metrics.json and
+    report.html are written (they used to be added to metrics.json after the report was written)."""
+    m = _safety_run(crossing, tmp_path / "off", "none", workers=1)
+    assert m["conflicts"]["collisions"]["intermodal"] >= 1 and "ssm" in m["conflicts"]
+    html = (tmp_path / "off" / "report.html").read_text()
+    assert "SUMO collisions: " in html and "SUMO SSM: " in html
+
+
+@pytest.mark.sumo
+@pytest.mark.cli
+def test_control_with_two_processes_acts_one_tick_later_and_still_stops_the_car(crossing, tmp_path):  # noqa: F811
+    m = _safety_run(crossing, tmp_path / "on", "stop", workers=2)
+    assert m["workers"] == 2 and m["control_latency_ticks"] == 1 and m["pipeline"]["depth"] == 1
+    c = m["conflicts"]
+    assert c["control"]["policy"] == "stop" and c["control"]["slowdowns"] >= 1 and c["careless"]["careless"] == 1
+    assert c["true_conflicts"]["per_kind"].get("vehicle-pedestrian", {"severe": 0})["severe"] == 0
+    assert c["collisions"]["intermodal"] == 0

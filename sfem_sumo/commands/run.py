@@ -79,7 +79,8 @@ def add_parser(sub) -> None:
     p.add_argument("--workers", type=int, choices=(1, 2), default=None,
                    help="processes: 2 runs SUMO and the prediction side by side (SUMO steps ahead while earlier "
                    "ticks are predicted and scored; --control then acts one tick later), 1 the serial loop "
-                   "(default 2 where two cores are available, else 1; 1 with --gui)")
+                   "(default 2 where two cores are free: at least two usable and the load average leaves one "
+                   "idle; else 1; always 1 with --gui)")
     p.add_argument("--commit-ticks", type=validate.positive_int, default=50, metavar="N",
                    help="ticks between two commits of the run folder: parquet parts closed and "
                    "metrics.json refreshed, what survives a kill -9 (default 50 = 20 s simulated)")

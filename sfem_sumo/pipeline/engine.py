@@ -27,8 +27,10 @@ import signal
 import subprocess
 import sys
 import threading
+import time
 from dataclasses import dataclass
 from multiprocessing.connection import Connection
+from pathlib import Path
 from typing import TYPE_CHECKING, Protocol
 
 from sfem_sumo.errors import UserError
@@ -60,6 +62,10 @@ class TickOutcome:
     feedback: list | None = None
     #: the :class:`~sfem_sumo.closed_loop.TickResult` (only in this process: the GUI draws it)
     result: object | None = None
+    #: a prediction process's wait for this tick's snapshot, and its time to read it (ms)
+    idle_ms: float = 0.0
+    recv_ms: float = 0.0
+    busy_before_ms: float = 0.0  # its work on the message before this tick's (the tick before, or a commit)
 
 
 class PredictionStage(Protocol):
@@ -112,6 +118,9 @@ class SerialEngine:
     def finish(self, run: dict) -> dict:
         return self.stage.finish(run)
 
+    def stats(self) -> dict | None:
+        return None
+
     def close(self) -> None:
         pass
 
@@ -135,6 +144,8 @@ class PipelinedEngine:
         self._reader: threading.Thread | None = None
         self.in_flight = 0
         self._dead = False
+        self._ms = {"send": 0.0, "wait": 0.0, "worker_idle": 0.0, "worker_recv": 0.0, "worker_busy": 0.0}  # summed over ticks
+        self._ticks = 0
 
     @property
     def started(self) -> bool:
@@ -153,6 +164,7 @@ class PipelinedEngine:
         while SUMO starts here) and send it the factory."""
         to_child_r, to_child_w = os.pipe()
         from_child_r, from_child_w = os.pipe()
+        _widen(to_child_w)
         cmd = [sys.executable, "-m", "sfem_sumo.pipeline.worker", str(to_child_r), str(from_child_w), str(os.getpid())]
         main_thread = threading.current_thread() is threading.main_thread()
         saved = {}
@@ -224,18 +236,33 @@ class PipelinedEngine:
     def submit(self, snap: Snapshot, stages: dict[str, float]) -> list[TickOutcome]:
         """Send one tick; returns the outcomes that came back meanwhile (waits while ``depth``
         ticks are in flight)."""
+        t0 = time.perf_counter()
         self._send("tick", snap, stages)
+        t1 = time.perf_counter()
         self.in_flight += 1
         done = []
         while self.in_flight >= self.depth or not self._inbox.empty():
             done.append(self._outcome())
+        self._ms["send"] += (t1 - t0) * 1000.0
+        self._ms["wait"] += (time.perf_counter() - t1) * 1000.0
         return done
 
     def _outcome(self) -> TickOutcome:
         kind, outcome = self._message()
         assert kind == "tick", kind
         self.in_flight -= 1
+        self._ticks += 1
+        self._ms["worker_idle"] += outcome.idle_ms
+        self._ms["worker_recv"] += outcome.recv_ms
+        self._ms["worker_busy"] += outcome.busy_before_ms
         return outcome
+
+    def stats(self) -> dict:
+        """Mean ms per tick: this process sending a snapshot and waiting for outcomes (SUMO's
+        side idle), the prediction process waiting for a snapshot (its side idle), reading it and
+        working (ticks and commits)."""
+        n = max(1, self._ticks)
+        return {"ticks": self._ticks, "depth": self.depth} | {f"{k}_ms": v / n for k, v in self._ms.items()}
 
     def commit(self, run: dict) -> None:
         self._send("commit", run)
@@ -285,10 +312,32 @@ class PipelinedEngine:
             self.proc.wait()
 
 
+def _widen(fd: int) -> None:
+    """Give the pipe of ``fd`` the largest buffer an unprivileged process may (Linux
+    ``/proc/sys/fs/pipe-max-size``, 1 MiB by default; 64 KiB otherwise): a snapshot then goes in
+    one write while the prediction process is busy, instead of in 64 KiB pieces, each waiting
+    for the other process to be scheduled and take the last one."""
+    import fcntl
+
+    try:
+        limit = int(Path("/proc/sys/fs/pipe-max-size").read_text())
+        fcntl.fcntl(fd, fcntl.F_SETPIPE_SZ, min(limit, 16 << 20))
+    except (OSError, ValueError, AttributeError):
+        pass
+
+
 def default_workers() -> int:
-    """2 where this process may use at least two cores (``sched_getaffinity``), else 1."""
+    """2 where two cores are free for this run, else 1: this process may use at least two
+    (``sched_getaffinity``) and the machine's 1-minute load average leaves one of them idle
+    (``load <= cores - 1``). On a machine whose cores are busy with other work the second
+    process gets no core of its own and both run slower than the serial loop
+    (``tools/bench/bench_run.py --pipeline``, docs/run.md)."""
     try:
         cores = len(os.sched_getaffinity(0))
     except (AttributeError, OSError):
         cores = os.cpu_count() or 1
-    return 2 if cores >= 2 else 1
+    try:
+        load = os.getloadavg()[0]
+    except (AttributeError, OSError):
+        load = 0.0
+    return 2 if cores >= 2 and load <= cores - 1 else 1

@@ -53,9 +53,18 @@ def serve(rx: Connection, tx: Connection) -> None:
 
     log = logging.getLogger("sfem_sumo.run")
 
+    #: ms: waiting for the last message, reading it; busy between the message before and it
+    clock = {"idle": 0.0, "recv": 0.0, "busy": 0.0, "done": time.perf_counter()}
+
     def recv():
+        t0 = time.perf_counter()
+        rx.poll(None)
+        t1 = time.perf_counter()
         kind, header, sizes, extra = rx.recv()
-        return kind, shipping.recv_payload(rx, header, sizes), extra
+        obj = shipping.recv_payload(rx, header, sizes)
+        t2 = time.perf_counter()
+        clock.update(idle=(t1 - t0) * 1000.0, recv=(t2 - t1) * 1000.0, busy=(t0 - clock["done"]) * 1000.0, done=t2)
+        return kind, obj, extra
 
     kind, factory, _ = recv()
     assert kind == "start", kind
@@ -84,7 +93,10 @@ def serve(rx: Connection, tx: Connection) -> None:
             continue
         try:
             if kind == "tick":
-                tx.send(("tick", stage.tick(obj, extra)))
+                busy_before = clock["busy"]  # the previous message's work (a tick, or a commit)
+                outcome = stage.tick(obj, extra)
+                outcome.idle_ms, outcome.recv_ms, outcome.busy_before_ms = clock["idle"], clock["recv"], busy_before
+                tx.send(("tick", outcome))
             elif kind == "commit":
                 stage.commit(obj)
         except Exception as exc:  # noqa: BLE001

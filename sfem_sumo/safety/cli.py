@@ -257,6 +257,7 @@ class SafetyActuation:
     SUMO's SSM and collision outputs in the ``conflicts`` block at the end."""
 
     def __init__(self, plugin: SafetyPlugin, sim):
+        self.sim = sim
         self.careless = Careless(sim, plugin.careless, plugin.seed) if plugin.careless > 0 else None
         self.policy = SlowDownPolicy(sim, plugin.control, careless=self.careless) if plugin.acts else None
 
@@ -276,7 +277,19 @@ class SafetyActuation:
         block = doc.get("conflicts")
         if isinstance(block, dict):
             block.update(self.metrics()["conflicts"])
-            block.update(sumo_outputs_block(Path(out), block))
+            block.update(sumo_outputs_block(Path(out), block, **self._output_files()))
+
+    def _output_files(self) -> dict[str, Path]:
+        """Where SUMO wrote the SSM and collision outputs (the simulator's output plan may have
+        moved them within the run folder)."""
+        plan = self.sim.output_plan
+        found = {}
+        for what, _, written_to in (plan.redirected if plan is not None else ()):
+            if what.endswith("collision-output"):
+                found["coll_file"] = Path(written_to)
+            elif what.endswith("device.ssm.file"):
+                found["ssm_file"] = Path(written_to)
+        return found
 
 
 def run_one(cfg, predictor=None, simulator=None) -> dict:
@@ -388,11 +401,12 @@ def add_sumo_outputs(run_dir: Path) -> dict:
     return extra
 
 
-def sumo_outputs_block(run_dir: Path, block: dict) -> dict:
+def sumo_outputs_block(run_dir: Path, block: dict, ssm_file: Path | None = None, coll_file: Path | None = None) -> dict:
     """Cross-check SSM (vehicle-vehicle) against the ``conflicts`` ``block`` and count
-    collisions, from ``run_dir/sumo``'s outputs (complete once SUMO has closed)."""
-    sumo = run_dir / "sumo"
-    ssm_file, coll_file = sumo / "ssm.xml", sumo / "collisions.xml"
+    collisions, from SUMO's outputs (complete once SUMO has closed; default
+    ``run_dir/sumo/ssm.xml`` and ``collisions.xml``)."""
+    ssm_file = run_dir / "sumo" / "ssm.xml" if ssm_file is None else ssm_file
+    coll_file = run_dir / "sumo" / "collisions.xml" if coll_file is None else coll_file
     extra = {}
     if ssm_file.is_file():
         ssm = read_ssm(ssm_file)

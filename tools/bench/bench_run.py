@@ -32,6 +32,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import subprocess
 import sys
 import tempfile
 import time
@@ -346,13 +347,30 @@ def _loop_run(cfg_path: Path, checkpoint: Path, seconds: float, samples: int, wo
     return doc
 
 
+_PROBE = ("import time, numpy as np; a = np.random.default_rng(0).random((192, 192)); t = time.perf_counter()\n"
+          "for _ in range(400): a @ a\nprint(time.perf_counter() - t)")
+
+
+def parallelism(copies: int = 2) -> float:
+    """How many cores this process can really get now: a fixed workload (one thread) timed
+    alone, then ``copies`` of it at once; ``copies`` x alone / together (2.0: two free cores,
+    1.0: the second one is taken by other work)."""
+    def run(n: int) -> float:
+        procs = [subprocess.Popen([sys.executable, "-c", _PROBE], stdout=subprocess.PIPE, text=True,
+                                  env=os.environ | {"OMP_NUM_THREADS": "1"}) for _ in range(n)]
+        return float(np.mean([float(p.communicate()[0]) for p in procs]))
+
+    alone = run(1)
+    return copies * alone / run(copies)
+
+
 def bench_pipeline(cfg_path: Path, checkpoint: Path, seconds: float, samples: int, rounds: int, seed: int = 0,
                    sumo_args=(), conflicts: bool = False) -> list[dict]:
     """SUMO alone, the serial loop and the pipelined loop, interleaved over ``rounds`` rounds
     (the order of the two loops alternates); see the module docstring, item 4."""
     rows = []
     for r in range(rounds):
-        row = {"round": r + 1}
+        row = {"round": r + 1, "cores_available": parallelism()}
         alone = sumo_alone(cfg_path, seconds, seed, sumo_args)
         row["sumo_alone_x"] = seconds / (alone["ms"].sum() / 1000.0)
         for workers in ((1, 2) if r % 2 == 0 else (2, 1)):
@@ -371,7 +389,9 @@ def bench_pipeline(cfg_path: Path, checkpoint: Path, seconds: float, samples: in
         row["saving_realised"] = (ser["tick_ms"] - pipe["tick_ms"]) / (ser["tick_ms"] - ideal)
         row["sumo_slowdown_in_pipeline"] = pipe["sumo_ms"] / ser["sumo_ms"]
         rows.append(row)
-        print(f"  round {r + 1}: SUMO alone {row['sumo_alone_x']:.0f}x | serial {ser['x']:.1f}x "
+        print(f"  round {r + 1}: {row['cores_available']:.2f} cores free for two processes (a fixed workload, "
+              "twice at once vs alone)", flush=True)
+        print(f"    SUMO alone {row['sumo_alone_x']:.0f}x | serial {ser['x']:.1f}x "
               f"({ser['tick_ms']:.2f} ms/tick: SUMO {ser['sumo_ms']:.2f}, prediction side {ser['tick_ms'] - ser['sumo_ms']:.2f}) | "
               f"pipelined {pipe['x']:.1f}x ({pipe['tick_ms']:.2f} ms/tick; SUMO in it {pipe['sumo_ms']:.2f}, "
               f"prediction process {pipe['prediction_ms']:.2f}) | speedup {row['speedup']:.2f} of an ideal "
