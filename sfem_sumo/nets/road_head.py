@@ -37,8 +37,8 @@ import torch
 from torch import nn
 
 from sfem_sumo.classes import NUM_CLASSES
+from sfem_sumo.constants import TICK_SECONDS
 from sfem_sumo.road_baselines import along_paths
-from sfem_sumo.sim.config import TICK_SECONDS
 from sfem_sumo.sim.road import MAX_CONTINUATIONS, PATH_SPACING_M, SIGNAL_CODES, RoadContext
 
 #: arc distances (m) at which the path's heading change enters the features
