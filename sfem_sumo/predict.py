@@ -453,17 +453,15 @@ class Predictor:
         from sfem_sumo.nets.road_head import mode_of_samples, predict_modes
 
         modes = predict_modes(self.road_head, obs, class_id, road)
-        on = np.flatnonzero(modes.on_road)
-        mean, mixture = pred.mean.copy(), pred.mean.copy()
+        on = modes.on_road  # (A,)
+        mean = np.where(on[:, None, None], modes.mean(), pred.mean)
+        mixture = np.where(on[:, None, None], modes.mixture_mean(), pred.mean)
         samples = pred.samples
-        if len(on):
-            mean[on] = modes.mean()[on]
-            mixture[on] = modes.mixture_mean()[on]
-            if len(samples):
-                pick = mode_of_samples(modes.prob[on], len(samples))  # (K, n)
-                target = modes.paths[on[None, :], pick]  # (K, n, T, 2)
-                samples = samples.copy()
-                samples[:, on] += (target - pred.mean[on][None]).astype(samples.dtype)
+        if len(samples) and on.any():
+            # each sample's move from the graph network's mean onto its mode (0 off the lanes)
+            move = np.where(on[:, None, None, None], modes.paths - pred.mean[:, None], 0.0).astype(samples.dtype)  # (A, C, T, 2)
+            pick = mode_of_samples(modes.prob, len(samples))  # (K, A)
+            samples = samples + move[np.arange(len(on))[None, :], pick]  # (K, A, T, 2)
         self.stage_clock.mark("road")
         return dataclasses.replace(pred, mean=mean, samples=samples, mixture_mean=mixture, mode_prob=modes.prob)
 

@@ -30,7 +30,7 @@ class RoadTrainConfig:
     batch: int = 512
     lr: float = 1e-3
     cls_weight: float = 0.5
-    hidden: int = 128
+    hidden: int = 64
     layers: int = 2
     seed: int = 0
     #: at most this many training windows (a random subset; 0: all)

@@ -25,7 +25,7 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--lr", type=float, default=1e-3)
     p.add_argument("--batch", type=int, default=512)
     p.add_argument("--cls-weight", type=float, default=0.5, help="weight of the best mode's cross-entropy (default 0.5)")
-    p.add_argument("--hidden", type=int, default=128)
+    p.add_argument("--hidden", type=int, default=64)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--max-windows", type=int, default=0, help="at most this many training windows per file (0: all)")
     p.set_defaults(func=run)

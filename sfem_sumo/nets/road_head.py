@@ -53,7 +53,7 @@ FEATURES = (OBS - 1) + NUM_CLASSES + 3 + 3 + len(_HEADING_AT_M) + 1 + MAX_CONTIN
 class RoadHeadConfig:
     """Size of the road head (stored in the checkpoint)."""
 
-    hidden: int = 128
+    hidden: int = 64
     layers: int = 2
     pred_len: int = 12
     features: int = FEATURES
@@ -79,65 +79,76 @@ def road_features(obs: np.ndarray, class_id: np.ndarray, road: RoadContext) -> t
         road: the agents' road context.
 
     Returns:
-        feats (A, C, F) float32; valid (A, C) bool (continuation present); lateral (A, C)
-        float64 each agent's signed offset (left positive) from each path's start.
+        feats (A, C, F) float32 (zero for absent continuations); valid (A, C) bool (continuation
+        present); lateral (A, C) float64 each agent's signed offset (left positive) from each
+        path's start.
     """
     obs = np.asarray(obs, np.float64)
-    A, C = obs.shape[0], MAX_CONTINUATIONS
+    A, C, H = obs.shape[0], MAX_CONTINUATIONS, len(_HEADING_AT_M)
+    last = obs[:, -1]  # (A, 2)
     disp = np.diff(obs[:, -OBS:], axis=1)  # (A, 7, 2)
     speeds = np.hypot(disp[..., 0], disp[..., 1]) / TICK_SECONDS  # (A, 7) m/s
-    paths = road.paths.astype(np.float64)  # (A, C, P, 2)
     valid = np.arange(C)[None, :] < road.path_count[:, None]  # (A, C)
-    safe = np.where(valid[..., None, None], paths, 0.0)
-    start = safe[:, :, 0]  # (A, C, 2)
-    t0 = safe[:, :, 1] - safe[:, :, 0]
+    idx = np.minimum((np.asarray(_HEADING_AT_M) / PATH_SPACING_M).astype(int), road.paths.shape[2] - 2)
+    cols = np.concatenate([[0, 1], idx, idx + 1])
+    pts = np.nan_to_num(road.paths[:, :, cols].astype(np.float64) - last[:, None, None, :])  # (A, C, 2 + 2H, 2) from the agent
+    start, t0 = pts[:, :, 0], pts[:, :, 1] - pts[:, :, 0]  # (A, C, 2)
     t0 /= np.maximum(np.hypot(t0[..., 0], t0[..., 1]), 1e-9)[..., None]
-    off = obs[:, None, -1] - start  # (A, C, 2)
-    lateral = off[..., 0] * -t0[..., 1] + off[..., 1] * t0[..., 0]  # (A, C)
+    lateral = -start[..., 0] * -t0[..., 1] - start[..., 1] * t0[..., 0]  # (A, C) the agent's offset, left positive
+    ang0 = _angle(t0)  # (A, C)
     heading = _angle(disp[:, -1] + disp[:, -2])  # (A,) direction of motion
     moving = speeds[:, -2:].mean(1) > 0.5
-    rel = np.where(moving[:, None], _wrap(heading[:, None] - _angle(t0)), 0.0)  # (A, C)
-    # the path's heading change at distances ahead, relative to its start
-    idx = np.minimum((np.asarray(_HEADING_AT_M) / PATH_SPACING_M).astype(int), paths.shape[2] - 2)
-    seg = safe[:, :, idx + 1] - safe[:, :, idx]  # (A, C, H, 2)
-    turn = _wrap(_angle(seg) - _angle(t0)[..., None])  # (A, C, H)
-    signal = np.zeros((A, C, _N_CODES), np.float32)
-    code = np.clip(road.signal_state.astype(np.int64) + 1, 0, _N_CODES - 1)  # (A, C): -1 -> 0
-    np.put_along_axis(signal, code[..., None], 1.0, axis=2)
-    switch = np.nan_to_num(np.clip(road.signal_switch_s.astype(np.float64), 0, 60), nan=-1.0)  # (A, C)
+    rel = np.where(moving[:, None], _wrap(heading[:, None] - ang0), 0.0)  # (A, C)
+    seg = pts[:, :, 2 + H:] - pts[:, :, 2 : 2 + H]  # (A, C, H, 2)
     bl = road.blinkers.astype(np.int64)
     left, right, brake = (bl & 2) > 0, (bl & 1) > 0, (bl & 8) > 0  # (A,)
     path_turn = np.nan_to_num(road.path_turn.astype(np.float64))  # (A, C)
-    agree = (left[:, None] & (path_turn > 0.3)) | (right[:, None] & (path_turn < -0.3))
-    disagree = (left[:, None] & (path_turn < -0.3)) | (right[:, None] & (path_turn > 0.3)) | \
-        ((left | right)[:, None] & (np.abs(path_turn) <= 0.3))
     gap = road.leader_gap.astype(np.float64)
     has_leader = np.isfinite(gap)
     lead_v = np.nan_to_num(road.leader_speed.astype(np.float64))
-    per_agent = np.concatenate([
-        speeds / 10.0,  # (A, 7)
-        np.eye(NUM_CLASSES)[np.asarray(class_id, np.int64)],  # (A, 6)
-        np.stack([np.nan_to_num(road.speed_limit.astype(np.float64)) / 10.0,
+    switch = np.nan_to_num(np.clip(road.signal_switch_s.astype(np.float64), 0, 60), nan=-1.0)  # (A, C)
+    feats = np.zeros((A, C, FEATURES), np.float32)
+    put = _Columns(feats)
+    # per agent, the same for each continuation
+    put(speeds[:, None, :] / 10.0)  # 7
+    onehot = np.zeros((A, NUM_CLASSES))
+    onehot[np.arange(A), np.asarray(class_id, np.int64)] = 1.0
+    put(onehot[:, None, :])  # classes
+    put(np.stack([np.nan_to_num(road.speed_limit.astype(np.float64)) / 10.0,
                   np.clip(np.nan_to_num(road.stop_distance.astype(np.float64), nan=100.0), 0, 100) / 50.0,
-                  road.in_junction.astype(np.float64)], 1),  # (A, 3)
-    ], axis=1)
-    leader = np.stack([has_leader, np.clip(np.nan_to_num(gap, nan=100.0), 0, 100) / 50.0, lead_v / 10.0,
-                       np.where(has_leader, speeds[:, -1] - lead_v, 0.0) / 10.0], 1)  # (A, 4)
-    per_cont = np.concatenate([
-        np.stack([np.clip(lateral, -5, 5) / 2.0, np.sin(rel), np.cos(rel)], -1),  # (A, C, 3)
-        turn,  # (A, C, H)
-        (road.path_count[:, None, None] / C).repeat(C, 1).astype(np.float64),  # (A, C, 1)
-        np.broadcast_to(np.eye(C), (A, C, C)),  # which continuation (the straightest first)
-        signal,  # (A, C, codes)
-        np.stack([switch / 30.0, (switch >= 0).astype(np.float64)], -1),  # (A, C, 2)
-        np.stack([left, right, brake], -1)[:, None, :].repeat(C, 1),  # (A, C, 3)
-        np.stack([agree, disagree], -1),  # (A, C, 2)
-    ], axis=-1)
-    feats = np.concatenate([np.broadcast_to(per_agent[:, None], (A, C, per_agent.shape[1])), per_cont,
-                            np.broadcast_to(leader[:, None], (A, C, 4))], axis=-1)
-    feats = np.where(valid[..., None], feats, 0.0).astype(np.float32)
-    assert feats.shape[-1] == FEATURES, (feats.shape, FEATURES)
+                  road.in_junction.astype(np.float64)], 1)[:, None, :])  # 3
+    # per continuation
+    put(np.stack([np.clip(lateral, -5, 5) / 2.0, np.sin(rel), np.cos(rel)], -1))  # 3
+    put(_wrap(_angle(seg) - ang0[..., None]))  # H: the path's heading change ahead
+    put((road.path_count[:, None, None] / C).astype(np.float64))  # 1
+    put(np.eye(C)[None])  # which continuation (the straightest first)
+    code = np.clip(road.signal_state.astype(np.int64) + 1, 0, _N_CODES - 1)  # (A, C): -1 -> 0
+    signal = np.zeros((A, C, _N_CODES))
+    np.put_along_axis(signal, code[..., None], 1.0, axis=2)
+    put(signal)  # codes
+    put(np.stack([switch / 30.0, (switch >= 0).astype(np.float64)], -1))  # 2
+    put(np.stack([left, right, brake], -1)[:, None, :].astype(np.float64))  # 3
+    agree = (left[:, None] & (path_turn > 0.3)) | (right[:, None] & (path_turn < -0.3))
+    disagree = (left[:, None] & (path_turn < -0.3)) | (right[:, None] & (path_turn > 0.3)) | \
+        ((left | right)[:, None] & (np.abs(path_turn) <= 0.3))
+    put(np.stack([agree, disagree], -1).astype(np.float64))  # 2
+    put(np.stack([has_leader, np.clip(np.nan_to_num(gap, nan=100.0), 0, 100) / 50.0, lead_v / 10.0,
+                  np.where(has_leader, speeds[:, -1] - lead_v, 0.0) / 10.0], 1)[:, None, :])  # 4
+    assert put.at == FEATURES, (put.at, FEATURES)
+    feats[~valid] = 0.0
     return feats, valid, lateral
+
+
+class _Columns:
+    """Writes consecutive feature columns of a (A, C, F) array (broadcasting over A and C)."""
+
+    def __init__(self, out: np.ndarray) -> None:
+        self.out, self.at = out, 0
+
+    def __call__(self, values: np.ndarray) -> None:
+        n = values.shape[-1]
+        self.out[..., self.at : self.at + n] = values
+        self.at += n
 
 
 class RoadHead(nn.Module):
@@ -167,7 +178,8 @@ def mode_paths(obs: torch.Tensor, paths: torch.Tensor, lateral: torch.Tensor, dv
     """Each mode's positions (A, C, T, 2), differentiable in ``dv`` and ``dlat``.
 
     Args:
-        obs: (A, 8, 2) observed positions; paths: (A, C, P, 2) (finite: invalid ones zero-filled);
+        obs: (A, 8, 2) observed positions; paths: (A, C, P, 2) (absent ones zero-filled, or NaN
+        when no gradient is needed: their modes come out NaN);
         lateral: (A, C) offsets from each path's start; dv, dlat: (A, C, T) head outputs.
     """
     A, C, P, _ = paths.shape
@@ -177,11 +189,11 @@ def mode_paths(obs: torch.Tensor, paths: torch.Tensor, lateral: torch.Tensor, dv
     first = paths[:, :, 1] - paths[:, :, 0]
     t0 = first / torch.sqrt((first * first).sum(-1, keepdim=True) + 1e-12)  # (A, C, 2)
     off = obs[:, None, -1] - paths[:, :, 0]  # (A, C, 2)
-    ahead = torch.clamp((off * t0).sum(-1), min=0.0)  # (A, C)
+    ahead = torch.clamp(torch.nan_to_num((off * t0).sum(-1)), min=0.0)  # (A, C); NaN paths (absent) give 0
     progress = torch.cumsum(torch.relu(v0[:, None, None] + dv) * TICK_SECONDS, dim=-1)  # (A, C, T)
     s = ahead[..., None] + progress  # (A, C, T) metres along the path
     u = s / PATH_SPACING_M
-    k = torch.clamp(torch.floor(u).long(), max=P - 2)  # (A, C, T)
+    k = torch.clamp(torch.floor(u).long(), min=0, max=P - 2)  # (A, C, T)
     f = (u - k)[..., None]
     flat = paths.reshape(A * C, P, 2)
     kk = k.reshape(A * C, T)
@@ -221,18 +233,29 @@ class RoadModes:
 
 
 def predict_modes(head: RoadHead, obs: np.ndarray, class_id: np.ndarray, road: RoadContext) -> RoadModes:
-    """The road head on live arrays (no grad); agents without a lane get zero probabilities."""
-    feats, valid, lateral = road_features(obs, class_id, road)
-    paths = np.where(valid[..., None, None], road.paths.astype(np.float64), 0.0)
-    with torch.no_grad():
-        dv, dlat, logit = head(torch.from_numpy(feats))
-        logit = logit.masked_fill(~torch.from_numpy(valid), float("-inf"))
-        on = torch.from_numpy(valid.any(1))
-        prob = torch.where(on[:, None], torch.softmax(torch.where(on[:, None], logit, torch.zeros_like(logit)), dim=1),
-                           torch.zeros_like(logit))
-        pts = mode_paths(torch.from_numpy(np.asarray(obs, np.float64)), torch.from_numpy(paths),
-                         torch.from_numpy(lateral), dv.double(), dlat.double())
-    return RoadModes(paths=pts.numpy(), prob=prob.double().numpy(), on_road=valid.any(1))
+    """The road head on live arrays (no grad); agents without a lane get zero probabilities and
+    NaN mode paths. Paths are built relative to each agent's position (float32 stays exact far
+    from the network's origin) and shifted back."""
+    obs = np.asarray(obs, np.float64)
+    A, C, T = obs.shape[0], MAX_CONTINUATIONS, head.cfg.pred_len
+    on = np.flatnonzero(road.path_count > 0)
+    paths_out = np.full((A, C, T, 2), np.nan)
+    prob = np.zeros((A, C))
+    if len(on):
+        sub = road.take(on)
+        feats, valid, lateral = road_features(obs[on], np.asarray(class_id)[on], sub)
+        origin = obs[on, -1]  # (n, 2)
+        rel_paths = sub.paths - origin[:, None, None, :].astype(np.float32)  # (n, C, P, 2), NaN for absent ones
+        with torch.no_grad():
+            dv, dlat, logit = head(torch.from_numpy(feats))
+            logit = logit.masked_fill(~torch.from_numpy(valid), float("-inf"))
+            prob[on] = torch.softmax(logit, dim=1).numpy()
+            pts = mode_paths(torch.from_numpy((obs[on] - origin[:, None, :]).astype(np.float32)), torch.from_numpy(rel_paths),
+                             torch.from_numpy(lateral.astype(np.float32)), dv, dlat)  # (n, C, T, 2)
+        pts = pts.numpy().astype(np.float64) + origin[:, None, None, :]
+        pts[~valid] = np.nan
+        paths_out[on] = pts
+    return RoadModes(paths=paths_out, prob=prob, on_road=road.path_count > 0)
 
 
 def mode_of_samples(prob: np.ndarray, k: int) -> np.ndarray:
