@@ -825,4 +825,5 @@ def run_closed_loop(cfg: RunConfig, simulator: SimulatorSide | None = None, pred
                 root.setLevel(old_level)
                 handler.close()
                 torch.set_num_threads(threads_before)
+    stop.check()  # a signal while the run finished: the folder is complete, the command still ends with 128+N
     return doc

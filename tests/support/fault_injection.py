@@ -328,8 +328,9 @@ def _listing(folder: Path) -> dict[str, bytes]:
             if p.is_file() and p.name != ".lock"}
 
 
-def disk_full_run(cfg: FaultConfig, work: Path, reference: Path, size: str = "3m", ctx=None) -> FaultResult | str:
-    """A run with ``--out`` on a small file system (``mount -t tmpfs -o size=3m``) that fills up: exit 2
+def disk_full_run(cfg: FaultConfig, work: Path, reference: Path, size: str | None = None, ctx=None) -> FaultResult | str:
+    """A run with ``--out`` on a small file system (``mount -t tmpfs -o size=...``; default half the
+    reference run's folder, so that it fills up midway) that fills up: exit 2
     with one line naming the folder, the space needed and ``sfem-sumo report``; ``metrics.json`` says
     so and not ``completed``; no report.html. ``report`` there fails the same way and removes
     nothing; copied to a disk with space, ``report`` completes it with every committed row.
@@ -338,6 +339,9 @@ def disk_full_run(cfg: FaultConfig, work: Path, reference: Path, size: str = "3m
     import shutil
     import subprocess
 
+    if size is None:
+        used = sum(p.stat().st_size for p in Path(reference).rglob("*") if p.is_file())
+        size = f"{max(256, used // 2048)}k"
     name = f"disk full ({size} tmpfs), then report on a disk with space"
     mnt = Path(work) / "small_disk"
     mnt.mkdir(parents=True, exist_ok=True)
