@@ -60,10 +60,15 @@ IMPLY_SLOW = ("sumo", "cli", "wheel", "train")
 SUMO_TOOLS = {"sumo", "sumo-gui", "netconvert", "netgenerate", "duarouter", "jtrrouter", "od2trips", "polyconvert"}
 
 
-def pytest_collection_modifyitems(config, items):
+def mark_slow(items) -> None:
+    """Add ``slow`` to every item marked sumo, cli, wheel or train."""
     for item in items:
         if any(item.get_closest_marker(name) for name in IMPLY_SLOW) and not item.get_closest_marker("slow"):
             item.add_marker(pytest.mark.slow)
+
+
+def pytest_collection_modifyitems(config, items):
+    mark_slow(items)
 
 
 def _launch_kind(args) -> str | None:

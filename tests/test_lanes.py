@@ -6,7 +6,7 @@ import subprocess
 import sys
 
 import pytest
-from conftest import _launch_kind
+from conftest import _launch_kind, mark_slow
 
 
 @pytest.mark.parametrize("argv, kind", [
@@ -52,7 +52,21 @@ def test_marked_cli_subprocess_runs():
     assert proc.returncode == 0 and "run" in proc.stdout
 
 
+class _Item:
+    """The two methods of a collected test item that ``mark_slow`` uses."""
+
+    def __init__(self, *names):
+        self.names = set(names)
+
+    def get_closest_marker(self, name):
+        return name if name in self.names else None
+
+    def add_marker(self, mark):
+        self.names.add(mark.name)
+
+
 def test_markers_imply_slow(request):
-    assert request.node.get_closest_marker("slow") is None
-    marked = [i for i in request.session.items if i.get_closest_marker("cli")]
-    assert marked and all(i.get_closest_marker("slow") for i in marked)
+    assert request.node.get_closest_marker("slow") is None  # this test is in the quick lane
+    items = [_Item("cli"), _Item("sumo", "slow"), _Item("wheel"), _Item("train"), _Item(), _Item("parametrize")]
+    mark_slow(items)
+    assert [("slow" in i.names) for i in items] == [True, True, True, True, False, False]
