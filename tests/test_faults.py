@@ -134,3 +134,51 @@ def test_evaluate_json_is_strict(tmp_path, random_sumo_checkpoint):
     assert main(["evaluate", "--checkpoint", str(random_sumo_checkpoint), "--data", str(data), "--seeds", "1",
                  "--samples", "2", "--json", str(out), "--cache-dir", str(tmp_path / "cache")]) == 0
     json.loads(out.read_text(), parse_constant=lambda c: pytest.fail(f"{c} in strict JSON"))
+
+
+def test_an_ssh_session_that_drops_ends_the_run_like_sigterm(tmp_path, random_sumo_checkpoint):
+    """The run's terminal goes away (its pty master closed, as when an ssh session drops): the kernel
+    sends SIGHUP and later writes to the terminal fail (EIO). The run ends like SIGTERM: the tick
+    finished, the folder complete, exit 129; the progress bar and messages on the dead terminal do
+    not stop it (before 2026-12-22: exit 129 at once, nothing kept since the last commit)."""
+    import fcntl
+    import os
+    import subprocess
+    import sys
+    import termios
+    import time
+
+    import pandas as pd
+
+    master, slave = os.openpty()
+    out = tmp_path / "run"
+
+    def controlling_tty():  # the child leads a new session whose terminal is the pty
+        fcntl.ioctl(0, termios.TIOCSCTTY, 0)
+
+    argv = [sys.executable, "-m", "sfem_sumo.cli", "run", str(CROSSROADS / "crossroads.sumocfg"), "--out", str(out),
+            "--duration", "600", "--commit-ticks", "3", "--samples", "2", "--checkpoint", str(random_sumo_checkpoint)]
+    proc = subprocess.Popen(argv, stdin=slave, stdout=slave, stderr=slave, start_new_session=True,
+                            preexec_fn=controlling_tty, cwd=REPO)
+    os.close(slave)
+    deadline = time.monotonic() + 120
+    try:
+        while time.monotonic() < deadline and proc.poll() is None:
+            try:
+                os.read(master, 65536)  # keep the terminal drained while it lives
+            except OSError:
+                break
+            m = out / "metrics.json"
+            if m.is_file() and json.loads(m.read_text() or "{}").get("commit", {}).get("index", 0) >= 2:
+                break
+            time.sleep(0.05)
+        os.close(master)  # the terminal hangs up
+        rc = proc.wait(120)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    m = json.loads((out / "metrics.json").read_text())
+    assert rc == 129 and m["status"] == "interrupted (SIGHUP)", (rc, m["status"])
+    preds = pd.read_parquet(out / "predictions.parquet")
+    assert (out / "predictions.parquet").is_file() and (out / "report.html").is_file()
+    assert len(preds) == 12 * m["counts"]["predictions_made"]
