@@ -182,3 +182,24 @@ def test_an_ssh_session_that_drops_ends_the_run_like_sigterm(tmp_path, random_su
     preds = pd.read_parquet(out / "predictions.parquet")
     assert (out / "predictions.parquet").is_file() and (out / "report.html").is_file()
     assert len(preds) == 12 * m["counts"]["predictions_made"]
+
+
+def test_generate_into_a_folder_in_use_is_refused_naming_the_holder(tmp_path, capsys):
+    import subprocess
+    import sys
+
+    out = tmp_path / "gen"
+    code = ("import sys, time; from pathlib import Path; from sfem_sumo.run_folder import lock_folder; "
+            "Path(sys.argv[1]).mkdir(); lock = lock_folder(sys.argv[1], 'generate'); print('locked', flush=True); "
+            "time.sleep(120)")
+    holder = subprocess.Popen([sys.executable, "-c", code, str(out)], stdout=subprocess.PIPE, text=True, cwd=REPO)
+    try:
+        assert holder.stdout.readline().strip() == "locked"
+        rc = main(["generate", str(CROSSROADS / "crossroads.sumocfg"), "--seeds", "0:1", "--out", str(out),
+                   "--duration", "4", "--no-progress"])
+        err = capsys.readouterr().err.strip().splitlines()
+        assert rc == 2 and len(err) == 1 and f"in use by process {holder.pid} (sfem-sumo generate)" in err[0], err
+        assert not list(out.glob("*.txt"))
+    finally:
+        holder.kill()
+        holder.wait()
