@@ -134,6 +134,78 @@ def test_an_error_in_the_prediction_process_ends_the_run_as_the_serial_loop_does
     _same_folder(tmp_path / "w1", tmp_path / "w2")
 
 
+@dataclasses.dataclass(frozen=True)
+class TickEcho:
+    """A plugin whose tick observer's feedback is the tick it saw, and whose simulator side
+    records (the tick SUMO last stepped, the tick of the feedback) as it acts."""
+
+    acts: bool = True
+
+    def sumo_args(self, out):
+        return ()
+
+    def warm_up(self):
+        pass
+
+    def tick_observer(self):
+        return EchoObserver()
+
+    def sim_observer(self, sim):
+        return FeedbackRecorder(sim)
+
+
+class EchoObserver:
+    def on_tick(self, snap, hist, slot, done):
+        self.tick = int(snap.tick)
+        return {}
+
+    def feedback(self):
+        return self.tick
+
+    def finish(self):
+        pass
+
+    def metrics(self):
+        return {}
+
+    def tables(self):
+        return {}
+
+
+class FeedbackRecorder:
+    def __init__(self, sim):
+        self.sim, self.seen = sim, []
+
+    def on_snapshot(self, snap):
+        pass
+
+    def on_feedback(self, feedback):
+        self.seen.append((self.sim.i, feedback))  # FakeSim.i: the tick just stepped
+
+    def metrics(self):
+        return {"echo": {"seen": self.seen}}
+
+    def finish(self, out, doc):
+        pass
+
+
+@pytest.mark.cli
+@pytest.mark.parametrize("workers", [1, 2])
+def test_feedback_reaches_sumo_at_once_serial_and_exactly_one_tick_later_pipelined(tmp_path, workers):
+    """With one process SUMO acts on a tick's feedback before the next step; with two, on the
+    feedback of the tick before the one just stepped, at every tick (not as the timing falls)."""
+    snaps = scripted_snapshots()
+    cfg = _cfg(tmp_path, "echo", workers=workers)
+    doc = run_closed_loop(cfg, simulator=FakeSim(snaps), predictor=FakePredictor(), plugins=(TickEcho(),))
+    seen = [tuple(x) for x in doc["echo"]["seen"]]
+    n = len(snaps)
+    assert [fb for _, fb in seen] == list(range(n))  # every tick's feedback, once, in order
+    if workers == 1:
+        assert seen == [(k, k) for k in range(n)] and doc["control_latency_ticks"] == 0
+    else:  # the last one after the loop, when SUMO steps no more
+        assert seen == [(k + 1, k) for k in range(n - 1)] + [(n - 1, n - 1)] and doc["control_latency_ticks"] == 1
+
+
 # ============================================================================ on SUMO
 
 
@@ -325,7 +397,7 @@ def test_a_safety_run_reports_sumo_collisions_in_its_own_report(crossing, tmp_pa
 @pytest.mark.cli
 def test_control_with_two_processes_acts_one_tick_later_and_still_stops_the_car(crossing, tmp_path):  # noqa: F811
     m = _safety_run(crossing, tmp_path / "on", "stop", workers=2)
-    assert m["workers"] == 2 and m["control_latency_ticks"] == 1 and m["pipeline"]["depth"] == 1
+    assert m["workers"] == 2 and m["control_latency_ticks"] == 1 and m["pipeline"]["depth"] == 2
     c = m["conflicts"]
     assert c["control"]["policy"] == "stop" and c["control"]["slowdowns"] >= 1 and c["careless"]["careless"] == 1
     assert c["true_conflicts"]["per_kind"].get("vehicle-pedestrian", {"severe": 0})["severe"] == 0

@@ -7,9 +7,10 @@ Both engines take the ticks' snapshots in order and give back each tick's
   tick's outcome (and any feedback to SUMO, e.g. ``--control``) is there before the next step.
 - :class:`PipelinedEngine` (``--workers 2``): the prediction side runs in a child process
   (:mod:`sfem_sumo.pipeline.worker`, a fresh interpreter); each snapshot goes to it through a pipe
-  as raw numpy buffers (:mod:`sfem_sumo.pipeline.shipping`) while SUMO steps on. At most
-  ``depth`` ticks are in flight; with feedback (``--control``) ``depth`` is 1, so SUMO acts on
-  the prediction of the tick before the one it just stepped: one tick of latency.
+  as raw numpy buffers (:mod:`sfem_sumo.pipeline.shipping`) while SUMO steps on. Up to
+  ``depth - 1`` ticks are predicted while SUMO steps the next (3 by default); with feedback
+  (``--control``) exactly one: SUMO acts on tick t once it has sent tick t + 1, then steps
+  t + 2 while t + 1 is predicted, one tick of latency whatever the timing.
 
 The child ignores SIGINT, SIGTERM, SIGHUP and SIGQUIT (a Ctrl-C in the terminal reaches the whole process group):
 the parent alone decides when to stop and tells it to finish, so a stop ends the same way in
@@ -135,7 +136,10 @@ class PipelinedEngine:
 
     def __init__(self, factory: StageFactory, depth: int = 4, feedback: bool = False):
         self.factory = factory
-        self.depth = 1 if feedback else max(1, int(depth))
+        #: ticks sent and not yet back, counted right after a tick is sent: with feedback 2, so that
+        #: SUMO acts on tick t after sending tick t + 1 and steps t + 2 while t + 1 is predicted
+        self.depth = 2 if feedback else max(2, int(depth))
+        self.feedback = feedback
         self.latency_ticks = 1 if feedback else 0
         self.proc: subprocess.Popen | None = None
         self._tx: Connection | None = None
@@ -241,7 +245,9 @@ class PipelinedEngine:
         t1 = time.perf_counter()
         self.in_flight += 1
         done = []
-        while self.in_flight >= self.depth or not self._inbox.empty():
+        # with feedback exactly one tick stays in flight (the latency does not depend on timing);
+        # without, outcomes already back are taken too (the progress bar)
+        while self.in_flight >= self.depth or (not self.feedback and not self._inbox.empty()):
             done.append(self._outcome())
         self._ms["send"] += (t1 - t0) * 1000.0
         self._ms["wait"] += (time.perf_counter() - t1) * 1000.0
