@@ -253,7 +253,7 @@ def render(results: dict[int, dict[str, tuple[list[str], dict]]], args, tool_cmd
         s += [f"**Where SFEM-GCN beats CV and where it loses, seed {seed}** (mean prediction; differences "
               "SFEM-GCN − CV, negative = SFEM-GCN better).", "", verdict(docs), ""]
     s += ["Timing context: the real-time factor and latencies were measured on a shared 2-core machine "
-          "(other jobs running; see the load average above and `docs/run.md`, Performance, for the benchmark "
+          "(other jobs running; see the load average above and `docs/performance.md` for the benchmark "
           "with a reference workload); CPU time per tick is less affected by the load than wall time.", "", END]
     return "\n".join(s) + "\n"
 
