@@ -32,6 +32,7 @@ from typing import Any
 
 import numpy as np
 
+from sfem_sumo.constants import OBS_STEPS, TICK_SECONDS
 from sfem_sumo.sim.history import HistoryBuffer
 from sfem_sumo.sim.simulator import Simulator
 from sfem_sumo.sim.snapshot import Snapshot
@@ -79,7 +80,7 @@ class SFEMPredictor:
     def __init__(self, reader: Simulator, predictor):
         self.reader = reader
         self.predictor = predictor
-        self.history = HistoryBuffer(max(predictor.history_ticks, 8))
+        self.history = HistoryBuffer(max(predictor.history_ticks, OBS_STEPS))
         self.last: Snapshot | None = None
         self._last_pred: PluginPrediction | None = None
         self._warned_cadence = False  # the skipped-tick warning is given once
@@ -133,7 +134,7 @@ class SFEMPredictor:
             self._warned_cadence = True
             gap = snap.tick - self.last.tick
             warnings.warn(
-                f"SFEMPredictor.step() called {gap} ticks ({gap * 0.4:g} s) after the last call: the model needs "
+                f"SFEMPredictor.step() called {gap} ticks ({gap * TICK_SECONDS:g} s) after the last call: the model needs "
                 f"{self.predictor.history_ticks} consecutive 0.4 s ticks of history, and a skipped tick starts it "
                 "over, so at this cadence no agent is ever predicted; call step() every 0.4 s of simulated time "
                 "(this warning is given once)", RuntimeWarning, stacklevel=2)

@@ -51,3 +51,6 @@ def test_tick_and_horizon_have_one_home():
     assert defaults["obs_ticks"].default == constants.OBS_STEPS
     assert (WindowConfig().obs_len, WindowConfig().pred_len) == (constants.OBS_STEPS, constants.HORIZON_STEPS)
     assert inspect.signature(TrafficStats.__init__).parameters["dt"].default == constants.TICK_SECONDS
+    from sfem_sumo.safety.conflicts import ConflictConfig
+
+    assert ConflictConfig().dt == constants.TICK_SECONDS

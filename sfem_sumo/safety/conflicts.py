@@ -43,6 +43,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from sfem_sumo.classes import BIKER, BUS, CAR, CART, NUM_CLASSES, PEDESTRIAN, SKATER
+from sfem_sumo.constants import TICK_SECONDS
 from sfem_sumo.partition import close_pairs
 
 #: Pair kinds, in id order.
@@ -63,7 +64,7 @@ class ConflictConfig:
     Tuples are indexed by pair kind (:data:`KIND_NAMES`).
     """
 
-    dt: float = 0.4  # seconds per step
+    dt: float = TICK_SECONDS  # seconds per step
     search_radius: float = 50.0  # pairs considered: closer than this now (SUMO SSM's default range)
     distance: tuple[float, float, float] = (2.0, 1.5, 2.0)  # conflict: d_min below this
     severe_distance: tuple[float, float, float] = (1.0, 0.75, 1.0)  # severe: d_min below this
