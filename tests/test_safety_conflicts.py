@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from sfem_sumo.classes import BIKER, BUS, CAR, PEDESTRIAN
+from sfem_sumo.classes import BIKER, BUS, CAR, PEDESTRIAN, SKATER
 from sfem_sumo.safety.conflicts import (
     VEH_CYC,
     VEH_PED,
@@ -358,3 +358,101 @@ def test_compiled_detector_equals_the_numpy_grids_exactly():
     for name in ("conflict", "severe", "ongoing", "ttc", "min_sep", "pet"):
         assert np.array_equal(getattr(fast, name), getattr(slow, name), equal_nan=name in ("ttc", "pet")), name
     assert 50 < fast.conflict.sum() < fast.conflict.size - 50
+
+
+def _city_tick(rng, A=120, K=6, jumpers=0.1, nan_agents=0):
+    """A random tick: vehicles and road users in lanes and across them, K float32 samples each,
+    some standing, some with sideways jumps, some crossing at angles near the 30 degree limit."""
+    cls = rng.choice([CAR, BUS, PEDESTRIAN, BIKER], A, p=[0.4, 0.1, 0.35, 0.15])
+    last = rng.uniform(0, 60, (A, 2))
+    heading = rng.choice([0.0, np.pi / 2, np.pi, 1.5 * np.pi], A) + rng.choice([0.0, 0.0, np.deg2rad(29.0), np.deg2rad(31.0)], A)
+    speed = np.where(rng.random(A) < 0.15, 0.0, rng.uniform(0.5, 12, A))
+    v = speed[:, None] * np.c_[np.cos(heading), np.sin(heading)]
+    steps = np.arange(1, T + 1)[None, None, :, None] * 0.4
+    samples = last[None, :, None] + steps * (v[None, :, None] + rng.normal(0, 0.4, (K, A, 1, 2)))
+    samples += rng.normal(0, 0.05, samples.shape).cumsum(2)
+    jump = rng.random(A) < jumpers
+    at = rng.integers(1, T, A)
+    for a in np.flatnonzero(jump):
+        samples[:, a, at[a]:] += rng.normal(0, 2.5, 2)
+    if nan_agents:
+        samples[:, :nan_agents, T - 2:] = np.nan  # beyond a model's horizon
+    return last, cls, samples.astype(np.float32)
+
+
+def test_compiled_probabilities_equal_the_numpy_path_exactly():
+    """pair_probabilities' one compiled pass (sample pairs, skips of parallel paths and of
+    crossings too far apart in time to be a PET conflict) gives the numpy pruning + detector's
+    probabilities and times bit for bit, for K samples and for one path (K = 1)."""
+    rng = np.random.default_rng(21)
+    seen = 0
+    for trial in range(6):
+        last, cls, samples = _city_tick(rng, nan_agents=3 if trial == 5 else 0)
+        i, j, kind = candidate_pairs(last, cls, CFG)
+        for fut in (samples, samples[:1]):
+            fast = pair_probabilities(fut, last, i, j, kind, CFG)
+            slow = pair_probabilities(fut, last, i, j, kind, CFG, compiled=False)
+            for name in ("prob", "severe", "ttc"):
+                assert np.array_equal(fast[name], slow[name], equal_nan=True), (trial, name)
+            seen += int((fast["prob"] > 0).sum())
+    assert seen > 50
+
+
+def test_compiled_truth_equals_the_numpy_path_exactly():
+    from sfem_sumo.safety.conflicts import truth_conflicts
+
+    rng = np.random.default_rng(22)
+    for trial in range(4):
+        last, cls, samples = _city_tick(rng, K=1, jumpers=0.3)
+        i, j, kind = candidate_pairs(last, cls, CFG)
+        truth = samples[0].astype(np.float64) + rng.normal(0, 0.01, samples[0].shape)
+        fast = truth_conflicts(truth, last, i, j, kind, CFG)
+        slow = truth_conflicts(truth, last, i, j, kind, CFG, compiled=False)
+        for name in ("conflict", "severe", "ongoing", "ttc", "min_sep", "pet"):
+            assert np.array_equal(getattr(fast, name), getattr(slow, name), equal_nan=True), (trial, name)
+        assert fast.conflict.any() and np.isfinite(fast.pet).any()
+
+
+def test_compiled_position_jumps_equal_the_numpy_passes():
+    rng = np.random.default_rng(23)
+    paths = rng.normal(0, 1.0, (500, T + 1, 2)).cumsum(1)  # rough: many pass the cheap bound
+    paths[:100] = line((0, 0), (5, 0))[None] + rng.normal(0, 0.02, (100, T + 1, 2))  # smooth
+    paths[100:150, 7:, 1] += 3.2  # lane-change jumps
+    for p in (paths, paths.astype(np.float32)):
+        fast, slow = position_jumps(p, CFG), position_jumps(p, CFG, compiled=False)
+        assert np.array_equal(fast, slow) and fast.any() and not fast.all()
+
+
+def test_nearly_parallel_paths_are_skipped_only_below_the_crossing_angle():
+    """Two straight paths crossing at 28-32 degrees: the compiled detector (which skips pairs
+    of paths closer to parallel than 29 degrees) finds the crossings at 30 degrees or more, as
+    the numpy grids and the loop oracle do."""
+    angles = np.deg2rad(np.linspace(28.0, 32.0, 41))
+    car = line((-20.0, 0.0), (10.0, 0.0))
+    bikes = np.stack([line((-10 * np.cos(a), -10 * np.sin(a)), (5 * np.cos(a), 5 * np.sin(a))) for a in angles])
+    cars = np.broadcast_to(car, bikes.shape)
+    kind = np.full(len(angles), VEH_CYC)
+    fast = detect(cars, bikes, kind, CFG)
+    slow = detect(cars, bikes, kind, CFG, compiled=False)
+    for name in ("conflict", "severe", "ttc", "min_sep", "pet"):
+        assert np.array_equal(getattr(fast, name), getattr(slow, name), equal_nan=True), name
+    crossing = np.isfinite(fast.pet)
+    assert crossing[angles >= np.deg2rad(30.0) + 1e-9].all() and not crossing[angles < np.deg2rad(30.0) - 1e-9].any()
+    for p in (0, 20, 40):
+        check_against_oracle(cars[p], bikes[p], VEH_CYC)
+
+
+def test_candidate_pairs_equal_the_definition():
+    """The looked-up kinds and the one-key sort give the pairs of pair_kind, sorted by the lower
+    index then the higher, the vehicle first."""
+    rng = np.random.default_rng(24)
+    last = rng.uniform(0, 200, (400, 2))
+    cls = rng.integers(0, 6, 400)
+    i, j, kind = candidate_pairs(last, cls, CFG)
+    d = np.linalg.norm(last[:, None] - last[None], axis=-1)
+    lo, hi = np.nonzero(np.triu(d < CFG.search_radius, 1))
+    k = pair_kind(cls[lo], cls[hi])
+    lo, hi, k = lo[k >= 0], hi[k >= 0], k[k >= 0]  # np.nonzero: sorted by lo, then hi
+    swap = np.isin(cls[lo], [PEDESTRIAN, BIKER, SKATER])  # a road user who is no vehicle first: swap
+    assert np.array_equal(np.where(swap, hi, lo), i) and np.array_equal(np.where(swap, lo, hi), j)
+    assert np.array_equal(k, kind) and len(i) > 500

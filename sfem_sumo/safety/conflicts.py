@@ -115,6 +115,10 @@ def vehicle_side(class_i: np.ndarray, class_j: np.ndarray) -> np.ndarray:
     return (~_VEHICLE[np.asarray(class_i, dtype=np.int64)]).astype(np.int64)
 
 
+#: (NUM_CLASSES, NUM_CLASSES) :func:`pair_kind` of every pair of classes
+_KIND_TABLE = pair_kind(*np.divmod(np.arange(NUM_CLASSES * NUM_CLASSES), NUM_CLASSES)).reshape(NUM_CLASSES, NUM_CLASSES)
+
+
 def candidate_pairs(last_xy: np.ndarray, class_id: np.ndarray, cfg: ConflictConfig) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Pairs ``(i, j, kind)`` closer than ``cfg.search_radius`` now, of a considered kind.
 
@@ -123,12 +127,13 @@ def candidate_pairs(last_xy: np.ndarray, class_id: np.ndarray, cfg: ConflictConf
     """
     i, j = close_pairs(last_xy, cfg.search_radius)
     lo, hi = np.minimum(i, j), np.maximum(i, j)
-    kind = pair_kind(class_id[lo], class_id[hi]) if len(lo) else np.empty(0, dtype=np.int64)
-    keep = kind >= 0
+    class_id = np.asarray(class_id, dtype=np.int64)
+    kind = _KIND_TABLE[class_id[lo], class_id[hi]]  # pair_kind of every class pair, looked up
+    keep = np.flatnonzero(kind >= 0)
     lo, hi, kind = lo[keep], hi[keep], kind[keep]
-    order = np.lexsort((hi, lo))
+    order = np.argsort(lo * max(len(class_id), 1) + hi)  # by (lo, hi): each pair once, so the keys are unique
     lo, hi, kind = lo[order], hi[order], kind[order]
-    swap = vehicle_side(class_id[lo], class_id[hi]) == 1  # the vehicle first
+    swap = ~_VEHICLE[class_id[lo]]  # vehicle_side: the vehicle first
     return np.where(swap, hi, lo), np.where(swap, lo, hi), kind
 
 
@@ -236,11 +241,7 @@ def _detect_compiled(pi: np.ndarray, pj: np.ndarray, kind: np.ndarray, cfg: Conf
         ji = jj = np.zeros((0, 0), dtype=bool)
     else:
         ji, jj = (np.ascontiguousarray(x).reshape(-1, S - 1) for x in jumps)
-    moving = cfg.moving_speed * cfg.dt
-    sin_angle = float(np.sin(np.deg2rad(cfg.min_crossing_angle_deg)))
-    out = detect_pairs(a, b, k, ji, jj, np.asarray(cfg.distance, np.float64), np.asarray(cfg.severe_distance, np.float64),
-                       VEH_VEH, VEH_PED, real(moving), real(moving**2), sin_angle, sin_angle**2,
-                       float(cfg.dt), float(cfg.pet), float(cfg.severe_pet))
+    out = detect_pairs(a, b, k, ji, jj, *_thresholds(cfg, real))
     names = ("conflict", "severe", "ttc", "min_sep", "pet", "ongoing")
     return PairConflicts(**{name: v.reshape(lead_p) for name, v in zip(names, out)})
 
@@ -254,7 +255,7 @@ def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 NO_JUMPS: tuple = ()
 
 
-def position_jumps(paths: np.ndarray, cfg: ConflictConfig) -> np.ndarray:
+def position_jumps(paths: np.ndarray, cfg: ConflictConfig, compiled: bool = True) -> np.ndarray:
     """(..., S, 2) paths -> (..., S-1) bool: step s (s..s+1) is a position jump.
 
     The step moves sideways by more than ``max_lateral_speed · dt`` relative to the direction of
@@ -262,18 +263,27 @@ def position_jumps(paths: np.ndarray, cfg: ConflictConfig) -> np.ndarray:
     still (less than ``moving_speed``) its whole displacement counts as sideways. A smooth turn
     moves a step sideways by a few decimetres against its neighbours; SUMO's instantaneous lane
     change moves it by a lane width against both (the steps beside a jump keep one straight
-    neighbour, so they are no jumps). Paths of one step have no neighbours and no jumps."""
+    neighbour, so they are no jumps). Paths of one step have no neighbours and no jumps.
+
+    ``compiled``: float paths go through :func:`sfem_sumo.safety.kernels.path_jumps` (the same
+    arithmetic, one pass per path); ``False``: the numpy passes below."""
     lead, S = paths.shape[:-2], paths.shape[-2]
     n = S - 1
     if n < 2:
         return np.zeros(lead + (max(n, 0),), dtype=bool)
+    limit = cfg.max_lateral_speed * cfg.dt
+    moving = cfg.moving_speed * cfg.dt
+    if compiled and paths.dtype in (np.float32, np.float64):
+        from sfem_sumo.safety.kernels import path_jumps
+
+        real = paths.dtype.type  # the bounds as numpy compares a python float with these paths
+        flat = np.ascontiguousarray(paths).reshape(-1, S, 2)
+        return path_jumps(flat, real((limit - moving) ** 2), real(limit * limit), real(moving * moving)).reshape(lead + (n,))
     # steps first, paths innermost: every slice below is a block of whole rows
     st = np.ascontiguousarray(paths.reshape(-1, S, 2).transpose(1, 2, 0))  # (S, 2, M)
     d = st[1:] - st[:-1]  # (n, 2, M) steps
     M = d.shape[-1]
     out = np.zeros((M, n), dtype=bool)
-    limit = cfg.max_lateral_speed * cfg.dt
-    moving = cfg.moving_speed * cfg.dt
     # a necessary condition, cheap: a jump at s makes |d_s - d_k| > limit - moving for its
     # neighbours k (the sideways part against a moving d_k is at most |d_s - d_k|; against a
     # standing one, |d_s| > limit and |d_k| <= moving). Smooth paths (all predicted ones) stop here.
@@ -398,11 +408,19 @@ def alongside(pi: np.ndarray, pj: np.ndarray, kind: np.ndarray, cfg: ConflictCon
     return ped[:, None] & (li2 > least2) & (lj2 > least2) & (cross * cross < sin2 * li2 * lj2)
 
 
+def _least(sep: np.ndarray, shape: tuple) -> np.ndarray:
+    """(..., S-1) counted separations -> (...) their least, ``inf`` without one; a NaN separation
+    (a position beyond a model's horizon) counts as none, as in the compiled kernels."""
+    if sep.shape[-1] == 0:
+        return np.full(shape, np.inf)
+    return np.where(np.isnan(sep), np.inf, sep).min(-1)
+
+
 def _detect_chunk(pi, pj, kind, cfg: ConflictConfig, jumps: tuple) -> dict[str, np.ndarray]:
     dist_thr = np.asarray(cfg.distance)[kind]  # (P,)
     severe_thr = np.asarray(cfg.severe_distance)[kind]
     sep_now, sep = separations(pi, pj, kind, cfg)  # (..., P), (..., P, S-1)
-    min_sep = sep.min(-1) if sep.shape[-1] else np.full(sep_now.shape, np.inf)
+    min_sep = _least(sep, sep_now.shape)
     ongoing = sep_now < dist_thr
     # the conflict distance counts unless a walker moves alongside the vehicle; the severe one always
     near = np.where(alongside(pi, pj, kind, cfg), np.inf, sep)  # (..., P, S-1)
@@ -421,7 +439,8 @@ def _detect_chunk(pi, pj, kind, cfg: ConflictConfig, jumps: tuple) -> dict[str, 
 
 
 def pair_probabilities(
-    samples: np.ndarray, last_xy: np.ndarray, i: np.ndarray, j: np.ndarray, kind: np.ndarray, cfg: ConflictConfig
+    samples: np.ndarray, last_xy: np.ndarray, i: np.ndarray, j: np.ndarray, kind: np.ndarray, cfg: ConflictConfig,
+    compiled: bool = True,
 ) -> dict[str, np.ndarray]:
     """Probability of a conflict per pair from K joint samples.
 
@@ -429,20 +448,33 @@ def pair_probabilities(
         samples: (K, A, T, 2) futures (K = 1: a deterministic prediction).
         last_xy: (A, 2) current positions.
         i, j, kind: (P,) candidate pairs.
+        compiled: one compiled pass over the pairs and their samples
+            (:func:`sfem_sumo.safety.kernels.sample_probabilities`, the same numbers);
+            ``False``: the numpy pruning and gathers in front of :func:`detect`.
 
     Returns:
         ``prob`` (P,) share of samples with a conflict, ``severe`` (P,) share with a severe
         one, ``ttc`` (P,) mean time to conflict over the conflicting samples (NaN when none).
 
-    Two exact bounds skip work: pairs whose paths' bounding boxes (all samples, grown by the
-    largest conflict distance) do not overlap, then sample-pairs whose own paths' boxes do not.
+    Exact bounds skip work: sample-pairs whose paths' bounding boxes, grown by the largest
+    conflict distance, do not overlap have no conflict (the numpy version first drops pairs
+    whose boxes over all samples do not overlap).
     """
     K, P = samples.shape[0], len(i)
     prob, sev, ttc = np.zeros(P), np.zeros(P), np.full(P, np.nan)
-    if P == 0 or samples.shape[1] == 0:
+    if P == 0 or samples.shape[1] == 0 or K == 0:
         return {"prob": prob, "severe": sev, "ttc": ttc}
-    # float32 (the model's samples are): half the memory traffic of the segment grids
-    paths = with_start(np.asarray(last_xy, dtype=np.float32), np.asarray(samples, dtype=np.float32))  # (K, A, S, 2)
+    # float32 (the model's samples are): half the memory traffic
+    last32, samples32 = np.asarray(last_xy, dtype=np.float32), np.asarray(samples, dtype=np.float32)
+    if compiled:
+        from sfem_sumo.safety.kernels import sample_paths, sample_probabilities
+
+        flat, lo, hi = sample_paths(np.ascontiguousarray(last32), np.ascontiguousarray(samples32))  # (K·A, S, 2): row k·A + a; (K·A, 2)
+        prob, sev, ttc = sample_probabilities(
+            flat, position_jumps(flat, cfg), lo, hi, K, *_pair_indices(i, j, kind), np.float32(cfg.reach_margin()),
+            *_thresholds(cfg, np.float32))
+        return {"prob": prob, "severe": sev, "ttc": ttc}
+    paths = with_start(last32, samples32)  # (K, A, S, 2)
     lo, hi = extents(paths)  # (K, A, 2) per sample path
     m = cfg.reach_margin()
     idx = np.flatnonzero(_overlap(lo.min(0), hi.max(0), i, j, m))  # over all samples: prune()
@@ -452,9 +484,9 @@ def pair_probabilities(
     ov = _overlap(lo, hi, a, b, m)  # (K, P')
     kk, pp = np.nonzero(ov)  # sample-pairs that can conflict
     if len(pp):
-        jumps = position_jumps(paths, cfg)  # (K, A, S-1): once per sample path, not per pair
+        jumps = position_jumps(paths, cfg, compiled=False)  # (K, A, S-1): once per sample path, not per pair
         pair_jumps = (jumps[kk, a[pp]], jumps[kk, b[pp]]) if jumps.any() else NO_JUMPS
-        r = detect(paths[kk, a[pp]], paths[kk, b[pp]], kind[idx][pp], cfg, pair_jumps)  # (C,) each
+        r = detect(paths[kk, a[pp]], paths[kk, b[pp]], kind[idx][pp], cfg, pair_jumps, compiled=False)  # (C,) each
         n = np.bincount(pp, weights=r.conflict, minlength=len(idx))
         prob[idx] = n / K
         sev[idx] = np.bincount(pp, weights=r.severe, minlength=len(idx)) / K
@@ -465,23 +497,50 @@ def pair_probabilities(
 
 
 def truth_conflicts(
-    truth: np.ndarray, last_xy: np.ndarray, i: np.ndarray, j: np.ndarray, kind: np.ndarray, cfg: ConflictConfig
+    truth: np.ndarray, last_xy: np.ndarray, i: np.ndarray, j: np.ndarray, kind: np.ndarray, cfg: ConflictConfig,
+    compiled: bool = True,
 ) -> PairConflicts:
-    """Ground truth: :func:`detect` on the observed futures ``truth`` (A, T, 2) of pairs (P,)."""
+    """Ground truth: :func:`detect` on the observed futures ``truth`` (A, T, 2) of pairs (P,).
+
+    ``compiled``: one compiled pass over the pairs (:func:`sfem_sumo.safety.kernels.indexed_pairs`,
+    the same results); ``False``: numpy separations, pruning and :func:`detect`."""
     paths = with_start(np.asarray(last_xy, dtype=np.float64), np.asarray(truth, dtype=np.float64))  # (A, S, 2)
     P, S = len(i), paths.shape[-2]
+    if compiled and P and S > 1:
+        from sfem_sumo.safety.kernels import indexed_pairs
+
+        paths = np.ascontiguousarray(paths)
+        lo, hi = extents(paths)  # (A, 2)
+        out = indexed_pairs(paths, *_pair_indices(i, j, kind), position_jumps(paths, cfg), lo, hi,
+                            np.float64(cfg.reach_margin()), *_thresholds(cfg, np.float64))
+        return PairConflicts(*out)
     sep_now, sep = separations(paths[i], paths[j], kind, cfg)  # (P,), (P, S-1)
     out = PairConflicts(conflict=np.zeros(P, bool), severe=np.zeros(P, bool), ttc=np.full(P, np.nan),
-                        min_sep=sep.min(1) if S > 1 else np.full(P, np.inf), pet=np.full(P, np.nan),
+                        min_sep=_least(sep, (P,)), pet=np.full(P, np.nan),
                         ongoing=sep_now < np.asarray(cfg.distance)[kind])
     idx = np.flatnonzero(prune(paths, i, j, cfg))  # the others are far apart: no conflict, no crossing
     if len(idx):
-        jumps = position_jumps(paths, cfg)  # (A, S-1)
+        jumps = position_jumps(paths, cfg, compiled=compiled)  # (A, S-1)
         pair_jumps = (jumps[i[idx]], jumps[j[idx]]) if jumps.any() else NO_JUMPS
-        r = detect(paths[i[idx]], paths[j[idx]], kind[idx], cfg, pair_jumps)
+        r = detect(paths[i[idx]], paths[j[idx]], kind[idx], cfg, pair_jumps, compiled=compiled)
         for name in ("conflict", "severe", "ttc", "min_sep", "pet", "ongoing"):
             getattr(out, name)[idx] = getattr(r, name)
     return out
+
+
+def _pair_indices(i: np.ndarray, j: np.ndarray, kind: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(P,) pair arrays as the kernels take them: contiguous int64."""
+    return tuple(np.ascontiguousarray(x, dtype=np.int64) for x in (i, j, kind))
+
+
+def _thresholds(cfg: ConflictConfig, real) -> tuple:
+    """The kernels' threshold arguments (:func:`sfem_sumo.safety.kernels.detect_pairs`, from
+    ``dist_thr`` on): lengths in the paths' dtype ``real`` as numpy compares them with a python
+    float, angles and distances in float64, as numpy promotes them."""
+    moving = cfg.moving_speed * cfg.dt
+    sin_angle = float(np.sin(np.deg2rad(cfg.min_crossing_angle_deg)))
+    return (np.asarray(cfg.distance, np.float64), np.asarray(cfg.severe_distance, np.float64), VEH_VEH, VEH_PED,
+            real(moving), real(moving**2), sin_angle, sin_angle**2, float(cfg.dt), float(cfg.pet), float(cfg.severe_pet))
 
 
 @dataclass(frozen=True)
@@ -534,6 +593,7 @@ def warm_up(cfg: ConflictConfig | None = None) -> None:
     walker = np.array([0.0, -2.5], np.float32) + t * np.array([0.0, 0.5], np.float32)
     samples = np.stack([car, walker])[None]  # (K=1, A=2, T, 2)
     last = np.array([[-20.0, 0.0], [0.0, -2.5]])  # (A, 2) now
-    pair_probabilities(samples, last, np.array([0]), np.array([1]), np.array([VEH_PED]), cfg)
-    paths = with_start(last, samples[0].astype(np.float64))  # (A, T+1, 2): the truth's float64 paths
-    detect(paths[None, 0], paths[None, 1], np.array([VEH_PED]), cfg)
+    pair, kind = (np.array([0]), np.array([1])), np.array([VEH_PED])
+    pair_probabilities(samples, last, *pair, kind, cfg)
+    truth_conflicts(samples[0].astype(np.float64), last, *pair, kind, cfg)  # the truth's float64 paths
+    detect(samples[:, :1], samples[:, 1:], kind, cfg)  # detect() of float32 paths
