@@ -330,6 +330,17 @@ def _size_of(paths) -> int:
     return total
 
 
+def _within(run_dir: Path, exc: DiskFull) -> str | None:
+    """The file a :class:`DiskFull` names, relative to the run folder where it lies inside it."""
+    if not exc.writing:
+        return None
+    path = Path(exc.folder) / exc.writing
+    try:
+        return str(path.relative_to(run_dir))
+    except ValueError:
+        return exc.writing
+
+
 def _reserve(out: Path) -> None:
     """Keep :data:`RESERVE_BYTES` in ``out/.reserve``, given up for ``metrics.json`` when the disk fills up."""
     path = Path(out) / RESERVE_NAME
@@ -659,7 +670,7 @@ class RunWriter:
         return exc.explained(
             f"the run stopped at {when}; free at least {size_text(needed)} there (or copy the folder to a disk "
             f"with that much free) and run `sfem-sumo report {self.out}`, which completes it with every committed row",
-            folder=self.out)
+            folder=self.out, writing=_within(self.out, exc))
 
     def _write_status(self, state: dict | None, metrics_path: Path | None, status: str) -> None:
         """``metrics.json`` saying ``status`` on a full disk: the reserve is given up for it, and as a last

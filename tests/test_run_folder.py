@@ -174,6 +174,8 @@ def test_metrics_refreshed_while_running_and_equal_to_the_files(tmp_path):
 @pytest.mark.parametrize("signum, exc, status", [
     (signal.SIGTERM, Terminated, "interrupted (SIGTERM)"),
     (signal.SIGINT, KeyboardInterrupt, "interrupted"),
+    (signal.SIGHUP, Terminated, "interrupted (SIGHUP)"),
+    (signal.SIGQUIT, Terminated, "interrupted (SIGQUIT)"),
 ])
 def test_signal_stops_after_the_tick_with_consistent_files(tmp_path, signum, exc, status):
     cfg = _cfg(tmp_path, commit_ticks=7)
@@ -204,6 +206,24 @@ def test_atomic_writes(tmp_path):
     assert [p.name for p in tmp_path.iterdir()] == ["m.json"]  # no temporary left
     with pytest.raises(UserError, match="cannot write"):
         write_text(tmp_path / "no" / "such" / "x.txt", "x")
+
+
+def test_a_full_disk_in_any_write_is_disk_full_and_leaves_no_temporary(tmp_path):
+    import errno
+
+    from sfem_sumo import io
+
+    def full(fh):
+        fh.write(b"half")
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    (tmp_path / "keep.txt").write_text("old")
+    with pytest.raises(DiskFull, match=rf"{tmp_path}: disk full while writing keep.txt \(.* free\)"):
+        io.atomic_write(tmp_path / "keep.txt", full)
+    assert [p.name for p in tmp_path.iterdir()] == ["keep.txt"] and (tmp_path / "keep.txt").read_text() == "old"
+    with pytest.raises(UserError, match="cannot write"):
+        io.write_json(tmp_path / "missing" / "x.json", {})
+    assert Terminated(signal.SIGHUP).exit_code == 129 and Terminated().exit_code == 143
 
 
 def test_unwritable_out_is_a_user_error(tmp_path):

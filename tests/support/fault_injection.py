@@ -378,6 +378,7 @@ def disk_full_run(cfg: FaultConfig, work: Path, reference: Path, size: str | Non
             changed = sorted(k for k in set(before) | set(after) if before.get(k) != after.get(k))
             problems.append(f"report on the full disk changed the folder: {changed}")
         copied = Path(work) / "disk_full_copied"
+        shutil.rmtree(copied, ignore_errors=True)  # a work folder used before
         shutil.copytree(out, copied, symlinks=True)
     finally:
         subprocess.run(["umount", str(mnt)], capture_output=True)
