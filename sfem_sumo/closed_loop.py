@@ -22,6 +22,7 @@ import logging
 import math
 import sys
 import time
+from contextlib import contextmanager
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -311,6 +312,8 @@ class RunConfig:
     warning_confirm: int = 1  # consecutive ticks before a pair's warning sounds (WarningConfig.confirm_ticks)
     safety_outputs: bool = False  # SSM device and junction collision checks into <out>/sumo/
     workers: int = 1  # processes: 1 serial, 2 SUMO and the prediction side side by side (the CLI's default where two cores exist)
+    save: str = "mean"  # what predictions.parquet keeps: full, mean, none (run_schema.SavePolicy; the writer reads it from config.json)
+    save_every: int = 1  # keep the predictions of every N-th tick (run_schema.SavePolicy.every)
 
 
 def default_checkpoint() -> Path:
@@ -517,7 +520,8 @@ class _RunState:
     observers: list[tuple[int, SimObserver]] = field(default_factory=list)  # (plugin index, its simulator side)
     workers: int | None = None
     latency_ticks: int | None = None
-    engine: object = None  # its stats() go into metrics.json ("pipeline")
+    engine: SerialEngine | PipelinedEngine | None = None  # its stats() go into metrics.json ("pipeline")
+    ticks: _Ticks | None = None
     begin: float | None = None
     started: float = field(default_factory=time.perf_counter)
     scenario: tuple[str, str | None] = ("", None)
@@ -712,118 +716,142 @@ def run_closed_loop(cfg: RunConfig, simulator: SimulatorSide | None = None, pred
     ``finish`` runs after SUMO has closed and before ``metrics.json`` and the report are written.
     The output folder must be prepared (:func:`prepare_out`).
     """
-    import torch
-
     if cfg.conflicts and not plugins:
         raise ValueError("cfg.conflicts needs the safety plugin: run through sfem_sumo.safety.cli.run_one")
     out = Path(cfg.out)
+    state = _RunState(cfg, sim=simulator, scenario=_scenario_names(cfg.scenario))
+    stop = StopSignals()
+    with _run_log(out, cfg.threads):
+        try:
+            stop.__enter__()
+            logger.info("run %s", json.dumps(asdict(cfg), default=str))
+            write_json(out / "config.json", asdict(cfg) | {"created": time.strftime("%Y-%m-%dT%H:%M:%S%z")})
+            _start(cfg, state, predictor, tuple(plugins))
+            state.ticks = _Ticks(cfg, state, state.engine, stop)
+            state.ticks.run(state.sim)
+            state.status = "completed"
+        except BaseException as exc:
+            state.status = _stopped_by(exc, state.status)
+            raise
+        finally:
+            doc = _finish(cfg, state, stop)
+    stop.check()  # a signal while the run finished: the folder is complete, the command still ends with 128+N
+    return doc
+
+
+@contextmanager
+def _run_log(out: Path, threads: int):
+    """``run.log`` and the run's torch threads while the run goes; both restored after."""
+    import torch
+
     threads_before = torch.get_num_threads()
-    torch.set_num_threads(max(1, int(cfg.threads)))
+    torch.set_num_threads(max(1, int(threads)))
     root = logging.getLogger("sfem_sumo")
     old_level = root.level
     handler = _log_to(out / "run.log")
-    state = _RunState(cfg, sim=simulator, scenario=_scenario_names(cfg.scenario))
-    engine = None
-    ticks = None
-    part = None
-    stop = StopSignals()
     try:
-        stop.__enter__()
-        logger.info("run %s", json.dumps(asdict(cfg), default=str))
-        write_json(out / "config.json", asdict(cfg) | {"created": time.strftime("%Y-%m-%dT%H:%M:%S%z")})
-        predictor = predictor if predictor is not None else _build_predictor(cfg)
-        if state.sim is None:
-            state.sim = _build_simulator(cfg, out, plugins)
-        sim = state.sim
-        state.workers = workers = resolve_workers(cfg)
-        feedback = any(p.acts for p in plugins)
-        spec = PredictionSpec(str(out), predictor, cfg.region, cfg.cv_noise, cfg.seed, tuple(plugins), feedback,
-                              keep_result=cfg.gui, own_process=workers > 1, threads=cfg.threads)
-        engine = PipelinedEngine(spec, feedback=feedback) if workers > 1 else SerialEngine(spec)
-        state.latency_ticks = engine.latency_ticks if feedback else None
-        state.engine = engine
-        engine.start()  # a second process builds and warms up the prediction side while SUMO starts
-        if not sim.running:
-            sim.start()
-        state.observers = [(i, o) for i, p in enumerate(plugins) if (o := p.sim_observer(sim)) is not None]
-        state.facts = engine.ready()
-        logger.info("units: %s; %d process%s", state.facts["units_note"], workers, "es" if workers > 1 else "")
-        if state.facts["graph_note"]:
-            logger.info("graphs: %s", state.facts["graph_note"])
-        ticks = _Ticks(cfg, state, engine, stop)
-        ticks.run(sim)
-        state.status = "completed"
-    except Terminated as exc:  # SIGTERM, SIGHUP, SIGQUIT
-        state.status = f"interrupted ({exc.signal_name})"
-        logger.warning("terminated (%s)", exc.signal_name)
-        raise
-    except KeyboardInterrupt:
-        state.status = "interrupted"
-        logger.warning("interrupted by the user")
-        raise
-    except UserError as exc:
-        state.status = f"error: {exc}"
-        logger.error("%s", exc)
-        raise
-    except Exception as exc:
-        state.status = f"error: {type(exc).__name__}: {' '.join(str(exc).split())}"
-        logger.exception("run failed")
-        raise
+        yield
     finally:
-        finishing_failed = False  # the folder's parts were not merged (a second signal, a full disk): no report
-        try:
-            if ticks is not None:
-                ticks.close()
-            if engine is not None and engine.started and not engine.dead:
-                _say(cfg, "finishing: the last rows, and the parts merged into predictions.parquet and tracks.parquet ...")
-                finishing_failed = True
-                try:
-                    part = engine.finish(state.run_part())
-                except (KeyboardInterrupt, Terminated):  # a second Ctrl-C / SIGTERM while finishing
-                    engine.kill()
-                    logger.warning("stopped while finishing the run folder; `sfem-sumo report %s` completes it", out)
-                    print(f"stopped while finishing: `sfem-sumo report {out}` completes the run folder",
-                          file=sys.stderr, flush=True)
-                    raise
-                finishing_failed = bool(part is not None and not part["finished"])
-        finally:
-            stop.__exit__(None, None, None)
-            if engine is not None:
-                engine.close()
-            if state.sim is not None:
-                try:
-                    state.sim.close()
-                except Exception:
-                    logger.exception("closing SUMO failed")
-            doc = metrics_document(state.run_part(), part)
-            if engine is not None and engine.dead:  # the folder completed from its last commit, as `report` does
-                recovered = _completed_by_recovery(out, state.status)
-                doc = recovered or doc
-            for _, observer in state.observers:  # after SUMO closed (its outputs are complete), before metrics.json
-                try:
-                    observer.finish(out, doc)
-                except Exception:
-                    logger.exception("finishing %s failed", type(observer).__name__)
-            if not finishing_failed:
-                write_json(out / "metrics.json", doc)
-            for skip in doc.get("skipped", []):
-                logger.info("skipped %d agents of vClass %s: %s", skip["agents"], skip["vclass"], skip["reason"])
-            logger.info("status %s; %s", state.status, json.dumps(doc.get("counts", {})))
-            t_report = time.perf_counter()
-            if part is not None and not finishing_failed:  # a run that got going (not one refused before its first tick)
-                _say(cfg, "writing report.html ...")
+        root.removeHandler(handler)
+        root.setLevel(old_level)
+        handler.close()
+        torch.set_num_threads(threads_before)
+
+
+def _start(cfg: RunConfig, state: _RunState, predictor: PredictionModel | None, plugins: tuple[RunPlugin, ...]) -> None:
+    """The run's stages composed: predictor and simulator (given or from ``cfg``), the engine
+    of the prediction side (this process or a second one, :func:`resolve_workers`), SUMO
+    started, the plugins' simulator sides; returns once the prediction side is warm."""
+    out = Path(cfg.out)
+    predictor = predictor if predictor is not None else _build_predictor(cfg)
+    if state.sim is None:
+        state.sim = _build_simulator(cfg, out, plugins)
+    state.workers = workers = resolve_workers(cfg)
+    feedback = any(p.acts for p in plugins)
+    spec = PredictionSpec(str(out), predictor, cfg.region, cfg.cv_noise, cfg.seed, plugins, feedback,
+                          keep_result=cfg.gui, own_process=workers > 1, threads=cfg.threads)
+    state.engine = engine = PipelinedEngine(spec, feedback=feedback) if workers > 1 else SerialEngine(spec)
+    state.latency_ticks = engine.latency_ticks if feedback else None
+    engine.start()  # a second process builds and warms up the prediction side while SUMO starts
+    if not state.sim.running:
+        state.sim.start()
+    state.observers = [(i, o) for i, p in enumerate(plugins) if (o := p.sim_observer(state.sim)) is not None]
+    state.facts = engine.ready()
+    logger.info("units: %s; %d process%s", state.facts["units_note"], workers, "es" if workers > 1 else "")
+    if state.facts["graph_note"]:
+        logger.info("graphs: %s", state.facts["graph_note"])
+
+
+def _stopped_by(exc: BaseException, status: str) -> str:
+    """The run's status after ``exc`` ended it (logged); ``status`` for anything else."""
+    if isinstance(exc, Terminated):  # SIGTERM, SIGHUP, SIGQUIT
+        logger.warning("terminated (%s)", exc.signal_name)
+        return f"interrupted ({exc.signal_name})"
+    if isinstance(exc, KeyboardInterrupt):
+        logger.warning("interrupted by the user")
+        return "interrupted"
+    if isinstance(exc, UserError):
+        logger.error("%s", exc)
+        return f"error: {exc}"
+    if isinstance(exc, Exception):
+        logger.exception("run failed")
+        return f"error: {type(exc).__name__}: {' '.join(str(exc).split())}"
+    return status
+
+
+def _finish(cfg: RunConfig, state: _RunState, stop: StopSignals) -> dict:
+    """The end of every run, however it ended: the prediction side finishes the folder (or, if
+    its process died, the folder is completed from its last commit), SUMO closes, the plugins'
+    simulator sides amend the metrics (SUMO's own outputs are complete now), ``metrics.json``
+    and the report are written; returns ``metrics.json``."""
+    out, engine, part = Path(cfg.out), state.engine, None
+    finishing_failed = False  # the folder's parts were not merged (a second signal, a full disk): no report
+    try:
+        if state.ticks is not None:
+            state.ticks.close()
+        if engine is not None and engine.started and not engine.dead:
+            _say(cfg, "finishing: the last rows, and the parts merged into predictions.parquet and tracks.parquet ...")
+            finishing_failed = True
             try:
-                if not finishing_failed:  # not over parts a full disk or a second signal left unmerged
-                    _write_report(out)
-                logger.info("report written in %.1f s", time.perf_counter() - t_report)
-            except (KeyboardInterrupt, Terminated):  # the run folder is complete; only the report is missing
-                print(f"stopped while writing the report: `sfem-sumo report {out}` writes it", file=sys.stderr,
-                      flush=True)
+                part = engine.finish(state.run_part())
+            except (KeyboardInterrupt, Terminated):  # a second Ctrl-C / SIGTERM while finishing
+                engine.kill()
+                logger.warning("stopped while finishing the run folder; `sfem-sumo report %s` completes it", out)
+                print(f"stopped while finishing: `sfem-sumo report {out}` completes the run folder",
+                      file=sys.stderr, flush=True)
                 raise
-            finally:
-                root.removeHandler(handler)
-                root.setLevel(old_level)
-                handler.close()
-                torch.set_num_threads(threads_before)
-    stop.check()  # a signal while the run finished: the folder is complete, the command still ends with 128+N
+            finishing_failed = bool(part is not None and not part["finished"])
+    finally:
+        stop.__exit__(None, None, None)
+        if engine is not None:
+            engine.close()
+        if state.sim is not None:
+            try:
+                state.sim.close()
+            except Exception:
+                logger.exception("closing SUMO failed")
+        doc = metrics_document(state.run_part(), part)
+        if engine is not None and engine.dead:  # the folder completed from its last commit, as `report` does
+            doc = _completed_by_recovery(out, state.status) or doc
+        for _, observer in state.observers:  # after SUMO closed (its outputs are complete), before metrics.json
+            try:
+                observer.finish(out, doc)
+            except Exception:
+                logger.exception("finishing %s failed", type(observer).__name__)
+        if not finishing_failed:
+            write_json(out / "metrics.json", doc)
+        for skip in doc.get("skipped", []):
+            logger.info("skipped %d agents of vClass %s: %s", skip["agents"], skip["vclass"], skip["reason"])
+        logger.info("status %s; %s", state.status, json.dumps(doc.get("counts", {})))
+        t_report = time.perf_counter()
+        if part is not None and not finishing_failed:  # a run that got going (not one refused before its first tick)
+            _say(cfg, "writing report.html ...")
+        try:
+            if not finishing_failed:  # not over parts a full disk or a second signal left unmerged
+                _write_report(out)
+            logger.info("report written in %.1f s", time.perf_counter() - t_report)
+        except (KeyboardInterrupt, Terminated):  # the run folder is complete; only the report is missing
+            print(f"stopped while writing the report: `sfem-sumo report {out}` writes it", file=sys.stderr,
+                  flush=True)
+            raise
     return doc
