@@ -159,6 +159,27 @@ def _open_xml(path: Path) -> ET.Element:
         raise UserError(f"{path}: cannot be read ({' '.join(str(exc).split())})") from None
 
 
+#: root elements of the other SUMO files, a net file named by mistake (routes, additional, config, ...)
+_NOT_NETWORKS = frozenset({"routes", "additional", "configuration", "sumoConfiguration", "netconvertConfiguration",
+                           "edges", "nodes", "connections", "types", "tlLogics", "meandata", "tripinfos", "fcd-export"})
+
+
+def _root_tag(path: Path) -> tuple[str | None, str | None]:
+    """The root element's name of an XML file (gzipped or not), read without parsing the rest, or
+    what is wrong with the file: ``(name, None)`` or ``(None, problem)``."""
+    try:
+        with open(path, "rb") as raw:
+            gz = raw.read(2) == b"\x1f\x8b"
+        with (gzip.open(path, "rb") if gz else open(path, "rb")) as fh:
+            for _, element in ET.iterparse(fh, events=("start",)):
+                return _local(element.tag), None
+    except ET.ParseError as exc:
+        return None, f"malformed XML: {exc}"
+    except (OSError, EOFError) as exc:
+        return None, f"cannot be read: {' '.join(str(exc).split())}"
+    return None, "no root element"
+
+
 def _local(tag: str) -> str:
     return tag.rsplit("}", 1)[-1] if isinstance(tag, str) else ""
 
@@ -260,6 +281,10 @@ def read_sumocfg(path: str | Path, extra_args: tuple[str, ...] | list[str] = ())
     net = nets[0]
     if not net.is_file():
         raise UserError(f"{path}: net file {net} does not exist")
+    root, problem = _root_tag(net)
+    if problem or root in _NOT_NETWORKS:
+        raise UserError(f"{path}: net file {net} is not a SUMO network ({problem or f'root element <{root}>'}, "
+                        "expected <net>)")
     routes = files("route-files")
     additionals = files("additional-files")
     for f in routes + additionals:

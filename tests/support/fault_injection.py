@@ -441,6 +441,16 @@ def _with_routes(text: str):
     return setup
 
 
+def _net_not_a_network(content: bytes | None):
+    """The config's net file replaced by ``content`` (``None``: by the scenario's route file)."""
+    def setup(tmp: Path, ckpt: Path) -> list[str]:
+        cfg = _scenario(tmp)
+        net = cfg.with_name("crossroads.net.xml")
+        net.write_bytes(cfg.with_name("crossroads.rou.xml").read_bytes() if content is None else content)
+        return ["run", str(cfg), "--checkpoint", str(ckpt), "--out", str(tmp / "run")]
+    return setup
+
+
 def _gz_config(tmp: Path, ckpt: Path) -> list[str]:
     import gzip
 
@@ -555,6 +565,10 @@ ERROR_CASES = (
               _with_config('<sumoConfiguration><input><net-file value="crossroads.net.xml"/></input>'
                            '<time><end value="soon"/></time></sumoConfiguration>'), "is not a number", "nothing written"),
     ErrorCase("run: truncated gzipped config", _gz_config, "cannot be read", "nothing written"),
+    ErrorCase("run: a net file that is a route file", _net_not_a_network(None),
+              "crossroads.net.xml is not a SUMO network (root element <routes>, expected <net>)", "nothing written"),
+    ErrorCase("run: a net file that is not XML", _net_not_a_network(b"\x00\x01 not xml"),
+              "crossroads.net.xml is not a SUMO network (malformed XML", "nothing written"),
     ErrorCase("generate: not a SUMO config", _generate_config, "not a SUMO config", "nothing written"),
     ErrorCase("run: route to an unknown edge (SUMO's message)",
               _with_routes("<routes><vehicle id='a' depart='0'><route edges='nowhere'/></vehicle></routes>"),
