@@ -491,7 +491,8 @@ def _log_to(path: Path) -> logging.Handler:
 #: keys of ``metrics.json`` from the main process, before and after the prediction side's
 _HEAD = ("status", "scenario", "scenario_path", "net_file", "checkpoint", "units", "units_note", "graph_note",
          "model_time_step", "samples", "sampling", "radius", "max_scene", "region")
-_MIDDLE = ("duration_requested", "begin", "sumo_version", "backend", "workers", "control_latency_ticks", "pipeline")
+_MIDDLE = ("duration_requested", "begin", "sumo_version", "backend", "workers", "control_latency_ticks", "pipeline",
+           "loop_seconds")
 _TAIL = ("teleports", "skipped_by_vclass", "skipped", "sumo_outputs")
 
 
@@ -522,6 +523,7 @@ class _RunState:
     latency_ticks: int | None = None
     engine: SerialEngine | PipelinedEngine | None = None  # its stats() go into metrics.json ("pipeline")
     ticks: _Ticks | None = None
+    loop_seconds: float | None = None  # wall time of the tick loop (the whole run's, less start and finish)
     begin: float | None = None
     started: float = field(default_factory=time.perf_counter)
     scenario: tuple[str, str | None] = ("", None)
@@ -549,6 +551,7 @@ class _RunState:
             "sumo_version": version, "backend": cfg.backend, "workers": self.workers,
             "control_latency_ticks": self.latency_ticks,
             "pipeline": self.engine.stats() if self.engine is not None else None,
+            "loop_seconds": self.loop_seconds,
             "wall_seconds": time.perf_counter() - self.started,
             "teleports": sim.teleport_count if sim is not None else None,
             "skipped_by_vclass": sim.skipped_by_vclass if sim is not None else {},
@@ -630,6 +633,7 @@ class _Ticks:
             if sent % max(1, int(cfg.commit_ticks)) == 0:  # a consistent point: between ticks
                 self.engine.commit(state.run_part())
         self._handle(self.engine.drain())
+        state.loop_seconds = time.perf_counter() - state.started
 
     def _handle(self, outcomes) -> None:
         cfg, state = self.cfg, self.state

@@ -30,7 +30,7 @@ ROOT = Path(__file__).resolve().parents[1]
 CROSSROADS = ROOT / "sumo_scenarios" / "crossroads" / "crossroads.sumocfg"
 #: metrics.json keys (at any depth) that measure time or say how the run was made, not what it computed
 TIMING = {"wall_seconds", "real_time_factor", "latency_ms", "cpu_ms", "stages_ms", "stages_ms_busiest", "workers",
-          "control_latency_ticks", "pipeline", "cost_ms", "safety_ms", "safety_cpu_ms"}
+          "control_latency_ticks", "pipeline", "loop_seconds", "cost_ms", "safety_ms", "safety_cpu_ms"}
 
 
 def _untimed(obj):

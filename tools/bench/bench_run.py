@@ -19,7 +19,8 @@
 4. ``--pipeline CFG``: how much the two processes of ``run --workers 2`` overlap: per round SUMO
    alone, the serial loop (``--workers 1``) and the pipelined one (``--workers 2``) on the same
    seed and seconds, in alternating order (the machine's speed drifts), each as real time
-   (simulated seconds over the loop's wall time); the ratios pipelined/serial, and the share of
+   (simulated seconds over the tick loop's wall time, ``loop_seconds``: without the start and
+   the folder's final merge); the ratios pipelined/serial, and the share of
    the ideal saving the pipeline realises (serial tick minus the larger of its SUMO and
    prediction parts). ``--rounds`` rounds; run it more than once for the spread.
 
@@ -378,7 +379,9 @@ def bench_pipeline(cfg_path: Path, checkpoint: Path, seconds: float, samples: in
             ticks = len(doc["ticks"])
             st = doc["stages_ms"]
             sumo_ms = sum(st[k]["mean"] for k in SUMO_STAGES if k in st)
-            row[workers] = {"x": doc["real_time_factor"], "tick_ms": 1000.0 * doc["wall_seconds"] / ticks,
+            # the tick loop's own time (the folder's final merge and the start are not in it)
+            row[workers] = {"x": doc["duration"] / doc["loop_seconds"], "tick_ms": 1000.0 * doc["loop_seconds"] / ticks,
+                            "x_whole_run": doc["real_time_factor"],
                             "sumo_ms": sumo_ms, "prediction_ms": sum(v["mean"] for k, v in st.items() if k not in SUMO_STAGES),
                             "max_agents": max(t["n_agents"] for t in doc["ticks"]), "ticks": ticks,
                             "pipeline": doc["pipeline"]}
