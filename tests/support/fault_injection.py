@@ -332,8 +332,9 @@ def disk_full_run(cfg: FaultConfig, work: Path, reference: Path, size: str | Non
     """A run with ``--out`` on a small file system (``mount -t tmpfs -o size=...``; default half the
     reference run's folder, so that it fills up midway) that fills up: exit 2
     with one line naming the folder, the space needed and ``sfem-sumo report``; ``metrics.json`` says
-    so and not ``completed``; no report.html. ``report`` there fails the same way and removes
-    nothing; copied to a disk with space, ``report`` completes it with every committed row.
+    so and not ``completed``; no report.html. ``report`` there completes it if the space the failed
+    write left is enough, else fails the same way and changes nothing; copied to a disk with space,
+    ``report`` completes it with every committed row.
 
     Returns the reason as a str when the platform cannot mount a small file system."""
     import shutil
@@ -370,13 +371,16 @@ def disk_full_run(cfg: FaultConfig, work: Path, reference: Path, size: str | Non
         if (out / "report.html").exists():
             problems.append("report.html written over unmerged parts")
         before = _listing(out)
-        rc, err = _report(out)  # still full: refused with the same kind of line, nothing removed
-        if rc != 2 or "disk full" not in err or len(err.strip().splitlines()) != 1:
-            problems.append(f"report on the full disk: exit {rc}, {err.strip()!r}")
-        after = _listing(out)
-        if after != before:
-            changed = sorted(k for k in set(before) | set(after) if before.get(k) != after.get(k))
-            problems.append(f"report on the full disk changed the folder: {changed}")
+        # report where the disk filled up: it completes the folder if what the failed write left
+        # free is enough, else it is refused with the same kind of line and changes nothing
+        rc, err = _report(out)
+        if rc != 0:
+            if rc != 2 or "disk full" not in err or len(err.strip().splitlines()) != 1:
+                problems.append(f"report on the full disk: exit {rc}, {err.strip()!r}")
+            after = _listing(out)
+            if after != before:
+                changed = sorted(k for k in set(before) | set(after) if before.get(k) != after.get(k))
+                problems.append(f"report on the full disk changed the folder: {changed}")
         copied = Path(work) / "disk_full_copied"
         shutil.rmtree(copied, ignore_errors=True)  # a work folder used before
         shutil.copytree(out, copied, symlinks=True)
