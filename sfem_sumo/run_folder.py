@@ -46,18 +46,11 @@ import numpy as np
 from sfem_sumo import io as _io
 from sfem_sumo.classes import CLASS_NAMES
 from sfem_sumo.errors import DiskFull, Terminated, UserError, size_text
+from sfem_sumo.run_schema import PRED_SCHEMA, TRACK_SCHEMA, SavePolicy, arrow_schema, parquet_options
 
 logger = logging.getLogger("sfem_sumo.run")
 
-PRED_SCHEMA = (
-    ("time", "float64"), ("agent_id", "string"), ("track_id", "int64"), ("class", "string"),
-    ("step", "int8"), ("pred_x", "float64"), ("pred_y", "float64"), ("true_x", "float64"),
-    ("true_y", "float64"), ("cv_x", "float64"), ("cv_y", "float64"),
-)
-TRACK_SCHEMA = (
-    ("time", "float64"), ("agent_id", "string"), ("track_id", "int64"), ("class", "string"),
-    ("x", "float64"), ("y", "float64"),
-)
+# the tables' columns, types and encoding are defined once, in sfem_sumo.run_schema
 #: files of a run folder (removed by :func:`prepare_out` with ``--force``)
 RUN_FILES = ("predictions.parquet", "tracks.parquet", "metrics.json", "config.json", "run.log", "report.html",
              "conflict_rows.parquet")
@@ -225,9 +218,7 @@ def prepare_out(out: Path, force: bool, command: str = "run") -> FolderLock:
 
 
 def _schema(fields):
-    import pyarrow as pa
-
-    return pa.schema([(n, getattr(pa, t)()) for n, t in fields])
+    return arrow_schema(fields)
 
 
 class Coded:
@@ -277,6 +268,8 @@ def _table(schema, blocks: list[dict[str, np.ndarray]]):
     for f in schema:
         if f.type == pa.string():
             cols[f.name] = _string_column([b[f.name] for b in blocks])
+        elif pa.types.is_list(f.type):  # the samples of --save full: arrow arrays already
+            cols[f.name] = pa.concat_arrays([b[f.name] for b in blocks]) if blocks else pa.array([], type=f.type)
         else:
             col = np.concatenate([b[f.name] for b in blocks]) if blocks else np.zeros(0)
             cols[f.name] = pa.array(col.astype(f.type.to_pandas_dtype(), copy=False), type=f.type)
@@ -284,8 +277,9 @@ def _table(schema, blocks: list[dict[str, np.ndarray]]):
 
 
 def _write_parquet(path: Path, table) -> None:
-    # no arrow schema stored: dictionary-encoded string columns read back as plain strings
-    _io.write_parquet(path, table, store_schema=False)
+    # the run tables' encoding (run_schema.parquet_options): no arrow schema stored, so
+    # dictionary-encoded string columns read back as plain strings
+    _io.write_parquet(path, table, **parquet_options(table.schema))
 
 
 class PartSink:
@@ -375,7 +369,7 @@ def _merge_files(sources: list[Path], dest: Path, fields, flush_rows: int) -> tu
                 damaged.append((src, " ".join(f"{type(exc).__name__}: {exc}".split())[:200]))
                 continue
             if writer is None:
-                writer = pq.ParquetWriter(dest, table.schema)
+                writer = pq.ParquetWriter(dest, table.schema, **parquet_options(table.schema))
             elif table.schema != writer.schema:
                 table = table.cast(writer.schema)
             pending.append(table)
@@ -385,7 +379,7 @@ def _merge_files(sources: list[Path], dest: Path, fields, flush_rows: int) -> tu
                 rows += n_pending
                 pending, n_pending = [], 0
         if writer is None:  # no source, or none readable: an empty table of the run's schema
-            writer = pq.ParquetWriter(dest, _schema(fields))
+            writer = pq.ParquetWriter(dest, _schema(fields), **parquet_options(_schema(fields)))
         if pending:
             writer.write_table(pa.concat_tables(pending))
             rows += n_pending
@@ -542,13 +536,15 @@ def track_rows(snap) -> dict[str, np.ndarray]:
     }
 
 
-def prediction_rows(slot, truth: np.ndarray | None = None) -> dict[str, np.ndarray]:
+def prediction_rows(slot, truth: np.ndarray | None = None, samples: bool = False) -> dict[str, np.ndarray]:
     """``predictions.parquet`` rows of one tick's predictions, a
-    :class:`~sfem_sumo.scoring.PendingPredictions` (``truth`` (A, T, 2) default the slot's)."""
+    :class:`~sfem_sumo.scoring.PendingPredictions` (``truth`` (A, T, 2) default the slot's);
+    ``samples``: also each row's K sampled positions (``sample_x``, ``sample_y``: lists of K,
+    empty without samples; ``--save full``)."""
     A, T = slot.mean.shape[:2]
     truth = slot.truth if truth is None else truth
     agent = np.repeat(np.arange(A), T)  # (A·T,) row -> agent
-    return {
+    rows = {
         "time": np.full(A * T, slot.time), "agent_id": Coded(_ids(slot.agent_ids), agent),
         "track_id": np.asarray(slot.track_ids, dtype=np.int64)[agent],
         "class": Coded(_CLASS_NAME_ARRAY, np.asarray(slot.class_id)[agent]),
@@ -557,6 +553,25 @@ def prediction_rows(slot, truth: np.ndarray | None = None) -> dict[str, np.ndarr
         "true_x": truth[..., 0].ravel(), "true_y": truth[..., 1].ravel(),
         "cv_x": slot.cv_mean[..., 0].ravel(), "cv_y": slot.cv_mean[..., 1].ravel(),
     }
+    if samples:
+        rows.update(_sample_lists(slot.samples, A, T))
+    return rows
+
+
+def _sample_lists(samples: np.ndarray | None, A: int, T: int) -> dict:
+    """(K, A, T, 2) samples (or None) -> ``sample_x``, ``sample_y``: (A·T,) arrow lists of K float32."""
+    import pyarrow as pa
+
+    if samples is None or samples.shape[0] == 0:
+        empty = pa.ListArray.from_arrays(np.zeros(A * T + 1, np.int32), pa.array([], pa.float32()))
+        return {"sample_x": empty, "sample_y": empty}
+    K = samples.shape[0]
+    lists = {}
+    for c, name in enumerate(("sample_x", "sample_y")):
+        values = np.ascontiguousarray(np.moveaxis(samples[..., c], 0, -1), dtype=np.float32).ravel()  # (A·T·K,) row-major
+        fixed = pa.FixedSizeListArray.from_arrays(pa.array(values), K)
+        lists[name] = fixed.cast(pa.list_(pa.float32()))
+    return lists
 
 
 class RunWriter:
@@ -570,9 +585,11 @@ class RunWriter:
     ``background=False`` writes in the calling thread.
     """
 
-    def __init__(self, out: Path, background: bool = True):
+    def __init__(self, out: Path, background: bool = True, save: SavePolicy | None = None):
         self.out = Path(out)
-        self.predictions = PartSink(self.out / "predictions.parquet", PRED_SCHEMA)
+        #: what is kept of the predictions: as given, else as the folder's config.json declares
+        self.save = save if save is not None else SavePolicy.from_config(_read_json(self.out / "config.json"))
+        self.predictions = PartSink(self.out / "predictions.parquet", self.save.prediction_fields())
         self.tracks = PartSink(self.out / "tracks.parquet", TRACK_SCHEMA)
         self.commits = 0
         self.background = background
@@ -587,8 +604,10 @@ class RunWriter:
         self.tracks.add(track_rows(snap))
 
     def add_final(self, block) -> None:
-        """Rows of a final block (scored rows have their truth, unscored ones NaN)."""
-        self.predictions.add(prediction_rows(block.slot))
+        """Rows of a final block (scored rows have their truth, unscored ones NaN), when the
+        save policy keeps its tick."""
+        if self.save.keeps(block.slot.tick):
+            self.predictions.add(prediction_rows(block.slot, samples=self.save.level == "full"))
 
     def wait(self) -> None:
         """Wait until the commit in flight is on disk; re-raise its error."""
@@ -617,7 +636,8 @@ class RunWriter:
         folder = self.predictions.folder
         files = [self.tracks.take(k), self.predictions.take(k)]
         if pending:
-            blocks = [prediction_rows(s, np.full_like(s.mean, np.nan, dtype=np.float64)) for s in pending]
+            blocks = [prediction_rows(s, np.full_like(s.mean, np.nan, dtype=np.float64), self.save.level == "full")
+                      for s in pending if self.save.keeps(s.tick)]
             files.append((folder / f"_pending-{k:05d}.parquet", _table(self.predictions.schema, blocks)))
         commit = {"index": k, "prediction_rows": self.predictions.rows_committed,
                   "track_rows": self.tracks.rows_committed, "pending_predictions":

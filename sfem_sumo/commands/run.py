@@ -9,6 +9,7 @@ from pathlib import Path
 
 from sfem_sumo.commands import validate
 from sfem_sumo.errors import UserError
+from sfem_sumo.run_schema import DEFAULT_SAVE, DEFAULT_SAVE_EVERY, SAVE_LEVELS
 from sfem_sumo.nets.gaussian import DEFAULT_SAMPLING, SAMPLING_SCHEMES
 
 
@@ -84,6 +85,13 @@ def add_parser(sub) -> None:
     p.add_argument("--commit-ticks", type=validate.positive_int, default=50, metavar="N",
                    help="ticks between two commits of the run folder: parquet parts closed and "
                    "metrics.json refreshed, what survives a kill -9 (default 50 = 20 s simulated)")
+    p.add_argument("--save", choices=SAVE_LEVELS, default=DEFAULT_SAVE,
+                   help="what predictions.parquet keeps: full (mean paths and every sample), mean (mean paths, "
+                   "the truth and constant velocity), none (no prediction rows; tracks and metrics still); "
+                   f"default {DEFAULT_SAVE}")
+    p.add_argument("--save-every", type=validate.positive_int, default=DEFAULT_SAVE_EVERY, metavar="N",
+                   help="keep the predictions of every N-th tick (metrics use all of them; "
+                   f"default {DEFAULT_SAVE_EVERY})")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     from sfem_sumo.safety.cli import add_arguments
 
@@ -153,6 +161,7 @@ def run(args: argparse.Namespace) -> int:
         max_scene=args.max_scene, seed=args.seed, max_gui_agents=args.max_gui_agents, quiet=args.quiet,
         cv_noise=cv_noise, threads=args.threads, sumo_args=sumo_args, commit_ticks=args.commit_ticks,
         workers=args.workers if args.workers is not None else default_workers(),
+        save=args.save, save_every=args.save_every,
     )
     doc = run_with_safety(cfg, args, predictor, lambda: Predictor.from_checkpoint(
         checkpoint, samples=args.samples, radius=args.radius, max_scene=args.max_scene, seed=args.seed,

@@ -17,24 +17,16 @@ import numpy as np
 import pandas as pd
 
 from sfem_sumo.constants import HORIZON_STEPS, OBS_STEPS, TICK_SECONDS
+from sfem_sumo.run_schema import PRED_XY, SavePolicy
+from sfem_sumo.run_schema import PRED_COLUMNS as _PRED_SCHEMA_COLUMNS
+from sfem_sumo.run_schema import TRACK_COLUMNS as TRACK_COLUMNS
 
 log = logging.getLogger(__name__)
 
 DT = TICK_SECONDS  # s per prediction step (the model's tick)
 
-PRED_COLUMNS = (
-    "time",
-    "agent_id",
-    "class",
-    "step",
-    "pred_x",
-    "pred_y",
-    "true_x",
-    "true_y",
-    "cv_x",
-    "cv_y",
-)
-TRACK_COLUMNS = ("time", "agent_id", "track_id", "class", "x", "y")
+#: the columns of predictions.parquet (sfem_sumo.run_schema) the report needs
+PRED_COLUMNS = tuple(c for c in _PRED_SCHEMA_COLUMNS if c != "track_id")
 
 
 @dataclass
@@ -74,6 +66,7 @@ class RunInputs:
     tracks: pd.DataFrame | None = None
     net: Any = None  # sumolib Net
     net_path: Path | None = None
+    save: SavePolicy = field(default_factory=SavePolicy)  # what the run kept (config.json's --save, --save-every)
     notes: list[str] = field(default_factory=list)
 
     @property
@@ -121,6 +114,20 @@ def load_metrics(run: RunInputs) -> None:
             run.tick = _tick(times)
 
 
+def load_config(run: RunInputs) -> None:
+    """What the run kept of its predictions (``config.json``: ``save``, ``save_every``; the
+    defaults for a folder without them)."""
+    path = run.run_dir / "config.json"
+    try:
+        doc = json.loads(path.read_text(encoding="utf-8")) if path.is_file() else None
+    except (OSError, UnicodeDecodeError, ValueError):
+        doc = None
+    run.save = SavePolicy.from_config(doc)
+    if run.save.level != "none" and run.save.every > 1:
+        run.note(f"predictions.parquet keeps the predictions of one tick in {run.save.every} (--save-every "
+                 f"{run.save.every}): the error histogram and the map use those; the summary numbers use all.")
+
+
 def _parquet_columns(path: Path) -> list[str] | None:
     import pyarrow.parquet as pq
 
@@ -140,7 +147,7 @@ def _read(path: Path, columns: list[str], filters=None) -> pd.DataFrame | None:
 
 
 BATCH_ROWS = 262_144  # predictions.parquet is streamed in batches of this many rows
-XY = ("pred_x", "pred_y", "true_x", "true_y", "cv_x", "cv_y")
+XY = PRED_XY
 
 
 def _np(col) -> np.ndarray:
@@ -160,6 +167,10 @@ def load_predictions(run: RunInputs, max_selected: int = 8) -> None:
     import pyarrow.parquet as pq
 
     path = run.run_dir / "predictions.parquet"
+    if run.save.level == "none":
+        run.note("The run kept no prediction rows (--save none): no error histogram and no predicted "
+                 "trajectories on the map; the summary numbers are those of every prediction.")
+        return
     if not path.is_file():
         run.note(
             "predictions.parquet is missing: no error histogram and no trajectories on the map."
@@ -424,7 +435,7 @@ def load_run(run_dir: Path, net_file: Path | None = None) -> RunInputs:
     if not run.run_dir.is_dir():
         run.note(f"Run folder {run_dir} does not exist.")
     else:
-        for step in (load_metrics, load_predictions, load_tracks):
+        for step in (load_metrics, load_config, load_predictions, load_tracks):
             _guard(run, step)
     _guard(run, lambda r: load_net(r, net_file))
     return run

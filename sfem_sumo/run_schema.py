@@ -1,0 +1,108 @@
+"""The run folder's tables, defined once: their columns and types, what each ``--save`` level
+keeps, and how the files are encoded. The writer (:mod:`sfem_sumo.run_folder`) and the report
+(:mod:`sfem_sumo.report.inputs`) both take them from here.
+
+- ``predictions.parquet``: one row per prediction and horizon step (:data:`PRED_SCHEMA`); with
+  ``--save full`` also each row's K sampled positions (:data:`SAMPLE_SCHEMA`, lists of K);
+- ``tracks.parquet``: every kept agent every tick (:data:`TRACK_SCHEMA`).
+
+Positions are float32 (metres: 1 mm resolution up to 16 km from the origin, far below any error
+the run measures); times stay float64 (they repeat within a tick and cost almost nothing). The
+string columns are dictionary-encoded; the codec was chosen by measurement (``docs/run.md``,
+"Keeping less"): zstd level 3, float columns byte-stream split.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+#: what ``--save`` keeps of the predictions: ``full`` the mean paths and every sample, ``mean``
+#: the mean paths (with the truth and constant velocity), ``none`` no prediction rows
+SAVE_LEVELS = ("full", "mean", "none")
+DEFAULT_SAVE = "mean"
+DEFAULT_SAVE_EVERY = 1
+
+PRED_SCHEMA = (
+    ("time", "float64"), ("agent_id", "string"), ("track_id", "int64"), ("class", "string"),
+    ("step", "int8"), ("pred_x", "float32"), ("pred_y", "float32"), ("true_x", "float32"),
+    ("true_y", "float32"), ("cv_x", "float32"), ("cv_y", "float32"),
+)
+SAMPLE_SCHEMA = (("sample_x", "float32_list"), ("sample_y", "float32_list"))  # row's K samples (--save full)
+TRACK_SCHEMA = (
+    ("time", "float64"), ("agent_id", "string"), ("track_id", "int64"), ("class", "string"),
+    ("x", "float32"), ("y", "float32"),
+)
+PRED_COLUMNS = tuple(name for name, _ in PRED_SCHEMA)
+TRACK_COLUMNS = tuple(name for name, _ in TRACK_SCHEMA)
+#: the position columns of a prediction row: mean prediction, observed future, constant velocity
+PRED_XY = ("pred_x", "pred_y", "true_x", "true_y", "cv_x", "cv_y")
+
+CODEC = "zstd"
+CODEC_LEVEL = 3
+
+
+@dataclass(frozen=True)
+class SavePolicy:
+    """What a run keeps of its predictions (``--save LEVEL --save-every N``).
+
+    Attributes:
+        level: one of :data:`SAVE_LEVELS`.
+        every: keep the predictions made at every ``every``-th tick (tick numbers divisible by
+            it), >= 1. Tracks and metrics are kept at every tick whatever the policy.
+    """
+
+    level: str = DEFAULT_SAVE
+    every: int = DEFAULT_SAVE_EVERY
+
+    def __post_init__(self):
+        if self.level not in SAVE_LEVELS:
+            raise ValueError(f"save level {self.level!r}: expected one of {', '.join(SAVE_LEVELS)}")
+        if not isinstance(self.every, int) or isinstance(self.every, bool) or self.every < 1:
+            raise ValueError(f"save every {self.every!r}: expected a whole number >= 1")
+
+    def keeps(self, tick: int) -> bool:
+        """The predictions made at ``tick`` are written."""
+        return self.level != "none" and int(tick) % self.every == 0
+
+    def prediction_fields(self) -> tuple[tuple[str, str], ...]:
+        """The columns of ``predictions.parquet`` under this policy."""
+        return PRED_SCHEMA + SAMPLE_SCHEMA if self.level == "full" else PRED_SCHEMA
+
+    @classmethod
+    def from_config(cls, doc) -> SavePolicy:
+        """The policy a run folder's ``config.json`` (its ``save`` and ``save_every``) declares;
+        the defaults for what is absent or invalid (folders written before the options existed)."""
+        doc = doc if isinstance(doc, dict) else {}
+        try:
+            return cls(doc.get("save", DEFAULT_SAVE), doc.get("save_every", DEFAULT_SAVE_EVERY))
+        except (TypeError, ValueError):
+            return cls()
+
+    def describe(self) -> str:
+        """One line for the report and the log: what was kept."""
+        what = {"full": "mean paths and samples", "mean": "mean paths", "none": "no prediction rows"}[self.level]
+        if self.level != "none" and self.every > 1:
+            what += f" of one tick in {self.every}"
+        return what
+
+
+def arrow_schema(fields):
+    """A :class:`pyarrow.Schema` of ``(name, type)`` fields (``float32_list``: a list of float32)."""
+    import pyarrow as pa
+
+    def arrow_type(name: str):
+        return pa.list_(pa.float32()) if name == "float32_list" else getattr(pa, name)()
+
+    return pa.schema([(n, arrow_type(t)) for n, t in fields])
+
+
+def parquet_options(schema) -> dict:
+    """``pyarrow.parquet`` write options of a run table with this arrow ``schema``: the codec,
+    dictionaries for the non-float columns, byte-stream split for the float ones, and no stored
+    arrow schema (dictionary-encoded strings read back as plain strings)."""
+    import pyarrow as pa
+
+    floats = [f.name for f in schema if pa.types.is_floating(f.type)]
+    return {"compression": CODEC, "compression_level": CODEC_LEVEL, "store_schema": False,
+            "use_dictionary": [f.name for f in schema if f.name not in floats and not pa.types.is_list(f.type)],
+            "use_byte_stream_split": floats}

@@ -1,0 +1,133 @@
+"""What a run keeps (``--save full|mean|none``, ``--save-every N``), how it is encoded, and the
+report from each level."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pandas as pd
+import pyarrow.parquet as pq
+import pytest
+from fakes import FakePredictor, scripted_snapshots
+
+from sfem_sumo.closed_loop import ClosedLoop
+from sfem_sumo.run_folder import RunWriter
+from sfem_sumo.run_schema import PRED_COLUMNS, TRACK_COLUMNS, SavePolicy
+
+T = 12
+
+
+def test_save_policy_validates_and_reads_config():
+    assert SavePolicy().keeps(7) and SavePolicy("mean", 3).keeps(9) and not SavePolicy("mean", 3).keeps(10)
+    assert not SavePolicy("none").keeps(0)
+    for bad in (("all", 1), ("mean", 0), ("mean", 1.5), ("mean", True)):
+        with pytest.raises(ValueError):
+            SavePolicy(*bad)
+    assert SavePolicy.from_config({"save": "full", "save_every": 4}) == SavePolicy("full", 4)
+    assert SavePolicy.from_config(None) == SavePolicy.from_config({"save": "bogus"}) == SavePolicy()
+    assert [n for n, _ in SavePolicy("full").prediction_fields()][-2:] == ["sample_x", "sample_y"]
+
+
+def _run(out, save: SavePolicy, n=30):
+    """The scripted ticks through the loop into a folder kept as ``save`` says; the loop."""
+    writer = RunWriter(out, background=False, save=save)
+    loop = ClosedLoop(FakePredictor(), writer)
+    for s in scripted_snapshots()[:n]:
+        loop.process(s)
+        if loop.ticks and len(loop.ticks) % 7 == 0:  # commits with pending predictions
+            writer.commit({"status": "running"}, loop.scorer.pending)
+    writer.close({"status": "completed"})
+    return loop
+
+
+def test_each_level_keeps_what_it_says(tmp_path):
+    _run(tmp_path / "mean", SavePolicy("mean"))
+    _run(tmp_path / "thin", SavePolicy("mean", 3))
+    _run(tmp_path / "full", SavePolicy("full", 3))
+    _run(tmp_path / "none", SavePolicy("none"))
+    every = pd.read_parquet(tmp_path / "mean" / "predictions.parquet")
+    thin = pd.read_parquet(tmp_path / "thin" / "predictions.parquet")
+    full = pd.read_parquet(tmp_path / "full" / "predictions.parquet")
+    none = pd.read_parquet(tmp_path / "none" / "predictions.parquet")
+    assert list(every.columns) == list(PRED_COLUMNS) and list(full.columns) == [*PRED_COLUMNS, "sample_x", "sample_y"]
+    # thinning keeps whole ticks, one in three, and nothing else changes
+    times = np.unique(every["time"])
+    kept = np.unique(thin["time"])
+    assert 0 < len(kept) < len(times) and set(kept) <= set(times)
+    step = np.diff(times).min()
+    assert np.allclose(np.diff(kept), 3 * step)
+    key = ["time", "track_id", "step"]
+    same = every[every["time"].isin(kept)].sort_values(key).reset_index(drop=True)
+    pd.testing.assert_frame_equal(thin.sort_values(key).reset_index(drop=True), same)
+    # full: the same rows, with each row's K samples
+    pd.testing.assert_frame_equal(full[list(PRED_COLUMNS)].sort_values(key).reset_index(drop=True), same)
+    K = FakePredictor.samples
+    assert (full["sample_x"].map(len) == K).all() and np.isfinite(np.stack(full["sample_x"].to_numpy())).all()
+    # none: no prediction rows, the same tracks
+    assert len(none) == 0 and list(none.columns) == list(PRED_COLUMNS)
+    pd.testing.assert_frame_equal(pd.read_parquet(tmp_path / "none" / "tracks.parquet"),
+                                  pd.read_parquet(tmp_path / "mean" / "tracks.parquet"))
+
+
+def test_full_samples_are_the_slots_samples(tmp_path):
+    """Each row's sample lists are the K samples of that agent and step, in sample order."""
+    from sfem_sumo.run_folder import prediction_rows
+    from sfem_sumo.scoring import PendingPredictions
+
+    rng = np.random.default_rng(0)
+    K, A = 4, 3
+    samples = rng.normal(size=(K, A, T, 2)).astype(np.float32)
+    slot = PendingPredictions(tick=0, time=0.0, track_ids=np.arange(A), agent_ids=np.array(["a", "b", "c"], object),
+                              class_id=np.zeros(A, int), mean=samples.mean(0), samples=samples,
+                              cv_mean=samples.mean(0), cv_samples=None)
+    rows = prediction_rows(slot, samples=True)
+    got = np.array(rows["sample_y"].to_pylist())  # (A·T, K)
+    assert np.array_equal(got, samples[..., 1].transpose(1, 2, 0).reshape(A * T, K))
+
+
+def test_tables_are_float32_zstd_with_dictionary_ids(tmp_path):
+    _run(tmp_path, SavePolicy("mean"))
+    for name, columns in (("predictions.parquet", PRED_COLUMNS), ("tracks.parquet", TRACK_COLUMNS)):
+        pf = pq.ParquetFile(tmp_path / name)
+        schema = pf.schema_arrow
+        assert tuple(schema.names) == columns
+        floats = {n: str(schema.field(n).type) for n in columns if n.endswith(("_x", "_y")) or n in ("x", "y")}
+        assert set(floats.values()) == {"float"}, floats  # float32
+        meta = pf.metadata.row_group(0)
+        for c in range(meta.num_columns):
+            col = meta.column(c)
+            assert col.compression == "ZSTD"
+            if col.path_in_schema in ("agent_id", "class"):
+                assert "RLE_DICTIONARY" in col.encodings
+            if col.path_in_schema in floats:
+                assert "BYTE_STREAM_SPLIT" in col.encodings
+        assert str(pd.read_parquet(tmp_path / name)["agent_id"].dtype) in ("object", "string", "str")
+
+
+@pytest.mark.sumo
+@pytest.mark.parametrize("level", ["full", "mean", "none"])
+def test_run_and_report_from_each_level(tmp_path, level, random_sumo_checkpoint, monkeypatch):
+    """``sfem-sumo run --save LEVEL --save-every 2`` then ``sfem-sumo report``: the report says
+    what was kept and draws what is there."""
+    from pathlib import Path
+
+    from sfem_sumo.cli import main
+
+    monkeypatch.chdir(Path(__file__).resolve().parents[1])
+    out = tmp_path / level
+    rc = main(["run", "sumo_scenarios/crossroads/crossroads.sumocfg", "--checkpoint", str(random_sumo_checkpoint),
+               "--out", str(out), "--duration", "24", "--samples", "3", "--quiet", "--workers", "1",
+               "--save", level, "--save-every", "2"])
+    assert rc == 0
+    m = json.loads((out / "metrics.json").read_text())
+    assert json.loads((out / "config.json").read_text())["save"] == level
+    preds = pd.read_parquet(out / "predictions.parquet")
+    made = m["counts"]["predictions_made"]
+    assert made > 0 and (len(preds) == 0 if level == "none" else 0 < len(preds) < T * made)
+    (out / "report.html").unlink()
+    assert main(["report", str(out)]) == 0
+    html = (out / "report.html").read_text()
+    assert ("kept no prediction rows" in html) == (level == "none")
+    assert ("one tick in 2" in html) == (level != "none")
+    assert len(pd.read_parquet(out / "tracks.parquet")) > 0
