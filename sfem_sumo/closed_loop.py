@@ -31,7 +31,15 @@ import numpy as np
 
 from sfem_sumo.errors import Terminated, UserError
 from sfem_sumo.pipeline.engine import PipelinedEngine, SerialEngine, TickOutcome
-from sfem_sumo.pipeline.interfaces import PredictionModel, RunPlugin, SimObserver, SimulatorSide
+from sfem_sumo.pipeline.interfaces import (
+    FolderWriter,
+    PredictionModel,
+    RunPlugin,
+    Scorer,
+    SimObserver,
+    SimulatorSide,
+    TickObserver,
+)
 from sfem_sumo.road_baselines import ROAD_BASELINE_KINDS, ROAD_BASELINES, road_baseline_paths
 from sfem_sumo.run_folder import RunWriter, StopSignals, prepare_out, write_columns, write_json
 from sfem_sumo.scoring import HORIZON, METRICS, FinalBlock, OnlineScorer, PendingPredictions  # noqa: F401 - re-exported
@@ -96,32 +104,33 @@ class ClosedLoop:
     """Everything done per tick, without SUMO: feed :class:`Snapshot` objects in tick order.
 
     Args:
-        predictor: a :class:`~sfem_sumo.predict.Predictor` (or any object with its
-            ``history_ticks``, ``horizon``, ``valid_steps``, ``samples`` and ``predict``).
-        writer: a :class:`RunWriter`, or ``None`` to keep no rows.
+        predictor: a :class:`~sfem_sumo.pipeline.interfaces.PredictionModel`
+            (:class:`~sfem_sumo.predict.Predictor`).
+        writer: a :class:`~sfem_sumo.pipeline.interfaces.FolderWriter` (:class:`RunWriter`), or
+            ``None`` to keep no rows.
         region: keep only agents inside this box (xmin, ymin, xmax, ymax), metres.
         cv_noise: ``(sigma_heading, sigma_speed)`` for K stochastic CV samples, or ``None``
             (deterministic CV only).
         seed: seed of the CV noise.
     """
 
-    def __init__(self, predictor, writer: RunWriter | None = None, region=None, cv_noise=None, seed: int = 0):
+    def __init__(self, predictor: PredictionModel, writer: FolderWriter | None = None, region=None, cv_noise=None,
+                 seed: int = 0):
         self.predictor = predictor
         self.writer = writer
         self.region = region
         self.cv_noise = cv_noise
         self.rng = np.random.default_rng(seed)
         self.history = HistoryBuffer(max(predictor.history_ticks, 8))
-        self.scorer = OnlineScorer(
+        self.scorer: Scorer = OnlineScorer(
             predictor.horizon, predictor.valid_steps, model_samples=predictor.samples > 0, cv_samples=cv_noise is not None,
             compiled=predictor.compiled, baselines=ROAD_BASELINES,
         )
         self.ticks: list[dict] = []
         self._unwritten: list[FinalBlock] = []  # final blocks of the current tick, not written yet
-        #: objects with ``on_tick(snap, hist, slot, done) -> dict`` (fields of the tick's timing
-        #: row), ``finish()`` (end of run) and ``metrics() -> dict`` (merged into metrics.json), e.g.
-        #: :class:`sfem_sumo.safety.scoring.SafetyMonitor`; their time counts in the tick's latency
-        self.observers: list = []
+        #: :class:`~sfem_sumo.pipeline.interfaces.TickObserver` objects, e.g.
+        #: :class:`sfem_sumo.safety.cli.ConflictObserver`; their time counts in the tick's latency
+        self.observers: list[TickObserver] = []
         self.stage_clock = StageClock()
         #: milliseconds per stage and tick (:mod:`sfem_sumo.stages`), summarised in ``metrics.json``
         self.stages = StageStats()

@@ -93,11 +93,22 @@ class PredictionModel(Protocol):
         """Compile what the first tick would compile; returns the seconds it took."""
 
 
+class Summary(Protocol):
+    def summary(self) -> dict:
+        """The block of ``metrics.json`` it sums up."""
+
+
 class Scorer(Protocol):
     """Online scoring (:class:`sfem_sumo.scoring.OnlineScorer`)."""
 
     valid: int
     pending: list[PendingPredictions]
+    #: the errors summed so far: the model's, the constant-velocity baseline's, the other
+    #: baselines' (by name), and by motion kind
+    model_acc: Summary
+    cv_acc: Summary
+    baseline_acc: dict[str, Summary]
+    breakdown: Summary
 
     def observe(self, snap: Snapshot) -> list[FinalBlock]: ...
     def add(self, slot: PendingPredictions) -> None: ...
