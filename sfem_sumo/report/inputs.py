@@ -354,14 +354,38 @@ def load_tracks(run: RunInputs, max_points: int = 6000) -> None:
             & (df["time"] >= s.time - (OBS_STEPS - 1) * run.dt - 1e-6)
         ]
         s.past = mine[["x", "y"]].to_numpy(dtype=float)
+    # a line breaks where the track has a time gap or jumps (a person leaving a bus, a teleport):
+    # counted before the thinning, so a break between two kept points is not lost
+    breaks = np.cumsum(track_breaks(df, run.dt))
     k = max(1, math.ceil(len(df) / max_points))
     if k > 1:
         idx = df.groupby("track_id", sort=False).cumcount().to_numpy()
         is_last = ~df["track_id"].duplicated(keep="last").to_numpy()
-        df = df[(idx % k == 0) | is_last]
+        keep = (idx % k == 0) | is_last
+        df, breaks = df[keep], breaks[keep]
     out = df[["track_id", "class", "x", "y"]].reset_index(drop=True)
     out["class"] = out["class"].astype(str)
+    out["segment"] = breaks  # (rows,) a new value where a line starts
     run.tracks = out
+
+
+#: a track's step faster than this (m/s) is a jump, not a movement (no road user moves at 216 km/h)
+JUMP_SPEED = 60.0
+
+
+def track_breaks(df: pd.DataFrame, tick: float) -> np.ndarray:
+    """(rows,) bool for tracks sorted by ``track_id`` then ``time``: the row starts a new line -
+    a new track, a time gap over 1.5 ticks since the track's previous row, or a jump (faster
+    than :data:`JUMP_SPEED` since it)."""
+    tid = df["track_id"].to_numpy()
+    t = df["time"].to_numpy(dtype=float)
+    xy = df[["x", "y"]].to_numpy(dtype=float)
+    out = np.ones(len(df), dtype=bool)
+    if len(df) > 1:
+        dt = np.diff(t)
+        step = np.hypot(*np.diff(xy, axis=0).T)
+        out[1:] = (tid[1:] != tid[:-1]) | (dt > 1.5 * tick) | (step > JUMP_SPEED * np.maximum(dt, tick))
+    return out
 
 
 def _tick(times: pd.Series) -> float:

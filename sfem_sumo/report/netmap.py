@@ -274,8 +274,9 @@ def overview_map(run: RunInputs, max_w: int = 1140, max_h: int = 860) -> tuple[s
 
 
 def _track_layer(tr) -> str:
-    """Observed tracks, thin and pale, coloured by class (rows sorted by track, then time)."""
-    tid = tr["track_id"].to_numpy()
+    """Observed tracks, thin and pale, coloured by class (rows sorted by track, then time); a
+    line breaks where ``segment`` changes (a time gap or a jump, :func:`~sfem_sumo.report.inputs.track_breaks`)."""
+    tid = tr["segment"].to_numpy() if "segment" in tr else tr["track_id"].to_numpy()
     cls = tr["class"].to_numpy()
     xy = tr[["x", "y"]].to_numpy(dtype=float)
     cuts = np.flatnonzero((tid[1:] != tid[:-1]) | (cls[1:] != cls[:-1])) + 1
