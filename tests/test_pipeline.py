@@ -264,6 +264,40 @@ def test_crossroads_pipelined_equals_serial_bit_for_bit_with_conflicts(tmp_path)
     _same_folder(tmp_path / "w1", tmp_path / "w2", ("predictions.parquet", "tracks.parquet", "conflict_rows.parquet"))
 
 
+@pytest.fixture(scope="module")
+def pipelined_faults(tmp_path_factory, random_sumo_checkpoint):
+    """tests/test_faults.py's set-up with ``--workers 2``; the reference run is serial, so the
+    checks also compare what the pipelined runs recorded with the serial run's."""
+    from support.fault_injection import FaultConfig, _context, run_reference
+
+    work = tmp_path_factory.mktemp("pipelined-faults")
+    cfg = FaultConfig(scenario=str(CROSSROADS), duration=120.0, commit_ticks=3, samples=2,
+                      checkpoint=str(random_sumo_checkpoint), workers=2)
+    ctx = _context()
+    return cfg, work, ctx, run_reference(dataclasses.replace(cfg, workers=1), work / "reference", ctx)
+
+
+@pytest.mark.sumo
+@pytest.mark.cli
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM, signal.SIGHUP, signal.SIGQUIT, signal.SIGKILL],
+                         ids=lambda s: signal.Signals(s).name)
+def test_a_pipelined_run_stopped_by_a_signal_at_a_random_tick_loses_nothing(pipelined_faults, signum):
+    """tests/test_faults.py's random-tick stops with the prediction side in a second process."""
+    from support.fault_injection import EXPECTED_STATUS, check_stopped, start, stop_at_random_tick
+
+    cfg, work, ctx, reference = pipelined_faults
+    out = work / signal.Signals(signum).name
+    proc = start(cfg, out, ctx)
+    rng = np.random.default_rng(int(signum))
+    assert stop_at_random_tick(proc, out, signum, rng, max_commit=5, max_extra=0.05)
+    proc.join(120)
+    result = check_stopped(out, reference, signum, proc.exitcode)
+    assert result.problems == []
+    assert result.ticks_recorded >= 3 and result.predictions > 0 and result.lost_predictions == 0
+    assert result.status == EXPECTED_STATUS[signum]
+    assert json.loads((out / "metrics.json").read_text())["workers"] == 2
+
+
 @pytest.mark.sumo
 @pytest.mark.cli
 @pytest.mark.parametrize("workers", [1, 2])

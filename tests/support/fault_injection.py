@@ -51,10 +51,12 @@ class FaultConfig:
     samples: int = 4
     seed: int = 0
     checkpoint: str | None = None
+    workers: int | None = None  # run --workers (None: the command's default)
 
     def argv(self, out: Path) -> list[str]:
         args = ["run", self.scenario, "--out", str(out), "--duration", repr(self.duration), "--quiet",
                 "--commit-ticks", str(self.commit_ticks), "--samples", str(self.samples), "--seed", str(self.seed)]
+        args += ["--workers", str(self.workers)] if self.workers is not None else []
         return args + (["--checkpoint", self.checkpoint] if self.checkpoint else [])
 
 
