@@ -73,6 +73,7 @@ def serve(rx: Connection, tx: Connection) -> None:
     try:
         stage = factory.build()
         tx.send(("ready", stage.start()))
+        clock["done"] = time.perf_counter()  # the first tick's "busy" is not the warm-up
     except Exception as exc:  # noqa: BLE001 - handed to the parent, which raises it
         log.exception("prediction process failed to start")
         failed = True
