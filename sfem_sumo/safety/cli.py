@@ -383,24 +383,6 @@ def _is_person_type(t: str | None) -> bool:
     return bool(t) and ("PED" in t.upper() or "pedestrian" in t.lower() or t.lower() == "ped")
 
 
-def add_sumo_outputs(run_dir: Path) -> dict:
-    """:func:`sumo_outputs_block` of a finished run folder, added to its ``metrics.json``."""
-    from sfem_sumo.run_folder import write_json
-
-    path = run_dir / "metrics.json"
-    if not path.is_file():
-        return {}
-    doc = json.loads(path.read_text())
-    block = doc.get("conflicts")
-    if not isinstance(block, dict):
-        return {}
-    extra = sumo_outputs_block(run_dir, block)
-    if extra:
-        block.update(extra)
-        write_json(path, doc)
-    return extra
-
-
 def sumo_outputs_block(run_dir: Path, block: dict, ssm_file: Path | None = None, coll_file: Path | None = None) -> dict:
     """Cross-check SSM (vehicle-vehicle) against the ``conflicts`` ``block`` and count
     collisions, from SUMO's outputs (complete once SUMO has closed; default

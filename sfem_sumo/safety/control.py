@@ -515,15 +515,3 @@ class TrafficStats:
                       "duration": np.round(tr["duration"], 2).tolist()},
             "unfinished": {"agent_id": un["agent_id"].tolist(), "duration": np.round(un["duration"], 2).tolist()},
         }
-
-
-def monitor_for_run(sim, careless: float = 0.0, control: ControlConfig | None = None, seed: int = 0,
-                    warning_hold: int = 0, warning_confirm: int = 1):
-    """The :class:`~sfem_sumo.safety.scoring.SafetyMonitor` of a ``sfem-sumo run`` (``warning_hold``,
-    ``warning_confirm``: :attr:`~sfem_sumo.safety.scoring.WarningConfig.hold_ticks`, ``confirm_ticks``)."""
-    from sfem_sumo.safety.scoring import SafetyMonitor, WarningConfig
-
-    control = control if control is not None else ControlConfig()
-    drivers = Careless(sim, careless, seed) if careless > 0 else None
-    policy = SlowDownPolicy(sim, control, careless=drivers) if control.policy != "none" else None
-    return SafetyMonitor(WarningConfig(confirm_ticks=warning_confirm, hold_ticks=warning_hold), controller=policy, careless=drivers)
