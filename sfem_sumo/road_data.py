@@ -101,9 +101,21 @@ def merge(blocks: list[dict[str, np.ndarray]]) -> dict[str, np.ndarray]:
 
 
 def load_windows(path: str | Path) -> dict[str, np.ndarray]:
-    """A window file as arrays (no pickled objects allowed)."""
-    with np.load(path, allow_pickle=False) as z:
-        return {k: z[k] for k in z.files}
+    """A window file as arrays (no pickled objects allowed); :class:`UserError` naming the file
+    when it is not one ``sfem-sumo road-data`` wrote."""
+    import zipfile
+
+    from sfem_sumo.errors import UserError
+
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            out = {k: z[k] for k in z.files}
+    except (OSError, ValueError, EOFError, zipfile.BadZipFile) as exc:
+        raise UserError(f"{path}: not a readable window file ({type(exc).__name__}); write one with sfem-sumo road-data") from None
+    missing = [k for k in ("obs", "truth", "class_id", "road_paths", "road_path_count") if k not in out]
+    if missing:
+        raise UserError(f"{path}: not a window file of sfem-sumo road-data (no {', '.join(missing)})")
+    return out
 
 
 def road_of(windows: dict[str, np.ndarray], rows=slice(None)) -> RoadContext:

@@ -143,3 +143,31 @@ def test_energy_score_of_stratified_samples_is_biased_and_independent_draws_fix_
     es_strat, es_indep = energy_scores(strat, truth).mean(), energy_scores(indep, truth).mean()
     assert es_strat < exact - 0.02  # about 4 % low
     assert abs(es_indep - exact) < 0.015
+
+
+@pytest.mark.sumo
+@pytest.mark.train
+def test_road_data_and_train_road_commands_end_to_end(tmp_path, capsys):
+    """sfem-sumo road-data on the bundled crossroads, then train-road: a checkpoint with a road head
+    whose record says how it did on val; bad inputs end in one line (exit 2)."""
+    from sfem_sumo.checkpoint import load_checkpoint
+    from sfem_sumo.cli import main
+
+    data = tmp_path / "w.npz"
+    assert main(["road-data", "sumo_scenarios/crossroads/crossroads.sumocfg", "--duration", "40", "--stride", "5",
+                 "--out", str(data), "--no-progress"]) == 0
+    from sfem_sumo.road_data import load_windows
+
+    w = load_windows(data)
+    assert len(w["obs"]) > 50 and (w["road_path_count"] > 0).all()
+    np.testing.assert_array_equal(w["obs"][:, -1], 0.0)  # relative to the position at t0
+    out = tmp_path / "road.pt"
+    assert main(["train-road", "--train", str(data), "--val", str(data), "--checkpoint", "model/sfem_gcn_sumo.pt",
+                 "--out", str(out), "--epochs", "1"]) == 0
+    ckpt = load_checkpoint(out)
+    assert ckpt.road_head is not None and ckpt.info["road_head"]["epoch"] == 1
+    assert (tmp_path / "road.road.log.csv").is_file()
+    (tmp_path / "bad.npz").write_text("not a zip")
+    assert main(["train-road", "--train", str(tmp_path / "bad.npz"), "--val", str(data), "--checkpoint",
+                 "model/sfem_gcn_sumo.pt", "--out", str(out)]) == 2
+    assert "not a readable window file" in capsys.readouterr().err

@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from sfem_sumo.commands import validate
+
 
 def add_parser(subparsers) -> argparse.ArgumentParser:
     """Register ``road-data``."""
@@ -19,8 +21,8 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     )
     p.add_argument("scenarios", nargs="+", type=Path, metavar="SCENARIO")
     p.add_argument("--seeds", default="0", help="A:B for seeds A..B-1, or a list 1,5,7 (default 0)")
-    p.add_argument("--duration", type=float, default=600.0, metavar="SECONDS", help="simulated seconds per run (default 600)")
-    p.add_argument("--stride", type=int, default=10, metavar="TICKS", help="a window every this many ticks (default 10)")
+    p.add_argument("--duration", type=validate.number(lo=0.0, hi=1e7, lo_open=True), default=600.0, metavar="SECONDS", help="simulated seconds per run (default 600)")
+    p.add_argument("--stride", type=validate.positive_int, default=10, metavar="TICKS", help="a window every this many ticks (default 10)")
     p.add_argument("--all-agents", action="store_true",
                    help="also agents with no lane ahead (persons, vehicles off the network); default: only those on lanes")
     p.add_argument("--out", type=Path, required=True, metavar="FILE.npz")
@@ -38,8 +40,6 @@ def run(args: argparse.Namespace) -> int:
     from sfem_sumo.io import atomic_write
     from sfem_sumo.road_data import collect, merge
 
-    if not args.duration > 0 or args.stride < 1:
-        raise UserError("--duration must be positive and --stride at least 1")
     for s in args.scenarios:
         if not s.is_file():
             raise UserError(f"{s}: scenario not found")

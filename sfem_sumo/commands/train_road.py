@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from sfem_sumo.commands import validate
+
 
 def add_parser(subparsers) -> argparse.ArgumentParser:
     """Register ``train-road``."""
@@ -21,13 +23,13 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--val", type=Path, nargs="+", required=True, metavar="FILE.npz", help="validation windows (model selection)")
     p.add_argument("--checkpoint", type=Path, required=True, metavar="CKPT", help="the SFEM-GCN checkpoint to extend")
     p.add_argument("--out", type=Path, required=True, metavar="CKPT", help="the checkpoint written")
-    p.add_argument("--epochs", type=int, default=12)
-    p.add_argument("--lr", type=float, default=1e-3)
-    p.add_argument("--batch", type=int, default=512)
-    p.add_argument("--cls-weight", type=float, default=0.5, help="weight of the best mode's cross-entropy (default 0.5)")
-    p.add_argument("--hidden", type=int, default=64)
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--max-windows", type=int, default=0, help="at most this many training windows per file (0: all)")
+    p.add_argument("--epochs", type=validate.positive_int, default=12)
+    p.add_argument("--lr", type=validate.positive, default=1e-3)
+    p.add_argument("--batch", type=validate.positive_int, default=512)
+    p.add_argument("--cls-weight", type=validate.number(lo=0.0, hi=1e6), default=0.5, help="weight of the best mode's cross-entropy (default 0.5)")
+    p.add_argument("--hidden", type=validate.integer(1, 4096), default=64)
+    p.add_argument("--seed", type=validate.seed, default=0)
+    p.add_argument("--max-windows", type=validate.count, default=0, help="at most this many training windows per file (0: all)")
     p.set_defaults(func=run)
     return p
 
@@ -42,8 +44,6 @@ def run(args: argparse.Namespace) -> int:
     for f in [*args.train, *args.val, args.checkpoint]:
         if not f.is_file():
             raise UserError(f"{f}: not found")
-    if args.epochs < 1 or args.batch < 1 or not args.lr > 0 or args.cls_weight < 0 or args.hidden < 1:
-        raise UserError("--epochs, --batch and --hidden must be at least 1, --lr positive, --cls-weight >= 0")
     cfg = RoadTrainConfig(epochs=args.epochs, batch=args.batch, lr=args.lr, cls_weight=args.cls_weight,
                           hidden=args.hidden, seed=args.seed, max_windows=args.max_windows)
     try:
