@@ -469,7 +469,7 @@ def pair_probabilities(
     if compiled:
         from sfem_sumo.safety.kernels import sample_paths, sample_probabilities
 
-        flat, lo, hi = sample_paths(np.ascontiguousarray(last32), np.ascontiguousarray(samples32))  # (K·A, S, 2): row k·A + a; (K·A, 2)
+        flat, lo, hi = sample_paths(np.ascontiguousarray(last32), np.ascontiguousarray(samples32))  # (A·K, S, 2): row a·K + k; (A·K, 2)
         prob, sev, ttc = sample_probabilities(
             flat, position_jumps(flat, cfg), lo, hi, K, *_pair_indices(i, j, kind), np.float32(cfg.reach_margin()),
             *_thresholds(cfg, np.float32))

@@ -293,8 +293,8 @@ def sample_probabilities(paths, jumps, lo, hi, K, i, j, kind, margin, dist_thr, 
                          moving, least2, sin_angle, sin2_angle, dt, pet_limit, severe_pet):
     """Conflict probabilities of pairs ``(i[p], j[p])`` of A agents over K >= 1 sampled paths each.
 
-    ``paths`` (K·A, S, 2): sample k of agent a in row ``k·A + a``; ``jumps`` (K·A, S-1) and
-    ``lo``, ``hi`` (K·A, 2) per row as in :func:`indexed_pairs`. A pair whose boxes over all
+    ``paths`` (A·K, S, 2): sample k of agent a in row ``a·K + k`` (a pair's samples lie side by
+    side in memory); ``jumps`` (A·K, S-1) and ``lo``, ``hi`` (A·K, 2) per row as in :func:`indexed_pairs`. A pair whose boxes over all
     samples, then a sample pair whose own boxes (grown by ``margin``) do not overlap has no
     conflict; crossings are looked for only up to passage gaps that can still be a PET
     conflict (``pet_limit / dt + 1`` steps).
@@ -306,13 +306,15 @@ def sample_probabilities(paths, jumps, lo, hi, K, i, j, kind, margin, dist_thr, 
     P = i.shape[0]
     A = paths.shape[0] // K
     # each agent's box over all samples: pairs apart over all of them are skipped at once
-    ulo = lo[:A].copy()
-    uhi = hi[:A].copy()
-    for q in range(1, K):
-        for a in range(A):
-            for c in range(2):
-                ulo[a, c] = min(ulo[a, c], lo[q * A + a, c])
-                uhi[a, c] = max(uhi[a, c], hi[q * A + a, c])
+    ulo = np.empty((A, 2), dtype=lo.dtype)
+    uhi = np.empty((A, 2), dtype=hi.dtype)
+    for a in range(A):
+        for c in range(2):
+            low, high = lo[a * K, c], hi[a * K, c]
+            for q in range(1, K):
+                low = min(low, lo[a * K + q, c])
+                high = max(high, hi[a * K + q, c])
+            ulo[a, c], uhi[a, c] = low, high
     # the sample pairs left, pair by pair in sample order
     ra = np.empty(P * K, dtype=np.int64)
     rb = np.empty(P * K, dtype=np.int64)
@@ -324,7 +326,7 @@ def sample_probabilities(paths, jumps, lo, hi, K, i, j, kind, margin, dist_thr, 
                 and ulo[a, 1] <= uhi[b, 1] + margin and ulo[b, 1] <= uhi[a, 1] + margin):
             continue
         for q in range(K):
-            x, y = q * A + a, q * A + b
+            x, y = a * K + q, b * K + q
             if (lo[x, 0] <= hi[y, 0] + margin and lo[y, 0] <= hi[x, 0] + margin
                     and lo[x, 1] <= hi[y, 1] + margin and lo[y, 1] <= hi[x, 1] + margin):
                 ra[C], rb[C], owner[C] = x, y, p
@@ -359,15 +361,15 @@ def sample_probabilities(paths, jumps, lo, hi, K, i, j, kind, margin, dist_thr, 
 @njit(cache=True, nogil=True, fastmath=False)
 def sample_paths(last, samples):
     """Paths from step 0 of K samples of A agents: ``last`` (A, 2) and ``samples`` (K, A, T, 2),
-    of one dtype, -> ``paths`` (K·A, T+1, 2) (sample k of agent a in row ``k·A + a``) and their
-    boxes' ``lo``, ``hi`` (K·A, 2), as :func:`path_extents` gives them."""
+    of one dtype, -> ``paths`` (A·K, T+1, 2) (sample k of agent a in row ``a·K + k``) and their
+    boxes' ``lo``, ``hi`` (A·K, 2), as :func:`path_extents` gives them."""
     K, A, T = samples.shape[0], samples.shape[1], samples.shape[2]
     paths = np.empty((K * A, T + 1, 2), dtype=samples.dtype)
     lo = np.empty((K * A, 2), dtype=samples.dtype)
     hi = np.empty((K * A, 2), dtype=samples.dtype)
-    for k in range(K):
+    for k in range(K):  # reads in order; each row written whole
         for a in range(A):
-            r = k * A + a
+            r = a * K + k
             for c in range(2):
                 v = last[a, c]
                 paths[r, 0, c] = v
