@@ -131,3 +131,31 @@ def test_run_and_report_from_each_level(tmp_path, level, random_sumo_checkpoint,
     assert ("kept no prediction rows" in html) == (level == "none")
     assert ("one tick in 2" in html) == (level != "none")
     assert len(pd.read_parquet(out / "tracks.parquet")) > 0
+
+
+@pytest.mark.parametrize("save", [SavePolicy("none"), SavePolicy("mean", 3), SavePolicy("full", 2)])
+def test_recover_after_kill_from_each_level(tmp_path, save):
+    """A run killed after its commits (pending predictions included) is completed by recover():
+    nothing reported damaged, the prediction rows those of the kept ticks, the tracks all there."""
+    from sfem_sumo.run_folder import STATUS_RECOVERED, recover
+
+    writer = RunWriter(tmp_path, save=save)
+    loop = ClosedLoop(FakePredictor(), writer)
+    snaps = scripted_snapshots()[:33]
+    for n, s in enumerate(snaps, start=1):
+        loop.process(s)
+        if n % 5 == 0:
+            writer.commit({"status": "running", "counts": loop.scorer.counts(), "ticks": list(loop.ticks)},
+                          loop.scorer.pending)
+    writer.wait()  # then "kill -9": the ticks after the last commit are lost
+    (tmp_path / "metrics.json").write_text("{}")
+    doc = recover(tmp_path)
+    assert doc["status"] == STATUS_RECOVERED and "recovery" not in doc
+    preds = pd.read_parquet(tmp_path / "predictions.parquet")
+    assert list(preds.columns) == [n for n, _ in save.prediction_fields()]
+    if save.level == "none":
+        assert len(preds) == 0
+    else:
+        made = doc["counts"]["predictions_made"]
+        assert 0 < len(preds) < T * made and len(preds) % T == 0
+    assert len(pd.read_parquet(tmp_path / "tracks.parquet")) == sum(len(s) for s in snaps[:30])
