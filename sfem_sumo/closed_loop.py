@@ -154,8 +154,9 @@ class ClosedLoop:
         self.history.update(snap)
         hist = self.history.get(self.predictor.history_ticks)
         A = len(hist)
-        clock.mark("history")
+        # the predicted agents' road context (their rows of the snapshot), timed with the history
         hist_road = snap.road.take(np.searchsorted(snap.track_ids, hist.track_ids)) if snap.road is not None else None
+        clock.mark("history")
         pred = self.predictor.predict(hist.xy, hist.class_id, road=hist_road)
         predictor_clock = self.predictor.stage_clock
         predictor_stages = predictor_clock.take() if predictor_clock is not None else {}
