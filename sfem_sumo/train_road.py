@@ -30,6 +30,9 @@ class RoadTrainConfig:
     batch: int = 512
     lr: float = 1e-3
     cls_weight: float = 0.5
+    #: weight of the expected ADE under the mode probabilities (sum_c p_c ADE_c): pulls the
+    #: probable modes, and so the reported most likely one, towards what agents do
+    expected_weight: float = 0.0
     hidden: int = 64
     layers: int = 2
     seed: int = 0
@@ -89,12 +92,17 @@ def _errors(head: RoadHead, s: RoadSet) -> tuple[torch.Tensor, torch.Tensor, tor
     return ade, fde, logit.masked_fill(~s.valid, -math.inf)
 
 
-def loss(head: RoadHead, s: RoadSet, cls_weight: float) -> torch.Tensor:
-    """Best-mode ADE plus ``cls_weight`` x the cross-entropy of the best mode."""
+def loss(head: RoadHead, s: RoadSet, cls_weight: float, expected_weight: float = 0.0) -> torch.Tensor:
+    """Best-mode ADE plus ``cls_weight`` x the cross-entropy of the best mode, plus
+    ``expected_weight`` x the expected ADE under the mode probabilities."""
     ade, _, logit = _errors(head, s)
     best = ade.detach().argmin(1)
     reg = ade.gather(1, best[:, None]).mean()
-    return reg + cls_weight * torch.nn.functional.cross_entropy(logit, best)
+    out = reg + cls_weight * torch.nn.functional.cross_entropy(logit, best)
+    if expected_weight:
+        prob = torch.softmax(logit, dim=1)
+        out = out + expected_weight * (prob * torch.where(s.valid, ade, torch.zeros_like(ade))).sum(1).mean()
+    return out
 
 
 @torch.no_grad()
@@ -110,6 +118,29 @@ def evaluate(head: RoadHead, s: RoadSet, chunk: int = 8192) -> dict:
     n = len(s)
     keys = ("ADE", "FDE", "minADE", "minFDE", "mode0_ADE", "mode0_FDE")
     return {k: float(v / n) for k, v in zip(keys, sums)} | {"n": n}
+
+
+@torch.no_grad()
+def breakdown(head: RoadHead, s: RoadSet, chunk: int = 8192) -> dict:
+    """The val windows' ADE/FDE by class x motion kind of the true future (:mod:`sfem_sumo.motion`)
+    for the head's most likely mode, constant velocity and lane-following CV (the untrained head)."""
+    from sfem_sumo.motion import Breakdown, motion_kinds
+
+    table = Breakdown(("model", "cv", "lane_cv"))
+    lane_head = RoadHead(head.cfg)
+    for a in range(0, len(s), chunk):
+        b = s.batch(torch.arange(a, min(a + chunk, len(s))))
+        ade, fde, logit = _errors(head, b)
+        top = logit.argmax(1)[:, None]
+        lane_ade, lane_fde, _ = _errors(lane_head, b)
+        obs, truth = b.obs.double().numpy(), b.truth.double().numpy()
+        cv = obs[:, -1:] + (obs[:, -1] - obs[:, -2])[:, None] * np.arange(1, truth.shape[1] + 1)[None, :, None]
+        err = np.hypot(*(cv - truth).transpose(2, 0, 1))  # (n, T)
+        kind = motion_kinds(obs[:, -1], truth)
+        table.add(b.class_id.numpy(), kind,
+                  {"model": ade.gather(1, top)[:, 0].double().numpy(), "cv": err.mean(1), "lane_cv": lane_ade[:, 0].double().numpy()},
+                  {"model": fde.gather(1, top)[:, 0].double().numpy(), "cv": err[:, -1], "lane_cv": lane_fde[:, 0].double().numpy()})
+    return table.summary()
 
 
 def fit(train: RoadSet, val: RoadSet, cfg: RoadTrainConfig, log_path: Path | None = None, say=print) -> tuple[RoadHead, dict]:
@@ -130,7 +161,7 @@ def fit(train: RoadSet, val: RoadSet, cfg: RoadTrainConfig, log_path: Path | Non
         for a in range(0, len(train), cfg.batch):
             b = train.batch(order[a : a + cfg.batch])
             opt.zero_grad()
-            value = loss(head, b, cfg.cls_weight)
+            value = loss(head, b, cfg.cls_weight, cfg.expected_weight)
             value.backward()
             torch.nn.utils.clip_grad_norm_(head.parameters(), 5.0)
             opt.step()
@@ -152,4 +183,5 @@ def fit(train: RoadSet, val: RoadSet, cfg: RoadTrainConfig, log_path: Path | Non
                 w.writeheader()
                 w.writerows(rows)
     head.load_state_dict(best_state)
-    return head.eval(), best | {"init_val": init, "config": asdict(cfg)}
+    head.eval()
+    return head, best | {"init_val": init, "config": asdict(cfg), "val_breakdown": breakdown(head, val)}

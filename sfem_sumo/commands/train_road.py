@@ -27,6 +27,8 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--lr", type=validate.positive, default=1e-3)
     p.add_argument("--batch", type=validate.positive_int, default=512)
     p.add_argument("--cls-weight", type=validate.number(lo=0.0, hi=1e6), default=0.5, help="weight of the best mode's cross-entropy (default 0.5)")
+    p.add_argument("--expected-weight", type=validate.number(lo=0.0, hi=1e6), default=0.0,
+                   help="weight of the expected ADE under the mode probabilities (default 0)")
     p.add_argument("--hidden", type=validate.integer(1, 4096), default=64)
     p.add_argument("--seed", type=validate.seed, default=0)
     p.add_argument("--max-windows", type=validate.count, default=0, help="at most this many training windows per file (0: all)")
@@ -45,6 +47,7 @@ def run(args: argparse.Namespace) -> int:
         if not f.is_file():
             raise UserError(f"{f}: not found")
     cfg = RoadTrainConfig(epochs=args.epochs, batch=args.batch, lr=args.lr, cls_weight=args.cls_weight,
+                          expected_weight=args.expected_weight,
                           hidden=args.hidden, seed=args.seed, max_windows=args.max_windows)
     try:
         train = road_set(args.train, cfg.max_windows, cfg.seed)
@@ -54,7 +57,7 @@ def run(args: argparse.Namespace) -> int:
     print(f"{len(train)} training and {len(val)} validation windows on lanes")
     args.out.parent.mkdir(parents=True, exist_ok=True)
     head, record = fit(train, val, cfg, log_path=args.out.with_suffix(".road.log.csv"))
-    info = record | {"train": [str(p) for p in args.train], "val": [str(p) for p in args.val],
+    info = record | {"train_files": [str(p) for p in args.train], "val_files": [str(p) for p in args.val],
                      "train_windows": len(train), "val_windows": len(val), "base": str(args.checkpoint)}
     with_road_head(args.checkpoint, args.out, head, info)
     print(f"best epoch {record['epoch']}: val ADE {record['val']['ADE']:.3f} m, FDE {record['val']['FDE']:.3f} m "
