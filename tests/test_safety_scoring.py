@@ -202,7 +202,7 @@ def test_monitor_hold_merges_a_flickering_warning_and_confirm_drops_it():
     class Flicker(_LinePredictor):
         calls = 0
 
-        def predict(self, xy, class_id):
+        def predict(self, xy, class_id, road=None):
             out = super().predict(xy, class_id)
             Flicker.calls += 1
             if Flicker.calls % 2 and out.samples.shape[1] == 2:  # every other tick the pedestrian's samples are moved onto the car's path
@@ -245,7 +245,7 @@ def test_offline_confirm_equals_a_run_with_the_filter():
             super().__init__()
             self.rng = np.random.default_rng(7)
 
-        def predict(self, xy, class_id):
+        def predict(self, xy, class_id, road=None):
             out = super().predict(xy, class_id)
             return dataclasses.replace(out, samples=(out.samples + self.rng.normal(0, 1.5, out.samples.shape)).astype(np.float32))
 
