@@ -78,3 +78,27 @@ def test_the_cross_domain_statement_is_computed():
     assert "A test: the A-trained model is 50 % ahead of CV (ADE 0.50 vs 1.00 m at 4.8 s); ahead for Pedestrian (0.20 vs 0.40 m); level for Car (1.00 vs 1.00 m)." in text
     assert "A test: the B-trained model is 20 % behind CV (ADE 1.20 vs 1.00 m at 4.8 s); behind for Pedestrian (0.50 vs 0.40 m)." in text
     assert text.endswith("Relative to CV, on A test the A-trained model does better.")
+
+
+def _pooled(groups: list[dict], scenario: str = "all scenarios") -> tuple[dict, dict]:
+    g = next(g for g in groups if g["scenario"] == scenario)
+    rows = {r["row"]: r for r in g["rows"]}
+    overall = rows.get("overall") or rows.get("Overall")
+    return g["baselines_pooled"], overall
+
+
+def test_readme_sumo_closed_loop_numbers_are_the_sweep_json():
+    """README's SUMO line: the road head's sweep and the sweep of the checkpoint without it
+    (docs/data/closed_loop_road.json, both `sfem-sumo sweep`'s groups as written)."""
+    doc = json.loads((DATA / "closed_loop_road.json").read_text())
+    road, before = doc["road"]["groups"], doc["before"]["groups"]
+    base, overall = _pooled(road)
+    _, overall_before = _pooled(before)
+    m, cv, lane = base["model"], base["cv"], base["lane_cv"]
+    gain_ade, gain_fde = (1 - m["ADE"] / cv["ADE"]) * 100, (1 - m["FDE"] / cv["FDE"]) * 100
+    gain_lane = (1 - m["ADE"] / lane["ADE"]) * 100
+    made = (1 - _mean(overall, "mADE") / _mean(overall_before, "mADE")) * 100
+    readme = _text(REPO / "README.md")
+    assert (f"**{gain_ade:.0f} % ahead of CV on ADE and {gain_fde:.0f} % on FDE** ({m['ADE']:.2f} vs "
+            f"{cv['ADE']:.2f} m over 4.8 s), {gain_lane:.0f} % ahead of lane-following CV") in readme
+    assert f"best-of-20 mADE {made:.0f} % below the checkpoint without the road head" in readme
