@@ -102,3 +102,7 @@ def test_readme_sumo_closed_loop_numbers_are_the_sweep_json():
     assert (f"**{gain_ade:.0f} % ahead of CV on ADE and {gain_fde:.0f} % on FDE** ({m['ADE']:.2f} vs "
             f"{cv['ADE']:.2f} m over 4.8 s), {gain_lane:.0f} % ahead of lane-following CV") in readme
     assert f"best-of-20 mADE {made:.0f} % below the checkpoint without the road head" in readme
+    cells = {(c["class"], c["kind"]): c["ADE"] for c in next(g for g in road if g["scenario"] == "all scenarios")["breakdown"]["cells"]}
+    car, bus = cells[("Car", "standing")], cells[("Bus", "standing")]
+    assert (f"standing cars ({car['model']:.2f} vs {car['cv']:.2f} m) and buses ({bus['model']:.2f} vs "
+            f"{bus['cv']:.2f}) stay behind CV") in readme
