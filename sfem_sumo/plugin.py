@@ -97,6 +97,7 @@ class SFEMPredictor:
         seed: int = 0,
         predictor=None,
         sampling: str | None = None,
+        road_context: bool | None = None,
     ) -> SFEMPredictor:
         """Attach to a started ``traci``/``libsumo`` module (or a TraCI connection object).
 
@@ -112,6 +113,9 @@ class SFEMPredictor:
                 :func:`~sfem_sumo.nets.gaussian.default_sampling`).
             predictor: a ready :class:`~sfem_sumo.predict.Predictor` (then ``checkpoint``,
                 ``samples``, ``radius``, ``max_scene``, ``seed`` and ``sampling`` are ignored).
+            road_context: read each tick's road context (lanes ahead, signals, blinkers; the
+                network the simulation loaded) for the checkpoint's road head; default: when
+                the predictor has a road head (the shipped checkpoint has).
         """
         if predictor is None:
             from sfem_sumo.predict import Predictor
@@ -123,7 +127,11 @@ class SFEMPredictor:
             )
         if hasattr(predictor, "warm_up"):  # the kernels compiled now, not inside the first step()
             predictor.warm_up()
-        return cls(Simulator.attach(module), predictor)
+        if road_context is None:
+            from sfem_sumo.predict import Predictor
+
+            road_context = isinstance(predictor, Predictor) and predictor.road_head is not None
+        return cls(Simulator.attach(module, road_context=road_context), predictor)
 
     def step(self) -> PluginPrediction:
         """Read the agents now, predict those with enough history (8 ticks). Call every 0.4 s."""
@@ -141,8 +149,9 @@ class SFEMPredictor:
         self.last = snap
         self.history.update(snap)
         hist = self.history.get(self.predictor.history_ticks)
-        pred = self.predictor.predict(hist.xy, hist.class_id)
         order = np.searchsorted(snap.track_ids, hist.track_ids)  # snapshot is sorted by track id
+        road = snap.road.take(order) if snap.road is not None else None
+        pred = self.predictor.predict(hist.xy, hist.class_id, road=road)
         self._last_pred = PluginPrediction(
             time=snap.time,
             agent_ids=hist.agent_ids,

@@ -69,10 +69,10 @@ def test_attached_reader_matches_simulator_snapshots(checkpoint):
     from sfem_sumo.sim import SimConfig, Simulator
 
     cfg = REPO / "sumo_scenarios" / "crossroads" / "crossroads.sumocfg"
-    with Simulator(SimConfig(cfg, seed=3)) as sim:
+    with Simulator(SimConfig(cfg, seed=3, road_context=True)) as sim:
         ref = [sim.step() for _ in range(30)]
     with Simulator(SimConfig(cfg, seed=3)) as sim:  # the user's loop, the plugin only reads
-        p = SFEMPredictor.attach(sim.module, predictor=Predictor.from_checkpoint(checkpoint, samples=2))
+        p = SFEMPredictor.attach(sim.module, predictor=Predictor.from_checkpoint(checkpoint, samples=2), road_context=True)
         module = sim.module
         got = []
         for _ in range(30):
@@ -84,5 +84,30 @@ def test_attached_reader_matches_simulator_snapshots(checkpoint):
         assert list(a.agent_ids) == list(b.agent_ids)
         assert np.array_equal(a.track_ids, b.track_ids) and np.allclose(a.xy, b.xy)
         assert np.array_equal(a.class_id, b.class_id)
+        # with road context the plugin reads the same context as the project's Simulator
+        assert b.road is not None
+        np.testing.assert_array_equal(a.road.lane_index, b.road.lane_index)
+        np.testing.assert_array_equal(a.road.paths, b.road.paths)
+        np.testing.assert_array_equal(a.road.signal_state, b.road.signal_state)
     assert len(pred) > 0 and pred.samples.shape == (2, len(pred), 12, 2)
     assert set(pred.track_ids) <= set(got[-1].track_ids.tolist())
+
+
+@pytest.mark.sumo
+def test_the_shipped_checkpoint_gets_road_context_in_the_plugin_by_default():
+    """The shipped checkpoint has a road head, so attach() reads road context unless told not to,
+    and the agents on lanes get the head's modes."""
+    from sfem_sumo.plugin import SFEMPredictor
+    from sfem_sumo.sim import SimConfig, Simulator
+
+    cfg = REPO / "sumo_scenarios" / "crossroads" / "crossroads.sumocfg"
+    with Simulator(SimConfig(cfg, seed=3)) as sim:
+        p = SFEMPredictor.attach(sim.module, samples=2)
+        module = sim.module
+        for _ in range(40):
+            module.simulationStep(round(module.simulation.getTime() + 0.4, 6))
+            pred = p.step()
+        assert p.last.road is not None and len(pred) > 0
+        off = SFEMPredictor.attach(sim.module, samples=2, road_context=False)
+        module.simulationStep(round(module.simulation.getTime() + 0.4, 6))
+        assert off.step() is not None and off.last.road is None

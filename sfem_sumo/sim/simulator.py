@@ -159,7 +159,8 @@ class Simulator:
         self.stage_clock = StageClock()
 
     @classmethod
-    def attach(cls, module: Any, jump_limit_m: float = 25.0, person_jump_limit_m: float = 3.0) -> Simulator:
+    def attach(cls, module: Any, jump_limit_m: float = 25.0, person_jump_limit_m: float = 3.0,
+               road_context: bool = False) -> Simulator:
         """A simulator handle on a simulation that *you* started and step (the plugin API).
 
         ``module`` is what you started: ``libsumo``, ``traci`` or a TraCI connection. Read the
@@ -179,6 +180,14 @@ class Simulator:
 
         self._tc = tc
         self._t0 = float(module.simulation.getTime())
+        if road_context:  # the network the simulation loaded (SUMO gives its resolved path)
+            try:
+                net = str(module.simulation.getOption("net-file"))
+            except self._exceptions as exc:
+                raise UserError(f"road context: SUMO did not give its net-file option ({' '.join(str(exc).split())})") from None
+            if not Path(net).is_file():
+                raise UserError(f"road context: the simulation's network {net!r} is not a readable file")
+            self.road_network = RoadNetwork(net)
         return self
 
     def observe(self) -> Snapshot:
@@ -215,7 +224,12 @@ class Simulator:
             )
         self._tick = tick
         self.teleport_count += len(teleported)
-        return self._snapshot(now, *self._rows(vehicles, persons), teleported)
+        rows = self._rows(vehicles, persons)
+        try:
+            lanes = self._read_lanes(m, rows[0], now) if self.road_network is not None else None
+        except self._exceptions as exc:
+            raise UserError(f"SUMO call failed: {' '.join(str(exc).split())}") from None
+        return self._snapshot(now, *rows, teleported, lanes)
 
     # ----------------------------------------------------------------- lifecycle
 
