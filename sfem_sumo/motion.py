@@ -3,7 +3,7 @@
 The motion kind is computed from the **truth** (the observed future), for analysis only: it
 tells where a predictor fails (cruising cars, turning cars, ...), never what a predictor sees.
 
-Definitions (``docs/run.md``, "Error by motion kind"), with v0 the speed from the last observed
+Definitions (``docs/road.md``, "Error by motion kind"), with v0 the speed from the last observed
 position to the first future one, v1 the speed between the last two future positions (m/s), and
 the heading change the angle between those two displacements:
 
@@ -106,7 +106,7 @@ def breakdown_table(predictors, count: np.ndarray, ade: np.ndarray, fde: np.ndar
                 "FDE": {p: float(fde[i, c, k] / n) for i, p in enumerate(predictors)},
             })
     return {"predictors": list(predictors), "kinds": list(KINDS), "cells": cells,
-            "definitions": "docs/run.md, 'Error by motion kind' (from the true future; analysis only)"}
+            "definitions": "docs/road.md, 'Error by motion kind' (from the true future; analysis only)"}
 
 
 def pool_breakdowns(blocks: list[dict]) -> dict | None:
