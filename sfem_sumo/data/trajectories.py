@@ -17,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
+from sfem_sumo.array_rows import ArrayRows
 from sfem_sumo.classes import CLASS_NAMES, SDD_LABEL_TO_ID
 from sfem_sumo.errors import DataFormatError
 
@@ -37,7 +38,7 @@ def implausible_rows(xy: np.ndarray) -> np.ndarray:
 
 
 @dataclass(frozen=True)
-class Trajectories:
+class Trajectories(ArrayRows):
     """All rows of one trajectory file, as plain arrays (R rows).
 
     Attributes:
@@ -54,8 +55,6 @@ class Trajectories:
     xy: np.ndarray
     class_id: np.ndarray
 
-    def __len__(self) -> int:
-        return int(self.frame.shape[0])
 
 
 def _fail(path: Path, line_no: int, what: str, line: str) -> DataFormatError:

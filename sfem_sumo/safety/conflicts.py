@@ -42,6 +42,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sfem_sumo.array_rows import ArrayRows
 from sfem_sumo.classes import BIKER, BUS, CAR, CART, NUM_CLASSES, PEDESTRIAN, SKATER
 from sfem_sumo.constants import TICK_SECONDS
 from sfem_sumo.partition import close_pairs
@@ -544,7 +545,7 @@ def _thresholds(cfg: ConflictConfig, real) -> tuple:
 
 
 @dataclass(frozen=True)
-class ConflictPairs:
+class ConflictPairs(ArrayRows):
     """Nearby pairs of one tick and their predicted conflicts (P pairs).
 
     Attributes:
@@ -565,8 +566,6 @@ class ConflictPairs:
     severe: np.ndarray
     ttc: np.ndarray
 
-    def __len__(self) -> int:
-        return int(self.i.shape[0])
 
 
 def predicted_pairs(

@@ -6,11 +6,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sfem_sumo.array_rows import ArrayRows
 from sfem_sumo.sim.snapshot import Snapshot
 
 
 @dataclass(frozen=True)
-class History:
+class History(ArrayRows):
     """The last H ticks of N tracks (oldest first; the last entry is the current tick).
 
     Attributes:
@@ -26,9 +27,6 @@ class History:
     class_id: np.ndarray
     track_ids: np.ndarray
     agent_ids: np.ndarray
-
-    def __len__(self) -> int:
-        return int(self.track_ids.shape[0])
 
 
 class HistoryBuffer:
