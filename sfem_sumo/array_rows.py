@@ -26,13 +26,14 @@ class ArrayRows:
 
     def take(self, rows: np.ndarray):
         """The items at ``rows`` (an index or boolean array over the N rows), in that order: every
-        array field indexed, a nested :class:`ArrayRows` taken the same way, other fields kept."""
+        array field indexed, a nested row dataclass (one with its own ``take``, such as another
+        :class:`ArrayRows`) taken the same way, other fields kept."""
         values = {}
         for f in dataclasses.fields(self):
             value = getattr(self, f.name)
             if isinstance(value, np.ndarray):
                 value = value[rows]
-            elif isinstance(value, ArrayRows):
+            elif dataclasses.is_dataclass(value) and callable(getattr(value, "take", None)):
                 value = value.take(rows)
             values[f.name] = value
         return type(self)(**values)

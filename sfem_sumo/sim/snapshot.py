@@ -2,16 +2,16 @@
 
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from sfem_sumo.array_rows import ArrayRows
 from sfem_sumo.sim.road import RoadContext
 
 
 @dataclass(frozen=True)
-class Snapshot:
+class Snapshot(ArrayRows):
     """The road users present at one tick (N agents), ordered by ``track_ids``.
 
     Coordinates are SUMO's network coordinates in metres, as-is (x east, y **up**/north).
@@ -31,7 +31,7 @@ class Snapshot:
         skipped_by_vclass: agents skipped so far because their vClass has no class id
             (cumulative count of distinct agents, by vClass).
         road: the agents' observable road context (:class:`~sfem_sumo.sim.road.RoadContext`,
-            rows in this order), or ``None`` when not read.
+            rows in this order), or ``None`` when not read; ``take`` takes its rows too.
     """
 
     time: float
@@ -46,21 +46,6 @@ class Snapshot:
     teleported: tuple[str, ...] = ()
     skipped_by_vclass: dict[str, int] = field(default_factory=dict)
     road: RoadContext | None = None
-
-    def __len__(self) -> int:
-        return int(self.track_ids.shape[0])
-
-    def take(self, rows: np.ndarray) -> Snapshot:
-        """The agents at ``rows`` (an index or boolean array over the N agents), road context included."""
-        values = {}
-        for f in dataclasses.fields(self):
-            v = getattr(self, f.name)
-            if isinstance(v, np.ndarray):
-                v = v[rows]
-            elif isinstance(v, RoadContext):
-                v = v.take(rows)
-            values[f.name] = v
-        return Snapshot(**values)
 
     @staticmethod
     def empty(time: float = 0.0, tick: int = 0) -> Snapshot:
