@@ -69,19 +69,33 @@ class TrainConfig:
     freezes it; the SGD epochs above train the rest.
     """
 
+    #: epochs in all
     epochs: int = 250
+    #: SGD learning rate until ``lr_decay_epoch``
     lr: float = 0.01
+    #: the epoch from which ``lr_after`` applies
     lr_decay_epoch: int = 150
+    #: learning rate from ``lr_decay_epoch`` on
     lr_after: float = 0.002
+    #: scenes per optimiser step
     batch_size: int = 128
+    #: SGD momentum (0, as the lineage)
     momentum: float = 0.0
+    #: gradient norm clip (0 = off)
     clip_grad: float = 10.0
+    #: seed of the initial weights, the batches and every random draw of training
     seed: int = 0
+    #: val metric that picks the saved epoch: "NLL", "mADE", or "ADE" of the mean prediction
     select_on: str = "NLL"
+    #: samples per agent in the val metrics
     val_samples: int = 20
+    #: torch device ("cpu" or "cuda")
     device: str = "cpu"
+    #: weight of the mean path's ADE (model units) added to the NLL loss (0 = the paper's loss)
     mean_loss_weight: float = 0.0
+    #: Adam epochs that fit a learned prior alone before SGD (with ``prior_net_hidden``)
     prior_epochs: int = 6
+    #: learning rate of those epochs
     prior_lr: float = 1e-3
 
     def __post_init__(self) -> None:

@@ -52,7 +52,7 @@ import torch.nn.functional as F
 from torch import nn
 
 from sfem_sumo.nets.graphs import inverse_distance_kernel, nonnegative_normalized
-from sfem_sumo.nets.layers import TXPCNN, STGCNBlock
+from sfem_sumo.nets.layers import TXPCNN, STGCNBlock, check_stack_config
 
 OUTPUT_CHANNELS = 5
 
@@ -88,36 +88,30 @@ def social_laplacian(vel: torch.Tensor, mask: torch.Tensor, eps: float) -> torch
 
 @dataclass(frozen=True)
 class SocialSTGCNNConfig:
-    """Architecture of Social-STGCNN. Defaults are the published model (7,563 parameters).
+    """Architecture of Social-STGCNN. Defaults are the published model (7,563 parameters)."""
 
-    Attributes:
-        obs_len, pred_len: observed / predicted steps.
-        num_classes: length of the one-hot class vector (unused by Social-STGCNN; kept so every
-            model's config reads the same).
-        n_stgcn, n_txpcnn: layer counts (published: 1 and 5).
-        kernel_eps: lower bound on displacement gaps inside ``1/d``, model units.
-        txp_agent_kernel: TXP-CNN kernel width along the agent axis (3 = published).
-        temporal_kernel: ST-GCNN temporal kernel.
-        coord_scale: data units per model unit (10 for SDD pixels).
-    """
-
+    #: observed steps
     obs_len: int = 8
+    #: predicted steps
     pred_len: int = 12
+    #: length of the one-hot class vector (unused by Social-STGCNN; kept so every model's
+    #: config reads the same)
     num_classes: int = 6
+    #: ST-GCNN layers (published: 1)
     n_stgcn: int = 1
+    #: TXP-CNN layers (published: 5)
     n_txpcnn: int = 5
+    #: lower bound on displacement gaps inside ``1/d``, model units
     kernel_eps: float = 0.01
+    #: TXP-CNN kernel width along the agent axis (3 = published)
     txp_agent_kernel: int = 3
+    #: ST-GCNN temporal kernel
     temporal_kernel: int = 3
+    #: data units per model unit (10 for SDD pixels)
     coord_scale: float = 10.0
 
     def __post_init__(self) -> None:
-        if self.n_stgcn < 1 or self.n_txpcnn < 1:
-            raise ValueError("n_stgcn and n_txpcnn must be >= 1")
-        if self.kernel_eps <= 0 or self.coord_scale <= 0:
-            raise ValueError("kernel_eps and coord_scale must be positive")
-        if self.txp_agent_kernel % 2 != 1:
-            raise ValueError("txp_agent_kernel must be odd")
+        check_stack_config(self)
 
     def to_dict(self) -> dict:
         return asdict(self)

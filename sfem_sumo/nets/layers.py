@@ -115,6 +115,18 @@ class TXPCNN(nn.Module):
         return self.out(v) * mask
 
 
+def check_stack_config(cfg) -> None:
+    """Refuse a config whose ST-GCNN/TXP-CNN stack cannot be built (``ValueError``): the fields
+    every model of this lineage shares (``n_stgcn``, ``n_txpcnn``, ``kernel_eps``,
+    ``coord_scale``, ``txp_agent_kernel``)."""
+    if cfg.n_stgcn < 1 or cfg.n_txpcnn < 1:
+        raise ValueError("n_stgcn and n_txpcnn must be >= 1")
+    if cfg.kernel_eps <= 0 or cfg.coord_scale <= 0:
+        raise ValueError("kernel_eps and coord_scale must be positive")
+    if cfg.txp_agent_kernel % 2 != 1:
+        raise ValueError("txp_agent_kernel must be odd")
+
+
 def kinematic_prior(
     vel: torch.Tensor,
     class_id: torch.Tensor,

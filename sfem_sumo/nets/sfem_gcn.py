@@ -30,7 +30,7 @@ import torch.nn.functional as F
 from torch import nn
 
 from sfem_sumo.nets.graphs import inverse_distance_kernel, nonnegative_normalized, within_radius
-from sfem_sumo.nets.layers import TXPCNN, STGCNBlock, residual_base
+from sfem_sumo.nets.layers import TXPCNN, STGCNBlock, check_stack_config, residual_base
 from sfem_sumo.nets.prior import LearnedPrior
 
 OUTPUT_CHANNELS = 5
@@ -113,12 +113,7 @@ class SFEMGCNConfig:
             object.__setattr__(self, "prior_accel_damping", tuple(float(v) for v in self.prior_accel_damping))
         if not (self.use_position_graph or self.use_velocity_graph or self.use_semantic_graph):
             raise ValueError("SFEM-GCN needs at least one of the position, velocity, semantic graphs")
-        if self.n_stgcn < 1 or self.n_txpcnn < 1:
-            raise ValueError("n_stgcn and n_txpcnn must be >= 1")
-        if self.kernel_eps <= 0 or self.coord_scale <= 0:
-            raise ValueError("kernel_eps and coord_scale must be positive")
-        if self.txp_agent_kernel % 2 != 1:
-            raise ValueError("txp_agent_kernel must be odd")
+        check_stack_config(self)
         if self.interaction_radius is not None and not self.interaction_radius > 0:
             raise ValueError("interaction_radius must be positive or None")
         if not 1 <= self.residual_steps <= self.obs_len - 1:
