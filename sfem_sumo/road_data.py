@@ -121,7 +121,11 @@ def load_windows(path: str | Path) -> dict[str, np.ndarray]:
 def road_of(windows: dict[str, np.ndarray], rows=slice(None)) -> RoadContext:
     """The road context of some windows, paths relative to each window's t0 position (float32)."""
     values = {}
+    n = len(windows["obs"][rows])
     for f in dataclasses.fields(RoadContext):
+        if f"road_{f.name}" not in windows:  # a file from before the field existed: its empty value
+            values[f.name] = getattr(RoadContext.empty(n), f.name)
+            continue
         v = windows[f"road_{f.name}"][rows]
         values[f.name] = v.astype(np.float32) if v.dtype == np.float16 else v
     return RoadContext(**values)

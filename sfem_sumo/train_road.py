@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from sfem_sumo.nets.road_head import RoadHead, RoadHeadConfig, mode_paths, road_features
+from sfem_sumo.nets.road_head import RoadHead, RoadHeadConfig, head_paths, road_features
 from sfem_sumo.road_data import load_windows, road_of
 
 
@@ -35,6 +35,8 @@ class RoadTrainConfig:
     expected_weight: float = 0.0
     hidden: int = 64
     layers: int = 2
+    #: a mode for staying put besides the continuations (:class:`RoadHeadConfig`)
+    stay_mode: bool = True
     seed: int = 0
     #: at most this many training windows (a random subset; 0: all)
     max_windows: int = 0
@@ -82,14 +84,14 @@ def road_set(paths: list[str | Path], max_windows: int = 0, seed: int = 0, chunk
 
 
 def _errors(head: RoadHead, s: RoadSet) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-    """(n, C) ADE and FDE of each mode (inf where absent) and the (n, C) masked logits."""
-    dv, dlat, logit = head(s.feats)
-    pts = mode_paths(s.obs, s.paths, s.lateral, dv, dlat)  # (n, C, T, 2)
-    err = torch.sqrt(((pts - s.truth[:, None]) ** 2).sum(-1) + 1e-12)  # (n, C, T)
+    """(n, M) ADE and FDE of each mode (inf where absent) and the (n, M) masked logits."""
+    pts, logit = head_paths(head, s.obs, s.paths, s.lateral, s.feats, s.valid)  # (n, M, T, 2), (n, M)
+    err = torch.sqrt(((pts - s.truth[:, None]) ** 2).sum(-1) + 1e-12)  # (n, M, T)
+    present = torch.isfinite(logit)  # (n, M)
     inf = torch.full_like(err[..., 0], math.inf)
-    ade = torch.where(s.valid, err.mean(-1), inf)
-    fde = torch.where(s.valid, err[..., -1], inf)
-    return ade, fde, logit.masked_fill(~s.valid, -math.inf)
+    ade = torch.where(present, err.mean(-1), inf)
+    fde = torch.where(present, err[..., -1], inf)
+    return ade, fde, logit
 
 
 def loss(head: RoadHead, s: RoadSet, cls_weight: float, expected_weight: float = 0.0) -> torch.Tensor:
@@ -101,7 +103,7 @@ def loss(head: RoadHead, s: RoadSet, cls_weight: float, expected_weight: float =
     out = reg + cls_weight * torch.nn.functional.cross_entropy(logit, best)
     if expected_weight:
         prob = torch.softmax(logit, dim=1)
-        out = out + expected_weight * (prob * torch.where(s.valid, ade, torch.zeros_like(ade))).sum(1).mean()
+        out = out + expected_weight * (prob * torch.where(torch.isfinite(ade), ade, torch.zeros_like(ade))).sum(1).mean()
     return out
 
 
@@ -146,7 +148,8 @@ def breakdown(head: RoadHead, s: RoadSet, chunk: int = 8192) -> dict:
 def fit(train: RoadSet, val: RoadSet, cfg: RoadTrainConfig, log_path: Path | None = None, say=print) -> tuple[RoadHead, dict]:
     """Fit a head; returns the best head on val and its record (epoch, val metrics, init metrics)."""
     torch.manual_seed(cfg.seed)
-    head = RoadHead(RoadHeadConfig(hidden=cfg.hidden, layers=cfg.layers, pred_len=int(train.truth.shape[1])))
+    head = RoadHead(RoadHeadConfig(hidden=cfg.hidden, layers=cfg.layers, pred_len=int(train.truth.shape[1]),
+                                   stay_mode=cfg.stay_mode))
     opt = torch.optim.Adam(head.parameters(), lr=cfg.lr)
     sched = torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=max(cfg.epochs, 1))
     init = evaluate(head, val)

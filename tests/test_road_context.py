@@ -131,7 +131,10 @@ def _junction_scenario(folder, last_edge: str):
 </routes>
 """)
     cfg = folder / "j.sumocfg"
-    cfg.write_text("""<configuration><input><net-file value="j.net.xml"/><route-files value="j.rou.xml"/></input>
+    # a bus stop on the approach (kerb infrastructure; no vehicle's route stops there)
+    (folder / "j.add.xml").write_text('<additional><busStop id="stop0" lane="ab_0" startPos="150" endPos="170"/></additional>')
+    cfg.write_text("""<configuration><input><net-file value="j.net.xml"/><route-files value="j.rou.xml"/>
+    <additional-files value="j.add.xml"/></input>
     <time><step-length value="0.1"/></time></configuration>""")
     return cfg
 
@@ -174,6 +177,27 @@ def test_road_context_reads_lane_continuations_signals_and_leader(junction_runs)
     # the leader of v1 is v0, ahead on the same lane
     assert road.leader_gap[v1] == pytest.approx(road.lane_pos[v0] - road.lane_pos[v1], abs=1e-3)
     assert np.isnan(road.leader_gap[v0])
+    # the bus stop at 150-170 m on their lane: both are past it by now (the loop test below sees
+    # it ahead and inside)
+    assert (road.lane_pos[[v0, v1]] > 170).all() and np.isnan(road.stop_ahead_m[[v0, v1]]).all()
+
+
+@pytest.mark.sumo
+def test_stop_distance_is_zero_inside_a_stop_and_absent_past_it(junction_runs):
+    """Every tick of the run: a vehicle on the stop's lane before its end has the stop ahead
+    (0 inside it); past it, or on another lane, none (a loop oracle)."""
+    seen = set()
+    for snap in junction_runs[0]:
+        for i in range(len(snap)):
+            on_ab = snap.road.lane_index[i] >= 0 and snap.road.path_count[i] == 3 and not snap.road.in_junction[i]
+            pos = float(snap.road.lane_pos[i])
+            got = float(snap.road.stop_ahead_m[i])
+            if on_ab and pos <= 170.0:
+                assert got == pytest.approx(max(150.0 - pos, 0.0), abs=1e-3)
+                seen.add("inside" if pos >= 150 else "before")
+            else:
+                assert np.isnan(got), (i, pos, got)
+    assert seen == {"before", "inside"}, seen
 
 
 @pytest.mark.sumo
@@ -187,7 +211,7 @@ def test_road_context_does_not_depend_on_the_route_beyond_what_is_signalled(junc
             break  # from here on the vehicle shows (or acts on) its turn
         compared += 1
         for name in ("lane_index", "lane_pos", "speed_limit", "stop_distance", "path_count", "paths", "path_turn",
-                     "signal_state", "signal_switch_s", "leader_gap", "leader_speed"):
+                     "signal_state", "signal_switch_s", "leader_gap", "leader_speed", "stop_ahead_m"):
             np.testing.assert_array_equal(getattr(a.road, name), getattr(b.road, name), err_msg=name)
     assert compared >= 10, f"only {compared} ticks before the blinker: the test compares too little"
 

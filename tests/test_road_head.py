@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import torch
 
-from sfem_sumo.nets.road_head import (FEATURES, RoadHead, RoadHeadConfig, RoadModes, mode_of_samples, mode_paths,
+from sfem_sumo.nets.road_head import (FEATURES, FEATURES_V1, RoadHead, RoadHeadConfig, RoadModes, mode_of_samples, mode_paths,
                                       predict_modes, road_features)
 from sfem_sumo.road_baselines import lane_following_cv
 from sfem_sumo.sim.road import MAX_CONTINUATIONS, PATH_POINTS, PATH_SPACING_M, RoadContext
@@ -46,6 +46,30 @@ def test_an_untrained_head_is_lane_following_cv_on_the_straightest_continuation(
     np.testing.assert_allclose(modes.prob[:, :2], 0.5) and np.testing.assert_allclose(modes.prob[:, 2], 0.0)
     assert (modes.best == 0).all()
     np.testing.assert_allclose(modes.mean(), lane_following_cv(obs, road, 12), atol=1e-6)
+
+
+def test_a_stay_mode_head_starts_as_lane_cv_and_its_stay_path_is_the_last_position():
+    obs, road = _road()
+    modes = predict_modes(RoadHead(RoadHeadConfig(stay_mode=True)), obs, np.full(3, 2), road)
+    assert modes.paths.shape == (3, MAX_CONTINUATIONS + 1, 12, 2) and modes.prob.shape == (3, MAX_CONTINUATIONS + 1)
+    np.testing.assert_allclose(modes.prob.sum(1), 1.0)
+    assert (modes.prob[:, 2] == 0).all() and (modes.prob[:, 3] < 0.02).all()  # absent continuation; stay unlikely
+    assert (modes.best == 0).all()
+    np.testing.assert_allclose(modes.mean(), lane_following_cv(obs, road, 12), atol=1e-6)
+    np.testing.assert_allclose(modes.paths[:, 3], np.broadcast_to(obs[:, -1:], (3, 12, 2)), atol=1e-5)
+
+
+def test_a_head_of_the_first_feature_set_reads_only_its_columns():
+    """Checkpoints from before the stop columns keep working: the head reads the first columns."""
+    obs, road = _road()
+    old = RoadHead(RoadHeadConfig(features=FEATURES_V1))
+    torch.nn.init.normal_(old.out.weight, std=0.1, generator=torch.Generator().manual_seed(0))
+    road.stop_ahead_m[:] = 10.0
+    a = predict_modes(old, obs, np.full(3, 2), road)
+    road.stop_ahead_m[:] = np.nan
+    b = predict_modes(old, obs, np.full(3, 2), road)
+    np.testing.assert_array_equal(a.paths, b.paths)
+    assert FEATURES == FEATURES_V1 + 2
 
 
 def test_mode_paths_follow_a_bend():
@@ -99,11 +123,36 @@ def test_fitting_reduces_the_error_on_a_learnable_case():
     assert record["epoch"] >= 1 and record["init_val"]["ADE"] == pytest.approx(before["ADE"])
 
 
-def test_checkpoint_round_trip_and_predictor_uses_the_head(tmp_path):
+@pytest.mark.train
+def test_fitting_learns_when_to_stay():
+    """Agents at a red signal stay where they are, at a green one they drive on: with a stay mode
+    the most likely mode of the red ones becomes staying and their error falls far below the lane CV."""
+    from sfem_sumo.train_road import RoadSet, RoadTrainConfig, evaluate, fit
+
+    n = 200
+    obs, road = _road(n, seed=2)
+    red = np.arange(n) % 2 == 0
+    road.signal_state[:, 0] = np.where(red, 0, 4)
+    lane_cv = predict_modes(RoadHead(), obs, np.full(n, 2), road).paths[:, 0]
+    truth = np.where(red[:, None, None], obs[:, -1:], lane_cv)
+    feats, valid, lateral = road_features(obs, np.full(n, 2), road)
+    s = RoadSet(torch.from_numpy(feats), torch.from_numpy(valid), torch.from_numpy(lateral.astype(np.float32)),
+                torch.from_numpy(obs.astype(np.float32)),
+                torch.from_numpy(np.where(valid[..., None, None], road.paths, 0.0).astype(np.float32)),
+                torch.from_numpy(truth.astype(np.float32)), torch.full((n,), 2))
+    head, _ = fit(s, s, RoadTrainConfig(epochs=15, batch=50, lr=3e-3, hidden=64, stay_mode=True), say=lambda _: None)
+    modes = predict_modes(head, obs, np.full(n, 2), road)
+    assert (modes.best[red] == MAX_CONTINUATIONS).mean() > 0.9
+    assert (modes.best[~red] == 0).mean() > 0.9
+    assert evaluate(head, s)["ADE"] < 0.2 * evaluate(RoadHead(), s)["ADE"]
+
+
+@pytest.mark.parametrize("stay_mode", [False, True])
+def test_checkpoint_round_trip_and_predictor_uses_the_head(tmp_path, stay_mode):
     from sfem_sumo.checkpoint import load_checkpoint, with_road_head
     from sfem_sumo.predict import Predictor
 
-    head = RoadHead(RoadHeadConfig(hidden=16, layers=1))
+    head = RoadHead(RoadHeadConfig(hidden=16, layers=1, stay_mode=stay_mode))
     torch.nn.init.normal_(head.out.weight, std=0.05, generator=torch.Generator().manual_seed(0))
     out = tmp_path / "with_road.pt"
     with_road_head("model/sfem_gcn_sumo.pt", out, head, {"note": "test"})

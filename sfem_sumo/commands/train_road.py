@@ -30,6 +30,8 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--expected-weight", type=validate.number(lo=0.0, hi=1e6), default=0.0,
                    help="weight of the expected ADE under the mode probabilities (default 0)")
     p.add_argument("--hidden", type=validate.integer(1, 4096), default=64)
+    p.add_argument("--stay-mode", action=argparse.BooleanOptionalAction, default=True,
+                   help="a mode for staying put besides the lane continuations (default: on)")
     p.add_argument("--seed", type=validate.seed, default=0)
     p.add_argument("--max-windows", type=validate.count, default=0, help="at most this many training windows per file (0: all)")
     p.set_defaults(func=run)
@@ -48,7 +50,7 @@ def run(args: argparse.Namespace) -> int:
             raise UserError(f"{f}: not found")
     cfg = RoadTrainConfig(epochs=args.epochs, batch=args.batch, lr=args.lr, cls_weight=args.cls_weight,
                           expected_weight=args.expected_weight,
-                          hidden=args.hidden, seed=args.seed, max_windows=args.max_windows)
+                          hidden=args.hidden, stay_mode=args.stay_mode, seed=args.seed, max_windows=args.max_windows)
     try:
         train = road_set(args.train, cfg.max_windows, cfg.seed)
         val = road_set(args.val)

@@ -12,13 +12,17 @@ What it computes, per agent on a lane (``path_count > 0``) and per continuation 
    limit, distance to the stop line, being inside a junction; the path's heading change at
    several distances ahead; the link's signal state and time to its next switch; the blinkers
    and brake light (and whether a blinker points the path's way); the leader's gap, speed and
-   closing speed;
-2. an MLP (ReLU) to 2T + 1 numbers: a speed change for each future step (the agent's progress
-   along the path is the cumulated ``max(v0 + dv_t, 0) * tick``), a lateral offset change for
-   each step, and the mode's logit. The output layer starts at zero, so an untrained head is the
-   lane-following constant velocity on the straightest continuation
-   (:func:`sfem_sumo.road_baselines.lane_following_cv`);
-3. the mode's path: those arc lengths along the continuation, offset across it.
+   closing speed; the distance to a public-transport stop ahead on the lane;
+2. an MLP (ReLU) to 2T + 1 numbers (2T + 2 with the stay mode): a speed change for each future
+   step (the agent's progress along the path is the cumulated ``max(v0 + dv_t, 0) * tick``), a
+   lateral offset change for each step, the mode's logit (and a stay logit). The output layer
+   starts at zero, so an untrained head is the lane-following constant velocity on the
+   straightest continuation (:func:`sfem_sumo.road_baselines.lane_following_cv`);
+3. the mode's path: those arc lengths along the continuation, offset across it;
+4. with ``stay_mode``, one more mode: the agent stays at its last position (logit: the largest
+   stay output over the continuations). A vehicle waiting at a stop or a red light either stays
+   or leaves; one regressed path per continuation would be the average of the two, a slow creep
+   that is wrong both ways.
 
 The **mean path** of an agent is its most likely mode's; the mixture mean (probability-weighted)
 is kept too. Samples are drawn from the mixture: each of the K samples takes a mode (stratified
@@ -46,7 +50,10 @@ _HEADING_AT_M = (5.0, 10.0, 20.0, 30.0, 45.0, 60.0, 80.0, 100.0)
 _N_CODES = max(SIGNAL_CODES.values()) + 2  # the codes and -1 (no link)
 OBS = 8
 #: feature count of :func:`road_features`
-FEATURES = (OBS - 1) + NUM_CLASSES + 3 + 3 + len(_HEADING_AT_M) + 1 + MAX_CONTINUATIONS + _N_CODES + 2 + 3 + 2 + 4
+#: feature count of the first heads (before the public-transport stop columns); a checkpoint's
+#: head reads the first ``RoadHeadConfig.features`` columns, so those heads still load
+FEATURES_V1 = (OBS - 1) + NUM_CLASSES + 3 + 3 + len(_HEADING_AT_M) + 1 + MAX_CONTINUATIONS + _N_CODES + 2 + 3 + 2 + 4
+FEATURES = FEATURES_V1 + 2
 
 
 @dataclass(frozen=True)
@@ -56,7 +63,17 @@ class RoadHeadConfig:
     hidden: int = 64
     layers: int = 2
     pred_len: int = 12
+    #: input columns of :func:`road_features` the head reads (the first ones)
     features: int = FEATURES
+    #: one more mode besides the continuations: the agent stays where it is (its logit the
+    #: largest over the continuations of an extra output), so a standing vehicle's mean path is
+    #: not a hedge between waiting and leaving
+    stay_mode: bool = False
+
+    @property
+    def modes(self) -> int:
+        """Modes per agent: the continuations, and the stay mode when there is one."""
+        return MAX_CONTINUATIONS + int(self.stay_mode)
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -134,6 +151,9 @@ def road_features(obs: np.ndarray, class_id: np.ndarray, road: RoadContext) -> t
     put(np.stack([agree, disagree], -1).astype(np.float64))  # 2
     put(np.stack([has_leader, np.clip(np.nan_to_num(gap, nan=100.0), 0, 100) / 50.0, lead_v / 10.0,
                   np.where(has_leader, speeds[:, -1] - lead_v, 0.0) / 10.0], 1)[:, None, :])  # 4
+    stop = road.stop_ahead_m.astype(np.float64)
+    near_stop = np.isfinite(stop) & (stop <= 100.0)
+    put(np.stack([near_stop, np.where(near_stop, stop, 100.0) / 50.0], 1)[:, None, :])  # 2: a stop ahead on the lane
     assert put.at == FEATURES, (put.at, FEATURES)
     feats[~valid] = 0.0
     return feats, valid, lateral
@@ -162,15 +182,39 @@ class RoadHead(nn.Module):
             layers += [nn.Linear(width, cfg.hidden), nn.ReLU()]
             width = cfg.hidden
         self.body = nn.Sequential(*layers)
-        self.out = nn.Linear(width, 2 * cfg.pred_len + 1)
+        self.out = nn.Linear(width, 2 * cfg.pred_len + 1 + int(cfg.stay_mode))
         nn.init.zeros_(self.out.weight)
         nn.init.zeros_(self.out.bias)
+        if cfg.stay_mode:  # an untrained head is still the lane-following CV (the stay mode unlikely)
+            nn.init.constant_(self.out.bias[2 * cfg.pred_len + 1 :], -4.0)
 
-    def forward(self, feats: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-        """(A, C, F) -> speed changes (A, C, T) m/s, lateral changes (A, C, T) m, logits (A, C)."""
-        y = self.out(self.body(feats))  # (A, C, 2T + 1)
+    def forward(self, feats: torch.Tensor, valid: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """(A, C, F) -> speed changes (A, C, T) m/s, lateral changes (A, C, T) m, logits (A, M).
+
+        M is :attr:`RoadHeadConfig.modes`: the C continuations' logits (``-inf`` where ``valid``,
+        (A, C) bool, says a continuation is absent), then the stay mode's, the largest of its
+        output over the present continuations."""
+        y = self.out(self.body(feats[..., : self.cfg.features]))  # (A, C, 2T + 1 [+ 1])
         T = self.cfg.pred_len
-        return y[..., :T] * 2.0, y[..., T : 2 * T], y[..., 2 * T]
+        logit = y[..., 2 * T]
+        if valid is not None:
+            logit = logit.masked_fill(~valid, float("-inf"))
+        if self.cfg.stay_mode:
+            stay = y[..., 2 * T + 1] if valid is None else y[..., 2 * T + 1].masked_fill(~valid, float("-inf"))
+            logit = torch.cat([logit, stay.max(1, keepdim=True).values], dim=1)
+        return y[..., :T] * 2.0, y[..., T : 2 * T], logit
+
+
+def head_paths(head: RoadHead, obs: torch.Tensor, paths: torch.Tensor, lateral: torch.Tensor,
+               feats: torch.Tensor, valid: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """Every mode's positions (A, M, T, 2) and masked logits (A, M) (:meth:`RoadHead.forward`):
+    the continuations' :func:`mode_paths`, then the stay mode's (the last observed position)."""
+    dv, dlat, logit = head(feats, valid)
+    pts = mode_paths(obs, paths, lateral, dv, dlat)  # (A, C, T, 2)
+    if head.cfg.stay_mode:
+        stay = obs[:, -1][:, None, None, :].expand(-1, 1, pts.shape[2], -1)  # (A, 1, T, 2)
+        pts = torch.cat([pts, stay], dim=1)
+    return pts, logit
 
 
 def mode_paths(obs: torch.Tensor, paths: torch.Tensor, lateral: torch.Tensor, dv: torch.Tensor,
@@ -211,8 +255,9 @@ class RoadModes:
     """The road head's modes for A agents (metres, the frame of the inputs).
 
     Attributes:
-        paths: (A, C, T, 2) each mode's positions; prob: (A, C) mode probabilities (0 for absent
-        continuations); on_road: (A,) agents the head predicts (a lane ahead known)."""
+        paths: (A, M, T, 2) each mode's positions (the C continuations, then the stay mode when
+        the head has one); prob: (A, M) mode probabilities (0 for absent continuations);
+        on_road: (A,) agents the head predicts (a lane ahead known)."""
 
     paths: np.ndarray
     prob: np.ndarray
@@ -237,23 +282,21 @@ def predict_modes(head: RoadHead, obs: np.ndarray, class_id: np.ndarray, road: R
     NaN mode paths. Paths are built relative to each agent's position (float32 stays exact far
     from the network's origin) and shifted back."""
     obs = np.asarray(obs, np.float64)
-    A, C, T = obs.shape[0], MAX_CONTINUATIONS, head.cfg.pred_len
+    A, M, T = obs.shape[0], head.cfg.modes, head.cfg.pred_len
     on = np.flatnonzero(road.path_count > 0)
-    paths_out = np.full((A, C, T, 2), np.nan)
-    prob = np.zeros((A, C))
+    paths_out = np.full((A, M, T, 2), np.nan)
+    prob = np.zeros((A, M))
     if len(on):
         sub = road.take(on)
         feats, valid, lateral = road_features(obs[on], np.asarray(class_id)[on], sub)
         origin = obs[on, -1]  # (n, 2)
         rel_paths = sub.paths - origin[:, None, None, :].astype(np.float32)  # (n, C, P, 2), NaN for absent ones
         with torch.no_grad():
-            dv, dlat, logit = head(torch.from_numpy(feats))
-            logit = logit.masked_fill(~torch.from_numpy(valid), float("-inf"))
-            prob[on] = torch.softmax(logit, dim=1).numpy()
-            pts = mode_paths(torch.from_numpy((obs[on] - origin[:, None, :]).astype(np.float32)), torch.from_numpy(rel_paths),
-                             torch.from_numpy(lateral.astype(np.float32)), dv, dlat)  # (n, C, T, 2)
-        pts = pts.numpy().astype(np.float64) + origin[:, None, None, :]
-        pts[~valid] = np.nan
+            pts, logit = head_paths(head, torch.from_numpy((obs[on] - origin[:, None, :]).astype(np.float32)), torch.from_numpy(rel_paths),
+                                    torch.from_numpy(lateral.astype(np.float32)), torch.from_numpy(feats), torch.from_numpy(valid))
+            prob[on] = torch.softmax(logit, dim=1).numpy()  # (n, M)
+        pts = pts.numpy().astype(np.float64) + origin[:, None, None, :]  # (n, M, T, 2)
+        pts[:, :MAX_CONTINUATIONS][~valid] = np.nan
         paths_out[on] = pts
     return RoadModes(paths=paths_out, prob=prob, on_road=road.path_count > 0)
 

@@ -17,7 +17,10 @@ Read per tick beside the positions (:class:`~sfem_sumo.sim.simulator.Simulator` 
   and timing messages give), or the priority rule of an unsignalised link;
 - the vehicle's signals (``vehicle.getSignals``: blinkers, brake lights);
 - the gap to and speed of the nearest agent ahead on the same lane (what a forward sensor sees);
-- for persons, the nearest pedestrian crossing (its centre relative to the person) and its signal.
+- for persons, the nearest pedestrian crossing (its centre relative to the person) and its signal;
+- the distance to the nearest public-transport stop ahead on the agent's lane (its place on the
+  kerb is infrastructure, read once from the loaded scenario; whether a vehicle will stop there
+  is its plan and is not read).
 
 **Never** read: routes, destinations, stops, the next signal *on the route*, best lanes, SUMO's
 planned lane changes. The network and the agents' positions are the only inputs besides the
@@ -82,6 +85,8 @@ class RoadContext:
         crossing_offset: (N, 2) float32 the nearest crossing's centre minus a person's position
             (NaN: not a person, or none within :data:`CROSSING_RADIUS_M`).
         crossing_signal: (N,) int8 that crossing's state code (-1: none or unsignalised rule).
+        stop_ahead_m: (N,) float32 metres from the agent to the start of the nearest
+            public-transport stop ahead on its lane, 0 inside one (NaN: none, or not on a lane).
     """
 
     lane_index: np.ndarray
@@ -99,6 +104,7 @@ class RoadContext:
     leader_speed: np.ndarray
     crossing_offset: np.ndarray
     crossing_signal: np.ndarray
+    stop_ahead_m: np.ndarray
 
     def __len__(self) -> int:
         return int(self.lane_index.shape[0])
@@ -120,7 +126,7 @@ class RoadContext:
             signal_state=np.full((n, C), -1, np.int8), signal_switch_s=np.full((n, C), nan, np.float32),
             blinkers=np.zeros(n, np.int16), leader_gap=np.full(n, nan, np.float32),
             leader_speed=np.full(n, nan, np.float32), crossing_offset=np.full((n, 2), nan, np.float32),
-            crossing_signal=np.full(n, -1, np.int8),
+            crossing_signal=np.full(n, -1, np.int8), stop_ahead_m=np.full(n, nan, np.float32),
         )
 
 
@@ -211,6 +217,15 @@ class RoadNetwork:
         self._flat = np.zeros((0, 2), np.float32)
         self._flat_size = 0
         self._crossings(net)
+        self.set_stops([])
+
+    def set_stops(self, stops: list[tuple[str, float, float]]) -> None:
+        """The scenario's public-transport stops as ``(lane id, start m, end m)`` (the simulator
+        reads them once from SUMO: they live in additional files, not in the network)."""
+        known = [(self.index[lane], a, b) for lane, a, b in stops if lane in self.index]
+        self.stop_lane = np.asarray([k[0] for k in known], np.int32)  # (S,)
+        self.stop_start = np.asarray([k[1] for k in known], np.float64)  # (S,)
+        self.stop_end = np.asarray([k[2] for k in known], np.float64)  # (S,)
 
     # ---------------------------------------------------------------- building
 
@@ -389,6 +404,8 @@ class RoadNetwork:
             lead_v[order[:-1]] = vel_sorted
             out.leader_gap[on] = gap
             out.leader_speed[on] = lead_v
+            if len(self.stop_lane):
+                out.stop_ahead_m[on] = self._stop_ahead(li, pos)
         persons = np.flatnonzero(np.asarray(is_person, bool))
         if len(persons) and len(self.crossing_centre):
             d = self.crossing_centre[None, :, :] - np.asarray(xy, np.float64)[persons, None, :]  # (p, X, 2)
@@ -402,6 +419,13 @@ class RoadNetwork:
             codes[t >= 0] = self._letter_codes(tls_states, t[t >= 0], k[t >= 0])
             out.crossing_signal[rows] = codes
         return out
+
+    def _stop_ahead(self, lane: np.ndarray, pos: np.ndarray) -> np.ndarray:
+        """(n,) metres to the nearest stop ahead on each agent's lane (0 inside; NaN none)."""
+        ahead = (lane[:, None] == self.stop_lane[None, :]) & (self.stop_end[None, :] >= pos[:, None])  # (n, S)
+        dist = np.where(ahead, np.maximum(self.stop_start[None, :] - pos[:, None], 0.0), np.inf)
+        near = dist.min(1) if dist.shape[1] else np.full(len(lane), np.inf)
+        return np.where(np.isfinite(near), near, np.nan).astype(np.float32)
 
     @staticmethod
     def _letter_codes(tls_states: list[str], tls: np.ndarray, link: np.ndarray) -> np.ndarray:

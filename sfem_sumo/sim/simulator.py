@@ -188,6 +188,7 @@ class Simulator:
             if not Path(net).is_file():
                 raise UserError(f"road context: the simulation's network {net!r} is not a readable file")
             self.road_network = RoadNetwork(net)
+            self.road_network.set_stops(self._read_stops(module))
         return self
 
     def observe(self) -> Snapshot:
@@ -337,6 +338,8 @@ class Simulator:
         self._t0 = float(self._module.simulation.getTime())
         if self.config.road_context and self.road_network is None:
             self.road_network = RoadNetwork(self.info.net_file)
+        if self.road_network is not None:
+            self.road_network.set_stops(self._read_stops(self._module))
         try:
             self._module.simulation.subscribe(
                 [
@@ -475,6 +478,14 @@ class Simulator:
         rows = [(*V.getPosition(v), V.getSpeed(v), V.getAngle(v)) for v in vids]
         rows += [(*P.getPosition(p), P.getSpeed(p), P.getAngle(p)) for p in pids]
         return vids, pids, rows
+
+    def _read_stops(self, module) -> list[tuple[str, float, float]]:
+        """The loaded public-transport stops as (lane, start, end): kerb infrastructure for road context."""
+        S = module.busstop
+        try:
+            return [(S.getLaneID(s), float(S.getStartPos(s)), float(S.getEndPos(s))) for s in S.getIDList()]
+        except self._exceptions:
+            return []
 
     def _read_lanes(self, module, vids: list[str], now: float) -> dict:
         """The vehicles' lanes, lane positions and signals, and the traffic lights' states (road context)."""
