@@ -8,22 +8,18 @@ import time
 from pathlib import Path
 
 from sfem_sumo.checkpoint import load_checkpoint, save_checkpoint
-from sfem_sumo.commands import validate
+from sfem_sumo.commands import add_command, validate
 from sfem_sumo.errors import UserError
 
 
 def add_parser(sub) -> None:
-    p = sub.add_parser(
-        "calibrate",
-        help="fit a checkpoint's radial sampling calibration on its training data",
-        description=(
-            "Measure, per class and future step, how far the true futures of DIR lie from the "
-            "checkpoint's mean path in units of its predicted spread, and store the quantiles in "
-            "the checkpoint. The checkpoint then samples with the 'calibrated' scheme by default "
-            "(same mean and covariance shape, the measured radius law instead of the Gaussian's). "
-            "Fit on the training split, never on the data you report on."
-        ),
-    )
+    p = add_command(sub, "calibrate", run,
+                    help="fit a checkpoint's radial sampling calibration on its training data",
+                    description="Measure, per class and future step, how far the true futures of DIR lie "
+                    "from the checkpoint's mean path in units of its predicted spread, and store the quantiles "
+                    "in the checkpoint. The checkpoint then samples with the 'calibrated' scheme by default "
+                    "(same mean and covariance shape, the measured radius law instead of the Gaussian's). "
+                    "Fit on the training split, never on the data you report on.")
     p.add_argument("--checkpoint", required=True, type=Path)
     p.add_argument("--data", required=True, type=Path, nargs="+", metavar="DIR",
                    help="folder(s) of trajectory files: the checkpoint's training split")
@@ -39,7 +35,6 @@ def add_parser(sub) -> None:
     p.add_argument("--batch-size", type=validate.integer(), default=1024, help="windows per forward pass")
     p.add_argument("--device", default="cpu")
     p.add_argument("--cache-dir", type=Path, default=None)
-    p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:

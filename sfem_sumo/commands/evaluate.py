@@ -10,16 +10,10 @@ import numpy as np
 
 from sfem_sumo.checkpoint import DataSpec, load_checkpoint
 from sfem_sumo.classes import CLASS_NAMES
-from sfem_sumo.commands import validate
+from sfem_sumo.commands import add_command, validate
 from sfem_sumo.data.resample import load_windows_converted
 from sfem_sumo.data.units import data_spec_for
-from sfem_sumo.data.windows import (
-    WindowSet,
-    concat_windows,
-    load_window_dirs,
-    split_windows_by_radius,
-    thin_windows,
-)
+from sfem_sumo.data.windows import WindowSet, concat_windows, load_window_dirs, split_windows_by_radius, thin_windows
 from sfem_sumo.errors import UserError
 from sfem_sumo.evaluate import evaluate_model
 from sfem_sumo.kinematic import CV_STEPS, constant_velocity_baselines
@@ -29,7 +23,7 @@ from sfem_sumo.nets.sfem_gcn import count_parameters
 
 
 def add_parser(sub) -> None:
-    p = sub.add_parser("evaluate", help="evaluate a checkpoint on a folder of trajectory files")
+    p = add_command(sub, "evaluate", run, help="evaluate a checkpoint on a folder of trajectory files")
     p.add_argument("--checkpoint", required=True, type=Path)
     p.add_argument("--data", required=True, type=Path, nargs="+", metavar="DIR", help="folder(s) of trajectory files (e.g. the test split)")
     p.add_argument("--samples", type=validate.integer(), default=20, help="K samples per agent (default 20)")
@@ -50,7 +44,6 @@ def add_parser(sub) -> None:
                    help="keep every N-th window start (as train's option): long generated SUMO runs have "
                         "windows overlapping in 19 of 20 frames; default 1 keeps all")
     p.add_argument("--cache-dir", type=Path, default=None)
-    p.set_defaults(func=run)
 
 
 def format_table(result: dict) -> str:

@@ -5,37 +5,24 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from sfem_sumo.commands import validate
+from sfem_sumo.commands import add_command, add_duration, add_no_progress, add_ray, add_seeds, validate
 
 
 def add_parser(subparsers) -> argparse.ArgumentParser:
     """Register ``generate``."""
-    p = subparsers.add_parser(
-        "generate",
-        help="simulate a SUMO scenario for several seeds and write trajectory files",
-        description=(
-            "Run SCENARIO.sumocfg once per seed (each in its own process), sample all road users "
-            "every 0.4 s and write one 'frame agent_id x y label' file per seed (metres, SUMO "
-            "coordinates, y up) plus meta.json."
-        ),
-    )
+    p = add_command(subparsers, "generate", run,
+                    help="simulate a SUMO scenario for several seeds and write trajectory files",
+                    description="Run SCENARIO.sumocfg once per seed (each in its own process), sample all road "
+                    "users every 0.4 s and write one 'frame agent_id x y label' file per seed (metres, SUMO "
+                    "coordinates, y up) plus meta.json.")
     p.add_argument("sumocfg", type=Path, metavar="SCENARIO.sumocfg")
-    p.add_argument("--seeds", required=True, help="A:B for seeds A..B-1, or a list 1,5,7")
+    add_seeds(p, required=True)
     p.add_argument("--out", required=True, type=Path, metavar="DIR", help="output directory")
-    p.add_argument(
-        "--duration",
-        type=validate.positive,
-        default=None,
-        metavar="SECONDS",
-        help="simulated seconds per seed (default: the config's end - begin, else 600)",
-    )
+    add_duration(p, "simulated seconds per seed (default: the config's end - begin, else 600)")
     p.add_argument("--jobs", type=validate.workers, default=1, metavar="N",
                    help="parallel simulations: processes (local) or CPUs of a Ray instance started here (default 1)")
-    p.add_argument("--engine", choices=("local", "ray"), default="local",
-                   help="local: a process pool here (default); ray: a Ray cluster (pip install 'sfem-sumo[ray]'; "
-                   "on several machines DIR and the scenario must be on a filesystem they share)")
-    p.add_argument("--address", default=None, metavar="ADDR",
-                   help="Ray cluster address (auto, HOST:6379, ray://HOST:10001); default: a Ray instance started here")
+    add_ray(p, "local: a process pool here (default); ray: a Ray cluster (pip install 'sfem-sumo[ray]'; "
+            "on several machines DIR and the scenario must be on a filesystem they share)")
     p.add_argument(
         "--split",
         default=None,
@@ -53,8 +40,7 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
         metavar="SECONDS",
         help="SUMO step length, must divide 0.4 (default: the config's if it does, else 0.4)",
     )
-    p.add_argument("--no-progress", action="store_true", help="no progress bar")
-    p.set_defaults(func=run)
+    add_no_progress(p)
     return p
 
 

@@ -7,7 +7,7 @@ import math
 import shlex
 from pathlib import Path
 
-from sfem_sumo.commands import validate
+from sfem_sumo.commands import add_command, add_duration, validate
 from sfem_sumo.errors import UserError
 from sfem_sumo.run_schema import DEFAULT_SAVE, DEFAULT_SAVE_EVERY, SAVE_LEVELS
 from sfem_sumo.nets.gaussian import DEFAULT_SAMPLING, SAMPLING_SCHEMES
@@ -29,16 +29,12 @@ _noise = validate.numbers(2, "SIGMA_HEADING,SIGMA_SPEED", lo=0.0)  # both finite
 
 
 def add_parser(sub) -> None:
-    p = sub.add_parser(
-        "run",
-        help="run a SUMO scenario with live SFEM-GCN prediction, score it, write a report",
-        description=(
-            "Run SCENARIO.sumocfg, predict the next 4.8 s (12 ticks of 0.4 s) of every road user "
-            "with 8 ticks of history at every tick, score predictions online against what SUMO "
-            "does, side by side with a constant-velocity baseline, and write predictions.parquet, "
-            "tracks.parquet, metrics.json, config.json, run.log and report.html into --out."
-        ),
-    )
+    p = add_command(sub, "run", run,
+                    help="run a SUMO scenario with live SFEM-GCN prediction, score it, write a report",
+                    description="Run SCENARIO.sumocfg, predict the next 4.8 s (12 ticks of 0.4 s) of every road "
+                    "user with 8 ticks of history at every tick, score predictions online against what SUMO "
+                    "does, side by side with a constant-velocity baseline, and write predictions.parquet, "
+                    "tracks.parquet, metrics.json, config.json, run.log and report.html into --out.")
     p.add_argument("scenario", metavar="SCENARIO.sumocfg")
     pred = p.add_argument_group("prediction")
     sumo = p.add_argument_group("SUMO")
@@ -47,8 +43,7 @@ def add_parser(sub) -> None:
     p.add_argument("--out", type=Path, default=None, metavar="DIR",
                    help="output folder (default runs/<scenario>-<YYYYmmdd-HHMMSS>)")
     p.add_argument("--force", action="store_true", help="write into a non-empty --out")
-    p.add_argument("--duration", type=validate.positive, default=None, metavar="SECONDS",
-                   help="simulated seconds from the config's begin (default: as the config says)")
+    add_duration(p, "simulated seconds from the config's begin (default: as the config says)")
     pred.add_argument("--samples", type=validate.count, default=20, metavar="K", help="samples per agent (default 20)")
     pred.add_argument("--sampling", choices=SAMPLING_SCHEMES, default=None,
                    help="how the K paths are drawn: independent per step (the paper), correlated (one draw "
@@ -96,7 +91,6 @@ def add_parser(sub) -> None:
     from sfem_sumo.safety.cli import add_arguments
 
     add_arguments(p)  # --careless, --control, --ab
-    p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:

@@ -7,41 +7,32 @@ import math
 import sys
 from pathlib import Path
 
-from sfem_sumo.commands import validate
+from sfem_sumo.commands import add_command, add_duration, add_no_progress, add_ray, add_seeds, validate
 from sfem_sumo.errors import UserError
 
 
 def add_parser(subparsers) -> argparse.ArgumentParser:
     """Register ``sweep``."""
-    p = subparsers.add_parser(
-        "sweep",
-        help="closed-loop benchmark: one run per scenario x seed x checkpoint, one aggregated report",
-        description=(
-            "Run 'sfem-sumo run' for every SCENARIO x seed x checkpoint (one SUMO per process, each "
-            "cell in DIR/runs/<cell>/), on this machine (--engine local) or a Ray cluster (--engine "
-            "ray), and write DIR/report.html, DIR/sweep.json, DIR/sweep.csv and DIR/cells.csv: per "
-            "scenario x class ADE/FDE and mADE with 95 % intervals over seeds, constant velocity "
-            "side by side, real-time factor. Resumable: finished cells are skipped; a failed cell "
-            "is recorded and retried once."
-        ),
-    )
+    p = add_command(subparsers, "sweep", run,
+                    help="closed-loop benchmark: one run per scenario x seed x checkpoint, one aggregated report",
+                    description="Run 'sfem-sumo run' for every SCENARIO x seed x checkpoint (one SUMO per process, "
+                    "each cell in DIR/runs/<cell>/), on this machine (--engine local) or a Ray cluster (--engine "
+                    "ray), and write DIR/report.html, DIR/sweep.json, DIR/sweep.csv and DIR/cells.csv: per "
+                    "scenario x class ADE/FDE and mADE with 95 % intervals over seeds, constant velocity "
+                    "side by side, real-time factor. Resumable: finished cells are skipped; a failed cell "
+                    "is recorded and retried once.")
     p.add_argument("scenarios", nargs="+", metavar="SCENARIO.sumocfg")
-    p.add_argument("--seeds", required=True, help="A:B for seeds A..B-1, or a list 1,5,7 (SUMO and sampling seed)")
+    add_seeds(p, " (SUMO and sampling seed)", required=True)
     p.add_argument("--out", required=True, type=Path, metavar="DIR", help="output folder")
-    p.add_argument("--duration", type=validate.positive, default=None, metavar="SECONDS",
-                   help="simulated seconds per run (default: as each config says)")
+    add_duration(p, "simulated seconds per run (default: as each config says)")
     p.add_argument("--checkpoint", action="append", default=None, metavar="CKPT",
                    help="model checkpoint; repeat to compare several (default: the shipped SUMO checkpoint)")
     p.add_argument("--samples", type=validate.count, default=20, metavar="K", help="samples per agent (default 20)")
-    p.add_argument("--engine", choices=("local", "ray"), default="local",
-                   help="local: a process pool here (default); ray: a Ray cluster (pip install 'sfem-sumo[ray]')")
-    p.add_argument("--address", default=None, metavar="ADDR",
-                   help="Ray cluster address (auto, HOST:6379, ray://HOST:10001); default: a Ray instance started here")
+    add_ray(p, "local: a process pool here (default); ray: a Ray cluster (pip install 'sfem-sumo[ray]')")
     p.add_argument("--jobs", type=validate.workers, default=1, metavar="N",
                    help="parallel runs: processes (local) or CPUs of a Ray instance started here (default 1)")
     p.add_argument("--force", action="store_true", help="rerun finished cells and cells made with other settings")
-    p.add_argument("--no-progress", action="store_true", help="no progress bar")
-    p.set_defaults(func=run)
+    add_no_progress(p)
     return p
 
 

@@ -5,22 +5,18 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from sfem_sumo.commands import validate
+from sfem_sumo.commands import add_command, add_no_progress, validate
 
 
 def add_parser(subparsers) -> argparse.ArgumentParser:
     """Register ``synth``."""
-    p = subparsers.add_parser(
-        "synth",
-        help="build synthetic SUMO scenarios (grid/spider/random networks, 4-class demand)",
-        description=(
-            "Build N SUMO scenarios into OUT_DIR: networks from netgenerate (grid, spider, random; "
-            "sidewalks, crossings, traffic lights, bus lanes and stops), randomTrips.py demand for "
-            "walkers, cyclists, cars and buses, and one .sumocfg each, ready for 'sfem-sumo "
-            "generate' and 'sfem-sumo run'. Deterministic for a seed; finished scenarios are "
-            "skipped on a rerun."
-        ),
-    )
+    p = add_command(subparsers, "synth", run,
+                    help="build synthetic SUMO scenarios (grid/spider/random networks, 4-class demand)",
+                    description="Build N SUMO scenarios into OUT_DIR: networks from netgenerate (grid, spider, "
+                    "random; sidewalks, crossings, traffic lights, bus lanes and stops), randomTrips.py demand "
+                    "for walkers, cyclists, cars and buses, and one .sumocfg each, ready for 'sfem-sumo "
+                    "generate' and 'sfem-sumo run'. Deterministic for a seed; finished scenarios are "
+                    "skipped on a rerun.")
     p.add_argument("out", type=Path, metavar="OUT_DIR")
     p.add_argument("--networks", type=int, required=True, metavar="N", help="number of scenarios")
     p.add_argument("--seed", type=int, default=0, metavar="S", help="seed of the set (default 0)")
@@ -39,8 +35,7 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
         help="network counts, e.g. 20,5,5: write OUT_DIR/splits.json (whole networks per split)",
     )
     p.add_argument("--force", action="store_true", help="rebuild scenarios made with another spec")
-    p.add_argument("--no-progress", action="store_true", help="no progress bar")
-    p.set_defaults(func=run)
+    add_no_progress(p)
     return p
 
 

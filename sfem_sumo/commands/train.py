@@ -10,14 +10,9 @@ from pathlib import Path
 
 import torch
 
-from sfem_sumo.commands import validate
+from sfem_sumo.commands import add_command, validate
 from sfem_sumo.data.units import data_spec_for
-from sfem_sumo.data.windows import (
-    WindowSet,
-    load_window_dirs,
-    split_windows_by_radius,
-    thin_windows,
-)
+from sfem_sumo.data.windows import WindowSet, load_window_dirs, split_windows_by_radius, thin_windows
 from sfem_sumo.errors import UserError
 from sfem_sumo.nets.registry import MODELS
 from sfem_sumo.nets.sfem_gcn import count_parameters
@@ -26,7 +21,7 @@ from sfem_sumo.train import TrainConfig, train
 
 
 def add_parser(sub) -> None:
-    p = sub.add_parser("train", help="train a model on trajectory files (SDD or generated SUMO data)")
+    p = add_command(sub, "train", run, help="train a model on trajectory files (SDD or generated SUMO data)")
     p.add_argument("--data", required=True, type=Path, nargs="+", metavar="DIR", help="folder(s) of training trajectory files")
     p.add_argument("--val", required=True, type=Path, nargs="+", metavar="DIR", help="folder(s) of validation trajectory files")
     p.add_argument("--out", required=True, type=Path, help="best-on-val checkpoint to write (e.g. model.pt)")
@@ -73,7 +68,6 @@ def add_parser(sub) -> None:
                         "generate), paper for pixels (SDD). Options given explicitly and --set items win "
                         "(sfem_sumo/recipes.py)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
-    p.set_defaults(func=run)
 
 #: options a recipe may fill, with their values without one
 RECIPE_DEFAULTS = {"epochs": TrainConfig.epochs, "lr_decay_epoch": TrainConfig.lr_decay_epoch,
