@@ -301,28 +301,12 @@ def horizon_charts(run: RunInputs) -> str:
     panels += [(c, pc.get(c), pc_cv.get(c)) for c in ordered_classes(pc, pc_cv)]
     out = []
     for name, a, b in panels:
-        sa, sb = _horizon_series(a), _horizon_series(b)
         series = []
-        if sa:
-            series.append(
-                (
-                    f"{name} {MODEL}",
-                    [run.dt * (i + 1) for i in range(len(sa))],
-                    sa,
-                    charts.MODEL_COLOUR,
-                    "",
-                )
-            )
-        if sb:
-            series.append(
-                (
-                    f"{name} CV",
-                    [run.dt * (i + 1) for i in range(len(sb))],
-                    sb,
-                    charts.CV_COLOUR,
-                    "6 4",
-                )
-            )
+        for who, values, colour, dash in ((MODEL, _horizon_series(a), charts.MODEL_COLOUR, ""),
+                                          ("CV", _horizon_series(b), charts.CV_COLOUR, "6 4")):
+            if values:
+                steps = [run.dt * (i + 1) for i in range(len(values))]
+                series.append((f"{name} {who}", steps, values, colour, dash))
         svg = charts.line_panel(name, series, "prediction horizon (s)", f"mean error ({units})")
         if svg:
             out.append(svg)

@@ -426,6 +426,16 @@ def _mean(block: dict, key: str) -> float | None:
     return v.get("mean") if isinstance(v, dict) else None
 
 
+def _per_class_table(rows, classes: list[str], headers: list[str], ade: str, fde: str) -> list[str]:
+    """A Markdown table, one row per method: ``ade``/``fde`` of each class, then a blank line."""
+    L = ["| method | " + " | ".join(headers) + " |", "|---" * (len(classes) + 1) + "|"]
+    for _, label, _, e in rows:
+        pc = e["summary"]["per_class"]
+        cells = [f"{_m(pc.get(c), ade, False)}/{_m(pc.get(c), fde, False)}" for c in classes]
+        L.append(f"| {label} | " + " | ".join(cells) + " |")
+    return L + [""]
+
+
 def _rows(store: dict) -> list[tuple[str, str, dict, dict]]:
     """(key, label, overall, entry) of the main comparison, in table order."""
     out = []
@@ -501,22 +511,9 @@ def render(store: dict, command: str, search_json: Path) -> str:
     if rows:
         classes = [c for c in CLASS_NAMES if c in rows[0][3]["summary"]["per_class"]]
         n = {c: rows[0][3]["summary"]["per_class"][c]["n_agents"] for c in classes}
-        L.append("| method | " + " | ".join(f"{c} ({n[c]:,})" for c in classes) + " |")
-        L.append("|---" * (len(classes) + 1) + "|")
-        for _, label, _, e in rows:
-            pc = e["summary"]["per_class"]
-            cells = [f"{_m(pc.get(c), 'mADE', False)}/{_m(pc.get(c), 'mFDE', False)}" for c in classes]
-            L.append(f"| {label} | " + " | ".join(cells) + " |")
-        L.append("")
-        L.append("aADE/aFDE per class:")
-        L.append("")
-        L.append("| method | " + " | ".join(classes) + " |")
-        L.append("|---" * (len(classes) + 1) + "|")
-        for _, label, _, e in rows:
-            pc = e["summary"]["per_class"]
-            cells = [f"{_m(pc.get(c), 'aADE', False)}/{_m(pc.get(c), 'aFDE', False)}" for c in classes]
-            L.append(f"| {label} | " + " | ".join(cells) + " |")
-        L.append("")
+        L += _per_class_table(rows, classes, [f"{c} ({n[c]:,})" for c in classes], "mADE", "mFDE")
+        L += ["aADE/aFDE per class:", ""]
+        L += _per_class_table(rows, classes, classes, "aADE", "aFDE")
     # --- parameters and timing
     L += ["### Table III — parameters and inference time", "", _made_by(store, "timing"), ""]
     tm = store.get("timing", {})
