@@ -563,7 +563,7 @@ def test_screenshot(tmp_path):
     report = write_report(run)
     png = tmp_path / "shot.png"
     r = subprocess.run(
-        [sys.executable, str(REPO / "tools" / "screenshot_report.py"), str(report), str(png)],
+        [sys.executable, "-m", "sfem_sumo.report.screenshot", str(report), str(png)],
         capture_output=True,
         text=True,
         timeout=180,

@@ -2,9 +2,7 @@
 
 from __future__ import annotations
 
-import importlib.util
 import subprocess
-import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -23,14 +21,9 @@ SUFFIXES = (".nod.xml", ".edg.xml", ".net.xml", ".rou.xml", ".add.xml", ".sumocf
 
 
 def _builder():
-    spec = importlib.util.spec_from_file_location("build_scenarios", REPO / "tools" / "build_scenarios.py")
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module  # dataclasses look their module up
-    try:
-        spec.loader.exec_module(module)
-    finally:
-        del sys.modules[spec.name]
-    return module
+    from sfem_sumo.synth import bundled
+
+    return bundled
 
 
 @pytest.mark.sumo

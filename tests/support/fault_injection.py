@@ -1,6 +1,6 @@
 """Fault injection for ``sfem-sumo run``: stop real runs by SIGINT, SIGTERM, SIGHUP, SIGQUIT or
 SIGKILL at random ticks, damage a committed part, fill the disk, start a second run into the same
-folder, and check what they leave (used by ``tests/test_faults.py`` and ``tools/fault_injection.py``;
+folder, and check what they leave (used by ``tests/test_faults.py`` and ``tests/support/run_faults.py``;
 test-only code, not part of the package).
 
 Each run is a child process forked from the caller (the project is imported once, so a child

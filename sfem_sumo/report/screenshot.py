@@ -1,7 +1,6 @@
-#!/usr/bin/env python3
 """Render an HTML report to a PNG with headless Chromium (Debian's ``/usr/bin/chromium``).
 
-    python tools/screenshot_report.py REPORT.html OUT.png [--window-size 1400,3000]
+    python -m sfem_sumo.report.screenshot REPORT.html OUT.png [--window-size 1400,3000]
 
 Uses a throw-away profile and turns off everything that could reach the network. Exits 2 when
 Chromium is absent, 1 when it fails or writes no PNG.

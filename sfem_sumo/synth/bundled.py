@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """Build the bundled SUMO scenarios in ``sumo_scenarios/`` from code.
 
 Each scenario ``<name>`` gets a folder with the plain network sources (``.nod.xml``,
@@ -10,7 +9,7 @@ byte-identical (netconvert's header comment, which holds a timestamp and paths, 
 
 Usage::
 
-    python tools/build_scenarios.py [--out sumo_scenarios] [--only NAME ...]
+    python -m sfem_sumo.synth.bundled [--out sumo_scenarios] [--only NAME ...]
 """
 
 from __future__ import annotations
@@ -22,11 +21,10 @@ import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parents[1]
-if str(REPO) not in sys.path:
-    sys.path.insert(0, str(REPO))
+from sfem_sumo.sim.environment import sumo_binary
 
-from sfem_sumo.sim.environment import sumo_binary  # noqa: E402
+#: the checkout that holds this package: ``--out`` defaults to its ``sumo_scenarios/``
+REPO = Path(__file__).resolve().parents[2]
 
 END = 600  # simulated seconds of demand
 

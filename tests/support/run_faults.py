@@ -1,12 +1,12 @@
 """Stop ``sfem-sumo run`` by SIGINT, SIGTERM, SIGHUP, SIGQUIT and SIGKILL at random ticks, damage a part
 after SIGKILL, start a second run into a running one's folder, fill a small disk; print what survived.
 
-    .venv/bin/python tools/fault_injection.py --runs 5 --seed 0 [--work /tmp/faults]
-    .venv/bin/python tools/fault_injection.py --errors
+    .venv/bin/python tests/support/run_faults.py --runs 5 --seed 0 [--work /tmp/faults]
+    .venv/bin/python tests/support/run_faults.py --errors
 
 Prints a markdown table (runs per case, runs whose folder passed every check, predictions of
 the recorded ticks lost; for a damaged part, lost outside that part) and one line per run with a problem. The checks are those of
-``tests/support/fault_injection.py`` (docs/reliability.md). ``--errors`` instead runs every bad-input
+:mod:`fault_injection` beside this file (docs/reliability.md). ``--errors`` instead runs every bad-input
 case (``ERROR_CASES``) and prints command, exit code, the one-line message and what is kept.
 """
 
@@ -18,9 +18,9 @@ import sys
 import tempfile
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO))
-sys.path.insert(0, str(REPO / "tests" / "support"))  # test-only code, not in the wheel
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # fault_injection.py: test-only code, not in the wheel
 
 from fault_injection import (  # noqa: E402
     ERROR_CASES,
