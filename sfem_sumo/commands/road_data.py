@@ -5,29 +5,24 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from sfem_sumo.commands import validate
+from sfem_sumo.commands import add_command, add_no_progress, add_seeds, validate
 
 
 def add_parser(subparsers) -> argparse.ArgumentParser:
     """Register ``road-data``."""
-    p = subparsers.add_parser(
-        "road-data",
-        help="simulate scenarios and write windows with road context (for sfem-sumo train-road)",
-        description=(
-            "Simulate each SCENARIO for each seed with road context read every 0.4 s tick and write one .npz "
-            "of windows: 8 observed and 12 true future positions per agent, its lanes ahead, their signals, "
-            "blinkers and leader (sfem_sumo/road_data.py). Never the routes."
-        ),
-    )
+    p = add_command(subparsers, "road-data", run,
+                    help="simulate scenarios and write windows with road context (for sfem-sumo train-road)",
+                    description="Simulate each SCENARIO for each seed with road context read every 0.4 s tick "
+                    "and write one .npz of windows: 8 observed and 12 true future positions per agent, its lanes "
+                    "ahead, their signals, blinkers and leader (sfem_sumo/road_data.py). Never the routes.")
     p.add_argument("scenarios", nargs="+", type=Path, metavar="SCENARIO")
-    p.add_argument("--seeds", default="0", help="A:B for seeds A..B-1, or a list 1,5,7 (default 0)")
+    add_seeds(p, " (default 0)", default="0")
     p.add_argument("--duration", type=validate.number(lo=0.0, hi=1e7, lo_open=True), default=600.0, metavar="SECONDS", help="simulated seconds per run (default 600)")
     p.add_argument("--stride", type=validate.positive_int, default=10, metavar="TICKS", help="a window every this many ticks (default 10)")
     p.add_argument("--all-agents", action="store_true",
                    help="also agents with no lane ahead (persons, vehicles off the network); default: only those on lanes")
     p.add_argument("--out", type=Path, required=True, metavar="FILE.npz")
-    p.add_argument("--no-progress", action="store_true", help="no progress bar")
-    p.set_defaults(func=run)
+    add_no_progress(p)
     return p
 
 

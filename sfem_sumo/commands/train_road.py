@@ -5,20 +5,17 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from sfem_sumo.commands import validate
+from sfem_sumo.commands import add_command, validate
 
 
 def add_parser(subparsers) -> argparse.ArgumentParser:
     """Register ``train-road``."""
-    p = subparsers.add_parser(
-        "train-road",
-        help="fit the road head (mean paths along lane continuations) and attach it to a checkpoint",
-        description=(
-            "Fit the road head (sfem_sumo/nets/road_head.py: one mode per lane continuation, its speed profile, "
-            "lateral offset and probability from lanes, signals, blinkers and the leader) on windows written by "
-            "'sfem-sumo road-data', choose the epoch on --val, and write --out: the --checkpoint with the head attached."
-        ),
-    )
+    p = add_command(subparsers, "train-road", run,
+                    help="fit the road head (mean paths along lane continuations) and attach it to a checkpoint",
+                    description="Fit the road head (sfem_sumo/nets/road_head.py: one mode per lane continuation, its "
+                    "speed profile, lateral offset and probability from lanes, signals, blinkers and the leader) on "
+                    "windows written by 'sfem-sumo road-data', choose the epoch on --val, and write --out: the "
+                    "--checkpoint with the head attached.")
     p.add_argument("--train", type=Path, nargs="+", required=True, metavar="FILE.npz", help="training windows")
     p.add_argument("--val", type=Path, nargs="+", required=True, metavar="FILE.npz", help="validation windows (model selection)")
     p.add_argument("--checkpoint", type=Path, required=True, metavar="CKPT", help="the SFEM-GCN checkpoint to extend")
@@ -34,7 +31,6 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
                    help="a mode for staying put besides the lane continuations (default: on)")
     p.add_argument("--seed", type=validate.seed, default=0)
     p.add_argument("--max-windows", type=validate.count, default=0, help="at most this many training windows per file (0: all)")
-    p.set_defaults(func=run)
     return p
 
 

@@ -30,11 +30,12 @@ the vehicle signals give the same context (``tests/test_road_context.py``).
 
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+
+from sfem_sumo.array_rows import ArrayRows
 
 #: continuations kept per lane (the straightest first)
 MAX_CONTINUATIONS = 3
@@ -59,7 +60,7 @@ BLINKER_RIGHT, BLINKER_LEFT, BRAKE_LIGHT = 1, 2, 8
 
 
 @dataclass(frozen=True)
-class RoadContext:
+class RoadContext(ArrayRows):
     """The road context of N agents at one tick (rows in the snapshot's agent order).
 
     Every field is a numpy array whose first axis is the N agents (see
@@ -105,13 +106,6 @@ class RoadContext:
     crossing_offset: np.ndarray
     crossing_signal: np.ndarray
     stop_ahead_m: np.ndarray
-
-    def __len__(self) -> int:
-        return int(self.lane_index.shape[0])
-
-    def take(self, rows: np.ndarray) -> RoadContext:
-        """The context of the agents at ``rows`` (an index or boolean array), in that order."""
-        return RoadContext(**{f.name: getattr(self, f.name)[rows] for f in dataclasses.fields(self)})
 
     @staticmethod
     def empty(n: int = 0) -> RoadContext:
