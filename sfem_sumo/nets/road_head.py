@@ -239,11 +239,9 @@ def mode_paths(obs: torch.Tensor, paths: torch.Tensor, lateral: torch.Tensor, dv
     u = s / PATH_SPACING_M
     k = torch.clamp(torch.floor(u).long(), min=0, max=P - 2)  # (A, C, T)
     f = (u - k)[..., None]
-    flat = paths.reshape(A * C, P, 2)
-    kk = k.reshape(A * C, T)
-    rows = torch.arange(A * C)[:, None]
-    a = flat[rows, kk].reshape(A, C, T, 2)
-    b = flat[rows, kk + 1].reshape(A, C, T, 2)
+    at = k[..., None].expand(A, C, T, 2)
+    a = torch.gather(paths, 2, at)  # (A, C, T, 2) the point before, and after
+    b = torch.gather(paths, 2, at + 1)
     seg = b - a
     tangent = seg / torch.sqrt((seg * seg).sum(-1, keepdim=True) + 1e-12)
     normal = torch.stack([-tangent[..., 1], tangent[..., 0]], dim=-1)
