@@ -37,6 +37,10 @@ class RoadTrainConfig:
     layers: int = 2
     #: a mode for staying put besides the continuations (:class:`RoadHeadConfig`)
     stay_mode: bool = True
+    #: continuations the head may take (1: a single path, the ablation of several modes)
+    continuations: int = 3
+    #: input groups left out (names of :data:`sfem_sumo.nets.road_head.ABLATIONS`)
+    ablate: tuple[str, ...] = ()
     seed: int = 0
     #: at most this many training windows (a random subset; 0: all)
     max_windows: int = 0
@@ -149,7 +153,7 @@ def fit(train: RoadSet, val: RoadSet, cfg: RoadTrainConfig, log_path: Path | Non
     """Fit a head; returns the best head on val and its record (epoch, val metrics, init metrics)."""
     torch.manual_seed(cfg.seed)
     head = RoadHead(RoadHeadConfig(hidden=cfg.hidden, layers=cfg.layers, pred_len=int(train.truth.shape[1]),
-                                   stay_mode=cfg.stay_mode))
+                                   stay_mode=cfg.stay_mode, continuations=cfg.continuations, ablate=cfg.ablate))
     opt = torch.optim.Adam(head.parameters(), lr=cfg.lr)
     sched = torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=max(cfg.epochs, 1))
     init = evaluate(head, val)

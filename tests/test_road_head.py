@@ -72,6 +72,27 @@ def test_a_head_of_the_first_feature_set_reads_only_its_columns():
     assert FEATURES == FEATURES_V1 + 2
 
 
+def test_ablations_zero_their_inputs_and_a_one_path_head_has_one_continuation():
+    from sfem_sumo.nets.road_head import ABLATIONS, FEATURE_LAYOUT, feature_columns
+
+    obs, road = _road()
+    assert sum(w for _, w in FEATURE_LAYOUT) == FEATURES
+    cols = feature_columns(("leader",))
+    assert cols == list(range(FEATURES - 6, FEATURES - 2))  # the four leader columns before the stop's two
+    head = RoadHead(RoadHeadConfig(ablate=("leader",)))
+    torch.nn.init.normal_(head.out.weight, std=0.1, generator=torch.Generator().manual_seed(0))
+    torch.nn.init.normal_(head.body[0].weight, std=0.3, generator=torch.Generator().manual_seed(1))
+    a = predict_modes(head, obs, np.full(3, 2), road)
+    road.leader_gap[:], road.leader_speed[:] = 5.0, 1.0
+    b = predict_modes(head, obs, np.full(3, 2), road)
+    np.testing.assert_array_equal(a.paths, b.paths)  # the leader does not reach an ablated head
+    one = predict_modes(RoadHead(RoadHeadConfig(continuations=1, stay_mode=True)), obs, np.full(3, 2), road)
+    assert (one.prob[:, 1:MAX_CONTINUATIONS] == 0).all() and (one.prob[:, 0] > 0.9).all()
+    with pytest.raises(ValueError):
+        RoadHeadConfig(ablate=("route",))
+    assert set(ABLATIONS) == {"signals", "blinkers", "leader", "stop"}
+
+
 def test_mode_paths_follow_a_bend():
     obs, road = _road(1)
     obs = np.stack([np.arange(-7, 1) * 2.5, np.zeros(8)], -1)[None]  # 2.5 m per tick = 6.25 m/s

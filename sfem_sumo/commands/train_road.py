@@ -29,9 +29,23 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--hidden", type=validate.integer(1, 4096), default=64)
     p.add_argument("--stay-mode", action=argparse.BooleanOptionalAction, default=True,
                    help="a mode for staying put besides the lane continuations (default: on)")
+    p.add_argument("--continuations", type=validate.integer(1, 3), default=3,
+                   help="lane continuations the head may take, the straightest first (default 3; 1: one path, an ablation)")
+    p.add_argument("--ablate", type=_ablations, default=(), metavar="GROUP[,GROUP]",
+                   help="inputs left out, for ablations: signals, blinkers, leader, stop (default: none)")
     p.add_argument("--seed", type=validate.seed, default=0)
     p.add_argument("--max-windows", type=validate.count, default=0, help="at most this many training windows per file (0: all)")
     return p
+
+
+def _ablations(text: str) -> tuple[str, ...]:
+    from sfem_sumo.nets.road_head import ABLATIONS
+
+    names = tuple(t for t in text.split(",") if t)
+    unknown = [n for n in names if n not in ABLATIONS]
+    if unknown:
+        raise argparse.ArgumentTypeError(f"unknown input group {', '.join(unknown)} (known: {', '.join(ABLATIONS)})")
+    return names
 
 
 def run(args: argparse.Namespace) -> int:
@@ -46,7 +60,8 @@ def run(args: argparse.Namespace) -> int:
             raise UserError(f"{f}: not found")
     cfg = RoadTrainConfig(epochs=args.epochs, batch=args.batch, lr=args.lr, cls_weight=args.cls_weight,
                           expected_weight=args.expected_weight,
-                          hidden=args.hidden, stay_mode=args.stay_mode, seed=args.seed, max_windows=args.max_windows)
+                          hidden=args.hidden, stay_mode=args.stay_mode, continuations=args.continuations,
+                          ablate=args.ablate, seed=args.seed, max_windows=args.max_windows)
     try:
         train = road_set(args.train, cfg.max_windows, cfg.seed)
         val = road_set(args.val)

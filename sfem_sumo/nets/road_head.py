@@ -49,11 +49,30 @@ from sfem_sumo.sim.road import MAX_CONTINUATIONS, PATH_SPACING_M, SIGNAL_CODES, 
 _HEADING_AT_M = (5.0, 10.0, 20.0, 30.0, 45.0, 60.0, 80.0, 100.0)
 _N_CODES = max(SIGNAL_CODES.values()) + 2  # the codes and -1 (no link)
 OBS = 8
+#: the columns of :func:`road_features`, in order: (group, width)
+FEATURE_LAYOUT = (
+    ("speeds", OBS - 1), ("class", NUM_CLASSES), ("lane", 3), ("pose", 3), ("path_heading", len(_HEADING_AT_M)),
+    ("path_count", 1), ("which", MAX_CONTINUATIONS), ("signal", _N_CODES), ("signal_switch", 2), ("blinkers", 3),
+    ("blinker_agrees", 2), ("leader", 4), ("stop", 2),
+)
 #: feature count of :func:`road_features`
+FEATURES = sum(width for _, width in FEATURE_LAYOUT)
 #: feature count of the first heads (before the public-transport stop columns); a checkpoint's
 #: head reads the first ``RoadHeadConfig.features`` columns, so those heads still load
-FEATURES_V1 = (OBS - 1) + NUM_CLASSES + 3 + 3 + len(_HEADING_AT_M) + 1 + MAX_CONTINUATIONS + _N_CODES + 2 + 3 + 2 + 4
-FEATURES = FEATURES_V1 + 2
+FEATURES_V1 = FEATURES - 2
+#: what ``RoadHeadConfig.ablate`` can leave out (ablations): name -> feature groups
+ABLATIONS = {"signals": ("signal", "signal_switch"), "blinkers": ("blinkers", "blinker_agrees"), "leader": ("leader",),
+             "stop": ("stop",)}
+
+
+def feature_columns(groups: tuple[str, ...]) -> list[int]:
+    """The column indices of some :data:`FEATURE_LAYOUT` groups."""
+    out, at = [], 0
+    for name, width in FEATURE_LAYOUT:
+        if name in groups:
+            out += list(range(at, at + width))
+        at += width
+    return out
 
 
 @dataclass(frozen=True)
@@ -69,6 +88,16 @@ class RoadHeadConfig:
     #: largest over the continuations of an extra output), so a standing vehicle's mean path is
     #: not a hedge between waiting and leaving
     stay_mode: bool = False
+    #: continuations the head may take (the straightest first; 1: a single-path head, an ablation)
+    continuations: int = MAX_CONTINUATIONS
+    #: inputs left out (zeroed), names of :data:`ABLATIONS` (ablations)
+    ablate: tuple[str, ...] = ()
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "ablate", tuple(self.ablate))  # a checkpoint stores a list
+        unknown = sorted(set(self.ablate) - set(ABLATIONS))
+        if unknown or not 1 <= self.continuations <= MAX_CONTINUATIONS:
+            raise ValueError(f"road head config: unknown ablation {unknown} or continuations {self.continuations}")
 
     @property
     def modes(self) -> int:
@@ -127,33 +156,33 @@ def road_features(obs: np.ndarray, class_id: np.ndarray, road: RoadContext) -> t
     feats = np.zeros((A, C, FEATURES), np.float32)
     put = _Columns(feats)
     # per agent, the same for each continuation
-    put(speeds[:, None, :] / 10.0)  # 7
+    put(speeds[:, None, :] / 10.0, "speeds")
     onehot = np.zeros((A, NUM_CLASSES))
     onehot[np.arange(A), np.asarray(class_id, np.int64)] = 1.0
-    put(onehot[:, None, :])  # classes
+    put(onehot[:, None, :], "class")
     put(np.stack([np.nan_to_num(road.speed_limit.astype(np.float64)) / 10.0,
                   np.clip(np.nan_to_num(road.stop_distance.astype(np.float64), nan=100.0), 0, 100) / 50.0,
-                  road.in_junction.astype(np.float64)], 1)[:, None, :])  # 3
+                  road.in_junction.astype(np.float64)], 1)[:, None, :], "lane")
     # per continuation
-    put(np.stack([np.clip(lateral, -5, 5) / 2.0, np.sin(rel), np.cos(rel)], -1))  # 3
-    put(_wrap(_angle(seg) - ang0[..., None]))  # H: the path's heading change ahead
-    put((road.path_count[:, None, None] / C).astype(np.float64))  # 1
-    put(np.eye(C)[None])  # which continuation (the straightest first)
+    put(np.stack([np.clip(lateral, -5, 5) / 2.0, np.sin(rel), np.cos(rel)], -1), "pose")
+    put(_wrap(_angle(seg) - ang0[..., None]), "path_heading")  # the path's heading change ahead
+    put((road.path_count[:, None, None] / C).astype(np.float64), "path_count")
+    put(np.eye(C)[None], "which")  # which continuation (the straightest first)
     code = np.clip(road.signal_state.astype(np.int64) + 1, 0, _N_CODES - 1)  # (A, C): -1 -> 0
     signal = np.zeros((A, C, _N_CODES))
     np.put_along_axis(signal, code[..., None], 1.0, axis=2)
-    put(signal)  # codes
-    put(np.stack([switch / 30.0, (switch >= 0).astype(np.float64)], -1))  # 2
-    put(np.stack([left, right, brake], -1)[:, None, :].astype(np.float64))  # 3
+    put(signal, "signal")
+    put(np.stack([switch / 30.0, (switch >= 0).astype(np.float64)], -1), "signal_switch")
+    put(np.stack([left, right, brake], -1)[:, None, :].astype(np.float64), "blinkers")
     agree = (left[:, None] & (path_turn > 0.3)) | (right[:, None] & (path_turn < -0.3))
     disagree = (left[:, None] & (path_turn < -0.3)) | (right[:, None] & (path_turn > 0.3)) | \
         ((left | right)[:, None] & (np.abs(path_turn) <= 0.3))
-    put(np.stack([agree, disagree], -1).astype(np.float64))  # 2
+    put(np.stack([agree, disagree], -1).astype(np.float64), "blinker_agrees")
     put(np.stack([has_leader, np.clip(np.nan_to_num(gap, nan=100.0), 0, 100) / 50.0, lead_v / 10.0,
-                  np.where(has_leader, speeds[:, -1] - lead_v, 0.0) / 10.0], 1)[:, None, :])  # 4
+                  np.where(has_leader, speeds[:, -1] - lead_v, 0.0) / 10.0], 1)[:, None, :], "leader")
     stop = road.stop_ahead_m.astype(np.float64)
     near_stop = np.isfinite(stop) & (stop <= 100.0)
-    put(np.stack([near_stop, np.where(near_stop, stop, 100.0) / 50.0], 1)[:, None, :])  # 2: a stop ahead on the lane
+    put(np.stack([near_stop, np.where(near_stop, stop, 100.0) / 50.0], 1)[:, None, :], "stop")  # a stop ahead on the lane
     assert put.at == FEATURES, (put.at, FEATURES)
     feats[~valid] = 0.0
     return feats, valid, lateral
@@ -163,12 +192,14 @@ class _Columns:
     """Writes consecutive feature columns of a (A, C, F) array (broadcasting over A and C)."""
 
     def __init__(self, out: np.ndarray) -> None:
-        self.out, self.at = out, 0
+        self.out, self.at, self.group = out, 0, 0
 
-    def __call__(self, values: np.ndarray) -> None:
+    def __call__(self, values: np.ndarray, name: str) -> None:
         n = values.shape[-1]
+        assert FEATURE_LAYOUT[self.group] == (name, n), (FEATURE_LAYOUT[self.group], name, n)
         self.out[..., self.at : self.at + n] = values
         self.at += n
+        self.group += 1
 
 
 class RoadHead(nn.Module):
@@ -185,6 +216,7 @@ class RoadHead(nn.Module):
         self.out = nn.Linear(width, 2 * cfg.pred_len + 1 + int(cfg.stay_mode))
         nn.init.zeros_(self.out.weight)
         nn.init.zeros_(self.out.bias)
+        self._ablated = feature_columns(tuple(g for a in cfg.ablate for g in ABLATIONS[a]))
         if cfg.stay_mode:  # an untrained head is still the lane-following CV (the stay mode unlikely)
             nn.init.constant_(self.out.bias[2 * cfg.pred_len + 1 :], -4.0)
 
@@ -194,7 +226,15 @@ class RoadHead(nn.Module):
         M is :attr:`RoadHeadConfig.modes`: the C continuations' logits (``-inf`` where ``valid``,
         (A, C) bool, says a continuation is absent), then the stay mode's, the largest of its
         output over the present continuations."""
-        y = self.out(self.body(feats[..., : self.cfg.features]))  # (A, C, 2T + 1 [+ 1])
+        feats = feats[..., : self.cfg.features]
+        if self.cfg.ablate:
+            feats = feats.clone()
+            feats[..., self._ablated] = 0.0
+        if self.cfg.continuations < feats.shape[1]:
+            keep = torch.arange(feats.shape[1]) < self.cfg.continuations  # (C,)
+            valid = keep[None, :] if valid is None else valid & keep[None, :]
+            valid = valid.expand(feats.shape[0], -1)
+        y = self.out(self.body(feats))  # (A, C, 2T + 1 [+ 1])
         T = self.cfg.pred_len
         logit = y[..., 2 * T]
         if valid is not None:
