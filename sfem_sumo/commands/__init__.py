@@ -9,6 +9,7 @@ each of them.
 from __future__ import annotations
 
 import argparse
+import re
 from collections.abc import Callable
 
 #: how ``--seeds`` is written (parsed by :func:`sfem_sumo.generate.parse_seeds`)
@@ -19,12 +20,28 @@ RAY_ADDRESS_HELP = "Ray cluster address (auto, HOST:6379, ray://HOST:10001); def
 
 
 def add_command(subparsers, name: str, run: Callable[[argparse.Namespace], int], help: str,
-                description: str | None = None) -> argparse.ArgumentParser:
+                doc: str | None = None) -> argparse.ArgumentParser:
     """Register the subcommand ``name``: its parser, whose ``func`` is ``run`` (the parsed
-    arguments in, the exit code out). Returns the parser, for the command's options."""
-    p = subparsers.add_parser(name, help=help, description=description)
+    arguments in, the exit code out). Returns the parser, for the command's options.
+
+    ``doc`` is the command module's docstring (``doc=__doc__``): its text after the summary line
+    is the command's ``--help`` description (see :func:`description_of`), so that the prose is
+    written once, where a reader of the module finds it."""
+    p = subparsers.add_parser(name, help=help, description=description_of(doc))
     p.set_defaults(func=run)
     return p
+
+
+def description_of(doc: str | None) -> str | None:
+    """A command module's docstring as its ``--help`` description: without its first paragraph
+    where that is the summary line (it starts with the command, ``sfem-sumo NAME``), white space
+    folded (argparse rewraps it anyway); ``None`` where nothing is left (or ``python -OO`` dropped
+    the docstring)."""
+    if not doc:
+        return None
+    first, *rest = re.split(r"\n[ \t]*\n", doc.strip(), maxsplit=1)
+    text = " ".join((" ".join(rest) if first.startswith("``sfem-sumo") else doc).split())
+    return text or None
 
 
 def add_seeds(p: argparse.ArgumentParser, note: str = "", **kwargs) -> None:

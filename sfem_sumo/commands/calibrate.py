@@ -1,4 +1,10 @@
-"""``sfem-sumo calibrate --checkpoint CKPT --data DIR``: fit the ``calibrated`` sampling scheme's table."""
+"""``sfem-sumo calibrate --checkpoint CKPT --data DIR``: fit the ``calibrated`` sampling scheme's table.
+
+Measure, per class and future step, how far the true futures of DIR lie from the checkpoint's mean
+path in units of its predicted spread, and store the quantiles in the checkpoint. The checkpoint
+then samples with the 'calibrated' scheme by default (same mean and covariance shape, the measured
+radius law instead of the Gaussian's). Fit on the training split, never on the data you report on.
+"""
 
 from __future__ import annotations
 
@@ -15,11 +21,7 @@ from sfem_sumo.errors import UserError
 def add_parser(sub) -> None:
     p = add_command(sub, "calibrate", run,
                     help="fit a checkpoint's radial sampling calibration on its training data",
-                    description="Measure, per class and future step, how far the true futures of DIR lie "
-                    "from the checkpoint's mean path in units of its predicted spread, and store the quantiles "
-                    "in the checkpoint. The checkpoint then samples with the 'calibrated' scheme by default "
-                    "(same mean and covariance shape, the measured radius law instead of the Gaussian's). "
-                    "Fit on the training split, never on the data you report on.")
+                    doc=__doc__)
     p.add_argument("--checkpoint", required=True, type=Path)
     p.add_argument("--data", required=True, type=Path, nargs="+", metavar="DIR",
                    help="folder(s) of trajectory files: the checkpoint's training split")

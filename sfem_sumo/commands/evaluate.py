@@ -23,7 +23,8 @@ from sfem_sumo.nets.sfem_gcn import count_parameters
 
 
 def add_parser(sub) -> None:
-    p = add_command(sub, "evaluate", run, help="evaluate a checkpoint on a folder of trajectory files")
+    p = add_command(sub, "evaluate", run, help="evaluate a checkpoint on a folder of trajectory files",
+                    doc=__doc__)
     p.add_argument("--checkpoint", required=True, type=Path)
     p.add_argument("--data", required=True, type=Path, nargs="+", metavar="DIR", help="folder(s) of trajectory files (e.g. the test split)")
     p.add_argument("--samples", type=validate.integer(), default=20, help="K samples per agent (default 20)")

@@ -1,4 +1,8 @@
-"""``sfem-sumo generate``: synthetic trajectory files from a SUMO scenario, one per seed."""
+"""``sfem-sumo generate``: synthetic trajectory files from a SUMO scenario, one per seed.
+
+Run SCENARIO.sumocfg once per seed (each in its own process), sample all road users every 0.4 s and
+write one 'frame agent_id x y label' file per seed (metres, SUMO coordinates, y up) plus meta.json.
+"""
 
 from __future__ import annotations
 
@@ -12,9 +16,7 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     """Register ``generate``."""
     p = add_command(subparsers, "generate", run,
                     help="simulate a SUMO scenario for several seeds and write trajectory files",
-                    description="Run SCENARIO.sumocfg once per seed (each in its own process), sample all road "
-                    "users every 0.4 s and write one 'frame agent_id x y label' file per seed (metres, SUMO "
-                    "coordinates, y up) plus meta.json.")
+                    doc=__doc__)
     p.add_argument("sumocfg", type=Path, metavar="SCENARIO.sumocfg")
     add_seeds(p, required=True)
     p.add_argument("--out", required=True, type=Path, metavar="DIR", help="output directory")

@@ -1,4 +1,10 @@
-"""``sfem-sumo report RUN_DIR``: complete a run folder (also one left by ``kill -9``) and rewrite its report."""
+"""``sfem-sumo report RUN_DIR``: complete a run folder (also one left by ``kill -9``) and rewrite its report.
+
+Rebuild RUN_DIR from what a `sfem-sumo run` left: after a kill -9 the last committed parts of
+predictions.parquet and tracks.parquet are merged, the predictions still waiting for their future
+become unscored rows, metrics.json is rewritten with status 'killed (recovered by sfem-sumo
+report)'; then report.html is written. A finished run folder only gets a new report.html.
+"""
 
 from __future__ import annotations
 
@@ -11,22 +17,12 @@ from sfem_sumo.commands import add_command
 def add_parser(sub) -> None:
     p = add_command(sub, "report", run,
                     help="complete a run folder (after kill -9 too) and rewrite its report.html",
-                    description="Rebuild RUN_DIR from what a `sfem-sumo run` left: after a kill -9 the last "
-                    "committed parts of predictions.parquet and tracks.parquet are merged, the predictions still "
-                    "waiting for their future become unscored rows, metrics.json is rewritten with "
-                    f"status '{_recovered()}'; then report.html is written. A finished run folder only "
-                    "gets a new report.html.")
+                    doc=__doc__)
     p.add_argument("run_dir", type=Path, metavar="RUN_DIR", help="a folder written by `sfem-sumo run`")
     p.add_argument("--force", action="store_true",
                    help="recover even though the run's process number is in use (reused by another process)")
     p.add_argument("--net", type=Path, default=None, metavar="NET_FILE",
                    help="SUMO network for the map (default: metrics.json's net_file)")
-
-
-def _recovered() -> str:
-    from sfem_sumo.run_folder import STATUS_RECOVERED
-
-    return STATUS_RECOVERED
 
 
 def run(args: argparse.Namespace) -> int:

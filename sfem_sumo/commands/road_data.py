@@ -1,4 +1,9 @@
-"""``sfem-sumo road-data``: training windows with observable road context from SUMO runs."""
+"""``sfem-sumo road-data``: training windows with observable road context from SUMO runs.
+
+Simulate each SCENARIO for each seed with road context read every 0.4 s tick and write one .npz of
+windows: 8 observed and 12 true future positions per agent, its lanes ahead, their signals, blinkers
+and leader (sfem_sumo/road_data.py). Never the routes.
+"""
 
 from __future__ import annotations
 
@@ -12,9 +17,7 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     """Register ``road-data``."""
     p = add_command(subparsers, "road-data", run,
                     help="simulate scenarios and write windows with road context (for sfem-sumo train-road)",
-                    description="Simulate each SCENARIO for each seed with road context read every 0.4 s tick "
-                    "and write one .npz of windows: 8 observed and 12 true future positions per agent, its lanes "
-                    "ahead, their signals, blinkers and leader (sfem_sumo/road_data.py). Never the routes.")
+                    doc=__doc__)
     p.add_argument("scenarios", nargs="+", type=Path, metavar="SCENARIO")
     add_seeds(p, " (default 0)", default="0")
     p.add_argument("--duration", type=validate.number(lo=0.0, hi=1e7, lo_open=True), default=600.0, metavar="SECONDS", help="simulated seconds per run (default 600)")

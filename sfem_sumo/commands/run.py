@@ -1,4 +1,10 @@
-"""``sfem-sumo run SCENARIO.sumocfg``: predict every road user live inside SUMO and score it."""
+"""``sfem-sumo run SCENARIO.sumocfg``: predict every road user live inside SUMO and score it.
+
+Run SCENARIO.sumocfg, predict the next 4.8 s (12 ticks of 0.4 s) of every road user with 8 ticks of
+history at every tick, score predictions online against what SUMO does, side by side with a
+constant-velocity baseline, and write predictions.parquet, tracks.parquet, metrics.json,
+config.json, run.log and report.html into --out.
+"""
 
 from __future__ import annotations
 
@@ -31,10 +37,7 @@ _noise = validate.numbers(2, "SIGMA_HEADING,SIGMA_SPEED", lo=0.0)  # both finite
 def add_parser(sub) -> None:
     p = add_command(sub, "run", run,
                     help="run a SUMO scenario with live SFEM-GCN prediction, score it, write a report",
-                    description="Run SCENARIO.sumocfg, predict the next 4.8 s (12 ticks of 0.4 s) of every road "
-                    "user with 8 ticks of history at every tick, score predictions online against what SUMO "
-                    "does, side by side with a constant-velocity baseline, and write predictions.parquet, "
-                    "tracks.parquet, metrics.json, config.json, run.log and report.html into --out.")
+                    doc=__doc__)
     p.add_argument("scenario", metavar="SCENARIO.sumocfg")
     pred = p.add_argument_group("prediction")
     sumo = p.add_argument_group("SUMO")

@@ -1,4 +1,11 @@
-"""``sfem-sumo sweep SCENARIO... --seeds A:B --out DIR``: closed-loop runs over scenarios x seeds."""
+"""``sfem-sumo sweep SCENARIO... --seeds A:B --out DIR``: closed-loop runs over scenarios x seeds.
+
+Run 'sfem-sumo run' for every SCENARIO x seed x checkpoint (one SUMO per process, each cell in
+DIR/runs/<cell>/), on this machine (--engine local) or a Ray cluster (--engine ray), and write
+DIR/report.html, DIR/sweep.json, DIR/sweep.csv and DIR/cells.csv: per scenario x class ADE/FDE and
+mADE with 95 % intervals over seeds, constant velocity side by side, real-time factor. Resumable:
+finished cells are skipped; a failed cell is recorded and retried once.
+"""
 
 from __future__ import annotations
 
@@ -15,12 +22,7 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     """Register ``sweep``."""
     p = add_command(subparsers, "sweep", run,
                     help="closed-loop benchmark: one run per scenario x seed x checkpoint, one aggregated report",
-                    description="Run 'sfem-sumo run' for every SCENARIO x seed x checkpoint (one SUMO per process, "
-                    "each cell in DIR/runs/<cell>/), on this machine (--engine local) or a Ray cluster (--engine "
-                    "ray), and write DIR/report.html, DIR/sweep.json, DIR/sweep.csv and DIR/cells.csv: per "
-                    "scenario x class ADE/FDE and mADE with 95 % intervals over seeds, constant velocity "
-                    "side by side, real-time factor. Resumable: finished cells are skipped; a failed cell "
-                    "is recorded and retried once.")
+                    doc=__doc__)
     p.add_argument("scenarios", nargs="+", metavar="SCENARIO.sumocfg")
     add_seeds(p, " (SUMO and sampling seed)", required=True)
     p.add_argument("--out", required=True, type=Path, metavar="DIR", help="output folder")

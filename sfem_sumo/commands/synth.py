@@ -1,4 +1,10 @@
-"""``sfem-sumo synth``: build synthetic SUMO scenarios (netgenerate networks, randomTrips demand)."""
+"""``sfem-sumo synth``: build synthetic SUMO scenarios (netgenerate networks, randomTrips demand).
+
+Build N SUMO scenarios into OUT_DIR: networks from netgenerate (grid, spider, random; sidewalks,
+crossings, traffic lights, bus lanes and stops), randomTrips.py demand for walkers, cyclists, cars
+and buses, and one .sumocfg each, ready for 'sfem-sumo generate' and 'sfem-sumo run'. Deterministic
+for a seed; finished scenarios are skipped on a rerun.
+"""
 
 from __future__ import annotations
 
@@ -12,11 +18,7 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     """Register ``synth``."""
     p = add_command(subparsers, "synth", run,
                     help="build synthetic SUMO scenarios (grid/spider/random networks, 4-class demand)",
-                    description="Build N SUMO scenarios into OUT_DIR: networks from netgenerate (grid, spider, "
-                    "random; sidewalks, crossings, traffic lights, bus lanes and stops), randomTrips.py demand "
-                    "for walkers, cyclists, cars and buses, and one .sumocfg each, ready for 'sfem-sumo "
-                    "generate' and 'sfem-sumo run'. Deterministic for a seed; finished scenarios are "
-                    "skipped on a rerun.")
+                    doc=__doc__)
     p.add_argument("out", type=Path, metavar="OUT_DIR")
     p.add_argument("--networks", type=int, required=True, metavar="N", help="number of scenarios")
     p.add_argument("--seed", type=int, default=0, metavar="S", help="seed of the set (default 0)")

@@ -21,7 +21,8 @@ from sfem_sumo.train import TrainConfig, train
 
 
 def add_parser(sub) -> None:
-    p = add_command(sub, "train", run, help="train a model on trajectory files (SDD or generated SUMO data)")
+    p = add_command(sub, "train", run, help="train a model on trajectory files (SDD or generated SUMO data)",
+                    doc=__doc__)
     p.add_argument("--data", required=True, type=Path, nargs="+", metavar="DIR", help="folder(s) of training trajectory files")
     p.add_argument("--val", required=True, type=Path, nargs="+", metavar="DIR", help="folder(s) of validation trajectory files")
     p.add_argument("--out", required=True, type=Path, help="best-on-val checkpoint to write (e.g. model.pt)")

@@ -1,4 +1,10 @@
-"""``sfem-sumo train-road``: fit the road head of the mean paths on windows with road context."""
+"""``sfem-sumo train-road``: fit the road head of the mean paths on windows with road context.
+
+Fit the road head (sfem_sumo/nets/road_head.py: one mode per lane continuation, its speed profile,
+lateral offset and probability from lanes, signals, blinkers and the leader) on windows written by
+'sfem-sumo road-data', choose the epoch on --val, and write --out: the --checkpoint with the head
+attached.
+"""
 
 from __future__ import annotations
 
@@ -12,10 +18,7 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     """Register ``train-road``."""
     p = add_command(subparsers, "train-road", run,
                     help="fit the road head (mean paths along lane continuations) and attach it to a checkpoint",
-                    description="Fit the road head (sfem_sumo/nets/road_head.py: one mode per lane continuation, its "
-                    "speed profile, lateral offset and probability from lanes, signals, blinkers and the leader) on "
-                    "windows written by 'sfem-sumo road-data', choose the epoch on --val, and write --out: the "
-                    "--checkpoint with the head attached.")
+                    doc=__doc__)
     p.add_argument("--train", type=Path, nargs="+", required=True, metavar="FILE.npz", help="training windows")
     p.add_argument("--val", type=Path, nargs="+", required=True, metavar="FILE.npz", help="validation windows (model selection)")
     p.add_argument("--checkpoint", type=Path, required=True, metavar="CKPT", help="the SFEM-GCN checkpoint to extend")
