@@ -237,6 +237,7 @@ def test_a_ctrl_c_while_the_kernels_compile_stops_before_the_first_epoch(tmp_pat
         epochs["n"] += 1
         return real_epoch(*a, **k)
 
+    before = signal.getsignal(signal.SIGINT)  # default_int_handler, or SIG_IGN under a shell's background job
     train_mod.warm_up_training, train_mod.train_one_epoch = compiling, counted
     try:
         code = main(["train", "--data", str(sdd_slice[0]), "--val", str(sdd_slice[1]), "--out",
@@ -246,7 +247,7 @@ def test_a_ctrl_c_while_the_kernels_compile_stops_before_the_first_epoch(tmp_pat
     err = capsys.readouterr().err
     assert code == 130 and "interrupted" in err and "Traceback" not in err
     assert epochs["n"] == 0
-    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # the handlers are put back
+    assert signal.getsignal(signal.SIGINT) is before  # the handlers are put back
 
 
 def test_recipes_fill_what_the_user_did_not_give():
