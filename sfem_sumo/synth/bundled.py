@@ -63,11 +63,8 @@ class Scenario:
     roundabouts: list[tuple[list[str], list[str]]] = field(default_factory=list)  # nodes, edges
     bus_stops: list[tuple[str, str, float, float]] = field(default_factory=list)  # id, edge, s0, s1
     bus_lines: list[tuple[str, list[str], list[str], float]] = field(default_factory=list)
-    car_flows: list[tuple[str, str, float]] = field(default_factory=list)  # from, to, prob
-    bike_flows: list[tuple[str, str, float]] = field(default_factory=list)
-    scooter_flows: list[tuple[str, str, float]] = field(default_factory=list)
-    cart_flows: list[tuple[str, str, float]] = field(default_factory=list)
-    walks: list[tuple[str, str, float]] = field(default_factory=list)  # from edge, to edge, prob
+    #: class ("car", "bike", "scooter", "cart"; "walk": persons) -> (from edge, to edge, prob)
+    flows: dict[str, list[tuple[str, str, float]]] = field(default_factory=dict)
     rides: list[tuple[str, str, str, str, str, float]] = field(default_factory=list)
     # (from edge, board stop, line, alight stop, to edge, prob)
 
@@ -81,36 +78,24 @@ class Scenario:
 
 
 # ------------------------------------------------------------------ scenario definitions
+#
+# A scenario is its network, built by a function that adds the nodes and edges and returns the
+# edges where road users enter and leave it (per group of origin-destination pairs), and its
+# demand and bus service, rows of the tables below; :func:`scenario` puts the two together.
 
 
-def crossroads() -> Scenario:
+def _crossroads(s: Scenario) -> dict[str, tuple[list[str], list[str]]]:
     """One signalised four-arm crossroads with a bus line through it."""
-    s = Scenario("crossroads", step_length=0.2)
-    s.nodes = [("C", 0, 0, "traffic_light")]
+    s.nodes.append(("C", 0, 0, "traffic_light"))
     arms = {"N": (0, 150), "S": (0, -150), "E": (150, 0), "W": (-150, 0)}
     for arm, (x, y) in arms.items():
         s.nodes.append((arm, x, y, "priority"))
         s.two_way(arm, "C", "road")
-    s.bus_stops = [("bs_W", "W_C", 60, 80), ("bs_E", "C_E", 70, 90), ("bs_N", "C_N", 70, 90)]
-    s.bus_lines = [
-        ("L1", ["W_C", "C_E"], ["bs_W", "bs_E"], 60),
-        ("L2", ["W_C", "C_N"], ["bs_W", "bs_N"], 90),
-    ]
-    pairs = [(a, b) for a in arms for b in arms if a != b]
-    s.car_flows = [(f"{a}_C", f"C_{b}", 0.025) for a, b in pairs]
-    s.bike_flows = [(f"{a}_C", f"C_{b}", 0.012) for a, b in pairs]
-    s.walks = [(f"{a}_C", f"C_{b}", 0.02) for a, b in pairs]
-    s.rides = [
-        ("S_C", "bs_W", "L1", "bs_E", "E_C", 0.020),
-        ("N_C", "bs_W", "L2", "bs_N", "N_C", 0.016),
-        ("W_C", "bs_W", "L1 L2", "bs_E", "C_E", 0.016),
-    ]
-    return s
+    return {"arms": ([f"{a}_C" for a in arms], [f"C_{a}" for a in arms])}
 
 
-def roundabout() -> Scenario:
+def _roundabout(s: Scenario) -> dict[str, tuple[list[str], list[str]]]:
     """A four-arm roundabout (like SDD's deathCircle) crossed by walkers and cyclists."""
-    s = Scenario("roundabout", step_length=0.2)
     r = 22.0
     ring = {"rN": (0, r), "rW": (-r, 0), "rS": (0, -r), "rE": (r, 0)}
     for nid, (x, y) in ring.items():
@@ -125,64 +110,31 @@ def roundabout() -> Scenario:
     for arm, (x, y) in arms.items():
         s.nodes.append((arm, x, y, "priority"))
         s.two_way(arm, "r" + arm, "road")
-    s.bus_stops = [("bs_S", "S_rS", 50, 70), ("bs_E", "rE_E", 60, 80)]
-    s.bus_lines = [("L1", ["S_rS", "rS_rE", "rE_E"], ["bs_S", "bs_E"], 60)]
-    pairs = [(a, b) for a in arms for b in arms if a != b]
-    s.car_flows = [(f"{a}_r{a}", f"r{b}_{b}", 0.02) for a, b in pairs]
-    s.bike_flows = [(f"{a}_r{a}", f"r{b}_{b}", 0.015) for a, b in pairs]
-    s.walks = [(f"{a}_r{a}", f"r{b}_{b}", 0.022) for a, b in pairs]
-    s.rides = [
-        ("W_rW", "bs_S", "L1", "bs_E", "rE_E", 0.030),
-        ("S_rS", "bs_S", "L1", "bs_E", "E_rE", 0.035),
-    ]
-    return s
+    return {"arms": ([f"{a}_r{a}" for a in arms], [f"r{a}_{a}" for a in arms])}
 
 
-def campus() -> Scenario:
+#: the campus quad's nodes: a road along the south side (R*), paths north of it (P*, Q*)
+CAMPUS_NODES = {"RW": (-200, 0), "R1": (-60, 0), "R2": (60, 0), "RE": (200, 0), "P1": (-60, 90),
+                "P2": (60, 90), "Q1": (-60, 180), "Q2": (60, 180), "PW": (-160, 90), "PE": (160, 90)}
+CAMPUS_PATHS = ("R1 P1", "R2 P2", "P1 P2", "P1 Q1", "P2 Q2", "Q1 Q2", "PW P1", "P2 PE")
+
+
+def _campus(s: Scenario) -> dict[str, tuple[list[str], list[str]]]:
     """Campus quad: shared paths (walkers, cyclists, scooters, delivery carts) and a bus road."""
-    s = Scenario("campus", step_length=0.2)
-    # road along the south side with a bus stop, paths north of it
-    s.nodes = [
-        ("RW", -200, 0, "priority"),
-        ("R1", -60, 0, "priority"),
-        ("R2", 60, 0, "priority"),
-        ("RE", 200, 0, "priority"),
-        ("P1", -60, 90, "priority"),
-        ("P2", 60, 90, "priority"),
-        ("Q1", -60, 180, "priority"),
-        ("Q2", 60, 180, "priority"),
-        ("PW", -160, 90, "priority"),
-        ("PE", 160, 90, "priority"),
-    ]
+    s.nodes = [(nid, x, y, "priority") for nid, (x, y) in CAMPUS_NODES.items()]
     for a, b in [("RW", "R1"), ("R1", "R2"), ("R2", "RE")]:
         s.two_way(a, b, "road")
-    for a, b in [("R1", "P1"), ("R2", "P2"), ("P1", "P2"), ("P1", "Q1"), ("P2", "Q2"),
-                 ("Q1", "Q2"), ("PW", "P1"), ("P2", "PE")]:
-        s.two_way(a, b, "path")
-    s.bus_stops = [("bs_R", "R1_R2", 40, 60), ("bs_RE", "R2_RE", 60, 80)]
-    s.bus_lines = [("C1", ["RW_R1", "R1_R2", "R2_RE"], ["bs_R", "bs_RE"], 80)]
-    road_ends = ["RW_R1", "RE_R2"]
-    road_outs = ["R1_RW", "R2_RE"]
-    s.car_flows = [(a, b, 0.04) for a in road_ends for b in road_outs if a[:2] != b[-2:]]
-    s.car_flows += [("RW_R1", "R1_P1", 0.0)]  # placeholder removed below (cars stay off paths)
-    s.car_flows = [f for f in s.car_flows if f[2] > 0]
-    path_ends = ["PW_P1", "PE_P2", "Q1_P1", "Q2_P2", "R1_P1", "R2_P2"]
-    path_outs = ["P1_PW", "P2_PE", "Q1_Q2", "Q2_Q1", "P1_R1", "P2_R2"]
-    combos = [(a, b) for a in path_ends for b in path_outs if a.split("_")[0] != b.split("_")[1]]
-    s.bike_flows = [(a, b, 0.006) for a, b in combos]
-    s.scooter_flows = [(a, b, 0.004) for a, b in combos[::2]]
-    s.cart_flows = [(a, b, 0.002) for a, b in combos[::3]]
-    s.walks = [(a, b, 0.01) for a, b in combos]
-    s.rides = [
-        ("Q1_P1", "bs_R", "C1", "bs_RE", "R2_RE", 0.024),
-        ("PW_P1", "bs_R", "C1", "bs_RE", "RE_R2", 0.016),
-    ]
-    return s
+    for ends in CAMPUS_PATHS:
+        s.two_way(*ends.split(), "path")
+    return {
+        "road": (["RW_R1", "RE_R2"], ["R1_RW", "R2_RE"]),  # cars stay off the paths
+        "paths": (["PW_P1", "PE_P2", "Q1_P1", "Q2_P2", "R1_P1", "R2_P2"],
+                  ["P1_PW", "P2_PE", "Q1_Q2", "Q2_Q1", "P1_R1", "P2_R2"]),
+    }
 
 
-def bus_corridor() -> Scenario:
+def _bus_corridor(s: Scenario) -> dict[str, tuple[list[str], list[str]]]:
     """An arterial with a bus lane, three junctions (the middle one signalised) and side streets."""
-    s = Scenario("bus_corridor", step_length=0.4)
     xs = [-300, -120, 60, 240, 420]
     main = ["A0", "A1", "A2", "A3", "A4"]
     for i, (nid, x) in enumerate(zip(main, xs, strict=True)):
@@ -195,34 +147,77 @@ def bus_corridor() -> Scenario:
         s.nodes.append((f"{nid}s", x, -120, "priority"))
         s.two_way(f"{nid}n", nid, "road")
         s.two_way(f"{nid}s", nid, "road")
-    s.bus_stops = [
-        ("bs_1", "A0_A1", 100, 120),
-        ("bs_2", "A1_A2", 100, 120),
-        ("bs_3", "A2_A3", 100, 120),
-        ("bs_4", "A3_A4", 100, 120),
-        ("bs_4r", "A4_A3", 40, 60),
-        ("bs_2r", "A2_A1", 40, 60),
-    ]
-    s.bus_lines = [
-        ("B1", ["A0_A1", "A1_A2", "A2_A3", "A3_A4"], ["bs_1", "bs_2", "bs_3", "bs_4"], 45),
-        ("B2", ["A4_A3", "A3_A2", "A2_A1", "A1_A0"], ["bs_4r", "bs_2r"], 60),
-    ]
     ins = ["A0_A1", "A4_A3"] + [f"{n}{d}_{n}" for n in main[1:4] for d in "ns"]
     outs = ["A1_A0", "A3_A4"] + [f"{n}_{n}{d}" for n in main[1:4] for d in "ns"]
-    combos = [(a, b) for a in ins for b in outs if a.split("_")[0] != b.split("_")[1]]
-    s.car_flows = [(a, b, 0.006) for a, b in combos]
-    s.bike_flows = [(a, b, 0.003) for a, b in combos]
-    s.walks = [(a, b, 0.004) for a, b in combos[::2]]
-    s.rides = [
-        ("A1n_A1", "bs_2", "B1", "bs_4", "A3_A3s", 0.024),
-        ("A3s_A3", "bs_3", "B1", "bs_4", "A3_A4", 0.016),
-        ("A2s_A2", "bs_4r", "B2", "bs_2r", "A1_A1n", 0.012),
-    ]
-    # bs_4r is on A4_A3: riders walk there first
+    return {"streets": (ins, outs)}
+
+
+#: scenario -> (the function that builds its network, SUMO step length in seconds)
+NETWORKS = {
+    "crossroads": (_crossroads, 0.2),
+    "roundabout": (_roundabout, 0.2),
+    "campus": (_campus, 0.2),
+    "bus_corridor": (_bus_corridor, 0.4),
+}
+SCENARIOS = tuple(NETWORKS)
+
+#: scenario -> flows: (class, group of origin-destination pairs, probability per second, every
+#: n-th pair of the group); a class is a vType of routes_xml, or "walk"
+FLOWS = {
+    "crossroads": (("car", "arms", 0.025, 1), ("bike", "arms", 0.012, 1), ("walk", "arms", 0.02, 1)),
+    "roundabout": (("car", "arms", 0.02, 1), ("bike", "arms", 0.015, 1), ("walk", "arms", 0.022, 1)),
+    "campus": (("car", "road", 0.04, 1), ("bike", "paths", 0.006, 1), ("scooter", "paths", 0.004, 2),
+               ("cart", "paths", 0.002, 3), ("walk", "paths", 0.01, 1)),
+    "bus_corridor": (("car", "streets", 0.006, 1), ("bike", "streets", 0.003, 1),
+                     ("walk", "streets", 0.004, 2)),
+}
+
+#: scenario -> bus stops: (id, edge, start and end position in metres)
+BUS_STOPS = {
+    "crossroads": (("bs_W", "W_C", 60, 80), ("bs_E", "C_E", 70, 90), ("bs_N", "C_N", 70, 90)),
+    "roundabout": (("bs_S", "S_rS", 50, 70), ("bs_E", "rE_E", 60, 80)),
+    "campus": (("bs_R", "R1_R2", 40, 60), ("bs_RE", "R2_RE", 60, 80)),
+    "bus_corridor": (("bs_1", "A0_A1", 100, 120), ("bs_2", "A1_A2", 100, 120), ("bs_3", "A2_A3", 100, 120),
+                     ("bs_4", "A3_A4", 100, 120), ("bs_4r", "A4_A3", 40, 60), ("bs_2r", "A2_A1", 40, 60)),
+}
+
+#: scenario -> bus lines: (id, "route edges", "stops", period in seconds)
+BUS_LINES = {
+    "crossroads": (("L1", "W_C C_E", "bs_W bs_E", 60), ("L2", "W_C C_N", "bs_W bs_N", 90)),
+    "roundabout": (("L1", "S_rS rS_rE rE_E", "bs_S bs_E", 60),),
+    "campus": (("C1", "RW_R1 R1_R2 R2_RE", "bs_R bs_RE", 80),),
+    "bus_corridor": (("B1", "A0_A1 A1_A2 A2_A3 A3_A4", "bs_1 bs_2 bs_3 bs_4", 45),
+                     ("B2", "A4_A3 A3_A2 A2_A1 A1_A0", "bs_4r bs_2r", 60)),
+}
+
+#: scenario -> persons riding the bus: (from edge, board stop, line(s), alight stop, to edge,
+#: probability per second); in bus_corridor riders of B2 walk to bs_4r on A4_A3 first
+RIDES = {
+    "crossroads": (("S_C", "bs_W", "L1", "bs_E", "E_C", 0.020), ("N_C", "bs_W", "L2", "bs_N", "N_C", 0.016),
+                   ("W_C", "bs_W", "L1 L2", "bs_E", "C_E", 0.016)),
+    "roundabout": (("W_rW", "bs_S", "L1", "bs_E", "rE_E", 0.030), ("S_rS", "bs_S", "L1", "bs_E", "E_rE", 0.035)),
+    "campus": (("Q1_P1", "bs_R", "C1", "bs_RE", "R2_RE", 0.024), ("PW_P1", "bs_R", "C1", "bs_RE", "RE_R2", 0.016)),
+    "bus_corridor": (("A1n_A1", "bs_2", "B1", "bs_4", "A3_A3s", 0.024), ("A3s_A3", "bs_3", "B1", "bs_4", "A3_A4", 0.016),
+                     ("A2s_A2", "bs_4r", "B2", "bs_2r", "A1_A1n", 0.012)),
+}
+
+
+def od_pairs(entries: list[str], exits: list[str]) -> list[tuple[str, str]]:
+    """Every entry edge to every exit edge but the one back to the node it came from."""
+    return [(a, b) for a in entries for b in exits if a.split("_")[0] != b.split("_")[1]]
+
+
+def scenario(name: str) -> Scenario:
+    """The scenario ``name``: its network and, from the tables, its flows, bus service and riders."""
+    build_network, step_length = NETWORKS[name]
+    s = Scenario(name, step_length=step_length, bus_stops=list(BUS_STOPS[name]),
+                 bus_lines=[(line, edges.split(), stops.split(), period)
+                            for line, edges, stops, period in BUS_LINES[name]],
+                 rides=list(RIDES[name]))
+    groups = build_network(s)
+    for kind, group, p, every in FLOWS[name]:
+        s.flows.setdefault(kind, []).extend((a, b, p) for a, b in od_pairs(*groups[group])[::every])
     return s
-
-
-SCENARIOS = {f.__name__: f for f in (crossroads, roundabout, campus, bus_corridor)}
 
 # ------------------------------------------------------------------ XML writers
 
@@ -289,13 +284,8 @@ def routes_xml(s: Scenario) -> str:
         body += [f'        <stop busStop="{st}" duration="12"/>' for st in stops]
         body.append("    </flow>")
         out += body
-    for kind, table in (
-        ("car", s.car_flows),
-        ("bike", s.bike_flows),
-        ("scooter", s.scooter_flows),
-        ("cart", s.cart_flows),
-    ):
-        for i, (a, b, p) in enumerate(table):
+    for kind in ("car", "bike", "scooter", "cart"):
+        for i, (a, b, p) in enumerate(s.flows.get(kind, ())):
             flows.append(
                 (
                     kind,
@@ -304,7 +294,7 @@ def routes_xml(s: Scenario) -> str:
                 )
             )
     out += [xml for _, xml in flows]
-    for i, (a, b, p) in enumerate(s.walks):
+    for i, (a, b, p) in enumerate(s.flows.get("walk", ())):
         out.append(
             f'    <personFlow id="walk_{i}" type="ped" begin="0" end="{END}" probability="{p:.4f}">'
             f'<walk from="{a}" to="{b}"/></personFlow>'
@@ -384,7 +374,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--only", nargs="*", choices=sorted(SCENARIOS), default=None)
     args = parser.parse_args(argv)
     for name in args.only or SCENARIOS:
-        folder = build(SCENARIOS[name](), args.out)
+        folder = build(scenario(name), args.out)
         print(f"built {folder}")
     return 0
 
