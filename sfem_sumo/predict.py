@@ -452,7 +452,7 @@ class Predictor:
         probabilities) with the graph network's spread around it."""
         from sfem_sumo.nets.road_head import mode_of_samples, predict_modes
 
-        modes = predict_modes(self.road_head, obs, class_id, road)
+        modes = predict_modes(self.road_head, obs, class_id, road, compiled=self.compiled)
         on = modes.on_road  # (A,)
         mean = np.where(on[:, None, None], modes.mean(), pred.mean)
         mixture = np.where(on[:, None, None], modes.mixture_mean(), pred.mean)
@@ -496,6 +496,15 @@ class Predictor:
 
             path_errors(pred.samples, np.ascontiguousarray(pred.mean[:, : self.valid_steps], dtype=np.float32),
                         self.valid_steps)
+        if self.road_head is not None and hist.shape[1] >= 8:  # the road head's kernels: one agent on a straight lane
+            from sfem_sumo.nets.road_head import predict_modes
+            from sfem_sumo.sim.road import PATH_POINTS, PATH_SPACING_M, RoadContext
+
+            road = RoadContext.empty(1)
+            road.path_count[:] = 1
+            road.paths[0, 0, :, 0] = np.arange(PATH_POINTS) * PATH_SPACING_M
+            road.paths[0, 0, :, 1] = 0.0
+            predict_modes(self.road_head, hist[:1, -8:], np.array([2]), road, compiled=True)
         self.stage_clock.take()  # the made-up tick's stage times are no tick's
         return time.perf_counter() - t0
 

@@ -40,6 +40,63 @@ def test_features_have_the_declared_size_and_mask_absent_continuations():
     np.testing.assert_allclose(lateral[:, 0], obs[:, -1, 1], atol=1e-6)  # left of an eastward path: +y
 
 
+def _varied_road(n: int = 200, seed: int = 1) -> tuple[np.ndarray, np.ndarray, RoadContext]:
+    """n agents with every kind of context value: 0-3 continuations, no lane, standing agents,
+    NaN and infinite gaps, every signal code, blinkers and brake lights, stops ahead or not."""
+    rng = np.random.default_rng(seed)
+    v = rng.uniform(0, 3, (n, 1)) * (rng.random((n, 1)) > 0.2)  # metres per tick, some standing
+    heading = rng.uniform(-np.pi, np.pi, n)
+    steps = np.arange(-7, 1)[None, :, None] * v[:, :, None] * np.stack([np.cos(heading), np.sin(heading)], -1)[:, None]
+    obs = steps + rng.uniform(-500, 500, (n, 1, 2)) + rng.normal(0, 0.05, (n, 8, 2))  # (n, 8, 2)
+    road = RoadContext.empty(n)
+    road.path_count[:] = rng.integers(0, MAX_CONTINUATIONS + 1, n)
+    s = np.arange(PATH_POINTS) * PATH_SPACING_M
+    for i in range(n):
+        for c in range(road.path_count[i]):
+            turn = rng.uniform(-0.05, 0.05)
+            ang = heading[i] + rng.uniform(-0.3, 0.3) + turn * s
+            xy = np.cumsum(np.stack([np.cos(ang), np.sin(ang)], -1) * PATH_SPACING_M, 0) + obs[i, -1] + rng.normal(0, 1.5, 2)
+            road.paths[i, c] = xy.astype(np.float32)
+            road.path_turn[i, c] = turn * 40
+            road.signal_state[i, c] = rng.integers(-1, 10)
+            road.signal_switch_s[i, c] = rng.choice([np.nan, rng.uniform(0, 90)])
+    road.speed_limit[:] = rng.choice([np.nan, 8.3, 13.9], n)
+    road.stop_distance[:] = rng.choice([np.nan, 3.0, 250.0, -1.0], n)
+    road.in_junction[:] = rng.random(n) > 0.7
+    road.blinkers[:] = rng.choice([0, 1, 2, 8, 10], n)
+    road.leader_gap[:] = rng.choice([np.nan, np.inf, 4.0, 180.0], n)
+    road.leader_speed[:] = np.where(np.isfinite(road.leader_gap), rng.uniform(0, 15, n), np.nan)
+    road.stop_ahead_m[:] = rng.choice([np.nan, 0.0, 40.0, 150.0], n)
+    return obs, rng.integers(0, 6, n), road
+
+
+def test_compiled_features_equal_the_numpy_reference():
+    obs, class_id, road = _varied_road()
+    ref, ref_valid, ref_lateral = road_features(obs, class_id, road)
+    out, valid, lateral = road_features(obs, class_id, road, compiled=True)
+    assert out.dtype == ref.dtype and out.shape == ref.shape
+    np.testing.assert_array_equal(valid, ref_valid)
+    np.testing.assert_allclose(out, ref, rtol=0, atol=1e-6)
+    np.testing.assert_allclose(lateral[valid], ref_lateral[valid], rtol=0, atol=1e-9)
+
+
+@pytest.mark.parametrize("cfg", [RoadHeadConfig(stay_mode=True), RoadHeadConfig(), RoadHeadConfig(stay_mode=True, continuations=1),
+                                 RoadHeadConfig(features=FEATURES_V1)])
+def test_compiled_modes_equal_the_torch_reference(cfg):
+    obs, class_id, road = _varied_road()
+    torch.manual_seed(0)
+    head = RoadHead(cfg)
+    with torch.no_grad():  # a head that is not the identity: random output weights
+        head.out.weight.normal_(0, 0.3)
+        head.out.bias.normal_(0, 0.3)
+    ref = predict_modes(head, obs, class_id, road, compiled=False)
+    out = predict_modes(head, obs, class_id, road, compiled=True)
+    np.testing.assert_array_equal(np.isnan(out.paths), np.isnan(ref.paths))
+    np.testing.assert_allclose(out.paths, ref.paths, rtol=0, atol=1e-4)  # metres, float32 arc lengths
+    np.testing.assert_allclose(out.prob, ref.prob, rtol=0, atol=1e-6)
+    assert (np.isnan(out.paths[road.path_count == 0])).all() and (out.prob[road.path_count == 0] == 0).all()
+
+
 def test_an_untrained_head_is_lane_following_cv_on_the_straightest_continuation():
     obs, road = _road()
     modes = predict_modes(RoadHead(), obs, np.full(3, 2), road)

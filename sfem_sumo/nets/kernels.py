@@ -410,3 +410,163 @@ def shifted_uniforms(points, shift):
                 u = min(max(u, 1e-7), 1.0 - 1e-7)
                 out[c, k, a] = u * 2.0 - 1.0
     return out
+
+
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=False)
+def road_mode_paths(last, prev, paths, lateral, dv, dlat, spacing, tick):
+    """Each road-head mode's positions in one pass: the live twin of
+    :func:`sfem_sumo.nets.road_head.mode_paths` (same float32 operations, one agent and
+    continuation at a time instead of a dozen (A, C, T) tensor passes).
+
+    Args:
+        last, prev: (A, 2) float32 the last two observed positions.
+        paths: (A, C, P, 2) float32 continuation polylines, ``spacing`` metres apart (NaN rows:
+            absent continuations, whose modes come out NaN).
+        lateral: (A, C) float32 offsets from each path's start; dv, dlat: (A, C, T) float32
+            the head's speed changes (m/s) and lateral changes (m).
+        spacing, tick: the path spacing (m) and the tick (s).
+
+    Returns:
+        (A, C, T, 2) float32 positions.
+    """
+    A, C, P = paths.shape[0], paths.shape[1], paths.shape[2]
+    T = dv.shape[2]
+    out = np.empty((A, C, T, 2), dtype=np.float32)
+    tiny, zero = np.float32(1e-12), np.float32(0.0)
+    sp, dt = np.float32(spacing), np.float32(tick)
+    for i in range(A):
+        sx = last[i, 0] - prev[i, 0]
+        sy = last[i, 1] - prev[i, 1]
+        v0 = np.sqrt(sx * sx + sy * sy + tiny) / dt
+        for c in range(C):
+            x0 = paths[i, c, 0, 0]
+            y0 = paths[i, c, 0, 1]
+            if np.isnan(x0) or np.isnan(y0):
+                out[i, c] = np.nan
+                continue
+            fx = paths[i, c, 1, 0] - x0
+            fy = paths[i, c, 1, 1] - y0
+            n = np.sqrt(fx * fx + fy * fy + tiny)
+            ahead = (last[i, 0] - x0) * (fx / n) + (last[i, 1] - y0) * (fy / n)
+            ahead = ahead if ahead > zero else zero
+            progress = zero
+            for t in range(T):
+                v = v0 + dv[i, c, t]
+                progress += (v if v > zero else zero) * dt
+                u = (ahead + progress) / sp
+                k = min(max(int(np.floor(u)), 0), P - 2)
+                f = u - np.float32(k)
+                ax = paths[i, c, k, 0]
+                ay = paths[i, c, k, 1]
+                gx = paths[i, c, k + 1, 0] - ax
+                gy = paths[i, c, k + 1, 1] - ay
+                g = np.sqrt(gx * gx + gy * gy + tiny)
+                off = lateral[i, c] + dlat[i, c, t]
+                out[i, c, t, 0] = ax + f * gx + off * (-gy / g)
+                out[i, c, t, 1] = ay + f * gy + off * (gx / g)
+    return out
+
+
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=False)
+def _wrap_angle(a):
+    return (a + np.pi) % (2.0 * np.pi) - np.pi
+
+
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=False)
+def road_features(obs, class_id, speed_limit, stop_distance, in_junction, path_count, paths, path_turn,
+                  signal_state, signal_switch_s, blinkers, leader_gap, leader_speed, stop_ahead,
+                  heading_idx, starts, n_features, n_codes, tick):
+    """The road head's features in one pass: the live twin of
+    :func:`sfem_sumo.nets.road_head.road_features` (its numpy code is the reference; the same
+    float64 arithmetic per agent and continuation, stored as float32).
+
+    Args:
+        obs: (A, 8, 2) float64 observed positions; class_id: (A,) int64; the rest the
+            :class:`~sfem_sumo.sim.road.RoadContext` fields of the same names (``stop_ahead``:
+            ``stop_ahead_m``).
+        heading_idx: (H,) int64 path points at which the heading change enters the features.
+        starts: (13,) int64 the first column of each group of ``FEATURE_LAYOUT``, in its order.
+        n_features, n_codes: the feature count and the signal one-hot's width; tick: seconds.
+
+    Returns:
+        feats (A, C, F) float32 (zero for absent continuations), valid (A, C) bool, lateral
+        (A, C) float64.
+    """
+    A, C = paths.shape[0], paths.shape[1]
+    H = heading_idx.shape[0]
+    n_obs = obs.shape[1]
+    feats = np.zeros((A, C, n_features), dtype=np.float32)
+    valid = np.zeros((A, C), dtype=np.bool_)
+    lateral = np.zeros((A, C), dtype=np.float64)
+    speeds = np.empty(n_obs - 1, dtype=np.float64)
+    for i in range(A):
+        for j in range(n_obs - 1):
+            speeds[j] = np.hypot(obs[i, j + 1, 0] - obs[i, j, 0], obs[i, j + 1, 1] - obs[i, j, 1]) / tick
+        lx, ly = obs[i, n_obs - 1, 0], obs[i, n_obs - 1, 1]
+        hx = (obs[i, n_obs - 1, 0] - obs[i, n_obs - 2, 0]) + (obs[i, n_obs - 2, 0] - obs[i, n_obs - 3, 0])
+        hy = (obs[i, n_obs - 1, 1] - obs[i, n_obs - 2, 1]) + (obs[i, n_obs - 2, 1] - obs[i, n_obs - 3, 1])
+        heading = np.arctan2(hy, hx)  # direction of motion over the last two steps
+        moving = (speeds[n_obs - 3] + speeds[n_obs - 2]) / 2.0 > 0.5
+        limit = np.float64(speed_limit[i])
+        limit = 0.0 if np.isnan(limit) else limit
+        to_stop = np.float64(stop_distance[i])
+        to_stop = min(max(100.0 if np.isnan(to_stop) else to_stop, 0.0), 100.0)
+        bl = np.int64(blinkers[i])
+        left, right, brake = (bl & 2) > 0, (bl & 1) > 0, (bl & 8) > 0
+        gap = np.float64(leader_gap[i])
+        has_leader = np.isfinite(gap)
+        gap = min(max(100.0 if np.isnan(gap) else gap, 0.0), 100.0)
+        lead_v = np.float64(leader_speed[i])
+        lead_v = 0.0 if np.isnan(lead_v) else lead_v
+        stop = np.float64(stop_ahead[i])
+        near_stop = np.isfinite(stop) and stop <= 100.0
+        count = np.int64(path_count[i])
+        for c in range(min(count, C)):
+            valid[i, c] = True
+            row = feats[i, c]
+            at = starts[0]
+            for j in range(n_obs - 1):
+                row[at + j] = speeds[j] / 10.0
+            row[starts[1] + class_id[i]] = 1.0
+            at = starts[2]
+            row[at], row[at + 1], row[at + 2] = limit / 10.0, to_stop / 50.0, 1.0 if in_junction[i] else 0.0
+            sx = np.float64(paths[i, c, 0, 0]) - lx
+            sy = np.float64(paths[i, c, 0, 1]) - ly
+            tx = np.float64(paths[i, c, 1, 0]) - lx - sx
+            ty = np.float64(paths[i, c, 1, 1]) - ly - sy
+            n = max(np.hypot(tx, ty), 1e-9)
+            tx, ty = tx / n, ty / n
+            lat = -sx * -ty - sy * tx
+            lateral[i, c] = lat
+            ang0 = np.arctan2(ty, tx)
+            rel = _wrap_angle(heading - ang0) if moving else 0.0
+            at = starts[3]
+            row[at], row[at + 1], row[at + 2] = min(max(lat, -5.0), 5.0) / 2.0, np.sin(rel), np.cos(rel)
+            at = starts[4]
+            for h in range(H):
+                k = heading_idx[h]
+                ax = np.float64(paths[i, c, k, 0]) - lx
+                ay = np.float64(paths[i, c, k, 1]) - ly
+                bx = np.float64(paths[i, c, k + 1, 0]) - lx
+                by = np.float64(paths[i, c, k + 1, 1]) - ly
+                row[at + h] = _wrap_angle(np.arctan2(by - ay, bx - ax) - ang0)
+            row[starts[5]] = count / C
+            row[starts[6] + c] = 1.0
+            code = min(max(np.int64(signal_state[i, c]) + 1, 0), n_codes - 1)
+            row[starts[7] + code] = 1.0
+            sw = np.float64(signal_switch_s[i, c])
+            sw = -1.0 if np.isnan(sw) else min(max(sw, 0.0), 60.0)
+            row[starts[8]], row[starts[8] + 1] = sw / 30.0, 1.0 if sw >= 0 else 0.0
+            at = starts[9]
+            row[at], row[at + 1], row[at + 2] = 1.0 if left else 0.0, 1.0 if right else 0.0, 1.0 if brake else 0.0
+            turn = np.float64(path_turn[i, c])
+            turn = 0.0 if np.isnan(turn) else turn
+            agree = (left and turn > 0.3) or (right and turn < -0.3)
+            disagree = (left and turn < -0.3) or (right and turn > 0.3) or ((left or right) and abs(turn) <= 0.3)
+            row[starts[10]], row[starts[10] + 1] = 1.0 if agree else 0.0, 1.0 if disagree else 0.0
+            at = starts[11]
+            row[at], row[at + 1], row[at + 2] = 1.0 if has_leader else 0.0, gap / 50.0, lead_v / 10.0
+            row[at + 3] = (speeds[n_obs - 2] - lead_v) / 10.0 if has_leader else 0.0
+            at = starts[12]
+            row[at], row[at + 1] = 1.0 if near_stop else 0.0, (stop if near_stop else 100.0) / 50.0
+    return feats, valid, lateral

@@ -42,7 +42,6 @@ from torch import nn
 
 from sfem_sumo.classes import NUM_CLASSES
 from sfem_sumo.constants import TICK_SECONDS
-from sfem_sumo.road_baselines import along_paths
 from sfem_sumo.sim.road import MAX_CONTINUATIONS, PATH_SPACING_M, SIGNAL_CODES, RoadContext
 
 #: arc distances (m) at which the path's heading change enters the features
@@ -57,6 +56,8 @@ FEATURE_LAYOUT = (
 )
 #: feature count of :func:`road_features`
 FEATURES = sum(width for _, width in FEATURE_LAYOUT)
+#: the first column of each group of :data:`FEATURE_LAYOUT` (the compiled features' layout)
+_GROUP_STARTS = np.cumsum([0] + [width for _, width in FEATURE_LAYOUT[:-1]]).astype(np.int64)
 #: feature count of the first heads (before the public-transport stop columns); a checkpoint's
 #: head reads the first ``RoadHeadConfig.features`` columns, so those heads still load
 FEATURES_V1 = FEATURES - 2
@@ -116,26 +117,37 @@ def _wrap(a: np.ndarray) -> np.ndarray:
     return (a + np.pi) % (2 * np.pi) - np.pi
 
 
-def road_features(obs: np.ndarray, class_id: np.ndarray, road: RoadContext) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def road_features(obs: np.ndarray, class_id: np.ndarray, road: RoadContext,
+                  compiled: bool = False) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Features of every (agent, continuation), and what the path construction needs.
 
     Args:
         obs: (A, 8, 2) observed positions, metres, 0.4 s apart, in the same frame as ``road.paths``.
         class_id: (A,) class ids.
         road: the agents' road context.
+        compiled: one compiled pass (:func:`sfem_sumo.nets.kernels.road_features`, the live
+            loop's) instead of the numpy code below (the reference, and what training runs);
+            equal to float32 rounding (``tests/test_road_head.py``).
 
     Returns:
         feats (A, C, F) float32 (zero for absent continuations); valid (A, C) bool (continuation
         present); lateral (A, C) float64 each agent's signed offset (left positive) from each
-        path's start.
+        path's start (only the present continuations' are meant to be read).
     """
     obs = np.asarray(obs, np.float64)
     A, C, H = obs.shape[0], MAX_CONTINUATIONS, len(_HEADING_AT_M)
+    idx = np.minimum((np.asarray(_HEADING_AT_M) / PATH_SPACING_M).astype(int), road.paths.shape[2] - 2)
+    if compiled:
+        from sfem_sumo.nets.kernels import road_features as kernel
+
+        return kernel(np.ascontiguousarray(obs[:, -OBS:]), np.asarray(class_id, np.int64), road.speed_limit,
+                      road.stop_distance, road.in_junction, road.path_count, road.paths, road.path_turn,
+                      road.signal_state, road.signal_switch_s, road.blinkers, road.leader_gap, road.leader_speed,
+                      road.stop_ahead_m, idx.astype(np.int64), _GROUP_STARTS, FEATURES, _N_CODES, TICK_SECONDS)
     last = obs[:, -1]  # (A, 2)
     disp = np.diff(obs[:, -OBS:], axis=1)  # (A, 7, 2)
     speeds = np.hypot(disp[..., 0], disp[..., 1]) / TICK_SECONDS  # (A, 7) m/s
     valid = np.arange(C)[None, :] < road.path_count[:, None]  # (A, C)
-    idx = np.minimum((np.asarray(_HEADING_AT_M) / PATH_SPACING_M).astype(int), road.paths.shape[2] - 2)
     cols = np.concatenate([[0, 1], idx, idx + 1])
     pts = np.nan_to_num(road.paths[:, :, cols].astype(np.float64) - last[:, None, None, :])  # (A, C, 2 + 2H, 2) from the agent
     start, t0 = pts[:, :, 0], pts[:, :, 1] - pts[:, :, 0]  # (A, C, 2)
@@ -315,10 +327,13 @@ class RoadModes:
         return (self.prob[:, :, None, None] * self.paths).sum(1)
 
 
-def predict_modes(head: RoadHead, obs: np.ndarray, class_id: np.ndarray, road: RoadContext) -> RoadModes:
+def predict_modes(head: RoadHead, obs: np.ndarray, class_id: np.ndarray, road: RoadContext,
+                  compiled: bool = True) -> RoadModes:
     """The road head on live arrays (no grad); agents without a lane get zero probabilities and
     NaN mode paths. Paths are built relative to each agent's position (float32 stays exact far
-    from the network's origin) and shifted back."""
+    from the network's origin) and shifted back. ``compiled``: the continuations' paths in one
+    compiled pass (:func:`sfem_sumo.nets.kernels.road_mode_paths`); else :func:`head_paths`, the
+    training's torch code (the reference; equal to float32 rounding, ``tests/test_road_head.py``)."""
     obs = np.asarray(obs, np.float64)
     A, M, T = obs.shape[0], head.cfg.modes, head.cfg.pred_len
     on = np.flatnonzero(road.path_count > 0)
@@ -326,14 +341,26 @@ def predict_modes(head: RoadHead, obs: np.ndarray, class_id: np.ndarray, road: R
     prob = np.zeros((A, M))
     if len(on):
         sub = road.take(on)
-        feats, valid, lateral = road_features(obs[on], np.asarray(class_id)[on], sub)
+        feats, valid, lateral = road_features(obs[on], np.asarray(class_id)[on], sub, compiled=compiled)
         origin = obs[on, -1]  # (n, 2)
+        rel_obs = (obs[on] - origin[:, None, :]).astype(np.float32)  # (n, 8, 2)
         rel_paths = sub.paths - origin[:, None, None, :].astype(np.float32)  # (n, C, P, 2), NaN for absent ones
         with torch.no_grad():
-            pts, logit = head_paths(head, torch.from_numpy((obs[on] - origin[:, None, :]).astype(np.float32)), torch.from_numpy(rel_paths),
-                                    torch.from_numpy(lateral.astype(np.float32)), torch.from_numpy(feats), torch.from_numpy(valid))
+            if compiled:
+                from sfem_sumo.nets.kernels import road_mode_paths
+
+                dv, dlat, logit = head(torch.from_numpy(feats), torch.from_numpy(valid))
+                pts = road_mode_paths(rel_obs[:, -1], rel_obs[:, -2], np.ascontiguousarray(rel_paths, np.float32),
+                                      lateral.astype(np.float32), dv.numpy(), dlat.numpy(), PATH_SPACING_M, TICK_SECONDS)
+                if head.cfg.stay_mode:
+                    stay = np.broadcast_to(rel_obs[:, -1][:, None, None, :], (len(on), 1, T, 2))
+                    pts = np.concatenate([pts, stay], axis=1)  # (n, M, T, 2)
+            else:
+                pts, logit = head_paths(head, torch.from_numpy(rel_obs), torch.from_numpy(rel_paths),
+                                        torch.from_numpy(lateral.astype(np.float32)), torch.from_numpy(feats), torch.from_numpy(valid))
+                pts = pts.numpy()
             prob[on] = torch.softmax(logit, dim=1).numpy()  # (n, M)
-        pts = pts.numpy().astype(np.float64) + origin[:, None, None, :]  # (n, M, T, 2)
+        pts = pts.astype(np.float64) + origin[:, None, None, :]  # (n, M, T, 2)
         pts[:, :MAX_CONTINUATIONS][~valid] = np.nan
         paths_out[on] = pts
     return RoadModes(paths=paths_out, prob=prob, on_road=road.path_count > 0)
