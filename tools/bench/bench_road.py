@@ -9,7 +9,9 @@ same tick's agents, with one torch thread:
 - ``context``: :meth:`RoadNetwork.context` (paths ahead, signals, leaders, crossings);
 - ``model``: the checkpoint's prediction without road context (graph network and sampling);
 - ``model+road``: the same with the road head's modes (when the checkpoint has a head);
-- ``lane_cv``: the lane-following CV baseline.
+- ``lane_cv``: the lane-following CV baseline;
+- ``head`` and ``head_ref``: the road head's modes alone, its compiled passes and the numpy/torch
+  reference (:func:`sfem_sumo.nets.road_head.predict_modes`).
 
 Times are this thread's CPU time (``time.thread_time``), so other jobs on a shared machine do not
 inflate them (cache sharing still may); wall time on an idle core is close to them.
@@ -68,6 +70,12 @@ def main() -> None:
             "model+road": lambda: predictor.predict(hist.xy, hist.class_id, road=road),
             "lane_cv": lambda: lane_following_cv(hist.xy[:, -8:], road, 12),
         }
+        if predictor.road_head is not None:  # the head alone: its compiled passes against the numpy/torch reference
+            from sfem_sumo.nets.road_head import predict_modes
+
+            obs = hist.xy[:, -8:]
+            parts["head"] = lambda: predict_modes(predictor.road_head, obs, hist.class_id, road, compiled=True)
+            parts["head_ref"] = lambda: predict_modes(predictor.road_head, obs, hist.class_id, road, compiled=False)
         times = {k: [] for k in parts}
         for _ in range(args.repeats):
             for name, fn in parts.items():
