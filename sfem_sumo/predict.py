@@ -452,7 +452,7 @@ class Predictor:
         probabilities) with the graph network's spread around it."""
         from sfem_sumo.nets.road_head import mode_of_samples, predict_modes
 
-        modes = predict_modes(self.road_head, obs, class_id, road, compiled=self.compiled)
+        modes = predict_modes(self.road_head, obs, class_id, road, compiled=self.compiled, prior=pred.mean)
         on = modes.on_road  # (A,)
         mean = np.where(on[:, None, None], modes.mean(), pred.mean)
         mixture = np.where(on[:, None, None], modes.mixture_mean(), pred.mean)

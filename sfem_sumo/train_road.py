@@ -37,6 +37,8 @@ class RoadTrainConfig:
     layers: int = 2
     #: a mode for staying put besides the continuations (:class:`RoadHeadConfig`)
     stay_mode: bool = True
+    #: a mode that is the base checkpoint's own mean path (:class:`RoadHeadConfig`)
+    prior_mode: bool = False
     #: continuations the head may take (1: a single path, the ablation of several modes)
     continuations: int = 3
     #: input groups left out (names of :data:`sfem_sumo.nets.road_head.ABLATIONS`)
@@ -57,16 +59,34 @@ class RoadSet:
     paths: torch.Tensor  # (n, C, P, 2), zero where invalid
     truth: torch.Tensor  # (n, T, 2)
     class_id: torch.Tensor  # (n,)
+    prior: torch.Tensor | None = None  # (n, T, 2) the base model's mean path (a head with a prior mode)
 
     def __len__(self) -> int:
         return int(self.obs.shape[0])
 
     def batch(self, idx: torch.Tensor) -> RoadSet:
-        return RoadSet(*(getattr(self, f)[idx] for f in self.__dataclass_fields__))
+        return RoadSet(*(None if getattr(self, f) is None else getattr(self, f)[idx] for f in self.__dataclass_fields__))
 
 
-def road_set(paths: list[str | Path], max_windows: int = 0, seed: int = 0, chunk: int = 20000) -> RoadSet:
-    """The windows of ``paths`` whose agent has a lane ahead, with their features."""
+def prior_paths(model, obs: np.ndarray, class_id: np.ndarray) -> np.ndarray:
+    """SFEM-GCN's mean path of each window's agent from its past alone, (n, T, 2) float32 in the
+    frame of ``obs`` (n, 8, 2): the velocity residual's base (kinematic plus learned prior), which
+    is the model's mean when ``graph_mean`` is off; the graph network is not run."""
+    from sfem_sumo.nets.layers import residual_base
+
+    cfg = model.cfg
+    pos = torch.from_numpy(np.asarray(obs, np.float32)) / cfg.coord_scale  # (n, 8, 2) model units
+    vel = torch.cat([torch.zeros_like(pos[:, :1]), pos[:, 1:] - pos[:, :-1]], dim=1)  # (n, 8, 2)
+    with torch.no_grad():
+        base = residual_base(vel, torch.from_numpy(np.asarray(class_id, np.int64)), cfg, model.prior_net)
+        steps = base.expand(-1, cfg.pred_len, -1)  # (n, T, 2)
+        path = pos[:, -1:] + torch.cumsum(steps, dim=1)
+    return (path * cfg.coord_scale).numpy()
+
+
+def road_set(paths: list[str | Path], max_windows: int = 0, seed: int = 0, chunk: int = 20000, model=None) -> RoadSet:
+    """The windows of ``paths`` whose agent has a lane ahead, with their features; ``model``
+    (an SFEM-GCN) adds its mean paths (:func:`prior_paths`, for a head with a prior mode)."""
     parts = []
     for p in paths:
         w = load_windows(p)
@@ -77,19 +97,23 @@ def road_set(paths: list[str | Path], max_windows: int = 0, seed: int = 0, chunk
             rows = on[a : a + chunk]
             road = road_of(w, rows)
             feats, valid, lateral = road_features(w["obs"][rows], w["class_id"][rows].astype(np.int64), road)
+            truth = w["truth"][rows]
+            prior = None if model is None else prior_paths(model, w["obs"][rows], w["class_id"][rows])[:, : truth.shape[1]]
             parts.append(RoadSet(
                 feats=torch.from_numpy(feats), valid=torch.from_numpy(valid), lateral=torch.from_numpy(lateral.astype(np.float32)),
                 obs=torch.from_numpy(w["obs"][rows]), paths=torch.from_numpy(np.where(valid[..., None, None], road.paths, 0.0).astype(np.float32)),
-                truth=torch.from_numpy(w["truth"][rows]), class_id=torch.from_numpy(w["class_id"][rows].astype(np.int64)),
+                truth=torch.from_numpy(truth), class_id=torch.from_numpy(w["class_id"][rows].astype(np.int64)),
+                prior=None if prior is None else torch.from_numpy(prior),
             ))
     if not parts:
         raise ValueError("no window with a lane ahead")
-    return RoadSet(*(torch.cat([getattr(p, f) for p in parts]) for f in RoadSet.__dataclass_fields__))
+    return RoadSet(*(None if getattr(parts[0], f) is None else torch.cat([getattr(p, f) for p in parts])
+                     for f in RoadSet.__dataclass_fields__))
 
 
 def _errors(head: RoadHead, s: RoadSet) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     """(n, M) ADE and FDE of each mode (inf where absent) and the (n, M) masked logits."""
-    pts, logit = head_paths(head, s.obs, s.paths, s.lateral, s.feats, s.valid)  # (n, M, T, 2), (n, M)
+    pts, logit = head_paths(head, s.obs, s.paths, s.lateral, s.feats, s.valid, s.prior)  # (n, M, T, 2), (n, M)
     err = torch.sqrt(((pts - s.truth[:, None]) ** 2).sum(-1) + 1e-12)  # (n, M, T)
     present = torch.isfinite(logit)  # (n, M)
     inf = torch.full_like(err[..., 0], math.inf)
@@ -153,7 +177,8 @@ def fit(train: RoadSet, val: RoadSet, cfg: RoadTrainConfig, log_path: Path | Non
     """Fit a head; returns the best head on val and its record (epoch, val metrics, init metrics)."""
     torch.manual_seed(cfg.seed)
     head = RoadHead(RoadHeadConfig(hidden=cfg.hidden, layers=cfg.layers, pred_len=int(train.truth.shape[1]),
-                                   stay_mode=cfg.stay_mode, continuations=cfg.continuations, ablate=cfg.ablate))
+                                   stay_mode=cfg.stay_mode, prior_mode=cfg.prior_mode, continuations=cfg.continuations,
+                                   ablate=cfg.ablate))
     opt = torch.optim.Adam(head.parameters(), lr=cfg.lr)
     sched = torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=max(cfg.epochs, 1))
     init = evaluate(head, val)

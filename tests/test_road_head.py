@@ -81,7 +81,8 @@ def test_compiled_features_equal_the_numpy_reference():
 
 
 @pytest.mark.parametrize("cfg", [RoadHeadConfig(stay_mode=True), RoadHeadConfig(), RoadHeadConfig(stay_mode=True, continuations=1),
-                                 RoadHeadConfig(features=FEATURES_V1)])
+                                 RoadHeadConfig(features=FEATURES_V1), RoadHeadConfig(prior_mode=True),
+                                 RoadHeadConfig(stay_mode=True, prior_mode=True)])
 def test_compiled_modes_equal_the_torch_reference(cfg):
     obs, class_id, road = _varied_road()
     torch.manual_seed(0)
@@ -89,8 +90,9 @@ def test_compiled_modes_equal_the_torch_reference(cfg):
     with torch.no_grad():  # a head that is not the identity: random output weights
         head.out.weight.normal_(0, 0.3)
         head.out.bias.normal_(0, 0.3)
-    ref = predict_modes(head, obs, class_id, road, compiled=False)
-    out = predict_modes(head, obs, class_id, road, compiled=True)
+    prior = obs[:, -1:] + np.random.default_rng(2).normal(0, 1, (len(obs), 12, 2)).cumsum(1)  # (A, T, 2) any paths
+    ref = predict_modes(head, obs, class_id, road, compiled=False, prior=prior)
+    out = predict_modes(head, obs, class_id, road, compiled=True, prior=prior)
     np.testing.assert_array_equal(np.isnan(out.paths), np.isnan(ref.paths))
     np.testing.assert_allclose(out.paths, ref.paths, rtol=0, atol=1e-4)  # metres, float32 arc lengths
     np.testing.assert_allclose(out.prob, ref.prob, rtol=0, atol=1e-6)
@@ -114,6 +116,34 @@ def test_a_stay_mode_head_starts_as_lane_cv_and_its_stay_path_is_the_last_positi
     assert (modes.best == 0).all()
     np.testing.assert_allclose(modes.mean(), lane_following_cv(obs, road, 12), atol=1e-6)
     np.testing.assert_allclose(modes.paths[:, 3], np.broadcast_to(obs[:, -1:], (3, 12, 2)), atol=1e-5)
+
+
+def test_a_prior_mode_head_starts_as_lane_cv_and_its_prior_path_is_the_one_given():
+    obs, road = _road()
+    head = RoadHead(RoadHeadConfig(stay_mode=True, prior_mode=True))
+    prior = obs[:, -1:] + np.arange(1, 13)[None, :, None] * np.array([0.3, 0.1])  # (3, 12, 2)
+    modes = predict_modes(head, obs, np.full(3, 2), road, prior=prior)
+    assert modes.paths.shape == (3, MAX_CONTINUATIONS + 2, 12, 2) and (modes.prob[:, 3:] < 0.02).all()
+    assert (modes.best == 0).all()
+    np.testing.assert_allclose(modes.paths[:, 4], prior, atol=1e-5)
+    np.testing.assert_allclose(modes.paths[:, 3], np.broadcast_to(obs[:, -1:], (3, 12, 2)), atol=1e-5)
+    with pytest.raises(ValueError, match="prior mode"):
+        predict_modes(head, obs, np.full(3, 2), road)
+
+
+def test_prior_paths_are_the_checkpoints_mean():
+    """train-road's prior paths (the base's learned prior, no graph) are what the live predictor
+    reports as SFEM-GCN's mean (agents far apart, so no graph joins them either way)."""
+    from sfem_sumo.checkpoint import load_checkpoint
+    from sfem_sumo.predict import Predictor
+    from sfem_sumo.train_road import prior_paths
+
+    obs, _, _ = _varied_road(40)
+    obs = obs + np.arange(40)[:, None, None] * np.array([5000.0, 0.0])
+    class_id = np.arange(40) % 4
+    live = Predictor.from_checkpoint("model/sfem_gcn_sumo.pt", samples=4).predict(obs, class_id)
+    ours = prior_paths(load_checkpoint("model/sfem_gcn_sumo.pt").model, obs - obs[:, -1:], class_id) + obs[:, -1:]
+    np.testing.assert_allclose(ours, live.mean, atol=1e-4)
 
 
 def test_a_head_of_the_first_feature_set_reads_only_its_columns():
@@ -225,12 +255,38 @@ def test_fitting_learns_when_to_stay():
     assert evaluate(head, s)["ADE"] < 0.2 * evaluate(RoadHead(), s)["ADE"]
 
 
-@pytest.mark.parametrize("stay_mode", [False, True])
-def test_checkpoint_round_trip_and_predictor_uses_the_head(tmp_path, stay_mode):
+@pytest.mark.train
+def test_fitting_learns_when_to_take_the_prior():
+    """Agents blinking right leave the lane along a path the prior gives (here a drift to the
+    right), the others follow the lane: the prior mode becomes the blinkers' most likely mode."""
+    from sfem_sumo.train_road import RoadSet, RoadTrainConfig, evaluate, fit
+
+    n = 200
+    obs, road = _road(n, seed=3)
+    right = np.arange(n) % 2 == 0
+    road.blinkers[:] = np.where(right, 1, 0)
+    lane_cv = predict_modes(RoadHead(), obs, np.full(n, 2), road).paths[:, 0]
+    prior = lane_cv + np.arange(1, 13)[None, :, None] * np.array([0.0, -0.4])  # (n, 12, 2) drifting right
+    truth = np.where(right[:, None, None], prior, lane_cv)
+    feats, valid, lateral = road_features(obs, np.full(n, 2), road)
+    s = RoadSet(torch.from_numpy(feats), torch.from_numpy(valid), torch.from_numpy(lateral.astype(np.float32)),
+                torch.from_numpy(obs.astype(np.float32)),
+                torch.from_numpy(np.where(valid[..., None, None], road.paths, 0.0).astype(np.float32)),
+                torch.from_numpy(truth.astype(np.float32)), torch.full((n,), 2), torch.from_numpy(prior.astype(np.float32)))
+    head, _ = fit(s, s, RoadTrainConfig(epochs=15, batch=50, lr=3e-3, hidden=64, stay_mode=False, prior_mode=True),
+                  say=lambda _: None)
+    modes = predict_modes(head, obs, np.full(n, 2), road, prior=prior)
+    assert (modes.best[right] == MAX_CONTINUATIONS).mean() > 0.9
+    assert (modes.best[~right] == 0).mean() > 0.9
+    assert evaluate(head, s)["ADE"] < 0.2 * evaluate(RoadHead(), s)["ADE"]
+
+
+@pytest.mark.parametrize("stay_mode,prior_mode", [(False, False), (True, False), (False, True)])
+def test_checkpoint_round_trip_and_predictor_uses_the_head(tmp_path, stay_mode, prior_mode):
     from sfem_sumo.checkpoint import load_checkpoint, with_road_head
     from sfem_sumo.predict import Predictor
 
-    head = RoadHead(RoadHeadConfig(hidden=16, layers=1, stay_mode=stay_mode))
+    head = RoadHead(RoadHeadConfig(hidden=16, layers=1, stay_mode=stay_mode, prior_mode=prior_mode))
     torch.nn.init.normal_(head.out.weight, std=0.05, generator=torch.Generator().manual_seed(0))
     out = tmp_path / "with_road.pt"
     with_road_head("model/sfem_gcn_sumo.pt", out, head, {"note": "test"})
@@ -243,7 +299,7 @@ def test_checkpoint_round_trip_and_predictor_uses_the_head(tmp_path, stay_mode):
     hist = np.concatenate([obs[:, :1]] * 4 + [obs], axis=1)[:, -p.history_ticks:]
     plain = Predictor.from_checkpoint(out, samples=10).predict(hist, np.full(3, 2))  # the same draws, no road
     with_road = p.predict(hist, np.full(3, 2), road=road)
-    modes = predict_modes(ckpt.road_head, hist[:, -8:], np.full(3, 2), road)
+    modes = predict_modes(ckpt.road_head, hist[:, -8:], np.full(3, 2), road, prior=plain.mean)
     np.testing.assert_allclose(with_road.mean, modes.mean(), atol=1e-9)
     np.testing.assert_allclose(with_road.mixture_mean, modes.mixture_mean(), atol=1e-9)
     assert plain.mixture_mean is None and with_road.samples.shape == plain.samples.shape

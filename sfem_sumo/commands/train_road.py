@@ -32,6 +32,8 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--hidden", type=validate.integer(1, 4096), default=64)
     p.add_argument("--stay-mode", action=argparse.BooleanOptionalAction, default=True,
                    help="a mode for staying put besides the lane continuations (default: on)")
+    p.add_argument("--prior-mode", action=argparse.BooleanOptionalAction, default=False,
+                   help="a mode that is the --checkpoint's own mean path, from the agent's past alone (default: off)")
     p.add_argument("--continuations", type=validate.integer(1, 3), default=3,
                    help="lane continuations the head may take, the straightest first (default 3; 1: one path, an ablation)")
     p.add_argument("--ablate", type=_ablations, default=(), metavar="GROUP[,GROUP]",
@@ -63,11 +65,21 @@ def run(args: argparse.Namespace) -> int:
             raise UserError(f"{f}: not found")
     cfg = RoadTrainConfig(epochs=args.epochs, batch=args.batch, lr=args.lr, cls_weight=args.cls_weight,
                           expected_weight=args.expected_weight,
-                          hidden=args.hidden, stay_mode=args.stay_mode, continuations=args.continuations,
+                          hidden=args.hidden, stay_mode=args.stay_mode, prior_mode=args.prior_mode,
+                          continuations=args.continuations,
                           ablate=args.ablate, seed=args.seed, max_windows=args.max_windows)
+    model = None
+    if cfg.prior_mode:
+        from sfem_sumo.checkpoint import load_checkpoint
+        from sfem_sumo.nets.sfem_gcn import SFEMGCN
+
+        model = load_checkpoint(args.checkpoint).model
+        if not isinstance(model, SFEMGCN) or model.cfg.prior_net_hidden is None or model.cfg.graph_mean:
+            raise UserError(f"{args.checkpoint}: --prior-mode needs a checkpoint whose mean is its learned prior "
+                            "(prior_net_hidden set, graph_mean false)")
     try:
-        train = road_set(args.train, cfg.max_windows, cfg.seed)
-        val = road_set(args.val)
+        train = road_set(args.train, cfg.max_windows, cfg.seed, model=model)
+        val = road_set(args.val, model=model)
     except (KeyError, ValueError) as exc:
         raise UserError(f"road windows: {exc}") from None
     print(f"{len(train)} training and {len(val)} validation windows on lanes")

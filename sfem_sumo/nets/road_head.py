@@ -22,7 +22,11 @@ What it computes, per agent on a lane (``path_count > 0``) and per continuation 
 4. with ``stay_mode``, one more mode: the agent stays at its last position (logit: the largest
    stay output over the continuations). A vehicle waiting at a stop or a red light either stays
    or leaves; one regressed path per continuation would be the average of the two, a slow creep
-   that is wrong both ways.
+   that is wrong both ways;
+5. with ``prior_mode``, one more mode: SFEM-GCN's own mean path (the learned prior's, from the
+   agent's past alone; its logit likewise the largest of an extra output). Where the lane does
+   not explain the motion (a queue creeping, a vehicle leaving its lane) the head can fall back
+   on the model it extends.
 
 The **mean path** of an agent is its most likely mode's; the mixture mean (probability-weighted)
 is kept too. Samples are drawn from the mixture: each of the K samples takes a mode (stratified
@@ -89,6 +93,8 @@ class RoadHeadConfig:
     #: largest over the continuations of an extra output), so a standing vehicle's mean path is
     #: not a hedge between waiting and leaving
     stay_mode: bool = False
+    #: one more mode after those: SFEM-GCN's own mean path (given to the head, not computed by it)
+    prior_mode: bool = False
     #: continuations the head may take (the straightest first; 1: a single-path head, an ablation)
     continuations: int = MAX_CONTINUATIONS
     #: inputs left out (zeroed), names of :data:`ABLATIONS` (ablations)
@@ -101,9 +107,14 @@ class RoadHeadConfig:
             raise ValueError(f"road head config: unknown ablation {unknown} or continuations {self.continuations}")
 
     @property
+    def extra_modes(self) -> int:
+        """Modes besides the continuations: the stay mode, then the prior's, where present."""
+        return int(self.stay_mode) + int(self.prior_mode)
+
+    @property
     def modes(self) -> int:
-        """Modes per agent: the continuations, and the stay mode when there is one."""
-        return MAX_CONTINUATIONS + int(self.stay_mode)
+        """Modes per agent: the continuations, then the stay and prior modes when present."""
+        return MAX_CONTINUATIONS + self.extra_modes
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -225,19 +236,19 @@ class RoadHead(nn.Module):
             layers += [nn.Linear(width, cfg.hidden), nn.ReLU()]
             width = cfg.hidden
         self.body = nn.Sequential(*layers)
-        self.out = nn.Linear(width, 2 * cfg.pred_len + 1 + int(cfg.stay_mode))
+        self.out = nn.Linear(width, 2 * cfg.pred_len + 1 + cfg.extra_modes)
         nn.init.zeros_(self.out.weight)
         nn.init.zeros_(self.out.bias)
         self._ablated = feature_columns(tuple(g for a in cfg.ablate for g in ABLATIONS[a]))
-        if cfg.stay_mode:  # an untrained head is still the lane-following CV (the stay mode unlikely)
+        if cfg.extra_modes:  # an untrained head is still the lane-following CV (the extra modes unlikely)
             nn.init.constant_(self.out.bias[2 * cfg.pred_len + 1 :], -4.0)
 
     def forward(self, feats: torch.Tensor, valid: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         """(A, C, F) -> speed changes (A, C, T) m/s, lateral changes (A, C, T) m, logits (A, M).
 
         M is :attr:`RoadHeadConfig.modes`: the C continuations' logits (``-inf`` where ``valid``,
-        (A, C) bool, says a continuation is absent), then the stay mode's, the largest of its
-        output over the present continuations."""
+        (A, C) bool, says a continuation is absent), then the stay and prior modes', each the
+        largest of its output over the present continuations."""
         feats = feats[..., : self.cfg.features]
         if self.cfg.ablate:
             feats = feats.clone()
@@ -251,22 +262,36 @@ class RoadHead(nn.Module):
         logit = y[..., 2 * T]
         if valid is not None:
             logit = logit.masked_fill(~valid, float("-inf"))
-        if self.cfg.stay_mode:
-            stay = y[..., 2 * T + 1] if valid is None else y[..., 2 * T + 1].masked_fill(~valid, float("-inf"))
-            logit = torch.cat([logit, stay.max(1, keepdim=True).values], dim=1)
+        extras = []
+        for j in range(self.cfg.extra_modes):
+            out = y[..., 2 * T + 1 + j] if valid is None else y[..., 2 * T + 1 + j].masked_fill(~valid, float("-inf"))
+            extras.append(out.max(1, keepdim=True).values)  # (A, 1)
+        if extras:
+            logit = torch.cat([logit, *extras], dim=1)
         return y[..., :T] * 2.0, y[..., T : 2 * T], logit
 
 
 def head_paths(head: RoadHead, obs: torch.Tensor, paths: torch.Tensor, lateral: torch.Tensor,
-               feats: torch.Tensor, valid: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+               feats: torch.Tensor, valid: torch.Tensor, prior: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor]:
     """Every mode's positions (A, M, T, 2) and masked logits (A, M) (:meth:`RoadHead.forward`):
-    the continuations' :func:`mode_paths`, then the stay mode's (the last observed position)."""
+    the continuations' :func:`mode_paths`, then the stay mode's (the last observed position) and
+    the prior mode's (``prior``, (A, T, 2): SFEM-GCN's mean path in the frame of ``obs``)."""
     dv, dlat, logit = head(feats, valid)
     pts = mode_paths(obs, paths, lateral, dv, dlat)  # (A, C, T, 2)
-    if head.cfg.stay_mode:
-        stay = obs[:, -1][:, None, None, :].expand(-1, 1, pts.shape[2], -1)  # (A, 1, T, 2)
-        pts = torch.cat([pts, stay], dim=1)
-    return pts, logit
+    return torch.cat([pts, *_extra_paths(head.cfg, obs[:, -1], prior, pts.shape[2])], dim=1), logit
+
+
+def _extra_paths(cfg: RoadHeadConfig, last, prior, steps: int) -> list:
+    """The stay and prior modes' paths, (A, 1, T, 2) each (torch tensors or numpy arrays)."""
+    out = []
+    if cfg.stay_mode:
+        out.append(last[:, None, None, :].expand(-1, 1, steps, -1) if isinstance(last, torch.Tensor)
+                   else np.broadcast_to(last[:, None, None, :], (len(last), 1, steps, 2)))
+    if cfg.prior_mode:
+        if prior is None:
+            raise ValueError("this road head has a prior mode: pass SFEM-GCN's mean paths (prior)")
+        out.append(prior[:, None])
+    return out
 
 
 def mode_paths(obs: torch.Tensor, paths: torch.Tensor, lateral: torch.Tensor, dv: torch.Tensor,
@@ -305,8 +330,8 @@ class RoadModes:
     """The road head's modes for A agents (metres, the frame of the inputs).
 
     Attributes:
-        paths: (A, M, T, 2) each mode's positions (the C continuations, then the stay mode when
-        the head has one); prob: (A, M) mode probabilities (0 for absent continuations);
+        paths: (A, M, T, 2) each mode's positions (the C continuations, then the stay and prior
+        modes when the head has them); prob: (A, M) mode probabilities (0 for absent continuations);
         on_road: (A,) agents the head predicts (a lane ahead known)."""
 
     paths: np.ndarray
@@ -328,12 +353,13 @@ class RoadModes:
 
 
 def predict_modes(head: RoadHead, obs: np.ndarray, class_id: np.ndarray, road: RoadContext,
-                  compiled: bool = True) -> RoadModes:
+                  compiled: bool = True, prior: np.ndarray | None = None) -> RoadModes:
     """The road head on live arrays (no grad); agents without a lane get zero probabilities and
     NaN mode paths. Paths are built relative to each agent's position (float32 stays exact far
     from the network's origin) and shifted back. ``compiled``: the continuations' paths in one
     compiled pass (:func:`sfem_sumo.nets.kernels.road_mode_paths`); else :func:`head_paths`, the
-    training's torch code (the reference; equal to float32 rounding, ``tests/test_road_head.py``)."""
+    training's torch code (the reference; equal to float32 rounding, ``tests/test_road_head.py``).
+    ``prior``: (A, T, 2) SFEM-GCN's mean paths, the prior mode's (needed when the head has one)."""
     obs = np.asarray(obs, np.float64)
     A, M, T = obs.shape[0], head.cfg.modes, head.cfg.pred_len
     on = np.flatnonzero(road.path_count > 0)
@@ -345,6 +371,7 @@ def predict_modes(head: RoadHead, obs: np.ndarray, class_id: np.ndarray, road: R
         origin = obs[on, -1]  # (n, 2)
         rel_obs = (obs[on] - origin[:, None, :]).astype(np.float32)  # (n, 8, 2)
         rel_paths = sub.paths - origin[:, None, None, :].astype(np.float32)  # (n, C, P, 2), NaN for absent ones
+        rel_prior = None if prior is None else (np.asarray(prior)[on, :T] - origin[:, None, :]).astype(np.float32)  # (n, T, 2)
         with torch.no_grad():
             if compiled:
                 from sfem_sumo.nets.kernels import road_mode_paths
@@ -352,12 +379,11 @@ def predict_modes(head: RoadHead, obs: np.ndarray, class_id: np.ndarray, road: R
                 dv, dlat, logit = head(torch.from_numpy(feats), torch.from_numpy(valid))
                 pts = road_mode_paths(rel_obs[:, -1], rel_obs[:, -2], np.ascontiguousarray(rel_paths, np.float32),
                                       lateral.astype(np.float32), dv.numpy(), dlat.numpy(), PATH_SPACING_M, TICK_SECONDS)
-                if head.cfg.stay_mode:
-                    stay = np.broadcast_to(rel_obs[:, -1][:, None, None, :], (len(on), 1, T, 2))
-                    pts = np.concatenate([pts, stay], axis=1)  # (n, M, T, 2)
+                pts = np.concatenate([pts, *_extra_paths(head.cfg, rel_obs[:, -1], rel_prior, T)], axis=1)  # (n, M, T, 2)
             else:
                 pts, logit = head_paths(head, torch.from_numpy(rel_obs), torch.from_numpy(rel_paths),
-                                        torch.from_numpy(lateral.astype(np.float32)), torch.from_numpy(feats), torch.from_numpy(valid))
+                                        torch.from_numpy(lateral.astype(np.float32)), torch.from_numpy(feats), torch.from_numpy(valid),
+                                        None if rel_prior is None else torch.from_numpy(rel_prior))
                 pts = pts.numpy()
             prob[on] = torch.softmax(logit, dim=1).numpy()  # (n, M)
         pts = pts.astype(np.float64) + origin[:, None, None, :]  # (n, M, T, 2)
