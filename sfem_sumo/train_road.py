@@ -32,11 +32,11 @@ class RoadTrainConfig:
     cls_weight: float = 0.5
     #: weight of the expected ADE under the mode probabilities (sum_c p_c ADE_c): pulls the
     #: probable modes, and so the reported most likely one, towards what agents do
-    expected_weight: float = 0.0
+    expected_weight: float = 1.0
     hidden: int = 64
     layers: int = 2
     #: a mode for staying put besides the continuations (:class:`RoadHeadConfig`)
-    stay_mode: bool = True
+    stay_mode: bool = False
     #: a mode that is the base checkpoint's own mean path (:class:`RoadHeadConfig`)
     prior_mode: bool = False
     #: continuations the head may take (1: a single path, the ablation of several modes)

@@ -10,6 +10,7 @@ import re
 from conftest import REPO
 
 from sfem_sumo.tables import cross_domain
+from sfem_sumo.tables import road as road_tables
 from sfem_sumo.tables.paper import PAPER_MAIN
 
 DATA = REPO / "docs" / "data"
@@ -106,3 +107,13 @@ def test_readme_sumo_closed_loop_numbers_are_the_sweep_json():
     car, bus = cells[("Car", "standing")], cells[("Bus", "standing")]
     assert (f"standing cars ({car['model']:.2f} vs {car['cv']:.2f} m) and buses ({bus['model']:.2f} vs "
             f"{bus['cv']:.2f}) stay behind CV") in readme
+
+
+def test_road_doc_tables_are_the_sweep_json_rendered():
+    """docs/road.md's two closed-loop tables are `sfem-sumo tables road --json
+    docs/data/closed_loop_road.json`, line for line."""
+    doc = json.loads((DATA / "closed_loop_road.json").read_text())
+    text = (REPO / "docs" / "road.md").read_text(encoding="utf-8")
+    lines = road_tables.scenario_table(doc["road"], doc["before"]) + road_tables.cell_table(doc["road"], doc["before"])
+    missing = [line for line in lines if line not in text.splitlines()]
+    assert not missing, missing

@@ -96,6 +96,7 @@ def add_parser(sub) -> None:
 PASS_THROUGH = (
     ("closed-loop", "sfem_sumo.tables.closed_loop",
      "closed-loop runs of the bundled scenarios through sweep, as the tables of docs/closed_loop.md"),
+    ("road", "sfem_sumo.tables.road", "the road head's closed-loop tables (docs/road.md) from its sweep and the sweep before it"),
     ("sweep", "sfem_sumo.tables.sweep_table", "mean-prediction ADE/FDE against CV of sweep folders, as a Markdown table"),
     ("control-ab", "sfem_sumo.tables.control_ab", "control policies side by side over seeds: A/B rows per policy"),
     ("spread", "sfem_sumo.tables.spread", "best-of-K against average-over-K when the predicted spread is scaled"),

@@ -27,11 +27,11 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--lr", type=validate.positive, default=1e-3)
     p.add_argument("--batch", type=validate.positive_int, default=512)
     p.add_argument("--cls-weight", type=validate.number(lo=0.0, hi=1e6), default=0.5, help="weight of the best mode's cross-entropy (default 0.5)")
-    p.add_argument("--expected-weight", type=validate.number(lo=0.0, hi=1e6), default=0.0,
-                   help="weight of the expected ADE under the mode probabilities (default 0)")
+    p.add_argument("--expected-weight", type=validate.number(lo=0.0, hi=1e6), default=1.0,
+                   help="weight of the expected ADE under the mode probabilities (default 1, the shipped head's)")
     p.add_argument("--hidden", type=validate.integer(1, 4096), default=64)
-    p.add_argument("--stay-mode", action=argparse.BooleanOptionalAction, default=True,
-                   help="a mode for staying put besides the lane continuations (default: on)")
+    p.add_argument("--stay-mode", action=argparse.BooleanOptionalAction, default=False,
+                   help="a mode for staying put besides the lane continuations (default: off, as in the shipped head)")
     p.add_argument("--prior-mode", action=argparse.BooleanOptionalAction, default=False,
                    help="a mode that is the --checkpoint's own mean path, from the agent's past alone (default: off)")
     p.add_argument("--continuations", type=validate.integer(1, 3), default=3,
