@@ -103,17 +103,21 @@ def test_readme_sumo_closed_loop_numbers_are_the_sweep_json():
     assert (f"**{gain_ade:.0f} % ahead of CV on ADE and {gain_fde:.0f} % on FDE** ({m['ADE']:.2f} vs "
             f"{cv['ADE']:.2f} m over 4.8 s), {gain_lane:.0f} % ahead of lane-following CV") in readme
     assert f"best-of-20 mADE {made:.0f} % below the checkpoint without the road head" in readme
-    cells = {(c["class"], c["kind"]): c["ADE"] for c in next(g for g in road if g["scenario"] == "all scenarios")["breakdown"]["cells"]}
-    car, bus = cells[("Car", "standing")], cells[("Bus", "standing")]
-    assert (f"standing cars ({car['model']:.2f} vs {car['cv']:.2f} m) and buses ({bus['model']:.2f} vs "
-            f"{bus['cv']:.2f}) stay behind CV") in readme
-
+    behind = road_tables.behind_cv(doc["road"])
+    if behind:
+        listed = " and ".join(f"{c['class'].lower()} {c['kind']} ({c['ADE']['model']:.2f} vs {c['ADE']['cv']:.2f} m)"
+                              for c in behind)
+        assert f"{listed} stay behind CV" in readme
+    else:
+        assert "no class × motion-kind cell with 1,000 predictions or more is behind CV" in readme
 
 def test_road_doc_tables_are_the_sweep_json_rendered():
-    """docs/road.md's two closed-loop tables are `sfem-sumo tables road --json
-    docs/data/closed_loop_road.json`, line for line."""
+    """docs/road.md's two closed-loop tables, and the model card's scenario table, are `sfem-sumo
+    tables road --json docs/data/closed_loop_road.json`, line for line."""
     doc = json.loads((DATA / "closed_loop_road.json").read_text())
     text = (REPO / "docs" / "road.md").read_text(encoding="utf-8")
     lines = road_tables.scenario_table(doc["road"], doc["before"]) + road_tables.cell_table(doc["road"], doc["before"])
     missing = [line for line in lines if line not in text.splitlines()]
     assert not missing, missing
+    card = (REPO / "model" / "sfem_gcn_sumo.md").read_text(encoding="utf-8").splitlines()
+    assert all(line in card for line in road_tables.scenario_table(doc["road"], doc["before"]))
