@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The road head of model/sfem_gcn_sumo.pt (docs/road.md), from the repository root. The graph
 # network is the previous checkpoint's, unchanged; only the head is fitted. About 15 min of SUMO
-# (two processes) and 5 min of fitting (20 s an epoch) on a quiet 2-core machine.
+# (two processes) and 3 min of fitting (13-14 s an epoch, one thread) on a 2-core machine.
 set -euo pipefail
 S=artifacts/synth
 R=artifacts/road
