@@ -121,3 +121,14 @@ def test_road_doc_tables_are_the_sweep_json_rendered():
     assert not missing, missing
     card = (REPO / "model" / "sfem_gcn_sumo.md").read_text(encoding="utf-8").splitlines()
     assert all(line in card for line in road_tables.scenario_table(doc["road"], doc["before"]))
+
+
+def test_road_doc_conflict_table_is_its_json_rendered():
+    """docs/road.md's conflict-warning table is `sfem-sumo tables road --conflicts
+    docs/data/bologna_conflicts_road.json`, and what it says of vehicle-pedestrian recall holds."""
+    doc = json.loads((DATA / "bologna_conflicts_road.json").read_text())
+    text = (REPO / "docs" / "road.md").read_text(encoding="utf-8").splitlines()
+    lines = road_tables.conflict_table(doc)
+    assert all(line in text for line in lines), [line for line in lines if line not in text]
+    vp = [s["model_vs_cv_per_kind"]["vehicle-pedestrian"] for s in doc["seeds"].values()]
+    assert all(b["model_at_equal_false_alarms"]["recall"] >= b["reference_recall"] for b in vp)

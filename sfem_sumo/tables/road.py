@@ -12,7 +12,12 @@ CV and lane-following CV; FDE; the ADE before; best-of-K mADE/mFDE with the befo
 class and motion kind of the true future (cells with at least ``--min-count`` scored
 predictions), each cell's model against CV.
 
+``--conflicts FILE`` prints the conflict-warning table of docs/road.md instead (recall at CV's
+false-alarm count per SUMO seed and pair kind, from the runs' ``metrics.json`` ``conflicts``
+blocks as docs/data/bologna_conflicts_road.json keeps them).
+
 Usage: sfem-sumo tables road --json docs/data/closed_loop_road.json
+       sfem-sumo tables road --conflicts docs/data/bologna_conflicts_road.json
        sfem-sumo tables road --json docs/data/closed_loop_road.json --road artifacts/eval/road_sweep_v2 \\
            --write docs/data/closed_loop_road.json
 """
@@ -87,6 +92,26 @@ def cell_table(road: dict, before: dict, min_count: int = 1000) -> list[str]:
     return out
 
 
+def _recall_pair(block: dict) -> str:
+    cv, model = block["reference_recall"], block["model_at_equal_false_alarms"]["recall"]
+    return (f"{f'**{cv:.3f}**' if cv > model else f'{cv:.3f}'} / "
+            f"{f'**{model:.3f}**' if model > cv else f'{model:.3f}'}")
+
+
+def conflict_table(doc: dict) -> list[str]:
+    """Markdown lines: per SUMO seed of docs/data/bologna_conflicts_road.json, the true conflicts and
+    the recall of CV and SFEM-GCN at CV's false-alarm count, overall and per pair kind (the higher
+    in bold)."""
+    kinds = ("vehicle-pedestrian", "vehicle-cyclist", "vehicle-vehicle")
+    out = ["| seed | true conflicts (severe) | recall at CV's false alarms, CV / SFEM-GCN | " + " | ".join(kinds) + " |",
+           "|---|---|---|" + "---|" * len(kinds)]
+    for seed, s in doc["seeds"].items():
+        tc, per = s["true_conflicts"], s["model_vs_cv_per_kind"]
+        cells = [_recall_pair(per[k]) if k in per else "n/a" for k in kinds]
+        out.append(f"| {seed} | {tc['overall']} ({tc['severe']}) | {_recall_pair(s['model_vs_cv'])} | " + " | ".join(cells) + " |")
+    return out
+
+
 def behind_cv(road: dict, min_count: int = 1000) -> list[dict]:
     """The pooled cells with at least ``min_count`` predictions whose model ADE is above CV's."""
     cells = _by_scenario(road)[ALL]["breakdown"]["cells"]
@@ -108,7 +133,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--write", type=Path, metavar="FILE", help="store --road and --before as one --json file")
     ap.add_argument("--note", default="", help="what the stored file holds (with --write)")
     ap.add_argument("--min-count", type=int, default=1000, help="cells with fewer scored predictions are left out")
+    ap.add_argument("--conflicts", type=Path, metavar="FILE",
+                    help="print only the conflict-warning table of FILE (docs/data/bologna_conflicts_road.json)")
     args = ap.parse_args(argv)
+    if args.conflicts:
+        print("\n".join(conflict_table(json.loads(args.conflicts.read_text()))))
+        return 0
     doc = json.loads(args.json.read_text()) if args.json else {}
     if args.road:
         doc["road"] = _sweep(args.road)
