@@ -226,47 +226,44 @@ def _f(v: float) -> str:
     return f"{v:.2f}"
 
 
+def _document(root: str, body: list[str]) -> str:
+    """An XML file: the declaration, ``<root>``, the body's lines, ``</root>``."""
+    return "\n".join(['<?xml version="1.0" encoding="UTF-8"?>', f"<{root}>", *body, f"</{root}>"]) + "\n"
+
+
 def nodes_xml(s: Scenario) -> str:
-    lines = ['<?xml version="1.0" encoding="UTF-8"?>', "<nodes>"]
-    for nid, x, y, kind in s.nodes:
-        lines.append(f'    <node id="{nid}" x="{_f(x)}" y="{_f(y)}" type="{kind}"/>')
-    lines.append("</nodes>")
-    return "\n".join(lines) + "\n"
+    return _document("nodes", [f'    <node id="{nid}" x="{_f(x)}" y="{_f(y)}" type="{kind}"/>' for nid, x, y, kind in s.nodes])
 
 
 def edges_xml(s: Scenario) -> str:
-    lines = ['<?xml version="1.0" encoding="UTF-8"?>', "<edges>"]
+    body = []
     for eid, a, b, layout in s.edges:
         lanes = LAYOUTS[layout]
-        lines.append(
+        body.append(
             f'    <edge id="{eid}" from="{a}" to="{b}" numLanes="{len(lanes)}" '
             f'speed="{_f(SPEED[layout])}" priority="{2 if layout == "arterial" else 1}">'
         )
         for i, lane in enumerate(lanes):
             perm = " ".join(f'{k}="{v}"' for k, v in lane.items() if k != "width")
-            lines.append(f'        <lane index="{i}" {perm} width="{_f(lane["width"])}"/>')
-        lines.append("    </edge>")
-    for nodes, edges in s.roundabouts:
-        lines.append(f'    <roundabout nodes="{" ".join(nodes)}" edges="{" ".join(edges)}"/>')
-    lines.append("</edges>")
-    return "\n".join(lines) + "\n"
+            body.append(f'        <lane index="{i}" {perm} width="{_f(lane["width"])}"/>')
+        body.append("    </edge>")
+    body += [f'    <roundabout nodes="{" ".join(nodes)}" edges="{" ".join(edges)}"/>' for nodes, edges in s.roundabouts]
+    return _document("edges", body)
 
 
 def additional_xml(s: Scenario) -> str:
-    lines = ['<?xml version="1.0" encoding="UTF-8"?>', "<additional>"]
+    lines = []
     for sid, edge, s0, s1 in s.bus_stops:
         lane = f"{edge}_{BUS_LANE[s.layout_of(edge)]}"
         lines.append(
             f'    <busStop id="{sid}" lane="{lane}" startPos="{_f(s0)}" endPos="{_f(s1)}" '
             f'lines="{" ".join(line[0] for line in s.bus_lines)}"/>'
         )
-    lines.append("</additional>")
-    return "\n".join(lines) + "\n"
+    return _document("additional", lines)
 
 
 def routes_xml(s: Scenario) -> str:
-    out = ['<?xml version="1.0" encoding="UTF-8"?>', "<routes>"]
-    out += [
+    out = [
         '    <vType id="car" vClass="passenger"/>',
         '    <vType id="bus" vClass="bus"/>',
         '    <vType id="bike" vClass="bicycle"/>',
@@ -305,8 +302,7 @@ def routes_xml(s: Scenario) -> str:
             f'<walk from="{a}" busStop="{board}"/><ride busStop="{alight}" lines="{lines}"/>'
             f'<walk to="{b}"/></personFlow>'
         )
-    out.append("</routes>")
-    return "\n".join(out) + "\n"
+    return _document("routes", out)
 
 
 def sumocfg_xml(s: Scenario) -> str:
