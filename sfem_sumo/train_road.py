@@ -12,7 +12,7 @@ from __future__ import annotations
 import csv
 import math
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -33,16 +33,9 @@ class RoadTrainConfig:
     #: weight of the expected ADE under the mode probabilities (sum_c p_c ADE_c): pulls the
     #: probable modes, and so the reported most likely one, towards what agents do
     expected_weight: float = 1.0
-    hidden: int = 64
-    layers: int = 2
-    #: a mode for staying put besides the continuations (:class:`RoadHeadConfig`)
-    stay_mode: bool = False
-    #: a mode that is the base checkpoint's own mean path (:class:`RoadHeadConfig`)
-    prior_mode: bool = False
-    #: continuations the head may take (1: a single path, the ablation of several modes)
-    continuations: int = 3
-    #: input groups left out (names of :data:`sfem_sumo.nets.road_head.ABLATIONS`)
-    ablate: tuple[str, ...] = ()
+    #: the head fitted (its ``pred_len`` is taken from the windows): size, optional modes,
+    #: continuations, inputs left out (:class:`RoadHeadConfig`)
+    head: RoadHeadConfig = field(default_factory=RoadHeadConfig)
     seed: int = 0
     #: at most this many training windows (a random subset; 0: all)
     max_windows: int = 0
@@ -176,9 +169,7 @@ def breakdown(head: RoadHead, s: RoadSet, chunk: int = 8192) -> dict:
 def fit(train: RoadSet, val: RoadSet, cfg: RoadTrainConfig, log_path: Path | None = None, say=print) -> tuple[RoadHead, dict]:
     """Fit a head; returns the best head on val and its record (epoch, val metrics, init metrics)."""
     torch.manual_seed(cfg.seed)
-    head = RoadHead(RoadHeadConfig(hidden=cfg.hidden, layers=cfg.layers, pred_len=int(train.truth.shape[1]),
-                                   stay_mode=cfg.stay_mode, prior_mode=cfg.prior_mode, continuations=cfg.continuations,
-                                   ablate=cfg.ablate))
+    head = RoadHead(replace(cfg.head, pred_len=int(train.truth.shape[1])))
     opt = torch.optim.Adam(head.parameters(), lr=cfg.lr)
     sched = torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=max(cfg.epochs, 1))
     init = evaluate(head, val)

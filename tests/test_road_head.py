@@ -225,7 +225,7 @@ def test_fitting_reduces_the_error_on_a_learnable_case():
                 torch.from_numpy(np.where(valid[..., None, None], road.paths, 0.0).astype(np.float32)),
                 torch.from_numpy(truth.astype(np.float32)), torch.full((200,), 2))
     before = evaluate(RoadHead(), s)
-    head, record = fit(s, s, RoadTrainConfig(epochs=10, batch=50, lr=3e-3, hidden=64), say=lambda _: None)
+    head, record = fit(s, s, RoadTrainConfig(epochs=10, batch=50, lr=3e-3, head=RoadHeadConfig(hidden=64)), say=lambda _: None)
     after = evaluate(head, s)
     assert after["ADE"] < 0.5 * before["ADE"], (before, after)
     assert record["epoch"] >= 1 and record["init_val"]["ADE"] == pytest.approx(before["ADE"])
@@ -248,7 +248,7 @@ def test_fitting_learns_when_to_stay():
                 torch.from_numpy(obs.astype(np.float32)),
                 torch.from_numpy(np.where(valid[..., None, None], road.paths, 0.0).astype(np.float32)),
                 torch.from_numpy(truth.astype(np.float32)), torch.full((n,), 2))
-    head, _ = fit(s, s, RoadTrainConfig(epochs=15, batch=50, lr=3e-3, hidden=64, stay_mode=True), say=lambda _: None)
+    head, _ = fit(s, s, RoadTrainConfig(epochs=15, batch=50, lr=3e-3, head=RoadHeadConfig(hidden=64, stay_mode=True)), say=lambda _: None)
     modes = predict_modes(head, obs, np.full(n, 2), road)
     assert (modes.best[red] == MAX_CONTINUATIONS).mean() > 0.9
     assert (modes.best[~red] == 0).mean() > 0.9
@@ -273,7 +273,7 @@ def test_fitting_learns_when_to_take_the_prior():
                 torch.from_numpy(obs.astype(np.float32)),
                 torch.from_numpy(np.where(valid[..., None, None], road.paths, 0.0).astype(np.float32)),
                 torch.from_numpy(truth.astype(np.float32)), torch.full((n,), 2), torch.from_numpy(prior.astype(np.float32)))
-    head, _ = fit(s, s, RoadTrainConfig(epochs=15, batch=50, lr=3e-3, hidden=64, stay_mode=False, prior_mode=True),
+    head, _ = fit(s, s, RoadTrainConfig(epochs=15, batch=50, lr=3e-3, head=RoadHeadConfig(hidden=64, prior_mode=True)),
                   say=lambda _: None)
     modes = predict_modes(head, obs, np.full(n, 2), road, prior=prior)
     assert (modes.best[right] == MAX_CONTINUATIONS).mean() > 0.9

@@ -58,18 +58,18 @@ def run(args: argparse.Namespace) -> int:
 
     from sfem_sumo.checkpoint import with_road_head
     from sfem_sumo.errors import UserError
+    from sfem_sumo.nets.road_head import RoadHeadConfig
     from sfem_sumo.train_road import RoadTrainConfig, fit, road_set
 
     for f in [*args.train, *args.val, args.checkpoint]:
         if not f.is_file():
             raise UserError(f"{f}: not found")
+    head = RoadHeadConfig(hidden=args.hidden, stay_mode=args.stay_mode, prior_mode=args.prior_mode,
+                          continuations=args.continuations, ablate=args.ablate)
     cfg = RoadTrainConfig(epochs=args.epochs, batch=args.batch, lr=args.lr, cls_weight=args.cls_weight,
-                          expected_weight=args.expected_weight,
-                          hidden=args.hidden, stay_mode=args.stay_mode, prior_mode=args.prior_mode,
-                          continuations=args.continuations,
-                          ablate=args.ablate, seed=args.seed, max_windows=args.max_windows)
+                          expected_weight=args.expected_weight, head=head, seed=args.seed, max_windows=args.max_windows)
     model = None
-    if cfg.prior_mode:
+    if cfg.head.prior_mode:
         from sfem_sumo.checkpoint import load_checkpoint
         from sfem_sumo.nets.sfem_gcn import SFEMGCN
 
