@@ -7,6 +7,8 @@ from __future__ import annotations
 import json
 import re
 
+import pytest
+
 from conftest import REPO
 
 from sfem_sumo.tables import cross_domain
@@ -132,3 +134,21 @@ def test_road_doc_conflict_table_is_its_json_rendered():
     assert all(line in text for line in lines), [line for line in lines if line not in text]
     vp = [s["model_vs_cv_per_kind"]["vehicle-pedestrian"] for s in doc["seeds"].values()]
     assert all(b["model_at_equal_false_alarms"]["recall"] >= b["reference_recall"] for b in vp)
+
+
+def test_conflict_blocks_are_collected_per_seed_from_run_folders(tmp_path):
+    """`tables road --conflicts FILE --runs DIR...` keeps each completed run's conflict block under
+    its SUMO seed, in seed order, and refuses a run without conflict scoring."""
+    doc = json.loads((DATA / "bologna_conflicts_road.json").read_text())
+    runs = []
+    for seed in reversed(list(doc["seeds"])):  # given out of order
+        run = tmp_path / f"run{seed}"
+        run.mkdir()
+        (run / "config.json").write_text(json.dumps({"seed": int(seed)}))
+        (run / "metrics.json").write_text(json.dumps({"status": "completed", "conflicts": {**doc["seeds"][seed], "events": {}}}))
+        runs.append(run)
+    collected = road_tables.collect_conflicts(runs)
+    assert list(collected) == sorted(doc["seeds"], key=int) and collected == doc["seeds"]
+    (runs[0] / "metrics.json").write_text(json.dumps({"status": "completed", "conflicts": {}}))
+    with pytest.raises(SystemExit, match="conflict scoring"):
+        road_tables.collect_conflicts(runs)

@@ -14,10 +14,11 @@ predictions), each cell's model against CV.
 
 ``--conflicts FILE`` prints the conflict-warning table of docs/road.md instead (recall at CV's
 false-alarm count per SUMO seed and pair kind, from the runs' ``metrics.json`` ``conflicts``
-blocks as docs/data/bologna_conflicts_road.json keeps them).
+blocks as docs/data/bologna_conflicts_road.json keeps them; ``--runs RUN_DIR...`` stores them there
+first, from the run folders).
 
 Usage: sfem-sumo tables road --json docs/data/closed_loop_road.json
-       sfem-sumo tables road --conflicts docs/data/bologna_conflicts_road.json
+       sfem-sumo tables road --conflicts docs/data/bologna_conflicts_road.json [--runs RUN_DIR...]
        sfem-sumo tables road --json docs/data/closed_loop_road.json --road artifacts/eval/road_sweep_v2 \\
            --write docs/data/closed_loop_road.json
 """
@@ -112,6 +113,20 @@ def conflict_table(doc: dict) -> list[str]:
     return out
 
 
+def collect_conflicts(run_dirs: list[Path]) -> dict[str, dict]:
+    """Per SUMO seed (``config.json``'s ``seed``), the ``conflicts`` block's true conflicts and
+    recall at CV's false-alarm count of each completed run folder."""
+    seeds = {}
+    for run in run_dirs:
+        metrics = json.loads((run / "metrics.json").read_text())
+        if metrics.get("status") != "completed" or "model_vs_cv" not in metrics.get("conflicts", {}):
+            raise SystemExit(f"{run}: not a completed run with conflict scoring (metrics.json)")
+        block = metrics["conflicts"]
+        seed = json.loads((run / "config.json").read_text())["seed"]
+        seeds[str(seed)] = {k: block[k] for k in ("true_conflicts", "model_vs_cv", "model_vs_cv_per_kind")}
+    return dict(sorted(seeds.items(), key=lambda kv: int(kv[0])))
+
+
 def behind_cv(road: dict, min_count: int = 1000) -> list[dict]:
     """The pooled cells with at least ``min_count`` predictions whose model ADE is above CV's."""
     cells = _by_scenario(road)[ALL]["breakdown"]["cells"]
@@ -135,9 +150,17 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--min-count", type=int, default=1000, help="cells with fewer scored predictions are left out")
     ap.add_argument("--conflicts", type=Path, metavar="FILE",
                     help="print only the conflict-warning table of FILE (docs/data/bologna_conflicts_road.json)")
+    ap.add_argument("--runs", type=Path, nargs="+", metavar="RUN_DIR",
+                    help="with --conflicts: store these runs' conflict blocks in FILE first (one per SUMO seed)")
     args = ap.parse_args(argv)
     if args.conflicts:
-        print("\n".join(conflict_table(json.loads(args.conflicts.read_text()))))
+        doc = json.loads(args.conflicts.read_text()) if args.conflicts.is_file() else {}
+        if args.runs:
+            from sfem_sumo.io import write_json
+
+            doc["seeds"] = collect_conflicts(args.runs)
+            write_json(args.conflicts, doc)
+        print("\n".join(conflict_table(doc)))
         return 0
     doc = json.loads(args.json.read_text()) if args.json else {}
     if args.road:
