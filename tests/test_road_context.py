@@ -6,6 +6,7 @@ import subprocess
 
 import numpy as np
 import pytest
+from conftest import REPO
 
 from sfem_sumo.motion import (CRUISING, KINDS, SLOWING, SPEEDING_UP, STANDING, STARTING, STOPPING, TURNING,
                               Breakdown, motion_kinds, pool_breakdowns)
@@ -222,3 +223,29 @@ def test_snapshot_take_slices_road_context_too(junction_runs):
     sub = snap.take(np.array([1]))
     assert len(sub) == 1 and len(sub.road) == 1
     np.testing.assert_array_equal(sub.road.paths[0], snap.road.paths[1])
+
+
+def test_compiled_paths_ahead_equal_the_numpy_reference():
+    """RoadNetwork.context's compiled paths ahead are the numpy reference's, bit for bit, and so is
+    every other field: every lane of the bundled crossroads (junction lanes, lanes without a
+    continuation), positions from the start to past the end, agents off the network and persons."""
+    from sfem_sumo.sim.road import RoadNetwork
+
+    net = RoadNetwork(REPO / "sumo_scenarios" / "crossroads" / "crossroads.net.xml")
+    rng = np.random.default_rng(3)
+    lanes = net.lane_ids * 3 + ["", "no_such_lane"]
+    n = len(lanes)
+    pos = rng.uniform(-5.0, 1.2, n) * np.concatenate([net.length, net.length, net.length, [10.0, 10.0]])
+    xy = rng.uniform(-100, 100, (n, 2))
+    person = rng.random(n) < 0.2
+    signals = rng.integers(0, 16, n)
+    states = ["".join(rng.choice(list("GgyrRuos"), 64)) for _ in net.tls_ids]
+    switch = rng.uniform(0, 30, len(net.tls_ids))
+    speed = rng.uniform(0, 15, n)
+    fast = net.context(lanes, pos, xy, speed, person, signals, states, switch)
+    ref = net.context(lanes, pos, xy, speed, person, signals, states, switch, compiled=False)
+    assert (fast.path_count > 0).sum() == 3 * len(net.lane_ids)
+    for name in fast.__dataclass_fields__:
+        a, b = getattr(fast, name), getattr(ref, name)
+        assert a.dtype == b.dtype and a.shape == b.shape, name
+        assert np.array_equal(a, b, equal_nan=a.dtype.kind == "f"), name

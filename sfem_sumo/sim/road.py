@@ -330,6 +330,7 @@ class RoadNetwork:
         signals: np.ndarray,
         tls_states: list[str],
         tls_switch_s: np.ndarray,
+        compiled: bool = True,
     ) -> RoadContext:
         """The context of N agents.
 
@@ -340,6 +341,8 @@ class RoadNetwork:
             signals: (N,) ``vehicle.getSignals`` bits (0 for persons).
             tls_states: the state string of each of :attr:`tls_ids`, this tick.
             tls_switch_s: (len(tls_ids),) seconds to each one's next switch.
+            compiled: the paths ahead in one compiled pass (:func:`sfem_sumo.sim.kernels.paths_ahead`);
+                ``False``: the numpy reference it equals bit for bit.
         """
         N, C, P = len(lane_ids), MAX_CONTINUATIONS, PATH_POINTS
         out = RoadContext.empty(N)
@@ -356,21 +359,14 @@ class RoadNetwork:
             out.stop_distance[on] = self.length[li] - pos
             self._ensure_paths(np.unique(li))
             count = np.maximum(self.cont_count[li], 1)  # a lane with no link: its centre line
-            # the paths ahead: dense points at pos + k·spacing, linear between the 1 m samples
-            u = (pos[:, None] + np.arange(P) * PATH_SPACING_M) / _DENSE_M  # (n, P) dense steps from the lane start
             has = np.arange(C)[None, :] < count[:, None]  # (n, C)
-            off = np.where(has, self._path_offset[li], 0)  # (n, C)
-            last = np.maximum(np.where(has, self._path_len[li], 1) - 2, 0)  # (n, C) last step's start
-            k = np.minimum(np.floor(u).astype(np.int64)[:, None, :], last[:, :, None])  # (n, C, P)
-            f = (u[:, None, :] - k).astype(np.float32)  # (n, C, P); past the end: extrapolated along the last step
-            base = (off[:, :, None] + k).reshape(-1)
-            nxt = base + (last > 0)[:, :, None].repeat(P, 2).reshape(-1)
-            g = 1.0 - f.reshape(-1)
-            fx, fy = self._flat_x, self._flat_y
-            pts = np.empty((len(li), C, P, 2), np.float32)
-            pts[..., 0] = (fx.take(base) * g + fx.take(nxt) * f.reshape(-1)).reshape(len(li), C, P)
-            pts[..., 1] = (fy.take(base) * g + fy.take(nxt) * f.reshape(-1)).reshape(len(li), C, P)
-            pts[~has] = np.nan
+            if compiled:
+                from sfem_sumo.sim.kernels import paths_ahead
+
+                pts = paths_ahead(pos, li.astype(np.int64), count.astype(np.int64), self._path_offset, self._path_len,
+                                  self._flat_x, self._flat_y, P, PATH_SPACING_M, _DENSE_M)
+            else:
+                pts = self._paths_ahead_reference(li, pos, count, has)
             out.paths[on] = pts
             out.path_turn[on] = np.where(has, self.path_turn[li], np.nan)
             out.path_count[on] = count
@@ -413,6 +409,25 @@ class RoadNetwork:
             codes[t >= 0] = self._letter_codes(tls_states, t[t >= 0], k[t >= 0])
             out.crossing_signal[rows] = codes
         return out
+
+    def _paths_ahead_reference(self, li: np.ndarray, pos: np.ndarray, count: np.ndarray, has: np.ndarray) -> np.ndarray:
+        """(n, C, P, 2) float32 points ahead: the numpy reference of :func:`sfem_sumo.sim.kernels.paths_ahead`."""
+        C, P = MAX_CONTINUATIONS, PATH_POINTS
+        # the paths ahead: dense points at pos + k·spacing, linear between the 1 m samples
+        u = (pos[:, None] + np.arange(P) * PATH_SPACING_M) / _DENSE_M  # (n, P) dense steps from the lane start
+        off = np.where(has, self._path_offset[li], 0)  # (n, C)
+        last = np.maximum(np.where(has, self._path_len[li], 1) - 2, 0)  # (n, C) last step's start
+        k = np.minimum(np.floor(u).astype(np.int64)[:, None, :], last[:, :, None])  # (n, C, P)
+        f = (u[:, None, :] - k).astype(np.float32)  # (n, C, P); past the end: extrapolated along the last step
+        base = (off[:, :, None] + k).reshape(-1)
+        nxt = base + (last > 0)[:, :, None].repeat(P, 2).reshape(-1)
+        g = 1.0 - f.reshape(-1)
+        fx, fy = self._flat_x, self._flat_y
+        pts = np.empty((len(li), C, P, 2), np.float32)
+        pts[..., 0] = (fx.take(base) * g + fx.take(nxt) * f.reshape(-1)).reshape(len(li), C, P)
+        pts[..., 1] = (fy.take(base) * g + fy.take(nxt) * f.reshape(-1)).reshape(len(li), C, P)
+        pts[~has] = np.nan
+        return pts
 
     def _stop_ahead(self, lane: np.ndarray, pos: np.ndarray) -> np.ndarray:
         """(n,) metres to the nearest stop ahead on each agent's lane (0 inside; NaN none)."""

@@ -6,7 +6,8 @@ same tick's agents, with one torch thread:
 
 - ``read``: the lanes, lane positions and signals of the vehicles and the traffic lights' states
   (the SUMO calls of the road context);
-- ``context``: :meth:`RoadNetwork.context` (paths ahead, signals, leaders, crossings);
+- ``context``: :meth:`RoadNetwork.context` (paths ahead, signals, leaders, crossings), and
+  ``context_ref`` the same with the paths ahead from the numpy reference instead of the compiled pass;
 - ``model``: the checkpoint's prediction without road context (graph network and sampling);
 - ``model+road``: the same with the road head's modes (when the checkpoint has a head);
 - ``lane_cv``: the lane-following CV baseline;
@@ -66,6 +67,8 @@ def main() -> None:
             "read": lambda: sim._read_lanes(m, vids, m.simulation.getTime()),  # noqa: SLF001
             "context": lambda: net.context(lane_ids, pos, snap.xy, snap.speed, snap.is_person, sig,
                                            lanes["tls_states"], lanes["tls_switch_s"]),
+            "context_ref": lambda: net.context(lane_ids, pos, snap.xy, snap.speed, snap.is_person, sig,
+                                               lanes["tls_states"], lanes["tls_switch_s"], compiled=False),
             "model": lambda: predictor.predict(hist.xy, hist.class_id),
             "model+road": lambda: predictor.predict(hist.xy, hist.class_id, road=road),
             "lane_cv": lambda: lane_following_cv(hist.xy[:, -8:], road, 12),
