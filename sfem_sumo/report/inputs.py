@@ -138,9 +138,26 @@ def _parquet_columns(path: Path) -> list[str] | None:
         return None
 
 
-def _read(path: Path, columns: list[str], filters=None) -> pd.DataFrame | None:
+def read_agents(path: Path, columns: list[str], agent_ids, batch_rows: int | None = None) -> pd.DataFrame | None:
+    """The rows of ``agent_ids`` in a parquet file, in file order, read batch by batch so that only
+    the matching rows are held (a filtered whole-file read decoded every row group at once: about
+    290 MB of arrow memory for a 600 s city run's predictions); ``None`` if the file cannot be read."""
+    import pyarrow as pa
+    import pyarrow.compute as pc
+    import pyarrow.parquet as pq
+
     try:
-        return pd.read_parquet(path, columns=columns, filters=filters)
+        pf = pq.ParquetFile(path)
+        want = pa.array(sorted({str(a) for a in agent_ids}), pa.string())
+        kept = []
+        for b in pf.iter_batches(batch_size=batch_rows or BATCH_ROWS, columns=columns):
+            ids = b.column("agent_id")
+            keep = pc.is_in(ids.cast(pa.string()) if pa.types.is_dictionary(ids.type) else ids, value_set=want)
+            if pc.any(keep).as_py():
+                kept.append(b.filter(keep))
+        schema = pf.schema_arrow
+        table = pa.Table.from_batches(kept, schema=pa.schema([schema.field(c) for c in columns]))
+        return table.to_pandas()
     except Exception as e:  # noqa: BLE001 - corrupt or truncated files are expected here
         log.warning("report: cannot read %s: %s", path, e)
         return None
@@ -262,7 +279,7 @@ def load_predictions(run: RunInputs, max_selected: int = 8) -> None:
 
 
 def _load_selected(run: RunInputs, path: Path, picks: pd.DataFrame) -> None:
-    rows = _read(path, list(PRED_COLUMNS), filters=[("agent_id", "in", list(picks["agent_id"]))])
+    rows = read_agents(path, list(PRED_COLUMNS), picks["agent_id"])
     if rows is None:
         return
     rows["agent_id"] = rows["agent_id"].astype(str)
