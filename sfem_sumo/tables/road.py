@@ -19,7 +19,7 @@ first, from the run folders).
 
 Usage: sfem-sumo tables road --json docs/data/closed_loop_road.json
        sfem-sumo tables road --conflicts docs/data/bologna_conflicts_road.json [--runs RUN_DIR...]
-       sfem-sumo tables road --json docs/data/closed_loop_road.json --road artifacts/eval/road_sweep_v2 \\
+       sfem-sumo tables road --json docs/data/closed_loop_road.json --road artifacts/eval/road_sweep_v3 \\
            --write docs/data/closed_loop_road.json
 """
 
@@ -163,10 +163,11 @@ def main(argv: list[str] | None = None) -> int:
         print("\n".join(conflict_table(doc)))
         return 0
     doc = json.loads(args.json.read_text()) if args.json else {}
-    if args.road:
-        doc["road"] = _sweep(args.road)
-    if args.before:
-        doc["before"] = _sweep(args.before)
+    for part, folder in (("road", args.road), ("before", args.before)):
+        if folder:  # the sweep's groups, its config and time; the command stored before is kept
+            sweep = _sweep(folder)
+            kept = {"command": doc[part]["command"]} if "command" in doc.get(part, {}) else {}
+            doc[part] = kept | {k: sweep[k] for k in ("created", "config", "groups")}
     if "road" not in doc or "before" not in doc:
         ap.error("give --json FILE, or --road DIR and --before DIR (or --json with either to replace it)")
     if args.note:
