@@ -72,12 +72,8 @@ ABLATIONS = {"signals": ("signal", "signal_switch"), "blinkers": ("blinkers", "b
 
 def feature_columns(groups: tuple[str, ...]) -> list[int]:
     """The column indices of some :data:`FEATURE_LAYOUT` groups."""
-    out, at = [], 0
-    for name, width in FEATURE_LAYOUT:
-        if name in groups:
-            out += list(range(at, at + width))
-        at += width
-    return out
+    return [c for (name, width), start in zip(FEATURE_LAYOUT, _GROUP_STARTS) if name in groups
+            for c in range(start, start + width)]
 
 
 @dataclass(frozen=True)
@@ -371,7 +367,9 @@ def predict_modes(head: RoadHead, obs: np.ndarray, class_id: np.ndarray, road: R
         origin = obs[on, -1]  # (n, 2)
         rel_obs = (obs[on] - origin[:, None, :]).astype(np.float32)  # (n, 8, 2)
         rel_paths = sub.paths - origin[:, None, None, :].astype(np.float32)  # (n, C, P, 2), NaN for absent ones
-        rel_prior = None if prior is None else (np.asarray(prior)[on, :T] - origin[:, None, :]).astype(np.float32)  # (n, T, 2)
+        rel_prior = None  # (n, T, 2): only a head with a prior mode reads it
+        if prior is not None and head.cfg.prior_mode:
+            rel_prior = (np.asarray(prior)[on, :T] - origin[:, None, :]).astype(np.float32)
         with torch.no_grad():
             if compiled:
                 from sfem_sumo.nets.kernels import road_mode_paths
