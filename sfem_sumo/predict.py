@@ -450,8 +450,13 @@ class Predictor:
         """The road head's modes for the agents on a lane: the most likely mode as the mean, the
         mixture mean kept, and each sample moved onto the mode it draws (stratified over the mode
         probabilities) with the graph network's spread around it."""
-        from sfem_sumo.nets.road_head import mode_of_samples, predict_modes
+        from sfem_sumo.nets.road_head import live_road_outputs, mode_of_samples, predict_modes
 
+        if self.compiled:  # one compiled pass (the reference below, to float32 rounding)
+            samples = np.ascontiguousarray(pred.samples, np.float32)  # (K, A, T, 2), moved in place
+            mean, mixture, prob = live_road_outputs(self.road_head, obs, class_id, road, pred.mean, samples, prior=pred.mean)
+            self.stage_clock.mark("road")
+            return dataclasses.replace(pred, mean=mean, samples=samples, mixture_mean=mixture, mode_prob=prob)
         modes = predict_modes(self.road_head, obs, class_id, road, compiled=self.compiled, prior=pred.mean)
         on = modes.on_road  # (A,)
         mean = np.where(on[:, None, None], modes.mean(), pred.mean)

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 import torch
 
-from sfem_sumo.nets.road_head import (FEATURES, FEATURES_V1, RoadHead, RoadHeadConfig, RoadModes, mode_of_samples, mode_paths,
-                                      predict_modes, road_features)
+from sfem_sumo.nets.road_head import (FEATURES, FEATURES_V1, RoadHead, RoadHeadConfig, RoadModes, live_road_outputs,
+                                      mode_of_samples, mode_paths, predict_modes, road_features)
 from sfem_sumo.road_baselines import lane_following_cv
 from sfem_sumo.sim.road import MAX_CONTINUATIONS, PATH_POINTS, PATH_SPACING_M, RoadContext
 
@@ -97,6 +97,44 @@ def test_compiled_modes_equal_the_torch_reference(cfg):
     np.testing.assert_allclose(out.paths, ref.paths, rtol=0, atol=1e-4)  # metres, float32 arc lengths
     np.testing.assert_allclose(out.prob, ref.prob, rtol=0, atol=1e-6)
     assert (np.isnan(out.paths[road.path_count == 0])).all() and (out.prob[road.path_count == 0] == 0).all()
+
+
+@pytest.mark.parametrize("cfg", [RoadHeadConfig(), RoadHeadConfig(stay_mode=True), RoadHeadConfig(continuations=1),
+                                 RoadHeadConfig(stay_mode=True, prior_mode=True)])
+def test_the_live_road_stage_equals_modes_then_moved_samples(cfg):
+    """live_road_outputs (one compiled pass, the MLP on present continuations only) against the
+    reference: predict_modes, the most likely mode, the mixture mean and each sample moved onto
+    the mode it draws; agents off the lanes keep the base mean and samples."""
+    obs, class_id, road = _varied_road()
+    torch.manual_seed(0)
+    head = RoadHead(cfg)
+    with torch.no_grad():
+        head.out.weight.normal_(0, 0.3)
+        head.out.bias.normal_(0, 0.3)
+    rng = np.random.default_rng(3)
+    base_mean = obs[:, -1:] + rng.normal(0, 1, (len(obs), 12, 2)).cumsum(1)  # (A, T, 2)
+    base_samples = (base_mean[None] + rng.normal(0, 0.5, (20, len(obs), 12, 2))).astype(np.float32)  # (K, A, T, 2)
+    samples = base_samples.copy()
+    mean, mixture, prob = live_road_outputs(head, obs, class_id, road, base_mean, samples, prior=base_mean)
+    ref = predict_modes(head, obs, class_id, road, compiled=False, prior=base_mean)
+    on = road.path_count > 0
+    assert on.any() and (~on).any() and ((road.path_count > 0) & (road.path_count < MAX_CONTINUATIONS)).any()
+    np.testing.assert_allclose(prob, ref.prob, rtol=0, atol=1e-6)
+    np.testing.assert_allclose(mean[on], ref.mean()[on], rtol=0, atol=1e-4)
+    np.testing.assert_allclose(mixture[on], ref.mixture_mean()[on], rtol=0, atol=1e-4)
+    assert np.isfinite(mixture).all() and np.array_equal(mean[~on], base_mean[~on]) and np.array_equal(mixture[~on], base_mean[~on])
+    pick = mode_of_samples(ref.prob, 20)  # (K, A)
+    moved = base_samples + (ref.paths[np.arange(len(obs))[None, :], pick] - base_mean[None]).astype(np.float32)
+    np.testing.assert_allclose(samples[:, on], moved[:, on], rtol=0, atol=2e-4)
+    assert np.array_equal(samples[:, ~on], base_samples[:, ~on])
+
+
+def test_the_mixture_mean_leaves_out_absent_modes():
+    paths = np.full((2, 3, 2, 2), np.nan)
+    paths[0, 0], paths[0, 1] = 1.0, 3.0  # agent 0: two continuations, the third absent; agent 1: off the lanes
+    m = RoadModes(paths=paths, prob=np.array([[0.25, 0.75, 0.0], [0.0, 0.0, 0.0]]), on_road=np.array([True, False]))
+    np.testing.assert_allclose(m.mixture_mean()[0], 2.5)
+    assert np.isnan(m.mixture_mean()[1]).all()
 
 
 def test_an_untrained_head_is_lane_following_cv_on_the_straightest_continuation():

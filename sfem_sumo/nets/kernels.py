@@ -413,6 +413,42 @@ def shifted_uniforms(points, shift):
 
 
 @njit(cache=True, nogil=True, error_model="numpy", fastmath=False)
+def _continuation_path(path, ox, oy, lx, ly, v0, lateral, dv, dlat, spacing, tick, out):
+    """One continuation's mode positions into ``out`` (T, 2) float32, relative to ``(ox, oy)``:
+    the arc length ahead of ``(lx, ly)`` (relative too) advanced by ``max(v0 + dv_t, 0) * tick``
+    each step, offset ``lateral + dlat_t`` across the polyline ``path`` (P, 2) float32; the
+    operations of :func:`sfem_sumo.nets.road_head.mode_paths` in float32. Returns False (``out``
+    untouched) for an absent continuation (NaN start)."""
+    P, T = path.shape[0], dv.shape[0]
+    tiny, zero = np.float32(1e-12), np.float32(0.0)
+    x0 = path[0, 0] - ox
+    y0 = path[0, 1] - oy
+    if np.isnan(x0) or np.isnan(y0):
+        return False
+    fx = (path[1, 0] - ox) - x0
+    fy = (path[1, 1] - oy) - y0
+    n = np.sqrt(fx * fx + fy * fy + tiny)
+    ahead = (lx - x0) * (fx / n) + (ly - y0) * (fy / n)
+    ahead = ahead if ahead > zero else zero
+    progress = zero
+    for t in range(T):
+        v = v0 + dv[t]
+        progress += (v if v > zero else zero) * tick
+        u = (ahead + progress) / spacing
+        k = min(max(int(np.floor(u)), 0), P - 2)
+        f = u - np.float32(k)
+        ax = path[k, 0] - ox
+        ay = path[k, 1] - oy
+        gx = (path[k + 1, 0] - ox) - ax
+        gy = (path[k + 1, 1] - oy) - ay
+        g = np.sqrt(gx * gx + gy * gy + tiny)
+        off = lateral + dlat[t]
+        out[t, 0] = ax + f * gx + off * (-gy / g)
+        out[t, 1] = ay + f * gy + off * (gx / g)
+    return True
+
+
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=False)
 def road_mode_paths(last, prev, paths, lateral, dv, dlat, spacing, tick):
     """Each road-head mode's positions in one pass: the live twin of
     :func:`sfem_sumo.nets.road_head.mode_paths` (same float32 operations, one agent and
@@ -429,7 +465,7 @@ def road_mode_paths(last, prev, paths, lateral, dv, dlat, spacing, tick):
     Returns:
         (A, C, T, 2) float32 positions.
     """
-    A, C, P = paths.shape[0], paths.shape[1], paths.shape[2]
+    A, C = paths.shape[0], paths.shape[1]
     T = dv.shape[2]
     out = np.empty((A, C, T, 2), dtype=np.float32)
     tiny, zero = np.float32(1e-12), np.float32(0.0)
@@ -439,32 +475,86 @@ def road_mode_paths(last, prev, paths, lateral, dv, dlat, spacing, tick):
         sy = last[i, 1] - prev[i, 1]
         v0 = np.sqrt(sx * sx + sy * sy + tiny) / dt
         for c in range(C):
-            x0 = paths[i, c, 0, 0]
-            y0 = paths[i, c, 0, 1]
-            if np.isnan(x0) or np.isnan(y0):
+            if not _continuation_path(paths[i, c], zero, zero, last[i, 0], last[i, 1], v0, lateral[i, c], dv[i, c],
+                                      dlat[i, c], sp, dt, out[i, c]):
                 out[i, c] = np.nan
-                continue
-            fx = paths[i, c, 1, 0] - x0
-            fy = paths[i, c, 1, 1] - y0
-            n = np.sqrt(fx * fx + fy * fy + tiny)
-            ahead = (last[i, 0] - x0) * (fx / n) + (last[i, 1] - y0) * (fy / n)
-            ahead = ahead if ahead > zero else zero
-            progress = zero
-            for t in range(T):
-                v = v0 + dv[i, c, t]
-                progress += (v if v > zero else zero) * dt
-                u = (ahead + progress) / sp
-                k = min(max(int(np.floor(u)), 0), P - 2)
-                f = u - np.float32(k)
-                ax = paths[i, c, k, 0]
-                ay = paths[i, c, k, 1]
-                gx = paths[i, c, k + 1, 0] - ax
-                gy = paths[i, c, k + 1, 1] - ay
-                g = np.sqrt(gx * gx + gy * gy + tiny)
-                off = lateral[i, c] + dlat[i, c, t]
-                out[i, c, t, 0] = ax + f * gx + off * (-gy / g)
-                out[i, c, t, 1] = ay + f * gy + off * (gx / g)
     return out
+
+
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=False)
+def road_live_outputs(on, origin, prev, paths, lateral, dv, dlat, extra, prob, spacing, tick, base_mean, samples):
+    """The road head's live output in one pass: each continuation's mode path (the operations of
+    :func:`road_mode_paths`, on the paths made relative to each agent's last position in float32
+    as :func:`sfem_sumo.nets.road_head.predict_modes` does), the most likely mode as the mean,
+    the mixture mean, and every sample moved from the graph network's mean onto the mode it draws
+    (stratified over the mode probabilities as :func:`~sfem_sumo.nets.road_head.mode_of_samples`),
+    without building the (A, M, T, 2) array of every mode.
+
+    Args:
+        on: (n,) int64 the rows (of the tick's A agents) the head predicts.
+        origin: (n, 2) float64 their last observed positions (the frame of the float32 maths).
+        prev: (n, 2) float32 their previous positions relative to ``origin``.
+        paths: (n, C, P, 2) float32 continuation polylines in world coordinates (NaN: absent).
+        lateral: (n, C) float32; dv, dlat: (n, C, T) float32 the head's outputs.
+        extra: (n, E, T, 2) float32 the stay and prior modes' paths relative to ``origin`` (E may be 0).
+        prob: (n, C + E) float64 mode probabilities (0 for absent continuations).
+        spacing, tick: the path spacing (m) and the tick (s).
+        base_mean: (A, T, 2) float64 the graph network's mean paths.
+        samples: (K, A, T, 2) float32 the graph network's samples, moved in place.
+
+    Returns:
+        mean and mixture mean, (A, T, 2) float64 each: ``base_mean`` where the head does not predict.
+    """
+    n, C = paths.shape[0], paths.shape[1]
+    T, E, K = dv.shape[2], extra.shape[1], samples.shape[0]
+    M = C + E
+    mean = base_mean.copy()
+    mixture = base_mean.copy()
+    tiny, zero = np.float32(1e-12), np.float32(0.0)
+    sp, dt = np.float32(spacing), np.float32(tick)
+    modes = np.empty((M, T, 2), dtype=np.float64)
+    rel = np.empty((T, 2), dtype=np.float32)
+    cum = np.empty(M, dtype=np.float64)
+    for i in range(n):
+        a = on[i]
+        ox, oy = np.float32(origin[i, 0]), np.float32(origin[i, 1])
+        v0 = np.sqrt(prev[i, 0] * prev[i, 0] + prev[i, 1] * prev[i, 1] + tiny) / dt  # the last position is 0
+        for c in range(C):
+            if not _continuation_path(paths[i, c], ox, oy, zero, zero, v0, lateral[i, c], dv[i, c], dlat[i, c], sp, dt, rel):
+                modes[c] = np.nan
+                continue
+            for t in range(T):
+                modes[c, t, 0] = np.float64(rel[t, 0]) + origin[i, 0]
+                modes[c, t, 1] = np.float64(rel[t, 1]) + origin[i, 1]
+        for e in range(E):
+            for t in range(T):
+                modes[C + e, t, 0] = np.float64(extra[i, e, t, 0]) + origin[i, 0]
+                modes[C + e, t, 1] = np.float64(extra[i, e, t, 1]) + origin[i, 1]
+        best, total = 0, 0.0
+        for m in range(M):
+            if prob[i, m] > prob[i, best]:
+                best = m
+            total += prob[i, m]
+            cum[m] = total
+        for t in range(T):
+            for d in range(2):
+                mean[a, t, d] = modes[best, t, d]
+                acc = 0.0
+                for m in range(M):
+                    if prob[i, m] > 0.0:  # absent modes (NaN paths) have probability 0
+                        acc += prob[i, m] * modes[m, t, d]
+                mixture[a, t, d] = acc
+        for j in range(K):
+            q = (j + 0.5) / K
+            m = 0
+            for mm in range(M):
+                if q > cum[mm]:
+                    m += 1
+            m = min(m, M - 1)
+            for t in range(T):
+                for d in range(2):
+                    samples[j, a, t, d] += np.float32(modes[m, t, d] - base_mean[a, t, d])
+    return mean, mixture
 
 
 @njit(cache=True, nogil=True, error_model="numpy", fastmath=False)

@@ -239,12 +239,15 @@ class RoadHead(nn.Module):
         if cfg.extra_modes:  # an untrained head is still the lane-following CV (the extra modes unlikely)
             nn.init.constant_(self.out.bias[2 * cfg.pred_len + 1 :], -4.0)
 
-    def forward(self, feats: torch.Tensor, valid: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    def forward(self, feats: torch.Tensor, valid: torch.Tensor | None = None,
+                present_only: bool = False) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         """(A, C, F) -> speed changes (A, C, T) m/s, lateral changes (A, C, T) m, logits (A, M).
 
         M is :attr:`RoadHeadConfig.modes`: the C continuations' logits (``-inf`` where ``valid``,
         (A, C) bool, says a continuation is absent), then the stay and prior modes', each the
-        largest of its output over the present continuations."""
+        largest of its output over the present continuations. ``present_only`` (inference, with
+        ``valid``): the MLP runs on the present continuations' rows alone (about half of them on a
+        city tick); the absent ones get zero speed and lateral changes, which no output reads."""
         feats = feats[..., : self.cfg.features]
         if self.cfg.ablate:
             feats = feats.clone()
@@ -253,7 +256,14 @@ class RoadHead(nn.Module):
             keep = torch.arange(feats.shape[1]) < self.cfg.continuations  # (C,)
             valid = keep[None, :] if valid is None else valid & keep[None, :]
             valid = valid.expand(feats.shape[0], -1)
-        y = self.out(self.body(feats))  # (A, C, 2T + 1 [+ 1])
+        if present_only and valid is not None:
+            A, C, F = feats.shape
+            rows = torch.from_numpy(np.flatnonzero(valid.reshape(-1).numpy()))  # (R,) present (agent, continuation) rows
+            y = feats.new_zeros((A * C, self.out.out_features))
+            y = y.index_copy_(0, rows, self.out(self.body(feats.reshape(A * C, F).index_select(0, rows))))
+            y = y.view(A, C, -1)  # (A, C, 2T + 1 [+ 1])
+        else:
+            y = self.out(self.body(feats))  # (A, C, 2T + 1 [+ 1])
         T = self.cfg.pred_len
         logit = y[..., 2 * T]
         if valid is not None:
@@ -344,8 +354,11 @@ class RoadModes:
         return self.paths[np.arange(len(self.paths)), self.best]
 
     def mixture_mean(self) -> np.ndarray:
-        """(A, T, 2) the probability-weighted mean of the modes."""
-        return (self.prob[:, :, None, None] * self.paths).sum(1)
+        """(A, T, 2) the probability-weighted mean of the modes (absent modes, probability 0 and
+        NaN paths, left out; NaN for the agents the head does not predict)."""
+        present = self.prob > 0.0  # (A, M)
+        weighted = np.where(present[:, :, None, None], self.prob[:, :, None, None] * self.paths, 0.0).sum(1)
+        return np.where(present.any(1)[:, None, None], weighted, np.nan)
 
 
 def predict_modes(head: RoadHead, obs: np.ndarray, class_id: np.ndarray, road: RoadContext,
@@ -398,3 +411,50 @@ def mode_of_samples(prob: np.ndarray, k: int) -> np.ndarray:
     q = (np.arange(k) + 0.5) / k  # (k,)
     mode = (q[:, None, None] > cum[None, :, :]).sum(-1)  # (k, A)
     return np.minimum(mode, prob.shape[1] - 1)
+
+
+def live_road_outputs(head: RoadHead, obs: np.ndarray, class_id: np.ndarray, road: RoadContext,
+                      base_mean: np.ndarray, samples: np.ndarray,
+                      prior: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The live loop's road stage (:meth:`sfem_sumo.predict.Predictor.predict` with road context):
+    what :func:`predict_modes` followed by moving the samples onto their modes gives, with the
+    features, the head's MLP on the present continuations only, and the modes, means and samples in one
+    compiled pass (:func:`sfem_sumo.nets.kernels.road_live_outputs`; equal to that reference to
+    float32 rounding, ``tests/test_road_head.py``).
+
+    Args:
+        obs: (A, 8, 2) observed positions; class_id: (A,); road: the agents' road context.
+        base_mean: (A, T, 2) float64 the graph network's mean paths (kept off the lanes).
+        samples: (K, A, T, 2) float32 its samples: moved onto the modes **in place**.
+        prior: (A, T, 2) SFEM-GCN's mean paths for a head with a prior mode.
+
+    Returns:
+        mean (A, T, 2) (the most likely mode's path on a lane), mixture mean (A, T, 2), mode
+        probabilities (A, M) (0 off the lanes).
+    """
+    from sfem_sumo.nets.kernels import road_live_outputs
+
+    obs = np.asarray(obs, np.float64)
+    A, M, T = obs.shape[0], head.cfg.modes, head.cfg.pred_len
+    on = np.flatnonzero(road.path_count > 0)
+    prob = np.zeros((A, M))
+    if not len(on):
+        return np.array(base_mean, np.float64), np.array(base_mean, np.float64), prob
+    sub = road.take(on)
+    feats, valid, lateral = road_features(obs[on], np.asarray(class_id)[on], sub, compiled=True)
+    origin = obs[on, -1]  # (n, 2)
+    prev = (obs[on, -2] - origin).astype(np.float32)  # (n, 2) the last position is the origin
+    with torch.no_grad():
+        dv, dlat, logit = head(torch.from_numpy(feats), torch.from_numpy(valid), present_only=True)
+        prob_on = torch.softmax(logit, dim=1).numpy().astype(np.float64)  # (n, M)
+    rel_last = np.zeros((len(on), 2), np.float32)
+    rel_prior = None
+    if prior is not None and head.cfg.prior_mode:
+        rel_prior = (np.asarray(prior)[on, :T] - origin[:, None, :]).astype(np.float32)
+    extra = _extra_paths(head.cfg, rel_last, rel_prior, T)
+    extra = np.ascontiguousarray(np.concatenate(extra, axis=1), np.float32) if extra else np.zeros((len(on), 0, T, 2), np.float32)
+    mean, mixture = road_live_outputs(on.astype(np.int64), np.ascontiguousarray(origin), prev, sub.paths,
+                                      lateral.astype(np.float32), dv.numpy(), dlat.numpy(), extra, prob_on,
+                                      PATH_SPACING_M, TICK_SECONDS, np.ascontiguousarray(base_mean, np.float64), samples)
+    prob[on] = prob_on
+    return mean, mixture, prob

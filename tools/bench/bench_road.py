@@ -11,8 +11,11 @@ same tick's agents, with one torch thread:
 - ``model``: the checkpoint's prediction without road context (graph network and sampling);
 - ``model+road``: the same with the road head's modes (when the checkpoint has a head);
 - ``lane_cv``: the lane-following CV baseline;
-- ``head`` and ``head_ref``: the road head's modes alone, its compiled passes and the numpy/torch
-  reference (:func:`sfem_sumo.nets.road_head.predict_modes`).
+- ``head``: the road head's whole live stage as the predictor runs it
+  (:func:`sfem_sumo.nets.road_head.live_road_outputs`: features, MLP, modes, means and the samples
+  moved onto their modes, a copy of the samples included); ``head_modes`` and ``head_ref``: the
+  modes alone (:func:`sfem_sumo.nets.road_head.predict_modes`), compiled and the numpy/torch
+  reference, without moving the samples.
 
 Times are this thread's CPU time (``time.thread_time``), so other jobs on a shared machine do not
 inflate them (cache sharing still may); wall time on an idle core is close to them.
@@ -74,10 +77,13 @@ def main() -> None:
             "lane_cv": lambda: lane_following_cv(hist.xy[:, -8:], road, 12),
         }
         if predictor.road_head is not None:  # the head alone: its compiled passes against the numpy/torch reference
-            from sfem_sumo.nets.road_head import predict_modes
+            from sfem_sumo.nets.road_head import live_road_outputs, predict_modes
 
             obs = hist.xy[:, -8:]
-            parts["head"] = lambda: predict_modes(predictor.road_head, obs, hist.class_id, road, compiled=True)
+            base = predictor.predict(hist.xy, hist.class_id)
+            parts["head"] = lambda: live_road_outputs(predictor.road_head, obs, hist.class_id, road, base.mean,
+                                                      base.samples.copy(), prior=base.mean)
+            parts["head_modes"] = lambda: predict_modes(predictor.road_head, obs, hist.class_id, road, compiled=True)
             parts["head_ref"] = lambda: predict_modes(predictor.road_head, obs, hist.class_id, road, compiled=False)
         times = {k: [] for k in parts}
         for _ in range(args.repeats):
