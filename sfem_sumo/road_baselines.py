@@ -54,12 +54,20 @@ def along_paths(paths: np.ndarray, s: np.ndarray) -> tuple[np.ndarray, np.ndarra
     return a + f * seg, tangent
 
 
-def lane_following_cv(obs: np.ndarray, road: RoadContext | None, pred_len: int) -> np.ndarray:
+def lane_following_cv(obs: np.ndarray, road: RoadContext | None, pred_len: int, compiled: bool = False) -> np.ndarray:
     """(A, T_obs, 2) observed positions (metres, 0.4 s apart) -> (A, pred_len, 2) mean path.
 
     Agents with a path ahead (``road.path_count > 0``) follow continuation 0 at their current
-    speed; the others (and all, when ``road`` is ``None``) move at constant velocity."""
+    speed; the others (and all, when ``road`` is ``None``) move at constant velocity.
+    ``compiled``: one compiled pass (:func:`sfem_sumo.nets.kernels.lane_cv_paths`, the live
+    loop's) instead of the numpy code below (the reference; equal to float64 rounding,
+    ``tests/test_baselines.py``)."""
     obs = np.asarray(obs, np.float64)
+    if compiled and road is not None and len(obs):
+        from sfem_sumo.nets.kernels import lane_cv_paths
+
+        return lane_cv_paths(np.ascontiguousarray(obs[:, -1]), np.ascontiguousarray(obs[:, -2]),
+                             np.asarray(road.path_count, np.int64), road.paths, int(pred_len), float(PATH_SPACING_M))
     step = obs[:, -1] - obs[:, -2]  # (A, 2) last displacement
     t = np.arange(1, pred_len + 1, dtype=np.float64)  # (T,)
     out = obs[:, -1][:, None, :] + t[None, :, None] * step[:, None, :]  # (A, T, 2) constant velocity
@@ -99,6 +107,9 @@ def kinematic_prior_path(obs: np.ndarray, class_id: np.ndarray, pred_len: int) -
     return obs[:, -1][:, None, :] + np.cumsum(steps, axis=1)
 
 
-def road_baseline_paths(obs: np.ndarray, class_id: np.ndarray, road: RoadContext | None, pred_len: int) -> dict[str, np.ndarray]:
-    """Every baseline of :data:`ROAD_BASELINES`: name -> (A, pred_len, 2) mean path."""
-    return {"lane_cv": lane_following_cv(obs, road, pred_len), "kinematic": kinematic_prior_path(obs, class_id, pred_len)}
+def road_baseline_paths(obs: np.ndarray, class_id: np.ndarray, road: RoadContext | None, pred_len: int,
+                        compiled: bool = True) -> dict[str, np.ndarray]:
+    """Every baseline of :data:`ROAD_BASELINES`: name -> (A, pred_len, 2) mean path
+    (``compiled``: the lane-following CV's compiled pass)."""
+    return {"lane_cv": lane_following_cv(obs, road, pred_len, compiled=compiled),
+            "kinematic": kinematic_prior_path(obs, class_id, pred_len)}

@@ -72,7 +72,8 @@ def test_along_paths_interpolates_and_extrapolates():
     np.testing.assert_allclose(tan[0], [[1, 0]] * 3)
 
 
-def test_lane_following_cv_follows_a_bend_at_the_current_speed():
+@pytest.mark.parametrize("compiled", [False, True])
+def test_lane_following_cv_follows_a_bend_at_the_current_speed(compiled):
     # an L-shaped lane: 10 m east, then north; the agent drives east at 2.5 m per tick, 1 m left of it
     corner = np.array([10.0, 0.0])
     s = np.arange(PATH_POINTS) * PATH_SPACING_M
@@ -81,7 +82,7 @@ def test_lane_following_cv_follows_a_bend_at_the_current_speed():
     road.paths[0, 0] = pts.astype(np.float32)
     road.path_count[:] = 1
     obs = np.stack([np.arange(-7, 1) * 2.5, np.ones(8)], -1)[None]  # (1, 8, 2) ending at (0, 1)
-    out = lane_following_cv(obs, road, 12)
+    out = lane_following_cv(obs, road, 12, compiled=compiled)
     # after 4 ticks (10 m) at the corner's start, after 8 ticks 10 m up the north leg, keeping 1 m to the left
     np.testing.assert_allclose(out[0, 1], [5.0, 1.0], atol=1e-5)
     np.testing.assert_allclose(out[0, 7], [9.0, 10.0], atol=1e-5)  # 20 m along: 10 m north, 1 m left (west)
@@ -89,11 +90,12 @@ def test_lane_following_cv_follows_a_bend_at_the_current_speed():
     np.testing.assert_allclose(lane_following_cv(obs, None, 12)[0, 7], [20.0, 1.0])
 
 
-def test_lane_following_cv_off_lane_agents_move_at_constant_velocity():
+@pytest.mark.parametrize("compiled", [False, True])
+def test_lane_following_cv_off_lane_agents_move_at_constant_velocity(compiled):
     road = _road_on_line(2, np.array([0.0, 1.0]), np.zeros(2))
     road.path_count[1] = 0  # a person: no lane
     obs = np.stack([np.stack([np.arange(8.0), np.zeros(8)], -1)] * 2)  # both moving east 1 m per tick
-    out = lane_following_cv(obs, road, 3)
+    out = lane_following_cv(obs, road, 3, compiled=compiled)
     np.testing.assert_allclose(out[1], [[8, 0], [9, 0], [10, 0]])
     np.testing.assert_allclose(out[0], [[7, 1], [7, 2], [7, 3]], atol=1e-5)  # along the lane, kept 7 m to its right
 

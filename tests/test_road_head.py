@@ -129,6 +129,12 @@ def test_the_live_road_stage_equals_modes_then_moved_samples(cfg):
     assert np.array_equal(samples[:, ~on], base_samples[:, ~on])
 
 
+def test_compiled_lane_following_cv_equals_the_numpy_reference():
+    obs, _, road = _varied_road(300, seed=4)
+    ref = lane_following_cv(obs, road, 12)
+    np.testing.assert_allclose(lane_following_cv(obs, road, 12, compiled=True), ref, rtol=0, atol=1e-9)
+
+
 def test_the_mixture_mean_leaves_out_absent_modes():
     paths = np.full((2, 3, 2, 2), np.nan)
     paths[0, 0], paths[0, 1] = 1.0, 3.0  # agent 0: two continuations, the third absent; agent 1: off the lanes

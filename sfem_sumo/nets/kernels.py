@@ -558,6 +558,57 @@ def road_live_outputs(on, origin, prev, paths, lateral, dv, dlat, extra, prob, s
 
 
 @njit(cache=True, nogil=True, error_model="numpy", fastmath=False)
+def lane_cv_paths(last, prev, path_count, paths, pred_len, spacing):
+    """The lane-following constant velocity in one pass: the live twin of
+    :func:`sfem_sumo.road_baselines.lane_following_cv` (the same float64 operations, one agent
+    at a time).
+
+    Args:
+        last, prev: (A, 2) float64 the last two observed positions.
+        path_count: (A,) continuations known (0: constant velocity).
+        paths: (A, C, P, 2) float32 continuation polylines (continuation 0 is followed).
+        pred_len: T; spacing: the polylines' point spacing (m).
+
+    Returns:
+        (A, T, 2) float64 positions.
+    """
+    A, P = last.shape[0], paths.shape[2]
+    out = np.empty((A, pred_len, 2), dtype=np.float64)
+    for i in range(A):
+        sx = last[i, 0] - prev[i, 0]
+        sy = last[i, 1] - prev[i, 1]
+        if path_count[i] <= 0:
+            for t in range(pred_len):
+                out[i, t, 0] = last[i, 0] + (t + 1.0) * sx
+                out[i, t, 1] = last[i, 1] + (t + 1.0) * sy
+            continue
+        x0 = np.float64(paths[i, 0, 0, 0])
+        y0 = np.float64(paths[i, 0, 0, 1])
+        gx = np.float64(paths[i, 0, 1, 0]) - x0
+        gy = np.float64(paths[i, 0, 1, 1]) - y0
+        g = np.hypot(gx, gy)
+        tx, ty = (gx / g, gy / g) if g > 1e-9 else (0.0, 0.0)
+        ox = last[i, 0] - x0
+        oy = last[i, 1] - y0
+        lateral = ox * -ty + oy * tx
+        ahead = max(ox * tx + oy * ty, 0.0)
+        speed = np.hypot(sx, sy)
+        for t in range(pred_len):
+            u = max(ahead + speed * (t + 1.0), 0.0) / spacing
+            k = min(int(np.floor(u)), P - 2)
+            f = u - k
+            ax = np.float64(paths[i, 0, k, 0])
+            ay = np.float64(paths[i, 0, k, 1])
+            gx = np.float64(paths[i, 0, k + 1, 0]) - ax
+            gy = np.float64(paths[i, 0, k + 1, 1]) - ay
+            g = np.hypot(gx, gy)
+            tx, ty = (gx / g, gy / g) if g > 1e-9 else (0.0, 0.0)
+            out[i, t, 0] = ax + f * gx + lateral * -ty
+            out[i, t, 1] = ay + f * gy + lateral * tx
+    return out
+
+
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=False)
 def _wrap_angle(a):
     return (a + np.pi) % (2.0 * np.pi) - np.pi
 
