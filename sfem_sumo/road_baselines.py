@@ -88,10 +88,12 @@ def lane_following_cv(obs: np.ndarray, road: RoadContext | None, pred_len: int, 
     return out
 
 
-def kinematic_prior_path(obs: np.ndarray, class_id: np.ndarray, pred_len: int) -> np.ndarray:
+def kinematic_prior_path(obs: np.ndarray, class_id: np.ndarray, pred_len: int, compiled: bool = False) -> np.ndarray:
     """(A, T_obs, 2) observed positions, (A,) class ids -> (A, pred_len, 2) the class-aware
     kinematic prior's mean path (:func:`sfem_sumo.nets.layers.kinematic_prior` with the shipped
-    SUMO model's per-class settings)."""
+    SUMO model's per-class settings). ``compiled``: one compiled pass
+    (:func:`sfem_sumo.nets.kernels.kinematic_prior_paths`, the live loop's) instead of the torch
+    code below (the reference; equal to float64 rounding, ``tests/test_road_head.py``)."""
     import torch
 
     from sfem_sumo.nets.layers import kinematic_prior
@@ -99,6 +101,12 @@ def kinematic_prior_path(obs: np.ndarray, class_id: np.ndarray, pred_len: int) -
     obs = np.asarray(obs, np.float64)
     if not len(obs):
         return np.zeros((0, pred_len, 2))
+    if compiled:
+        from sfem_sumo.nets.kernels import kinematic_prior_paths
+
+        return kinematic_prior_paths(np.ascontiguousarray(obs), np.asarray(class_id, np.int64),
+                                     np.asarray(KINEMATIC_MEAN_STEPS, np.int64), np.asarray(KINEMATIC_ACCEL_DAMPING, np.float64),
+                                     int(KINEMATIC_ACCEL_LAG), int(pred_len))
     vel = np.zeros_like(obs)
     vel[:, 1:] = np.diff(obs, axis=1)  # (A, T_obs, 2) displacements, first 0
     with torch.no_grad():
@@ -110,6 +118,6 @@ def kinematic_prior_path(obs: np.ndarray, class_id: np.ndarray, pred_len: int) -
 def road_baseline_paths(obs: np.ndarray, class_id: np.ndarray, road: RoadContext | None, pred_len: int,
                         compiled: bool = True) -> dict[str, np.ndarray]:
     """Every baseline of :data:`ROAD_BASELINES`: name -> (A, pred_len, 2) mean path
-    (``compiled``: the lane-following CV's compiled pass)."""
+    (``compiled``: their compiled passes)."""
     return {"lane_cv": lane_following_cv(obs, road, pred_len, compiled=compiled),
-            "kinematic": kinematic_prior_path(obs, class_id, pred_len)}
+            "kinematic": kinematic_prior_path(obs, class_id, pred_len, compiled=compiled)}

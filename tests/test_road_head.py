@@ -8,7 +8,7 @@ import torch
 
 from sfem_sumo.nets.road_head import (FEATURES, FEATURES_V1, RoadHead, RoadHeadConfig, RoadModes, live_road_outputs,
                                       mode_of_samples, mode_paths, predict_modes, road_features)
-from sfem_sumo.road_baselines import lane_following_cv
+from sfem_sumo.road_baselines import kinematic_prior_path, lane_following_cv
 from sfem_sumo.sim.road import MAX_CONTINUATIONS, PATH_POINTS, PATH_SPACING_M, RoadContext
 
 
@@ -133,6 +133,13 @@ def test_compiled_lane_following_cv_equals_the_numpy_reference():
     obs, _, road = _varied_road(300, seed=4)
     ref = lane_following_cv(obs, road, 12)
     np.testing.assert_allclose(lane_following_cv(obs, road, 12, compiled=True), ref, rtol=0, atol=1e-9)
+
+
+def test_compiled_kinematic_prior_equals_the_torch_reference():
+    obs, _, _ = _varied_road(300, seed=5)
+    class_id = np.random.default_rng(5).integers(0, 6, len(obs))
+    ref = kinematic_prior_path(obs, class_id, 12)
+    np.testing.assert_allclose(kinematic_prior_path(obs, class_id, 12, compiled=True), ref, rtol=0, atol=1e-9)
 
 
 def test_the_mixture_mean_leaves_out_absent_modes():

@@ -609,6 +609,54 @@ def lane_cv_paths(last, prev, path_count, paths, pred_len, spacing):
 
 
 @njit(cache=True, nogil=True, error_model="numpy", fastmath=False)
+def kinematic_prior_paths(obs, class_id, mean_steps, accel_damping, accel_lag, pred_len):
+    """The class-aware kinematic prior as paths in one pass: the live twin of
+    :func:`sfem_sumo.road_baselines.kinematic_prior_path` (the steps of
+    :func:`sfem_sumo.nets.layers.kinematic_prior` from the observed positions, cumulated from the
+    last one; float64).
+
+    Args:
+        obs: (A, T_obs, 2) float64 observed positions; class_id: (A,) int64.
+        mean_steps: (classes,) int64 displacements averaged for the velocity; accel_damping:
+            (classes,) float64; accel_lag: steps between the two speeds of the acceleration.
+        pred_len: T.
+
+    Returns:
+        (A, T, 2) float64 positions.
+    """
+    A, H = obs.shape[0], obs.shape[1]
+    out = np.empty((A, pred_len, 2), dtype=np.float64)
+    tiny = np.finfo(np.float64).tiny
+    for i in range(A):
+        c = class_id[i]
+        m = mean_steps[c]
+        vx, vy = 0.0, 0.0
+        for j in range(m):  # the last m displacements, the latest first (the first one is 0)
+            t = H - 1 - j
+            if t >= 1:
+                vx += obs[i, t, 0] - obs[i, t - 1, 0]
+                vy += obs[i, t, 1] - obs[i, t - 1, 1]
+        vx /= m
+        vy /= m
+        speed = np.sqrt(vx * vx + vy * vy)
+        hx, hy = vx / max(speed, tiny), vy / max(speed, tiny)
+        lx = obs[i, H - 1, 0] - obs[i, H - 2, 0]
+        ly = obs[i, H - 1, 1] - obs[i, H - 2, 1]
+        t0 = H - 1 - accel_lag
+        ex = obs[i, t0, 0] - obs[i, t0 - 1, 0] if t0 >= 1 else 0.0
+        ey = obs[i, t0, 1] - obs[i, t0 - 1, 1] if t0 >= 1 else 0.0
+        accel = (np.sqrt(lx * lx + ly * ly) - np.sqrt(ex * ex + ey * ey)) / accel_lag
+        x, y = obs[i, H - 1, 0], obs[i, H - 1, 1]
+        for t in range(pred_len):
+            s = max(speed + (accel_damping[c] * accel) * (t + 1.0), 0.0)
+            x += s * hx
+            y += s * hy
+            out[i, t, 0] = x
+            out[i, t, 1] = y
+    return out
+
+
+@njit(cache=True, nogil=True, error_model="numpy", fastmath=False)
 def _wrap_angle(a):
     return (a + np.pi) % (2.0 * np.pi) - np.pi
 
