@@ -42,6 +42,7 @@ from sfem_sumo.pipeline.interfaces import (
 )
 from sfem_sumo.road_baselines import ROAD_BASELINE_KINDS, ROAD_BASELINES, road_baseline_paths
 from sfem_sumo.run_folder import RunWriter, StopSignals, prepare_out, write_columns, write_json
+from sfem_sumo.run_schema import DEFAULT_SAVE
 from sfem_sumo.scoring import HORIZON, METRICS, FinalBlock, OnlineScorer, PendingPredictions  # noqa: F401 - re-exported
 from sfem_sumo.sim.history import HistoryBuffer
 from sfem_sumo.sim.snapshot import Snapshot
@@ -322,7 +323,7 @@ class RunConfig:
     warning_confirm: int = 1  # consecutive ticks before a pair's warning sounds (WarningConfig.confirm_ticks)
     safety_outputs: bool = False  # SSM device and junction collision checks into <out>/sumo/
     workers: int = 1  # processes: 1 serial, 2 SUMO and the prediction side side by side (the CLI's default where two cores exist)
-    save: str = "mean"  # what predictions.parquet keeps: full, mean, none (run_schema.SavePolicy; the writer reads it from config.json)
+    save: str = DEFAULT_SAVE  # what predictions.parquet keeps: full, mean, compact, none (run_schema.SavePolicy; the writer reads it from config.json)
     save_every: int = 1  # keep the predictions of every N-th tick (run_schema.SavePolicy.every)
 
 

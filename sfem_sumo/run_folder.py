@@ -46,7 +46,15 @@ import numpy as np
 from sfem_sumo import io as _io
 from sfem_sumo.classes import CLASS_NAMES
 from sfem_sumo.errors import DiskFull, Terminated, UserError, size_text
-from sfem_sumo.run_schema import PRED_SCHEMA, TRACK_SCHEMA, SavePolicy, arrow_schema, parquet_options
+from sfem_sumo.run_schema import (
+    PRED_SCHEMA,
+    TRACK_SCHEMA,
+    SavePolicy,
+    arrow_schema,
+    on_grid,
+    parquet_options,
+)
+from sfem_sumo.run_tables import PredictionRows
 
 logger = logging.getLogger("sfem_sumo.run")
 
@@ -536,13 +544,14 @@ def track_rows(snap) -> dict[str, np.ndarray]:
     }
 
 
-def prediction_rows(slot, truth: np.ndarray | None = None, samples: bool = False) -> dict[str, np.ndarray]:
+def prediction_rows(slot, truth: np.ndarray | None = None, level: str = "mean") -> dict[str, np.ndarray]:
     """``predictions.parquet`` rows of one tick's predictions, a
-    :class:`~sfem_sumo.scoring.PendingPredictions` (``truth`` (A, T, 2) default the slot's);
-    ``samples``: also each row's K sampled positions (``sample_x``, ``sample_y``: lists of K,
-    empty without samples; ``--save full``)."""
+    :class:`~sfem_sumo.scoring.PendingPredictions` (``truth`` (A, T, 2) default the slot's), as
+    the ``--save`` ``level`` keeps them: ``mean`` the mean paths, the truth and the baseline;
+    ``full`` also each row's K sampled positions (``sample_x``, ``sample_y``: lists of K, empty
+    without samples); ``compact`` the mean paths only, on the grid of
+    :func:`~sfem_sumo.run_schema.on_grid` (the truth and the baseline are in the tracks)."""
     A, T = slot.mean.shape[:2]
-    truth = slot.truth if truth is None else truth
     agent = np.repeat(np.arange(A), T)  # (A·T,) row -> agent
     rows = {
         "time": np.full(A * T, slot.time), "agent_id": Coded(_ids(slot.agent_ids), agent),
@@ -550,10 +559,13 @@ def prediction_rows(slot, truth: np.ndarray | None = None, samples: bool = False
         "class": Coded(_CLASS_NAME_ARRAY, np.asarray(slot.class_id)[agent]),
         "step": np.tile(np.arange(1, T + 1), A),
         "pred_x": slot.mean[..., 0].ravel(), "pred_y": slot.mean[..., 1].ravel(),
-        "true_x": truth[..., 0].ravel(), "true_y": truth[..., 1].ravel(),
-        "cv_x": slot.cv_mean[..., 0].ravel(), "cv_y": slot.cv_mean[..., 1].ravel(),
     }
-    if samples:
+    if level == "compact":
+        return rows | {name: on_grid(rows[name]) for name in ("pred_x", "pred_y")}
+    truth = slot.truth if truth is None else truth
+    rows |= {"true_x": truth[..., 0].ravel(), "true_y": truth[..., 1].ravel(),
+             "cv_x": slot.cv_mean[..., 0].ravel(), "cv_y": slot.cv_mean[..., 1].ravel()}
+    if level == "full":
         rows.update(_sample_lists(slot.samples, A, T))
     return rows
 
@@ -607,7 +619,7 @@ class RunWriter:
         """Rows of a final block (scored rows have their truth, unscored ones NaN), when the
         save policy keeps its tick."""
         if self.save.keeps(block.slot.tick):
-            self.predictions.add(prediction_rows(block.slot, samples=self.save.level == "full"))
+            self.predictions.add(prediction_rows(block.slot, level=self.save.level))
 
     def wait(self) -> None:
         """Wait until the commit in flight is on disk; re-raise its error."""
@@ -636,7 +648,7 @@ class RunWriter:
         folder = self.predictions.folder
         files = [self.tracks.take(k), self.predictions.take(k)]
         if pending:
-            blocks = [prediction_rows(s, np.full_like(s.mean, np.nan, dtype=np.float64), self.save.level == "full")
+            blocks = [prediction_rows(s, np.full_like(s.mean, np.nan, dtype=np.float64), self.save.level)
                       for s in pending if self.save.keeps(s.tick)]
             files.append((folder / f"_pending-{k:05d}.parquet", _table(self.predictions.schema, blocks)))
         commit = {"index": k, "prediction_rows": self.predictions.rows_committed,
@@ -781,19 +793,19 @@ def _last_state(preds: Path, metrics_path: Path) -> tuple[int, dict] | None:
     return None
 
 
-def _recount(path: Path, counts: dict) -> int:
-    """Counts from the rows of a merged predictions file (after damaged parts were set aside);
-    returns the rows per prediction (its horizon steps, 0 for no rows)."""
-    import pyarrow.compute as pc
-    import pyarrow.parquet as pq
-
-    table = pq.read_table(path, columns=["step", "true_x"])
-    steps = int(pc.max(table["step"]).as_py() or 0) if table.num_rows else 0
-    if not steps:
-        made = scored = 0
-    else:
-        made = table.num_rows // steps
-        scored = (table.num_rows - table["true_x"].null_count - int(pc.sum(pc.is_nan(table["true_x"])).as_py() or 0)) // steps
+def _recount(run_dir: Path, counts: dict) -> int:
+    """Counts from the rows of a merged predictions file (after damaged parts were set aside):
+    a prediction is scored when its truth is known (stored, or rebuilt from the tracks for a
+    ``compact`` folder: :class:`~sfem_sumo.run_tables.PredictionRows`); returns the rows per
+    prediction (its horizon steps, 0 for no rows)."""
+    rows = PredictionRows(run_dir)
+    steps = rows.horizon()
+    made = rows.num_rows // steps if steps else 0
+    scored = 0
+    if steps:
+        for b in rows.batches(["true_x"]):
+            scored += int(np.isfinite(b.column("true_x").to_numpy(zero_copy_only=False)).sum())
+        scored //= steps
     if counts:
         counts.update(predictions_made=made, scored=scored, unscored=made - scored, pending=0)
     return steps
@@ -874,7 +886,7 @@ def recover(run_dir: Path, force: bool = False, flush_rows: int = 200_000) -> di
     if damaged:
         expected_rows = int(commit.get("prediction_rows", 0) or 0)
         rows = merged["predictions.parquet"][0]
-        steps = _recount(preds, counts)
+        steps = _recount(run_dir, counts)
         state["recovery"] = {
             "damaged": [{"file": str(p.relative_to(run_dir)), "reason": reason,
                          "set_aside_in": str(Path(SET_ASIDE) / p.parent.name)} for p, reason in damaged],

@@ -3,7 +3,10 @@ keeps, and how the files are encoded. The writer (:mod:`sfem_sumo.run_folder`) a
 (:mod:`sfem_sumo.report.inputs`) both take them from here.
 
 - ``predictions.parquet``: one row per prediction and horizon step (:data:`PRED_SCHEMA`); with
-  ``--save full`` also each row's K sampled positions (:data:`SAMPLE_SCHEMA`, lists of K);
+  ``--save full`` also each row's K sampled positions (:data:`SAMPLE_SCHEMA`, lists of K); with
+  ``--save compact`` (the default) without the truth and the baseline (:data:`COMPACT_PRED_SCHEMA`,
+  mean paths on a grid of :data:`PRED_GRID`), which :class:`sfem_sumo.run_tables.PredictionRows`
+  rebuilds from the tracks;
 - ``tracks.parquet``: every kept agent every tick (:data:`TRACK_SCHEMA`).
 
 Positions are float32 (metres: 1 mm resolution up to 16 km from the origin, far below any error
@@ -16,11 +19,19 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
+
 #: what ``--save`` keeps of the predictions: ``full`` the mean paths and every sample, ``mean``
-#: the mean paths (with the truth and constant velocity), ``none`` no prediction rows
-SAVE_LEVELS = ("full", "mean", "none")
-DEFAULT_SAVE = "mean"
+#: the mean paths with the truth and constant velocity, ``compact`` the mean paths (on a
+#: 1/:data:`PRED_GRID` m grid; truth and constant velocity are rebuilt from the tracks by
+#: :class:`sfem_sumo.run_tables.PredictionRows`), ``none`` no prediction rows
+SAVE_LEVELS = ("full", "mean", "compact", "none")
+DEFAULT_SAVE = "compact"
 DEFAULT_SAVE_EVERY = 1
+#: what a folder whose ``config.json`` does not say (written before ``--save`` existed) kept
+LEGACY_SAVE = "mean"
+#: ``compact`` stores the mean paths rounded to 1/PRED_GRID m (at most 2 mm off): a third smaller
+PRED_GRID = 256
 
 PRED_SCHEMA = (
     ("time", "float64"), ("agent_id", "string"), ("track_id", "int64"), ("class", "string"),
@@ -32,6 +43,9 @@ TRACK_SCHEMA = (
     ("time", "float64"), ("agent_id", "string"), ("track_id", "int64"), ("class", "string"),
     ("x", "float32"), ("y", "float32"),
 )
+#: ``--save compact``: the rows without the truth and the baseline (rebuilt from the tracks)
+COMPACT_PRED_SCHEMA = tuple((name, kind) for name, kind in PRED_SCHEMA
+                            if name not in ("true_x", "true_y", "cv_x", "cv_y"))
 PRED_COLUMNS = tuple(name for name, _ in PRED_SCHEMA)
 TRACK_COLUMNS = tuple(name for name, _ in TRACK_SCHEMA)
 #: the position columns of a prediction row: mean prediction, observed future, constant velocity
@@ -66,24 +80,35 @@ class SavePolicy:
 
     def prediction_fields(self) -> tuple[tuple[str, str], ...]:
         """The columns of ``predictions.parquet`` under this policy."""
+        if self.level == "compact":
+            return COMPACT_PRED_SCHEMA
         return PRED_SCHEMA + SAMPLE_SCHEMA if self.level == "full" else PRED_SCHEMA
 
     @classmethod
     def from_config(cls, doc) -> SavePolicy:
         """The policy a run folder's ``config.json`` (its ``save`` and ``save_every``) declares;
-        the defaults for what is absent or invalid (folders written before the options existed)."""
+        for what is absent or invalid, what folders written before the options existed kept
+        (:data:`LEGACY_SAVE`, every tick)."""
         doc = doc if isinstance(doc, dict) else {}
         try:
-            return cls(doc.get("save", DEFAULT_SAVE), doc.get("save_every", DEFAULT_SAVE_EVERY))
+            return cls(doc.get("save", LEGACY_SAVE), doc.get("save_every", DEFAULT_SAVE_EVERY))
         except (TypeError, ValueError):
-            return cls()
+            return cls(LEGACY_SAVE)
 
     def describe(self) -> str:
         """One line for the report and the log: what was kept."""
-        what = {"full": "mean paths and samples", "mean": "mean paths", "none": "no prediction rows"}[self.level]
+        what = {"full": "mean paths and samples", "mean": "mean paths",
+                "compact": "mean paths (truth and constant velocity from the tracks)",
+                "none": "no prediction rows"}[self.level]
         if self.level != "none" and self.every > 1:
             what += f" of one tick in {self.every}"
         return what
+
+
+def on_grid(values) -> np.ndarray:
+    """``values`` (metres) rounded to the ``compact`` grid of 1/:data:`PRED_GRID` m, as float32
+    (exact: a float32 holds every grid point up to 65 km from the origin)."""
+    return (np.round(np.asarray(values, dtype=np.float64) * PRED_GRID) / PRED_GRID).astype(np.float32)
 
 
 def arrow_schema(fields):

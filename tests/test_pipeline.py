@@ -23,6 +23,7 @@ from fakes import FakePredictor, FakeSim, scripted_snapshots
 
 from sfem_sumo.closed_loop import RunConfig, prepare_out, run_closed_loop
 from sfem_sumo.pipeline import shipping
+from sfem_sumo.run_tables import PredictionRows
 from sfem_sumo.sim.road import RoadContext
 from sfem_sumo.sim.snapshot import Snapshot
 
@@ -317,7 +318,7 @@ def test_a_stop_by_signal_completes_the_folder_in_both_modes(tmp_path, workers, 
     assert proc.returncode == (130 if how == "ctrl-c" else 143), err
     m = json.loads((out / "metrics.json").read_text())
     assert m["status"] == ("interrupted" if how == "ctrl-c" else "interrupted (SIGTERM)") and m["workers"] == workers
-    preds = pd.read_parquet(out / "predictions.parquet")
+    preds = PredictionRows(out).read(["true_x"])  # compact (the default): the truth rebuilt from the tracks
     assert len(preds) == 12 * m["counts"]["predictions_made"] and preds["true_x"].notna().sum() == 12 * m["counts"]["scored"]
     assert len(pd.read_parquet(out / "tracks.parquet")) == sum(t["n_agents"] for t in m["ticks"])
     assert (out / "report.html").is_file()

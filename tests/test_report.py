@@ -652,20 +652,21 @@ def test_read_agents_equals_a_filtered_whole_file_read(tmp_path):
     import pyarrow.parquet as pq
 
     from sfem_sumo.report.inputs import read_agents
+    from sfem_sumo.run_tables import PredictionRows
 
     rng = np.random.default_rng(0)
     n = 5000
     table = pa.table({"time": np.repeat(np.arange(n // 10) * 0.4, 10), "agent_id": [f"a{i % 37}" for i in range(n)],
                       "step": (np.arange(n) % 12 + 1).astype(np.int8), "pred_x": rng.normal(size=n).astype(np.float32)})
-    path = tmp_path / "p.parquet"
+    path = tmp_path / "predictions.parquet"
     pq.write_table(table, path, row_group_size=700)
     cols = ["time", "agent_id", "step", "pred_x"]
     want = ["a3", "a36", "a0", "nobody"]
     expected = pd.read_parquet(path, columns=cols, filters=[("agent_id", "in", want)])
-    got = read_agents(path, cols, want, batch_rows=128)
+    rows = PredictionRows(tmp_path)
+    got = read_agents(rows, cols, want, batch_rows=128)
     pd.testing.assert_frame_equal(got, expected)
     assert set(got["agent_id"]) == {"a0", "a3", "a36"}
     assert len(got) == sum(a in ("a0", "a3", "a36") for a in table["agent_id"].to_pylist())
-    assert read_agents(path, cols, ["nobody"]).empty
-    (tmp_path / "bad.parquet").write_bytes(b"not parquet")
-    assert read_agents(tmp_path / "bad.parquet", cols, want) is None
+    assert read_agents(rows, cols, ["nobody"]).empty
+    assert read_agents(rows, [*cols, "no_such_column"], want) is None

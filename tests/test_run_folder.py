@@ -24,6 +24,8 @@ from sfem_sumo.run_folder import (
     write_json,
     write_text,
 )
+from sfem_sumo.run_schema import SavePolicy
+from sfem_sumo.run_tables import PredictionRows
 
 T = 12
 
@@ -36,9 +38,9 @@ def _commit_state(loop: ClosedLoop) -> dict:
     return {"status": "running", "counts": loop.scorer.counts(), "ticks": list(loop.ticks)}
 
 
-def _killed_run(out: Path, stop_after: int, every: int = 5) -> tuple[ClosedLoop, RunWriter]:
+def _killed_run(out: Path, stop_after: int, every: int = 5, save: SavePolicy | None = None) -> tuple[ClosedLoop, RunWriter]:
     """Ticks processed and committed as run_closed_loop does, then dropped as kill -9 would."""
-    writer = RunWriter(out)
+    writer = RunWriter(out, save=save)
     loop = ClosedLoop(FakePredictor(), writer)
     for i, s in enumerate(scripted_snapshots()[:stop_after], start=1):
         loop.process(s)
@@ -184,7 +186,7 @@ def test_signal_stops_after_the_tick_with_consistent_files(tmp_path, signum, exc
         run_closed_loop(cfg, simulator=sim, predictor=FakePredictor())
     m = json.loads((Path(cfg.out) / "metrics.json").read_text())
     assert m["status"] == status and len(m["ticks"]) == 31  # the tick in progress was finished
-    preds = pd.read_parquet(Path(cfg.out) / "predictions.parquet")
+    preds = PredictionRows(Path(cfg.out)).read()  # compact (the default): the truth rebuilt from the tracks
     assert len(preds) == T * m["counts"]["predictions_made"] == _rows_of(m["counts"])
     assert preds["true_x"].notna().sum() == T * m["counts"]["scored"]
     assert signal.getsignal(signal.SIGTERM) is not None  # handlers restored (not ours)
@@ -375,14 +377,17 @@ def test_a_recovery_stopped_at_any_step_can_be_completed_later(tmp_path, monkeyp
     _tables_equal(tmp_path / "twice", tmp_path / "once")
 
 
+@pytest.mark.parametrize("level", ["mean", "compact"])
 @pytest.mark.parametrize("table", ["predictions.parquet", "tracks.parquet"])
-def test_a_damaged_part_is_named_set_aside_and_the_rest_recovered(tmp_path, table):
+def test_a_damaged_part_is_named_set_aside_and_the_rest_recovered(tmp_path, table, level):
     """``truncate -s 50%`` on a committed part after kill -9: recover names it in the status and in
     ``recovery``, moves it to ``damaged/``, and recovers every other row; the counts are those of the
-    rows kept. (Before 2026-12-22: an ArrowInvalid traceback, and the folder refused from then on.)"""
+    rows kept (for ``compact``, whose truth comes from the tracks, a damaged tracks part also takes
+    the truth of the predictions whose future it held). (Before 2026-12-22: an ArrowInvalid
+    traceback, and the folder refused from then on.)"""
     import pyarrow.parquet as pq
 
-    _killed_run(tmp_path, stop_after=33)  # commits at 5, ..., 30
+    _killed_run(tmp_path, stop_after=33, save=SavePolicy(level))  # commits at 5, ..., 30
     name = "part-00005.parquet"  # ticks 21-25: predictions made final there
     part = tmp_path / table / name
     lost = pq.ParquetFile(part).metadata.num_rows
@@ -394,9 +399,10 @@ def test_a_damaged_part_is_named_set_aside_and_the_rest_recovered(tmp_path, tabl
     assert entry["file"] == f"{table}/{name}" and entry["reason"]
     assert (tmp_path / "damaged" / table / name).is_file()  # set aside, not deleted
     got = pd.read_parquet(tmp_path / table)
+    c = doc["counts"]
+    truth = PredictionRows(tmp_path).read(["true_x"])["true_x"]  # stored (mean) or rebuilt (compact)
+    assert len(truth) == T * c["predictions_made"] == _rows_of(c) and truth.notna().sum() == T * c["scored"] > 0
     if table == "predictions.parquet":
-        c = doc["counts"]
-        assert len(got) == T * c["predictions_made"] == _rows_of(c) and got["true_x"].notna().sum() == T * c["scored"]
         assert doc["recovery"]["prediction_rows_lost"] == lost > 0
     else:
         assert len(got) == rows_before - lost == sum(len(s) for s in scripted_snapshots()[:30]) - lost

@@ -12,6 +12,7 @@ import pandas as pd
 import pytest
 
 from sfem_sumo.cli import main
+from sfem_sumo.run_tables import PredictionRows
 
 try:
     from conftest_sumo import build_net, write_cfg
@@ -67,7 +68,7 @@ def test_run_end_to_end_writes_all_outputs(tmp_path, checkpoint, repo_cwd, monke
     assert {"sumo", "read", "snapshot", "scoring", "history", "graph", "model", "sampling", "cv", "rows"} <= set(m["stages_ms"])
     busiest = m["stages_ms_busiest"]
     assert busiest["min_agents"] >= 0.9 * busiest["max_agents"] and busiest["stages"]["sumo"]["mean"] > 0
-    preds = pd.read_parquet(out / "predictions.parquet")
+    preds = PredictionRows(out).read()  # compact (the default): truth and baseline rebuilt from the tracks
     assert len(preds) == 12 * c["predictions_made"]
     scored = preds.dropna(subset=["true_x"])
     assert len(scored) == 12 * c["scored"]

@@ -1,4 +1,5 @@
-"""What a run keeps (``--save full|mean|none``, ``--save-every N``), how it is encoded, and the
+"""What a run keeps (``--save full|mean|compact|none``, ``--save-every N``), how it is encoded,
+the rows read back whatever was kept (:class:`~sfem_sumo.run_tables.PredictionRows`), and the
 report from each level."""
 
 from __future__ import annotations
@@ -7,13 +8,15 @@ import json
 
 import numpy as np
 import pandas as pd
+import pyarrow.compute as pc
 import pyarrow.parquet as pq
 import pytest
 from fakes import FakePredictor, scripted_snapshots
 
 from sfem_sumo.closed_loop import ClosedLoop
 from sfem_sumo.run_folder import RunWriter
-from sfem_sumo.run_schema import PRED_COLUMNS, TRACK_COLUMNS, SavePolicy
+from sfem_sumo.run_schema import DEFAULT_SAVE, PRED_COLUMNS, PRED_GRID, TRACK_COLUMNS, SavePolicy
+from sfem_sumo.run_tables import DERIVED, PredictionRows
 
 T = 12
 
@@ -25,8 +28,19 @@ def test_save_policy_validates_and_reads_config():
         with pytest.raises(ValueError):
             SavePolicy(*bad)
     assert SavePolicy.from_config({"save": "full", "save_every": 4}) == SavePolicy("full", 4)
-    assert SavePolicy.from_config(None) == SavePolicy.from_config({"save": "bogus"}) == SavePolicy()
+    # a folder that does not say was written before --save existed: it kept the truth and the baseline
+    assert SavePolicy.from_config(None) == SavePolicy.from_config({"save": "bogus"}) == SavePolicy("mean")
     assert [n for n, _ in SavePolicy("full").prediction_fields()][-2:] == ["sample_x", "sample_y"]
+    assert DEFAULT_SAVE == SavePolicy().level == "compact"
+    assert [n for n, _ in SavePolicy("compact").prediction_fields()] == [c for c in PRED_COLUMNS if c not in DERIVED]
+
+
+def test_compact_is_the_run_commands_default():
+    from sfem_sumo.cli import build_parser
+    from sfem_sumo.closed_loop import RunConfig
+
+    args = build_parser().parse_args(["run", "x.sumocfg"])
+    assert args.save == "compact" == RunConfig.save
 
 
 def _run(out, save: SavePolicy, n=30):
@@ -70,6 +84,63 @@ def test_each_level_keeps_what_it_says(tmp_path):
                                   pd.read_parquet(tmp_path / "mean" / "tracks.parquet"))
 
 
+def _same_rows(compact_dir, mean_dir):
+    """The rows of a compact folder read back (truth and baseline rebuilt from its tracks) against
+    the stored ones of a mean folder of the same run: the truth equal bit for bit, the baseline
+    within 2 mm (rebuilt from float32 positions, the run's from float64 ones), the mean paths
+    within half the grid (compact rounds them). Returns the two frames, sorted alike."""
+    key = ["time", "track_id", "step"]
+    rows = PredictionRows(compact_dir)
+    assert rows.rebuilt == list(DERIVED) and not PredictionRows(mean_dir).rebuilt
+    got = rows.read().sort_values(key).reset_index(drop=True)
+    want = pd.read_parquet(mean_dir / "predictions.parquet").sort_values(key).reset_index(drop=True)
+    assert list(got.columns) == list(want.columns) == list(PRED_COLUMNS)
+    pd.testing.assert_frame_equal(got[["time", "agent_id", "track_id", "class", "step"]],
+                                  want[["time", "agent_id", "track_id", "class", "step"]])
+    for c in ("true_x", "true_y"):
+        assert got[c].dtype == want[c].dtype == np.float32
+        assert np.array_equal(got[c].to_numpy(), want[c].to_numpy(), equal_nan=True), c
+    for c in ("cv_x", "cv_y"):
+        assert np.array_equal(np.isnan(got[c]), np.isnan(want[c])) and np.nanmax(np.abs(got[c] - want[c])) <= 2e-3
+    for c in ("pred_x", "pred_y"):
+        assert np.nanmax(np.abs(got[c] - want[c])) <= 0.5 / PRED_GRID + 1e-6
+        assert np.array_equal(np.round(got[c] * PRED_GRID), got[c] * PRED_GRID, equal_nan=True)  # on the grid
+    return got, want
+
+
+def test_compact_rows_read_back_with_the_truth_and_baseline_of_mean(tmp_path):
+    """Agents that stay, leave, arrive, teleport, ticks with nobody, commits with pending
+    predictions: the compact folder, read back, has the truth of the mean folder (NaN for every
+    unscored prediction) and its baseline; the stored file is the mean paths only."""
+    _run(tmp_path / "mean", SavePolicy("mean"))
+    loop = _run(tmp_path / "compact", SavePolicy("compact"))
+    stored = pd.read_parquet(tmp_path / "compact" / "predictions.parquet")
+    assert list(stored.columns) == [n for n, _ in SavePolicy("compact").prediction_fields()]
+    got, want = _same_rows(tmp_path / "compact", tmp_path / "mean")
+    c = loop.scorer.counts()
+    assert got["true_x"].notna().sum() == T * c["scored"] > 0 and c["unscored"] > 0
+    # thinned: the kept ticks' rows, read back alike
+    _run(tmp_path / "thin", SavePolicy("compact", 3))
+    thin = PredictionRows(tmp_path / "thin").read()
+    key = ["time", "track_id", "step"]
+    same = got[got["time"].isin(np.unique(thin["time"]))].reset_index(drop=True)
+    pd.testing.assert_frame_equal(thin.sort_values(key).reset_index(drop=True), same)
+    # streaming: batches of a few rows, a filter applied before the rebuild
+    rows = PredictionRows(tmp_path / "compact")
+    last = pd.concat([b.to_pandas() for b in rows.batches(["time", "track_id", "step", "true_x"], batch_rows=50,
+                                                          where=lambda b: pc.equal(b.column("step"), T))])
+    expect = got[got["step"] == T][["time", "track_id", "step", "true_x"]]
+    pd.testing.assert_frame_equal(last.sort_values(key).reset_index(drop=True), expect.reset_index(drop=True))
+
+
+def test_compact_without_tracks_reads_nan_truth(tmp_path):
+    _run(tmp_path, SavePolicy("compact"))
+    (tmp_path / "tracks.parquet").unlink()
+    rows = PredictionRows(tmp_path)
+    got = rows.read(["step", "true_x", "cv_y"])
+    assert len(got) > 0 and got[["true_x", "cv_y"]].isna().all().all() and "tracks.parquet" in rows.tracks_problem
+
+
 def test_full_samples_are_the_slots_samples(tmp_path):
     """Each row's sample lists are the K samples of that agent and step, in sample order."""
     from sfem_sumo.run_folder import prediction_rows
@@ -81,7 +152,7 @@ def test_full_samples_are_the_slots_samples(tmp_path):
     slot = PendingPredictions(tick=0, time=0.0, track_ids=np.arange(A), agent_ids=np.array(["a", "b", "c"], object),
                               class_id=np.zeros(A, int), mean=samples.mean(0), samples=samples,
                               cv_mean=samples.mean(0), cv_samples=None)
-    rows = prediction_rows(slot, samples=True)
+    rows = prediction_rows(slot, level="full")
     got = np.array(rows["sample_y"].to_pylist())  # (A·T, K)
     assert np.array_equal(got, samples[..., 1].transpose(1, 2, 0).reshape(A * T, K))
 
@@ -106,7 +177,7 @@ def test_tables_are_float32_zstd_with_dictionary_ids(tmp_path):
 
 
 @pytest.mark.sumo
-@pytest.mark.parametrize("level", ["full", "mean", "none"])
+@pytest.mark.parametrize("level", ["full", "mean", "compact", "none"])
 def test_run_and_report_from_each_level(tmp_path, level, random_sumo_checkpoint, monkeypatch):
     """``sfem-sumo run --save LEVEL --save-every 2`` then ``sfem-sumo report``: the report says
     what was kept and draws what is there."""
@@ -133,7 +204,36 @@ def test_run_and_report_from_each_level(tmp_path, level, random_sumo_checkpoint,
     assert len(pd.read_parquet(out / "tracks.parquet")) > 0
 
 
-@pytest.mark.parametrize("save", [SavePolicy("none"), SavePolicy("mean", 3), SavePolicy("full", 2)])
+@pytest.mark.sumo
+def test_a_real_compact_run_reads_back_as_its_mean_run(tmp_path, random_sumo_checkpoint, monkeypatch):
+    """The same SUMO run (scenario, seed, checkpoint) kept as ``mean`` and as ``compact`` (the
+    default): the same tracks, and the compact rows read back with the mean run's truth exactly
+    and its baseline within 2 mm; the report of the compact folder has the histogram and the map."""
+    from pathlib import Path
+
+    from sfem_sumo.cli import main
+    from sfem_sumo.report.inputs import load_run
+
+    monkeypatch.chdir(Path(__file__).resolve().parents[1])
+    args = ["run", "sumo_scenarios/crossroads/crossroads.sumocfg", "--checkpoint", str(random_sumo_checkpoint),
+            "--duration", "30", "--samples", "2", "--quiet", "--workers", "1"]
+    assert main([*args, "--out", str(tmp_path / "mean"), "--save", "mean"]) == 0
+    assert main([*args, "--out", str(tmp_path / "compact")]) == 0  # the default level
+    assert json.loads((tmp_path / "compact" / "config.json").read_text())["save"] == "compact"
+    pd.testing.assert_frame_equal(pd.read_parquet(tmp_path / "compact" / "tracks.parquet"),
+                                  pd.read_parquet(tmp_path / "mean" / "tracks.parquet"))
+    got, _ = _same_rows(tmp_path / "compact", tmp_path / "mean")
+    m = json.loads((tmp_path / "compact" / "metrics.json").read_text())
+    assert got["true_x"].notna().sum() == T * m["counts"]["scored"] > 0
+    compact, mean = load_run(tmp_path / "compact"), load_run(tmp_path / "mean")
+    assert not [n for n in compact.notes if "predictions" in n or "tracks" in n]
+    assert len(compact.final) == len(mean.final) > 0 and len(compact.selected) == len(mean.selected) > 0
+    np.testing.assert_allclose(compact.final["err_cv"], mean.final["err_cv"], atol=4e-3)
+    np.testing.assert_allclose(compact.final["err_model"], mean.final["err_model"], atol=3e-3)
+
+
+@pytest.mark.parametrize("save", [SavePolicy("none"), SavePolicy("mean", 3), SavePolicy("full", 2),
+                                  SavePolicy("compact"), SavePolicy("compact", 2)])
 def test_recover_after_kill_from_each_level(tmp_path, save):
     """A run killed after its commits (pending predictions included) is completed by recover():
     nothing reported damaged, the prediction rows those of the kept ticks, the tracks all there."""
@@ -157,5 +257,12 @@ def test_recover_after_kill_from_each_level(tmp_path, save):
         assert len(preds) == 0
     else:
         made = doc["counts"]["predictions_made"]
-        assert 0 < len(preds) < T * made and len(preds) % T == 0
+        assert 0 < len(preds) and len(preds) % T == 0
+        assert len(preds) == T * made if save.every == 1 else len(preds) < T * made
+        # the truth read back (stored, or rebuilt from the recovered tracks): the scored predictions'
+        # of the kept ticks, none for the pending ones the kill left unscored
+        with_truth = int(PredictionRows(tmp_path).read(["true_x"])["true_x"].notna().sum())
+        assert 0 < with_truth <= T * doc["counts"]["scored"] and with_truth % T == 0
+        if save.every == 1:
+            assert with_truth == T * doc["counts"]["scored"]
     assert len(pd.read_parquet(tmp_path / "tracks.parquet")) == sum(len(s) for s in snaps[:30])

@@ -17,9 +17,11 @@ import numpy as np
 import pandas as pd
 
 from sfem_sumo.constants import HORIZON_STEPS, OBS_STEPS, TICK_SECONDS
-from sfem_sumo.run_schema import PRED_XY, SavePolicy
 from sfem_sumo.run_schema import PRED_COLUMNS as _PRED_SCHEMA_COLUMNS
+from sfem_sumo.run_schema import PRED_XY, SavePolicy
 from sfem_sumo.run_schema import TRACK_COLUMNS as TRACK_COLUMNS
+from sfem_sumo.run_tables import BATCH_ROWS as BATCH_ROWS  # rows per batch of predictions.parquet
+from sfem_sumo.run_tables import PredictionRows
 
 log = logging.getLogger(__name__)
 
@@ -138,32 +140,28 @@ def _parquet_columns(path: Path) -> list[str] | None:
         return None
 
 
-def read_agents(path: Path, columns: list[str], agent_ids, batch_rows: int | None = None) -> pd.DataFrame | None:
-    """The rows of ``agent_ids`` in a parquet file, in file order, read batch by batch so that only
-    the matching rows are held (a filtered whole-file read decoded every row group at once: about
-    290 MB of arrow memory for a 600 s city run's predictions); ``None`` if the file cannot be read."""
+def read_agents(rows: PredictionRows, columns: list[str], agent_ids, batch_rows: int | None = None) -> pd.DataFrame | None:
+    """The prediction rows of ``agent_ids``, in file order, read batch by batch so that only the
+    matching rows are held (a filtered whole-file read decoded every row group at once: about
+    290 MB of arrow memory for a 600 s city run's predictions), with the truth and the baseline
+    whatever the run kept (:class:`~sfem_sumo.run_tables.PredictionRows`); ``None`` if the file
+    cannot be read."""
     import pyarrow as pa
     import pyarrow.compute as pc
-    import pyarrow.parquet as pq
+
+    want = pa.array(sorted({str(a) for a in agent_ids}), pa.string())
+
+    def theirs(b):
+        ids = b.column("agent_id")
+        return pc.is_in(ids.cast(pa.string()) if pa.types.is_dictionary(ids.type) else ids, value_set=want)
 
     try:
-        pf = pq.ParquetFile(path)
-        want = pa.array(sorted({str(a) for a in agent_ids}), pa.string())
-        kept = []
-        for b in pf.iter_batches(batch_size=batch_rows or BATCH_ROWS, columns=columns):
-            ids = b.column("agent_id")
-            keep = pc.is_in(ids.cast(pa.string()) if pa.types.is_dictionary(ids.type) else ids, value_set=want)
-            if pc.any(keep).as_py():
-                kept.append(b.filter(keep))
-        schema = pf.schema_arrow
-        table = pa.Table.from_batches(kept, schema=pa.schema([schema.field(c) for c in columns]))
-        return table.to_pandas()
+        return rows.read(columns, where=theirs, batch_rows=batch_rows or BATCH_ROWS)
     except Exception as e:  # noqa: BLE001 - corrupt or truncated files are expected here
-        log.warning("report: cannot read %s: %s", path, e)
+        log.warning("report: cannot read %s: %s", rows.path, e)
         return None
 
 
-BATCH_ROWS = 262_144  # predictions.parquet is streamed in batches of this many rows
 XY = PRED_XY
 
 
@@ -181,7 +179,6 @@ def load_predictions(run: RunInputs, max_selected: int = 8) -> None:
     memory stays bounded however long the run was."""
     import pyarrow as pa
     import pyarrow.compute as pc
-    import pyarrow.parquet as pq
 
     path = run.run_dir / "predictions.parquet"
     if run.save.level == "none":
@@ -194,8 +191,8 @@ def load_predictions(run: RunInputs, max_selected: int = 8) -> None:
         )
         return
     try:
-        pf = pq.ParquetFile(path)
-        cols = pf.schema_arrow.names
+        rows = PredictionRows(run.run_dir)
+        cols = rows.columns
     except Exception as e:  # noqa: BLE001 - corrupt or truncated file
         log.warning("report: cannot open %s: %s", path, e)
         run.note("predictions.parquet could not be read.")
@@ -204,14 +201,14 @@ def load_predictions(run: RunInputs, max_selected: int = 8) -> None:
     if missing:
         run.note(f"predictions.parquet lacks columns {', '.join(missing)}.")
         return
-    run.n_prediction_rows = pf.metadata.num_rows
+    run.n_prediction_rows = rows.num_rows
     if run.n_prediction_rows == 0:
         run.note("predictions.parquet holds no predictions.")
         return
     try:
         # pass 1: the horizon H and the last step the model predicts
         H, last_predicted = 0, 0
-        for b in pf.iter_batches(batch_size=BATCH_ROWS, columns=["step", "pred_x"]):
+        for b in rows.batches(["step", "pred_x"], BATCH_ROWS):
             st, px = _np(b.column("step")), _np(b.column("pred_x"))
             ok = np.isfinite(st)
             if ok.any():
@@ -231,10 +228,12 @@ def load_predictions(run: RunInputs, max_selected: int = 8) -> None:
         codes, e_model, e_cv, cands = [], [], [], []
         read = ["time", "agent_id", "track_id", "class", "step", *XY]
         read = [c for c in read if c in cols]
-        for b in pf.iter_batches(batch_size=BATCH_ROWS, columns=read):
-            step = b.column("step")
-            keep = pc.is_in(step, value_set=pa.array(sorted({1, S})).cast(step.type))
-            b = b.filter(keep)
+        steps = pa.array(sorted({1, S}))
+
+        def first_and_last(b):
+            return pc.is_in(b.column("step"), value_set=steps.cast(b.column("step").type))
+
+        for b in rows.batches(read, BATCH_ROWS, where=first_and_last):
             if b.num_rows == 0:
                 continue
             df = pd.DataFrame({c: _np(b.column(c)) for c in ("time", "step", *XY)})
@@ -260,6 +259,9 @@ def load_predictions(run: RunInputs, max_selected: int = 8) -> None:
         log.warning("report: cannot read %s: %s", path, e)
         run.note(f"predictions.parquet could not be read completely ({type(e).__name__}).")
         return
+    if rows.tracks_problem:
+        run.note(f"{rows.tracks_problem}: the truth and the constant-velocity baseline, which this folder "
+                 "rebuilds from it, are missing.")
     if not codes:
         run.note(
             "No prediction has an observed future (no scored predictions): no error histogram."
@@ -275,11 +277,11 @@ def load_predictions(run: RunInputs, max_selected: int = 8) -> None:
     )
     picks = pick_agents(pd.concat(cands, ignore_index=True), max_selected)
     if not picks.empty:
-        _load_selected(run, path, picks)
+        _load_selected(run, rows, picks)
 
 
-def _load_selected(run: RunInputs, path: Path, picks: pd.DataFrame) -> None:
-    rows = read_agents(path, list(PRED_COLUMNS), picks["agent_id"])
+def _load_selected(run: RunInputs, source: PredictionRows, picks: pd.DataFrame) -> None:
+    rows = read_agents(source, list(PRED_COLUMNS), picks["agent_id"])
     if rows is None:
         return
     rows["agent_id"] = rows["agent_id"].astype(str)

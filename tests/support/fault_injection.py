@@ -136,7 +136,10 @@ def stop_at_random_tick(proc, out: Path, signum: int, rng: np.random.Generator, 
 def _read(out: Path):
     import pandas as pd
 
-    return pd.read_parquet(out / "predictions.parquet"), pd.read_parquet(out / "tracks.parquet")
+    from sfem_sumo.run_tables import PredictionRows
+
+    # the prediction rows with their truth whatever the run kept (compact, the default: rebuilt from the tracks)
+    return PredictionRows(out).read(), pd.read_parquet(out / "tracks.parquet")
 
 
 def _report(out: Path) -> tuple[int, str]:
@@ -332,7 +335,7 @@ def _listing(folder: Path) -> dict[str, bytes]:
 
 def disk_full_run(cfg: FaultConfig, work: Path, reference: Path, size: str | None = None, ctx=None) -> FaultResult | str:
     """A run with ``--out`` on a small file system (``mount -t tmpfs -o size=...``; default half the
-    reference run's folder, so that it fills up midway) that fills up: exit 2
+    reference run's folder plus the run's reserve for metrics.json, so that it fills up midway) that fills up: exit 2
     with one line naming the folder, the space needed and ``sfem-sumo report``; ``metrics.json`` says
     so and not ``completed``; no report.html. ``report`` there completes it if the space the failed
     write left is enough, else fails the same way and changes nothing; copied to a disk with space,
@@ -344,7 +347,10 @@ def disk_full_run(cfg: FaultConfig, work: Path, reference: Path, size: str | Non
 
     if size is None:
         used = sum(p.stat().st_size for p in Path(reference).rglob("*") if p.is_file())
-        size = f"{max(256, used // 2048)}k"
+        from sfem_sumo.run_folder import RESERVE_BYTES
+
+        # the reserve counts apart: with --save compact (the default) it is most of a small run's folder
+        size = f"{max(256, used // 2048) + RESERVE_BYTES // 1024}k"
     name = f"disk full ({size} tmpfs), then report on a disk with space"
     mnt = Path(work) / "small_disk"
     mnt.mkdir(parents=True, exist_ok=True)

@@ -10,7 +10,8 @@ same tick's agents, with one torch thread:
   ``context_ref`` the same with the paths ahead from the numpy reference instead of the compiled pass;
 - ``model``: the checkpoint's prediction without road context (graph network and sampling);
 - ``model+road``: the same with the road head's modes (when the checkpoint has a head);
-- ``lane_cv``: the lane-following CV baseline;
+- ``lane_cv`` and ``kinematic``: the lane-following CV and kinematic prior baselines (their
+  compiled passes, as the run scores them), ``lane_cv_ref`` and ``kinematic_ref`` their references;
 - ``head``: the road head's whole live stage as the predictor runs it
   (:func:`sfem_sumo.nets.road_head.live_road_outputs`: features, MLP, modes, means and the samples
   moved onto their modes, a copy of the samples included); ``head_modes`` and ``head_ref``: the
@@ -43,7 +44,7 @@ def main() -> None:
     args = ap.parse_args()
     torch.set_num_threads(1)
     from sfem_sumo.predict import Predictor
-    from sfem_sumo.road_baselines import lane_following_cv
+    from sfem_sumo.road_baselines import kinematic_prior_path, lane_following_cv
     from sfem_sumo.sim import SimConfig, Simulator
     from sfem_sumo.sim.history import HistoryBuffer
 
@@ -74,7 +75,10 @@ def main() -> None:
                                                lanes["tls_states"], lanes["tls_switch_s"], compiled=False),
             "model": lambda: predictor.predict(hist.xy, hist.class_id),
             "model+road": lambda: predictor.predict(hist.xy, hist.class_id, road=road),
-            "lane_cv": lambda: lane_following_cv(hist.xy[:, -8:], road, 12),
+            "lane_cv": lambda: lane_following_cv(hist.xy[:, -8:], road, 12, compiled=True),
+            "lane_cv_ref": lambda: lane_following_cv(hist.xy[:, -8:], road, 12),
+            "kinematic": lambda: kinematic_prior_path(hist.xy[:, -8:], hist.class_id, 12, compiled=True),
+            "kinematic_ref": lambda: kinematic_prior_path(hist.xy[:, -8:], hist.class_id, 12),
         }
         if predictor.road_head is not None:  # the head alone: its compiled passes against the numpy/torch reference
             from sfem_sumo.nets.road_head import live_road_outputs, predict_modes
@@ -94,9 +98,9 @@ def main() -> None:
     med = {k: float(np.median(v)) for k, v in times.items()}
     print(f"{n} agents ({len(hist)} predicted, {int((road.path_count > 0).sum())} on lanes), "
           f"checkpoint {args.checkpoint} (road head: {predictor.road_head is not None}), one thread")
-    print(f"{'part':<12} {'median CPU ms':>14} {'p90':>8}")
+    print(f"{'part':<14} {'median CPU ms':>14} {'p90':>8}")
     for k, v in times.items():
-        print(f"{k:<12} {med[k]:>14.2f} {np.percentile(v, 90):>8.2f}")
+        print(f"{k:<14} {med[k]:>14.2f} {np.percentile(v, 90):>8.2f}")
     added = med["read"] + med["context"] + med["model+road"] - med["model"]
     print(f"road context + road head added to a tick: {added:.2f} ms (read + context + the head's share)")
     print(f"road context + the whole model: {med['read'] + med['context'] + med['model+road']:.2f} ms")
