@@ -51,7 +51,7 @@ from sfem_sumo.run_schema import (
     TRACK_SCHEMA,
     SavePolicy,
     arrow_schema,
-    on_grid,
+    encode_steps,
     parquet_options,
 )
 from sfem_sumo.run_tables import PredictionRows
@@ -549,8 +549,8 @@ def prediction_rows(slot, truth: np.ndarray | None = None, level: str = "mean") 
     :class:`~sfem_sumo.scoring.PendingPredictions` (``truth`` (A, T, 2) default the slot's), as
     the ``--save`` ``level`` keeps them: ``mean`` the mean paths, the truth and the baseline;
     ``full`` also each row's K sampled positions (``sample_x``, ``sample_y``: lists of K, empty
-    without samples); ``compact`` the mean paths only, on the grid of
-    :func:`~sfem_sumo.run_schema.on_grid` (the truth and the baseline are in the tracks)."""
+    without samples); ``compact`` the mean paths only, step by step on a grid
+    (:func:`~sfem_sumo.run_schema.encode_steps`; the truth and the baseline are in the tracks)."""
     A, T = slot.mean.shape[:2]
     agent = np.repeat(np.arange(A), T)  # (A·T,) row -> agent
     rows = {
@@ -561,7 +561,9 @@ def prediction_rows(slot, truth: np.ndarray | None = None, level: str = "mean") 
         "pred_x": slot.mean[..., 0].ravel(), "pred_y": slot.mean[..., 1].ravel(),
     }
     if level == "compact":
-        return rows | {name: on_grid(rows[name]) for name in ("pred_x", "pred_y")}
+        coded = encode_steps(slot.mean)  # (A, T, 2)
+        del rows["pred_x"], rows["pred_y"]
+        return rows | {"pred_dx": coded[..., 0].ravel(), "pred_dy": coded[..., 1].ravel()}
     truth = slot.truth if truth is None else truth
     rows |= {"true_x": truth[..., 0].ravel(), "true_y": truth[..., 1].ravel(),
              "cv_x": slot.cv_mean[..., 0].ravel(), "cv_y": slot.cv_mean[..., 1].ravel()}

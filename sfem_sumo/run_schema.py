@@ -5,8 +5,8 @@ keeps, and how the files are encoded. The writer (:mod:`sfem_sumo.run_folder`) a
 - ``predictions.parquet``: one row per prediction and horizon step (:data:`PRED_SCHEMA`); with
   ``--save full`` also each row's K sampled positions (:data:`SAMPLE_SCHEMA`, lists of K); with
   ``--save compact`` (the default) without the truth and the baseline (:data:`COMPACT_PRED_SCHEMA`,
-  mean paths on a grid of :data:`PRED_GRID`), which :class:`sfem_sumo.run_tables.PredictionRows`
-  rebuilds from the tracks;
+  mean paths on a grid of 1/:data:`PRED_GRID` m stored step by step, :func:`encode_steps`), which
+  :class:`sfem_sumo.run_tables.PredictionRows` decodes and rebuilds from the tracks;
 - ``tracks.parquet``: every kept agent every tick (:data:`TRACK_SCHEMA`).
 
 Positions are float32 (metres: 1 mm resolution up to 16 km from the origin, far below any error
@@ -30,8 +30,9 @@ DEFAULT_SAVE = "compact"
 DEFAULT_SAVE_EVERY = 1
 #: what a folder whose ``config.json`` does not say (written before ``--save`` existed) kept
 LEGACY_SAVE = "mean"
-#: ``compact`` stores the mean paths rounded to 1/PRED_GRID m (at most 2 mm off): a third smaller
-PRED_GRID = 256
+#: ``compact`` stores the mean paths on a grid of 1/PRED_GRID m (at most 3.9 mm off), each step as
+#: the move from the step before (:func:`encode_steps`): a quarter of the size of ``mean``
+PRED_GRID = 128
 
 PRED_SCHEMA = (
     ("time", "float64"), ("agent_id", "string"), ("track_id", "int64"), ("class", "string"),
@@ -43,8 +44,11 @@ TRACK_SCHEMA = (
     ("time", "float64"), ("agent_id", "string"), ("track_id", "int64"), ("class", "string"),
     ("x", "float32"), ("y", "float32"),
 )
-#: ``--save compact``: the rows without the truth and the baseline (rebuilt from the tracks)
-COMPACT_PRED_SCHEMA = tuple((name, kind) for name, kind in PRED_SCHEMA
+#: the mean path's columns and the ``compact`` columns that hold them step by step
+STEP_CODED = {"pred_x": "pred_dx", "pred_y": "pred_dy"}
+#: ``--save compact``: the rows without the truth and the baseline (rebuilt from the tracks), the
+#: mean path as ``pred_dx``, ``pred_dy`` (:func:`encode_steps`) instead of ``pred_x``, ``pred_y``
+COMPACT_PRED_SCHEMA = tuple((STEP_CODED.get(name, name), kind) for name, kind in PRED_SCHEMA
                             if name not in ("true_x", "true_y", "cv_x", "cv_y"))
 PRED_COLUMNS = tuple(name for name, _ in PRED_SCHEMA)
 TRACK_COLUMNS = tuple(name for name, _ in TRACK_SCHEMA)
@@ -107,8 +111,39 @@ class SavePolicy:
 
 def on_grid(values) -> np.ndarray:
     """``values`` (metres) rounded to the ``compact`` grid of 1/:data:`PRED_GRID` m, as float32
-    (exact: a float32 holds every grid point up to 65 km from the origin)."""
+    (exact: a float32 holds every grid point up to 131 km from the origin)."""
     return (np.round(np.asarray(values, dtype=np.float64) * PRED_GRID) / PRED_GRID).astype(np.float32)
+
+
+def encode_steps(paths) -> np.ndarray:
+    """(A, T, 2) mean paths (metres) -> (A, T, 2) float32 as ``compact`` stores them
+    (``pred_dx``, ``pred_dy``): the positions on the grid of :func:`on_grid`, each step as the
+    move from the one before (the first step, and one after NaN steps, from the last finite
+    position before it, or from 0 where there is none); NaN where the path is. Small numbers on
+    a grid compress to about a quarter of the positions themselves; :func:`decode_steps` gives
+    :func:`on_grid` of ``paths`` back exactly."""
+    q = np.round(np.asarray(paths, dtype=np.float64) * PRED_GRID)  # (A, T, 2) grid units, NaN kept
+    A, T = q.shape[:2]
+    at = np.where(np.isfinite(q), np.arange(T)[None, :, None], -1)  # (A, T, 2) step, -1 where NaN
+    last = np.maximum.accumulate(at, axis=1)  # the last finite step up to each
+    before = np.concatenate([np.full((A, 1, 2), -1), last[:, :-1]], axis=1)  # ... before each
+    base = np.where(before >= 0, np.take_along_axis(np.nan_to_num(q), np.maximum(before, 0), axis=1), 0.0)
+    return ((q - base) / PRED_GRID).astype(np.float32)
+
+
+def decode_steps(values, step) -> np.ndarray:
+    """The positions (metres, float32) of one coordinate of :func:`encode_steps`'s values:
+    ``values`` (n,) and ``step`` (n,) of whole predictions in row order (each prediction's rows
+    contiguous, step 1 first, as ``predictions.parquet`` keeps them)."""
+    v = np.asarray(values, dtype=np.float64) * PRED_GRID  # (n,) grid units: whole numbers
+    finite = np.isfinite(v)
+    total = np.cumsum(np.where(finite, v, 0.0))  # exact: whole numbers far below 2**53
+    first = np.asarray(step) == 1  # (n,) each prediction's first row
+    starts = np.flatnonzero(first)
+    before = np.where(starts > 0, total[np.maximum(starts - 1, 0)], 0.0)  # (P,) the sum before each prediction
+    group = np.cumsum(first) - 1  # (n,) each row's prediction
+    out = (total - before[np.maximum(group, 0)]) / PRED_GRID
+    return np.where(finite & (group >= 0), out, np.nan).astype(np.float32)
 
 
 def arrow_schema(fields):

@@ -2,8 +2,10 @@
 
 Every level but ``none`` keeps the mean predictions; ``mean`` and ``full`` (and folders of
 earlier versions) also store each row's observed future (``true_x``, ``true_y``) and the
-constant-velocity baseline (``cv_x``, ``cv_y``). ``compact`` leaves those four out, because
-``tracks.parquet`` holds them already, and this reader rebuilds them from the tracks:
+constant-velocity baseline (``cv_x``, ``cv_y``). ``compact`` stores the mean path step by step on
+a grid (``pred_dx``, ``pred_dy``: :func:`~sfem_sumo.run_schema.encode_steps`; this reader gives
+``pred_x``, ``pred_y`` back, :func:`~sfem_sumo.run_schema.decode_steps`) and leaves the other four
+out, because ``tracks.parquet`` holds them already; this reader rebuilds them from the tracks:
 
 - the truth of a prediction made at tick ``k`` is its track's position at ticks ``k+1 .. k+H``
   (``H`` the file's horizon, its largest ``step``) when the track is there at every one of them,
@@ -29,6 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from sfem_sumo.constants import TICK_SECONDS
+from sfem_sumo.run_schema import STEP_CODED, decode_steps
 
 #: the columns ``compact`` leaves out and this reader rebuilds from ``tracks.parquet``
 DERIVED = ("true_x", "true_y", "cv_x", "cv_y")
@@ -111,7 +114,9 @@ class PredictionRows:
     Attributes:
         path: the predictions file.
         stored: its columns.
-        columns: what :meth:`batches` can give (``stored`` and the rebuilt ones).
+        columns: what :meth:`batches` can give (``stored`` with ``pred_x``, ``pred_y`` in place of
+            their step-by-step columns, and the rebuilt ones).
+        decoded: ``pred_x``, ``pred_y`` when the file stores them step by step (``compact``).
         rebuilt: the columns rebuilt from the tracks (empty for a folder that stored them).
         num_rows: rows in the file.
         tracks_problem: why the tracks could not be read (the rebuilt columns are then NaN), or
@@ -126,8 +131,11 @@ class PredictionRows:
         self.file = pq.ParquetFile(self.path)
         self.stored = list(self.file.schema_arrow.names)
         can_rebuild = all(c in self.stored for c in _KEYS)
+        #: the mean path's columns decoded from their step-by-step ``compact`` columns
+        self.decoded = [c for c, coded in STEP_CODED.items() if c not in self.stored and coded in self.stored
+                        and "step" in self.stored]
         self.rebuilt = [c for c in DERIVED if c not in self.stored] if can_rebuild else []
-        self.columns = self.stored + self.rebuilt
+        self.columns = [next((c for c in self.decoded if STEP_CODED[c] == s), s) for s in self.stored] + self.rebuilt
         self.num_rows = self.file.metadata.num_rows
         self.tracks_problem: str | None = None
         self._tracks: TrackPositions | None = None
@@ -157,8 +165,10 @@ class PredictionRows:
     def batches(self, columns=None, batch_rows: int = BATCH_ROWS, where=None):
         """Yield ``pyarrow.RecordBatch`` objects of ``columns`` (default :attr:`columns`), in file
         order. ``where``: a function of a batch of the stored columns read (those of ``columns``
-        that are stored, and ``time``, ``track_id``, ``step`` when something is rebuilt) to a
-        boolean mask of the rows to keep; applied before the rebuild, so filter with it."""
+        that are stored, and ``time``, ``track_id``, ``step`` when something is rebuilt or
+        decoded) to a boolean mask of the rows to keep; applied before the rebuild, so filter
+        with it. Decoding the step-by-step mean paths needs each prediction's rows together:
+        a batch then ends at a prediction's first row, the rest goes with the next batch."""
         import pyarrow as pa
 
         columns = list(self.columns if columns is None else columns)
@@ -166,17 +176,39 @@ class PredictionRows:
         if unknown:
             raise KeyError(f"{self.path}: no column {', '.join(unknown)}")
         rebuild = [c for c in columns if c in self.rebuilt]
+        decode = [c for c in columns if c in self.decoded]
         read = [c for c in columns if c in self.stored]
-        read += [c for c in _KEYS if rebuild and c not in read]
+        read += [STEP_CODED[c] for c in decode]
+        read += [c for c in _KEYS if (rebuild or decode) and c not in read]
         H = self.horizon() if rebuild else 0
-        for b in self.file.iter_batches(batch_size=batch_rows, columns=read):
+
+        def finish(b):
+            decoded = {c: pa.array(decode_steps(b.column(STEP_CODED[c]).to_numpy(zero_copy_only=False),
+                                                b.column("step").to_numpy(zero_copy_only=False))) for c in decode}
             if where is not None:
-                b = b.filter(where(b))
-            if rebuild:
-                values = self._rebuild(b, H)
-                b = pa.RecordBatch.from_arrays(
-                    [values[c] if c in values else b.column(c) for c in columns], names=columns)
-            yield b
+                keep = where(b)
+                keep = keep if isinstance(keep, (pa.Array, pa.ChunkedArray)) else pa.array(np.asarray(keep, dtype=bool))
+                b = b.filter(keep)
+                decoded = {c: v.filter(keep) for c, v in decoded.items()}
+            values = self._rebuild(b, H) if rebuild else {}
+            if rebuild or decode:
+                values |= decoded
+                b = pa.RecordBatch.from_arrays([values[c] if c in values else b.column(c) for c in columns], names=columns)
+            return b
+
+        carry = None  # rows of the last prediction read, which may go on in the next batch
+        for b in self.file.iter_batches(batch_size=batch_rows, columns=read):
+            if decode:
+                if carry is not None:
+                    b = pa.Table.from_batches([carry, b]).combine_chunks().to_batches()[0]
+                starts = np.flatnonzero(b.column("step").to_numpy(zero_copy_only=False) == 1)
+                cut = int(starts[-1]) if len(starts) else 0
+                carry, b = b.slice(cut), b.slice(0, cut)
+                if not b.num_rows:
+                    continue
+            yield finish(b)
+        if carry is not None and carry.num_rows:
+            yield finish(carry)
 
     def read(self, columns=None, where=None, batch_rows: int = BATCH_ROWS):
         """The rows of :meth:`batches` as one ``pandas.DataFrame`` (only the rows ``where`` keeps

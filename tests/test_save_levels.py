@@ -15,7 +15,8 @@ from fakes import FakePredictor, scripted_snapshots
 
 from sfem_sumo.closed_loop import ClosedLoop
 from sfem_sumo.run_folder import RunWriter
-from sfem_sumo.run_schema import DEFAULT_SAVE, PRED_COLUMNS, PRED_GRID, TRACK_COLUMNS, SavePolicy
+from sfem_sumo.run_schema import (DEFAULT_SAVE, PRED_COLUMNS, PRED_GRID, STEP_CODED, TRACK_COLUMNS, SavePolicy,
+                                  decode_steps, encode_steps, on_grid)
 from sfem_sumo.run_tables import DERIVED, PredictionRows
 
 T = 12
@@ -32,7 +33,25 @@ def test_save_policy_validates_and_reads_config():
     assert SavePolicy.from_config(None) == SavePolicy.from_config({"save": "bogus"}) == SavePolicy("mean")
     assert [n for n, _ in SavePolicy("full").prediction_fields()][-2:] == ["sample_x", "sample_y"]
     assert DEFAULT_SAVE == SavePolicy().level == "compact"
-    assert [n for n, _ in SavePolicy("compact").prediction_fields()] == [c for c in PRED_COLUMNS if c not in DERIVED]
+    assert [n for n, _ in SavePolicy("compact").prediction_fields()] == [STEP_CODED.get(c, c) for c in PRED_COLUMNS
+                                                                         if c not in DERIVED]
+
+
+def test_step_coding_gives_the_grid_positions_back_exactly():
+    """compact's pred_dx/pred_dy: small moves on the grid, decoded to on_grid(paths) bit for bit,
+    NaN steps anywhere (a model horizon shorter than 12 ticks, a path with a hole, all NaN)."""
+    rng = np.random.default_rng(0)
+    paths = rng.normal(0, 1, (40, T, 2)).cumsum(1) * 3 + np.array([2500.0, -1300.0])  # (A, T, 2) metres
+    paths[3, 8:] = np.nan
+    paths[4, :2] = np.nan
+    paths[5, 5, 0] = np.nan
+    paths[6] = np.nan
+    coded = encode_steps(paths)
+    assert coded.dtype == np.float32 and np.nanmax(np.abs(coded[7:, 1:])) < 20  # moves, not positions
+    step = np.tile(np.arange(1, T + 1), len(paths))
+    for c in range(2):
+        back = decode_steps(coded[..., c].ravel(), step).reshape(len(paths), T)
+        assert np.array_equal(back, on_grid(paths[..., c]), equal_nan=True)
 
 
 def test_compact_is_the_run_commands_default():
@@ -131,6 +150,11 @@ def test_compact_rows_read_back_with_the_truth_and_baseline_of_mean(tmp_path):
                                                           where=lambda b: pc.equal(b.column("step"), T))])
     expect = got[got["step"] == T][["time", "track_id", "step", "true_x"]]
     pd.testing.assert_frame_equal(last.sort_values(key).reset_index(drop=True), expect.reset_index(drop=True))
+    # the mean paths decoded across batch ends (batches of 7 rows cut every prediction), filtered after
+    cut = pd.concat([b.to_pandas() for b in rows.batches(["time", "track_id", "step", "pred_x", "pred_y"], batch_rows=7,
+                                                         where=lambda b: pc.greater(b.column("step"), 5))])
+    expect = got[got["step"] > 5][["time", "track_id", "step", "pred_x", "pred_y"]]
+    pd.testing.assert_frame_equal(cut.sort_values(key).reset_index(drop=True), expect.reset_index(drop=True))
 
 
 def test_compact_without_tracks_reads_nan_truth(tmp_path):
@@ -229,7 +253,7 @@ def test_a_real_compact_run_reads_back_as_its_mean_run(tmp_path, random_sumo_che
     assert not [n for n in compact.notes if "predictions" in n or "tracks" in n]
     assert len(compact.final) == len(mean.final) > 0 and len(compact.selected) == len(mean.selected) > 0
     np.testing.assert_allclose(compact.final["err_cv"], mean.final["err_cv"], atol=4e-3)
-    np.testing.assert_allclose(compact.final["err_model"], mean.final["err_model"], atol=3e-3)
+    np.testing.assert_allclose(compact.final["err_model"], mean.final["err_model"], atol=np.sqrt(2) * 0.5 / PRED_GRID + 1e-4)
 
 
 @pytest.mark.parametrize("save", [SavePolicy("none"), SavePolicy("mean", 3), SavePolicy("full", 2),
