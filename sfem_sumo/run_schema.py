@@ -123,12 +123,19 @@ def encode_steps(paths) -> np.ndarray:
     a grid compress to about a quarter of the positions themselves; :func:`decode_steps` gives
     :func:`on_grid` of ``paths`` back exactly."""
     q = np.round(np.asarray(paths, dtype=np.float64) * PRED_GRID)  # (A, T, 2) grid units, NaN kept
-    A, T = q.shape[:2]
-    at = np.where(np.isfinite(q), np.arange(T)[None, :, None], -1)  # (A, T, 2) step, -1 where NaN
-    last = np.maximum.accumulate(at, axis=1)  # the last finite step up to each
-    before = np.concatenate([np.full((A, 1, 2), -1), last[:, :-1]], axis=1)  # ... before each
-    base = np.where(before >= 0, np.take_along_axis(np.nan_to_num(q), np.maximum(before, 0), axis=1), 0.0)
-    return ((q - base) / PRED_GRID).astype(np.float32)
+    T = q.shape[1]
+    moves = np.empty_like(q)  # each step from the one before, the first from 0
+    moves[:, :1] = q[:, :1]
+    np.subtract(q[:, 1:], q[:, :-1], out=moves[:, 1:])
+    holed = np.flatnonzero(~np.isfinite(q).all(axis=(1, 2)))  # paths with NaN steps: from the last finite one
+    if len(holed):
+        qh = q[holed]
+        at = np.where(np.isfinite(qh), np.arange(T)[None, :, None], -1)  # (n, T, 2) step, -1 where NaN
+        last = np.maximum.accumulate(at, axis=1)  # the last finite step up to each
+        before = np.concatenate([np.full((len(holed), 1, 2), -1), last[:, :-1]], axis=1)  # ... before each
+        base = np.where(before >= 0, np.take_along_axis(np.nan_to_num(qh), np.maximum(before, 0), axis=1), 0.0)
+        moves[holed] = qh - base
+    return (moves / PRED_GRID).astype(np.float32)
 
 
 def decode_steps(values, step) -> np.ndarray:
