@@ -138,19 +138,30 @@ def encode_steps(paths) -> np.ndarray:
     return (moves / PRED_GRID).astype(np.float32)
 
 
-def decode_steps(values, step) -> np.ndarray:
-    """The positions (metres, float32) of one coordinate of :func:`encode_steps`'s values:
-    ``values`` (n,) and ``step`` (n,) of whole predictions in row order (each prediction's rows
-    contiguous, step 1 first, as ``predictions.parquet`` keeps them)."""
+def decode_steps(values, step, running: float = 0.0) -> tuple[np.ndarray, float]:
+    """The positions (metres, float32) of one coordinate of :func:`encode_steps`'s values, in row
+    order (each prediction's rows contiguous, step 1 first, as ``predictions.parquet`` keeps them).
+
+    Args:
+        values: (n,) stored values; step: (n,) their step numbers.
+        running: where the rows start inside a prediction (rows before the first step 1), the
+            grid-unit sum of that prediction's earlier rows: what the previous call returned.
+
+    Returns:
+        positions (n,), and the grid-unit sum of the last prediction's rows (``running`` of the
+        next call, when that prediction goes on there).
+    """
     v = np.asarray(values, dtype=np.float64) * PRED_GRID  # (n,) grid units: whole numbers
     finite = np.isfinite(v)
     total = np.cumsum(np.where(finite, v, 0.0))  # exact: whole numbers far below 2**53
     first = np.asarray(step) == 1  # (n,) each prediction's first row
     starts = np.flatnonzero(first)
     before = np.where(starts > 0, total[np.maximum(starts - 1, 0)], 0.0)  # (P,) the sum before each prediction
-    group = np.cumsum(first) - 1  # (n,) each row's prediction
-    out = (total - before[np.maximum(group, 0)]) / PRED_GRID
-    return np.where(finite & (group >= 0), out, np.nan).astype(np.float32)
+    group = np.cumsum(first) - 1  # (n,) each row's prediction, -1 for the one going on from before
+    base = np.where(group >= 0, before[np.maximum(group, 0)] if len(starts) else 0.0, -running)
+    out = np.where(finite, (total - base) / PRED_GRID, np.nan).astype(np.float32)
+    last = float(total[-1] - base[-1]) if len(total) else running
+    return out, last
 
 
 def arrow_schema(fields):

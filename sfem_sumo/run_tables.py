@@ -165,10 +165,10 @@ class PredictionRows:
     def batches(self, columns=None, batch_rows: int = BATCH_ROWS, where=None):
         """Yield ``pyarrow.RecordBatch`` objects of ``columns`` (default :attr:`columns`), in file
         order. ``where``: a function of a batch of the stored columns read (those of ``columns``
-        that are stored, and ``time``, ``track_id``, ``step`` when something is rebuilt or
-        decoded) to a boolean mask of the rows to keep; applied before the rebuild, so filter
-        with it. Decoding the step-by-step mean paths needs each prediction's rows together:
-        a batch then ends at a prediction's first row, the rest goes with the next batch."""
+        that are stored, ``time``, ``track_id`` and ``step`` when something is rebuilt, ``step``
+        when the mean paths are decoded) to a boolean mask of the rows to keep; applied before the rebuild, so filter
+        with it. The step-by-step mean paths are decoded on every row read (a prediction going
+        on from one batch into the next included), before the filter."""
         import pyarrow as pa
 
         columns = list(self.columns if columns is None else columns)
@@ -179,12 +179,16 @@ class PredictionRows:
         decode = [c for c in columns if c in self.decoded]
         read = [c for c in columns if c in self.stored]
         read += [STEP_CODED[c] for c in decode]
-        read += [c for c in _KEYS if (rebuild or decode) and c not in read]
+        read += [c for c in (_KEYS if rebuild else ("step",) if decode else ()) if c not in read]
         H = self.horizon() if rebuild else 0
 
-        def finish(b):
-            decoded = {c: pa.array(decode_steps(b.column(STEP_CODED[c]).to_numpy(zero_copy_only=False),
-                                                b.column("step").to_numpy(zero_copy_only=False))) for c in decode}
+        running = dict.fromkeys(decode, 0.0)  # each decoded column's sum within the prediction going on
+        for b in self.file.iter_batches(batch_size=batch_rows, columns=read):
+            decoded = {}
+            for c in decode:  # on every row read, before the filter: a prediction may go on in the next batch
+                step = b.column("step").to_numpy(zero_copy_only=False)
+                values, running[c] = decode_steps(b.column(STEP_CODED[c]).to_numpy(zero_copy_only=False), step, running[c])
+                decoded[c] = pa.array(values)
             if where is not None:
                 keep = where(b)
                 keep = keep if isinstance(keep, (pa.Array, pa.ChunkedArray)) else pa.array(np.asarray(keep, dtype=bool))
@@ -194,21 +198,7 @@ class PredictionRows:
             if rebuild or decode:
                 values |= decoded
                 b = pa.RecordBatch.from_arrays([values[c] if c in values else b.column(c) for c in columns], names=columns)
-            return b
-
-        carry = None  # rows of the last prediction read, which may go on in the next batch
-        for b in self.file.iter_batches(batch_size=batch_rows, columns=read):
-            if decode:
-                if carry is not None:
-                    b = pa.Table.from_batches([carry, b]).combine_chunks().to_batches()[0]
-                starts = np.flatnonzero(b.column("step").to_numpy(zero_copy_only=False) == 1)
-                cut = int(starts[-1]) if len(starts) else 0
-                carry, b = b.slice(cut), b.slice(0, cut)
-                if not b.num_rows:
-                    continue
-            yield finish(b)
-        if carry is not None and carry.num_rows:
-            yield finish(carry)
+            yield b
 
     def read(self, columns=None, where=None, batch_rows: int = BATCH_ROWS):
         """The rows of :meth:`batches` as one ``pandas.DataFrame`` (only the rows ``where`` keeps

@@ -50,8 +50,12 @@ def test_step_coding_gives_the_grid_positions_back_exactly():
     assert coded.dtype == np.float32 and np.nanmax(np.abs(coded[7:, 1:])) < 20  # moves, not positions
     step = np.tile(np.arange(1, T + 1), len(paths))
     for c in range(2):
-        back = decode_steps(coded[..., c].ravel(), step).reshape(len(paths), T)
-        assert np.array_equal(back, on_grid(paths[..., c]), equal_nan=True)
+        back, _ = decode_steps(coded[..., c].ravel(), step)
+        assert np.array_equal(back.reshape(len(paths), T), on_grid(paths[..., c]), equal_nan=True)
+        # in two pieces cut inside a prediction, the running sum carried from the first
+        head, running = decode_steps(coded[..., c].ravel()[:101], step[:101])
+        tail, _ = decode_steps(coded[..., c].ravel()[101:], step[101:], running)
+        assert np.array_equal(np.concatenate([head, tail]), back, equal_nan=True)
 
 
 def test_compact_is_the_run_commands_default():
