@@ -8,7 +8,6 @@ does the same for live agents in metres (the SUMO loop and the plugin).
 from __future__ import annotations
 
 import dataclasses
-
 import math
 import time
 import warnings

@@ -8,8 +8,19 @@ import numpy as np
 import pytest
 from conftest import REPO
 
-from sfem_sumo.motion import (CRUISING, KINDS, SLOWING, SPEEDING_UP, STANDING, STARTING, STOPPING, TURNING,
-                              Breakdown, motion_kinds, pool_breakdowns)
+from sfem_sumo.motion import (
+    CRUISING,
+    KINDS,
+    SLOWING,
+    SPEEDING_UP,
+    STANDING,
+    STARTING,
+    STOPPING,
+    TURNING,
+    Breakdown,
+    motion_kinds,
+    pool_breakdowns,
+)
 from sfem_sumo.road_baselines import along_paths, lane_following_cv
 from sfem_sumo.sim.road import MAX_CONTINUATIONS, PATH_POINTS, PATH_SPACING_M, RoadContext
 

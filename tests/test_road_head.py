@@ -6,8 +6,18 @@ import numpy as np
 import pytest
 import torch
 
-from sfem_sumo.nets.road_head import (FEATURES, FEATURES_V1, RoadHead, RoadHeadConfig, RoadModes, live_road_outputs,
-                                      mode_of_samples, mode_paths, predict_modes, road_features)
+from sfem_sumo.nets.road_head import (
+    FEATURES,
+    FEATURES_V1,
+    RoadHead,
+    RoadHeadConfig,
+    RoadModes,
+    live_road_outputs,
+    mode_of_samples,
+    mode_paths,
+    predict_modes,
+    road_features,
+)
 from sfem_sumo.road_baselines import kinematic_prior_path, lane_following_cv
 from sfem_sumo.sim.road import MAX_CONTINUATIONS, PATH_POINTS, PATH_SPACING_M, RoadContext
 

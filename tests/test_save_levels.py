@@ -15,8 +15,17 @@ from fakes import FakePredictor, scripted_snapshots
 
 from sfem_sumo.closed_loop import ClosedLoop
 from sfem_sumo.run_folder import RunWriter
-from sfem_sumo.run_schema import (DEFAULT_SAVE, PRED_COLUMNS, PRED_GRID, STEP_CODED, TRACK_COLUMNS, SavePolicy,
-                                  decode_steps, encode_steps, on_grid)
+from sfem_sumo.run_schema import (
+    DEFAULT_SAVE,
+    PRED_COLUMNS,
+    PRED_GRID,
+    STEP_CODED,
+    TRACK_COLUMNS,
+    SavePolicy,
+    decode_steps,
+    encode_steps,
+    on_grid,
+)
 from sfem_sumo.run_tables import DERIVED, PredictionRows
 
 T = 12
