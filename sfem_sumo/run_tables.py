@@ -153,6 +153,26 @@ class PredictionRows:
             self._horizon = H
         return self._horizon
 
+    def predicted_steps(self) -> tuple[int, int]:
+        """The file's horizon (its largest ``step``) and the last step with a finite mean
+        prediction (0 for none): one pass over ``step`` and the stored ``pred_x`` column (or its
+        step-by-step column, NaN at the same steps, so nothing is decoded)."""
+        import pyarrow.compute as pc
+
+        pred = "pred_x" if "pred_x" in self.stored else STEP_CODED["pred_x"]
+        H, last = 0, 0
+        for b in self.file.iter_batches(batch_size=4 * BATCH_ROWS, columns=["step", pred]):
+            st = pc.cast(b.column("step"), "float64").to_numpy(zero_copy_only=False)
+            px = pc.cast(b.column(pred), "float64").to_numpy(zero_copy_only=False)
+            ok = np.isfinite(st)
+            if ok.any():
+                H = max(H, int(st[ok].max()))
+                ok &= np.isfinite(px)
+                if ok.any():
+                    last = max(last, int(st[ok].max()))
+        self._horizon = H
+        return H, last
+
     def tracks(self) -> TrackPositions | None:
         """The tracks' positions (read once), ``None`` when ``tracks.parquet`` does not read."""
         if self._tracks is None and self.tracks_problem is None:

@@ -67,6 +67,22 @@ def test_step_coding_gives_the_grid_positions_back_exactly():
         assert np.array_equal(np.concatenate([head, tail]), back, equal_nan=True)
 
 
+def test_predicted_steps_read_the_stored_columns_of_either_level(tmp_path):
+    """The horizon and the last predicted step (a model predicting 10 of 12 ticks): the same from
+    pred_x and from compact's step-coded pred_dx, which is NaN at the same steps."""
+    rng = np.random.default_rng(1)
+    paths = rng.normal(0, 1, (5, T, 2)).cumsum(1) + 100.0
+    paths[:, 10:] = np.nan
+    keys = {"time": np.repeat(np.arange(5) * 0.4, T), "step": np.tile(np.arange(1, T + 1), 5).astype(np.int8),
+            "track_id": np.repeat(np.arange(5), T)}
+    coded = encode_steps(paths)
+    for name, cols in (("mean", {"pred_x": paths[..., 0].ravel(), "pred_y": paths[..., 1].ravel()}),
+                       ("compact", {"pred_dx": coded[..., 0].ravel(), "pred_dy": coded[..., 1].ravel()})):
+        (tmp_path / name).mkdir()
+        pd.DataFrame(keys | cols).to_parquet(tmp_path / name / "predictions.parquet", index=False)
+        assert PredictionRows(tmp_path / name).predicted_steps() == (T, 10), name
+
+
 def test_compact_is_the_run_commands_default():
     from sfem_sumo.cli import build_parser
     from sfem_sumo.closed_loop import RunConfig

@@ -207,15 +207,7 @@ def load_predictions(run: RunInputs, max_selected: int = 8) -> None:
         return
     try:
         # pass 1: the horizon H and the last step the model predicts
-        H, last_predicted = 0, 0
-        for b in rows.batches(["step", "pred_x"], BATCH_ROWS):
-            st, px = _np(b.column("step")), _np(b.column("pred_x"))
-            ok = np.isfinite(st)
-            if ok.any():
-                H = max(H, int(st[ok].max()))
-                ok &= np.isfinite(px)
-                if ok.any():
-                    last_predicted = max(last_predicted, int(st[ok].max()))
+        H, last_predicted = rows.predicted_steps()
         if H < 1:
             run.note("predictions.parquet has no valid step numbers.")
             return
