@@ -85,9 +85,9 @@ def add_parser(sub) -> None:
                    "metrics.json refreshed, what survives a kill -9 (default 50 = 20 s simulated)")
     p.add_argument("--save", choices=SAVE_LEVELS, default=DEFAULT_SAVE,
                    help="what predictions.parquet keeps: full (mean paths and every sample), mean (mean paths, "
-                   "the truth and constant velocity), compact (mean paths to 1/256 m; the truth and constant "
-                   "velocity are rebuilt from tracks.parquet when read (sfem_sumo.run_tables.PredictionRows); "
-                   "the whole folder of a Bologna run about 255 MB per simulated hour), none (no prediction rows; tracks and metrics still); "
+                   "the truth and constant velocity), compact (mean paths to 1/128 m, step by step; the truth "
+                   "and constant velocity are rebuilt from tracks.parquet when read (sfem_sumo.run_tables.PredictionRows); "
+                   "the whole folder of a 600 s Bologna run 33 MB, about 200 MB per simulated hour), none (no prediction rows; tracks and metrics still); "
                    f"default {DEFAULT_SAVE}")
     p.add_argument("--save-every", type=validate.positive_int, default=DEFAULT_SAVE_EVERY, metavar="N",
                    help="keep the predictions of every N-th tick (metrics use all of them; "
