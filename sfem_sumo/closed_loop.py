@@ -166,7 +166,8 @@ class ClosedLoop:
         else:
             clock.mark("model")
         obs8 = hist.xy[:, -8:]  # CV on the 0.4 s ticks themselves
-        baselines = road_baseline_paths(obs8, hist.class_id, hist_road, self.predictor.horizon)
+        baselines = road_baseline_paths(obs8, hist.class_id, hist_road, self.predictor.horizon,
+                                        compiled=self.predictor.compiled)
         if self.cv_noise is not None and self.predictor.samples > 0:
             cv_mean, cv_samples = constant_velocity(
                 obs8, self.predictor.horizon, self.predictor.samples, self.cv_noise[0], self.cv_noise[1], self.rng

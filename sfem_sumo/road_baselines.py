@@ -61,7 +61,7 @@ def lane_following_cv(obs: np.ndarray, road: RoadContext | None, pred_len: int, 
     speed; the others (and all, when ``road`` is ``None``) move at constant velocity.
     ``compiled``: one compiled pass (:func:`sfem_sumo.nets.kernels.lane_cv_paths`, the live
     loop's) instead of the numpy code below (the reference; equal to float64 rounding,
-    ``tests/test_baselines.py``)."""
+    ``tests/test_road_head.py``)."""
     obs = np.asarray(obs, np.float64)
     if compiled and road is not None and len(obs):
         from sfem_sumo.nets.kernels import lane_cv_paths

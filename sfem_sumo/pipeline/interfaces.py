@@ -73,7 +73,7 @@ class PredictionModel(Protocol):
     horizon: int
     valid_steps: int
     samples: int
-    #: whether the scorer may use the compiled sample errors (float32 samples)
+    #: whether the compiled kernels run (the scorer's sample errors, the rule baselines) or their references
     compiled: bool
     #: the predictor's own stages (``graph``, ``model``, ``sampling``), or ``None``
     stage_clock: StageClock | None
