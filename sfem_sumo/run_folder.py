@@ -558,14 +558,13 @@ def prediction_rows(slot, truth: np.ndarray | None = None, level: str = "mean") 
         "track_id": np.asarray(slot.track_ids, dtype=np.int64)[agent],
         "class": Coded(_CLASS_NAME_ARRAY, np.asarray(slot.class_id)[agent]),
         "step": np.tile(np.arange(1, T + 1), A),
-        "pred_x": slot.mean[..., 0].ravel(), "pred_y": slot.mean[..., 1].ravel(),
     }
     if level == "compact":
         coded = encode_steps(slot.mean)  # (A, T, 2)
-        del rows["pred_x"], rows["pred_y"]
         return rows | {"pred_dx": coded[..., 0].ravel(), "pred_dy": coded[..., 1].ravel()}
     truth = slot.truth if truth is None else truth
-    rows |= {"true_x": truth[..., 0].ravel(), "true_y": truth[..., 1].ravel(),
+    rows |= {"pred_x": slot.mean[..., 0].ravel(), "pred_y": slot.mean[..., 1].ravel(),
+             "true_x": truth[..., 0].ravel(), "true_y": truth[..., 1].ravel(),
              "cv_x": slot.cv_mean[..., 0].ravel(), "cv_y": slot.cv_mean[..., 1].ravel()}
     if level == "full":
         rows.update(_sample_lists(slot.samples, A, T))

@@ -122,7 +122,7 @@ def encode_steps(paths) -> np.ndarray:
     position before it, or from 0 where there is none); NaN where the path is. Small numbers on
     a grid compress to about a quarter of the positions themselves; :func:`decode_steps` gives
     :func:`on_grid` of ``paths`` back exactly."""
-    q = np.round(np.asarray(paths, dtype=np.float64) * PRED_GRID)  # (A, T, 2) grid units, NaN kept
+    q = on_grid(paths).astype(np.float64) * PRED_GRID  # (A, T, 2) grid units (whole numbers, exact), NaN kept
     T = q.shape[1]
     moves = np.empty_like(q)  # each step from the one before, the first from 0
     moves[:, :1] = q[:, :1]

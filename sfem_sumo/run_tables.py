@@ -135,7 +135,8 @@ class PredictionRows:
         self.decoded = [c for c, coded in STEP_CODED.items() if c not in self.stored and coded in self.stored
                         and "step" in self.stored]
         self.rebuilt = [c for c in DERIVED if c not in self.stored] if can_rebuild else []
-        self.columns = [next((c for c in self.decoded if STEP_CODED[c] == s), s) for s in self.stored] + self.rebuilt
+        decoded_from = {STEP_CODED[c]: c for c in self.decoded}  # stored column -> the one it gives
+        self.columns = [decoded_from.get(s, s) for s in self.stored] + self.rebuilt
         self.num_rows = self.file.metadata.num_rows
         self.tracks_problem: str | None = None
         self._tracks: TrackPositions | None = None
@@ -205,8 +206,8 @@ class PredictionRows:
         running = dict.fromkeys(decode, 0.0)  # each decoded column's sum within the prediction going on
         for b in self.file.iter_batches(batch_size=batch_rows, columns=read):
             decoded = {}
+            step = b.column("step").to_numpy(zero_copy_only=False) if decode else None
             for c in decode:  # on every row read, before the filter: a prediction may go on in the next batch
-                step = b.column("step").to_numpy(zero_copy_only=False)
                 values, running[c] = decode_steps(b.column(STEP_CODED[c]).to_numpy(zero_copy_only=False), step, running[c])
                 decoded[c] = pa.array(values)
             if where is not None:

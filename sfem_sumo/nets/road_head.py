@@ -287,6 +287,14 @@ def head_paths(head: RoadHead, obs: torch.Tensor, paths: torch.Tensor, lateral: 
     return torch.cat([pts, *_extra_paths(head.cfg, obs[:, -1], prior, pts.shape[2])], dim=1), logit
 
 
+def _relative_prior(cfg: RoadHeadConfig, prior, on: np.ndarray, origin: np.ndarray) -> np.ndarray | None:
+    """(n, T, 2) float32 the prior mode's paths (SFEM-GCN's mean, ``prior`` (A, T, 2)) of the rows
+    ``on`` relative to their ``origin`` (n, 2); ``None`` for a head without a prior mode."""
+    if prior is None or not cfg.prior_mode:
+        return None
+    return (np.asarray(prior)[on, : cfg.pred_len] - origin[:, None, :]).astype(np.float32)
+
+
 def _extra_paths(cfg: RoadHeadConfig, last, prior, steps: int) -> list:
     """The stay and prior modes' paths, (A, 1, T, 2) each (torch tensors or numpy arrays)."""
     out = []
@@ -380,9 +388,7 @@ def predict_modes(head: RoadHead, obs: np.ndarray, class_id: np.ndarray, road: R
         origin = obs[on, -1]  # (n, 2)
         rel_obs = (obs[on] - origin[:, None, :]).astype(np.float32)  # (n, 8, 2)
         rel_paths = sub.paths - origin[:, None, None, :].astype(np.float32)  # (n, C, P, 2), NaN for absent ones
-        rel_prior = None  # (n, T, 2): only a head with a prior mode reads it
-        if prior is not None and head.cfg.prior_mode:
-            rel_prior = (np.asarray(prior)[on, :T] - origin[:, None, :]).astype(np.float32)
+        rel_prior = _relative_prior(head.cfg, prior, on, origin)
         with torch.no_grad():
             if compiled:
                 from sfem_sumo.nets.kernels import road_mode_paths
@@ -448,10 +454,7 @@ def live_road_outputs(head: RoadHead, obs: np.ndarray, class_id: np.ndarray, roa
         dv, dlat, logit = head(torch.from_numpy(feats), torch.from_numpy(valid), present_only=True)
         prob_on = torch.softmax(logit, dim=1).numpy().astype(np.float64)  # (n, M)
     rel_last = np.zeros((len(on), 2), np.float32)
-    rel_prior = None
-    if prior is not None and head.cfg.prior_mode:
-        rel_prior = (np.asarray(prior)[on, :T] - origin[:, None, :]).astype(np.float32)
-    extra = _extra_paths(head.cfg, rel_last, rel_prior, T)
+    extra = _extra_paths(head.cfg, rel_last, _relative_prior(head.cfg, prior, on, origin), T)
     extra = np.ascontiguousarray(np.concatenate(extra, axis=1), np.float32) if extra else np.zeros((len(on), 0, T, 2), np.float32)
     mean, mixture = road_live_outputs(on.astype(np.int64), np.ascontiguousarray(origin), prev, sub.paths,
                                       lateral.astype(np.float32), dv.numpy(), dlat.numpy(), extra, prob_on,
